@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(bifa VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Knowledge-engineering workbench for calligraphic style")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(BIFA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BIFA_BUILD_GUI "Build the Qt workbench (needs Qt6)" ON)
+option(BIFA_BUILD_TESTS "Build the tests" ON)
+option(BIFA_BUILD_BENCH "Build bifa-bench (needs Google Benchmark)" ON)
+
+# Where scripts/setup unpacks the npm data (never committed).
+set(BIFA_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Corpus data folder")
+
+include(cmake/BifaHelpers.cmake)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+if(BIFA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+# Layers, bottom to top; each links only to the layers below it.
+add_subdirectory(geometry)
+add_subdirectory(corpus)
+add_subdirectory(engine)
+add_subdirectory(workbench)
+if(BIFA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(BIFA_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

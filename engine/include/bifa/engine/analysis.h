@@ -1,0 +1,86 @@
+#pragma once
+// Phase 1 (seed 000 §4.3.1) and the attribute set (§4.3.2.1): from the traced
+// trajectories of one character to standard stroke names, simple segments
+// with the seed's codes, and every segment's attributes.
+//
+// Honesty rule: nothing here sees a character's identity. Input is the
+// trajectories (and their order) only.
+#include "bifa/engine/attributes.h"
+#include "bifa/engine/stroke_names.h"
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/geometry/polyline.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bifa::engine {
+
+// One traced stroke in the 400x400 copybook frame (y down). Any sampling.
+struct Trajectory {
+  geometry::Polyline points;
+  std::vector<double> pressure;  // optional; empty or one per point
+};
+
+// A character's trajectories in writing order. `id` is an opaque label.
+struct CharacterTraces {
+  std::string id;
+  std::vector<Trajectory> strokes;
+};
+
+// A simple segment: part of one trajectory between corners (or all of it).
+struct Segment {
+  int stroke = 0;          // index of the trajectory it comes from
+  SegmentCode code = SegmentCode::A1;
+  geometry::Polyline points;  // the segment's own piece of the trajectory
+  double length = 0;       // arc length, px
+  double deviation = 0;    // max distance from the chord / chord length
+  SegmentAttributes attributes;
+};
+
+struct StrokeResult {
+  StrokeClass name = StrokeClass::Heng;
+  StrokeClass ruleName = StrokeClass::Heng;  // the hand rules' answer (explainable baseline)
+  double confidence = 0;   // classifier's probability for `name`, 0..1
+  int firstSegment = 0;    // index into CharacterAnalysis::segments
+  int segmentCount = 0;
+  bool valid = true;       // false: trajectory rejected (see diagnostics)
+};
+
+struct CharacterAnalysis {
+  std::string id;
+  std::vector<StrokeResult> strokes;  // one per input trajectory, in input order
+  std::vector<Segment> segments;      // all segments, writing order
+  Diagnostics diagnostics;            // rejected strokes, clamps; paths like "strokes[3]"
+};
+
+struct AnalyzerOptions {
+  // Which namer gives StrokeResult::name.
+  enum class Namer { Learned, HandRules } namer = Namer::Learned;
+  // HEAD/TAIL touch tolerance: a segment end touches another segment when it
+  // lies within this distance of it (px, 400 frame). See docs/phase1.md.
+  double touchTolerance = 12.0;
+  // Coordinates beyond [-margin, 400+margin] are rejected as "far outside".
+  double frameMargin = 200.0;
+  // Strokes beyond this count are rejected (the character is still analysed up to it).
+  int maxStrokes = 64;
+};
+
+class StrokeModel;  // the learned namer; see stroke_model.h
+
+// Analyses characters. Cheap to copy (shares the read-only model).
+class Analyzer {
+ public:
+  // Hand rules only.
+  Analyzer();
+  explicit Analyzer(std::shared_ptr<const StrokeModel> model, AnalyzerOptions options = {});
+  CharacterAnalysis analyze(const CharacterTraces& traces) const;
+  const AnalyzerOptions& options() const { return m_options; }
+  bool hasModel() const { return m_model != nullptr; }
+
+ private:
+  std::shared_ptr<const StrokeModel> m_model;
+  AnalyzerOptions m_options;
+};
+
+}  // namespace bifa::engine

@@ -1,0 +1,41 @@
+#pragma once
+// SVG-style outline paths (the subset hanzi-writer-data uses: M L Q C Z, and
+// their relative forms) parsed into contours, and flattened into polygons.
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/geometry/polyline.h"
+#include "bifa/geometry/transform.h"
+
+#include <string_view>
+#include <vector>
+
+namespace bifa::geometry {
+
+enum class SegmentKind { Line, Quad, Cubic };
+
+struct PathSegment {
+  SegmentKind kind = SegmentKind::Line;
+  Point c1{}, c2{};  // control points (c1 for Quad; c1, c2 for Cubic)
+  Point to{};
+};
+
+struct Contour {
+  Point start{};
+  std::vector<PathSegment> segments;
+  bool closed = false;
+};
+
+using Path = std::vector<Contour>;
+
+struct PathParseResult {
+  Path path;              // the contours read before the first error
+  Diagnostics diagnostics;  // offsets are byte offsets into the text
+  bool ok() const { return !hasErrors(diagnostics); }
+};
+
+PathParseResult parsePath(std::string_view text);
+Path transformed(const Path& path, const Affine& map);
+// Flattens each contour into a closed polygon; curves are split until the
+// chord error is below tolerance (same units as the path).
+std::vector<Polyline> flatten(const Path& path, double tolerance = 0.25);
+
+}  // namespace bifa::geometry

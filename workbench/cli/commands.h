@@ -1,0 +1,21 @@
+#pragma once
+// The bifa CLI is a set of sub-commands; each file cmd_*.cpp adds its own.
+// Commands print; the libraries they call never do.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace bifa::cli {
+
+// Shared by all sub-commands: where data and shipped packs live.
+struct Context {
+  std::filesystem::path dataDir;    // npm corpus cache (BIFA_DATA or the build default)
+  std::filesystem::path stylesDir;  // shipped style packs (BIFA_STYLES or <source>/styles)
+  int exitCode = 0;                 // set by a command's callback
+};
+
+// Each returns nothing; sub-commands set ctx.exitCode in their callbacks.
+void addPhase1Commands(CLI::App& app, Context& ctx);  // classify, eval phase1, train phase1
+
+}  // namespace bifa::cli
