@@ -1,0 +1,4 @@
+#include "commands.h"
+namespace bifa::cli {
+void addPhase1Commands(CLI::App&, Context&) {}
+}
