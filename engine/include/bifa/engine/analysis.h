@@ -10,7 +10,9 @@
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/polyline.h"
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,10 +77,15 @@ class Analyzer {
   Analyzer();
   explicit Analyzer(std::shared_ptr<const StrokeModel> model, AnalyzerOptions options = {});
   CharacterAnalysis analyze(const CharacterTraces& traces) const;
+  // The learned namer's input for every stroke (nullopt for a rejected
+  // stroke), exactly as analyze() computes it; used to train the model.
+  std::vector<std::optional<std::array<float, 124>>> features(const CharacterTraces& traces) const;
   const AnalyzerOptions& options() const { return m_options; }
   bool hasModel() const { return m_model != nullptr; }
 
  private:
+  struct Prepared;
+  Prepared prepare(const CharacterTraces& traces, Diagnostics& diagnostics) const;
   std::shared_ptr<const StrokeModel> m_model;
   AnalyzerOptions m_options;
 };

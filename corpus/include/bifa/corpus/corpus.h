@@ -1,0 +1,77 @@
+#pragma once
+// The real-data corpus: hanzi-writer-data@2.0.1 (medians and AR PL Kai
+// outlines) joined with cnchar-order@3.2.6 (standard stroke names), both
+// unpacked by scripts/setup into a data folder (.cache/data by default).
+//
+// Frames: everything this module returns is in the seed's copybook frame,
+// 400x400, y down, origin top-left (seed 000 §3.1). The source frame is
+// 1024 units, y up, top-left of the em box at (0, 900).
+//
+// Honesty rule: the character's identity (codePoint, text) is for loading,
+// splitting and scoring only. Classification, inference and rendering take
+// trajectories, never a CorpusCharacter.
+#include "bifa/engine/stroke_names.h"
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/geometry/path.h"
+#include "bifa/geometry/polyline.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bifa::corpus {
+
+// TEST when the code point mod 5 == 0, otherwise TRAIN. Fixed; nothing
+// shipped may be fitted or tuned on TEST.
+enum class Split { Train, Test };
+inline Split splitOf(char32_t codePoint) { return codePoint % 5 == 0 ? Split::Test : Split::Train; }
+const char* splitName(Split split);
+
+struct CorpusStroke {
+  geometry::Polyline median;  // writing order, copybook frame
+  std::string outline;        // SVG path text, source frame (see outlinePolygons)
+  std::optional<engine::StrokeClass> type;  // cnchar's standard name, if known
+};
+
+struct CorpusCharacter {
+  char32_t codePoint = 0;
+  std::string text;  // UTF-8
+  std::vector<CorpusStroke> strokes;
+  Split split() const { return splitOf(codePoint); }
+  // True when cnchar-order gives a type for every stroke (stroke counts agree).
+  bool labelled() const;
+};
+
+// The outline of one stroke as closed polygons in a size x size copybook frame.
+std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size = 400.0,
+                                                Diagnostics* diagnostics = nullptr);
+
+struct CorpusLoad {
+  std::vector<CorpusCharacter> characters;  // sorted by code point
+  Diagnostics diagnostics;                  // missing files, malformed JSON, ...
+  bool ok() const { return !hasErrors(diagnostics); }
+};
+
+struct CorpusOptions {
+  // Keep only characters whose stroke counts agree in both sources (6,807).
+  bool labelledOnly = true;
+  // Load only this split (nullopt: both).
+  std::optional<Split> split;
+};
+
+// Loads every character that cnchar-order lists and hanzi-writer-data has.
+CorpusLoad loadCorpus(const std::filesystem::path& dataDir, const CorpusOptions& options = {});
+
+struct CharacterLoad {
+  std::optional<CorpusCharacter> character;
+  Diagnostics diagnostics;
+};
+// Loads one character by its UTF-8 text; a clear error if the data has none.
+CharacterLoad loadCharacter(const std::filesystem::path& dataDir, const std::string& text);
+
+// Decodes the first UTF-8 code point of text; nullopt if malformed.
+std::optional<char32_t> firstCodePoint(const std::string& text);
+std::string toUtf8(char32_t codePoint);
+
+}  // namespace bifa::corpus

@@ -1,0 +1,286 @@
+#include "bifa/engine/segmentation.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bifa::engine {
+namespace {
+
+using geometry::Point;
+using geometry::Polyline;
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// Direction in degrees with y up (the copybook frame is y down).
+double angleOf(Point d) { return std::atan2(-d.y, d.x) * kDeg; }
+
+double turnAngle(Point a, Point b) {
+  const double na = glm::length(a), nb = glm::length(b);
+  if (na <= 0 || nb <= 0) return 0;
+  return std::acos(std::clamp(glm::dot(a, b) / (na * nb), -1.0, 1.0)) * kDeg;
+}
+
+bool inRange(double a, double lo, double hi) { return a > lo && a <= hi; }
+
+// Coarse groups of codes for the hand namer's patterns.
+enum class Group { H, V, L, R, U, K, G, W, Q, Dot };
+
+Group groupOf(SegmentCode c) {
+  switch (c) {
+    case SegmentCode::A1: return Group::H;
+    case SegmentCode::B1: case SegmentCode::F5: return Group::V;
+    case SegmentCode::C1: case SegmentCode::C2: case SegmentCode::C3: case SegmentCode::F2: return Group::L;
+    case SegmentCode::D1: case SegmentCode::F4: return Group::R;
+    case SegmentCode::F1: case SegmentCode::E4: return Group::U;
+    case SegmentCode::F3: return Group::K;
+    case SegmentCode::G1: return Group::G;
+    case SegmentCode::H1: return Group::W;
+    case SegmentCode::B2: return Group::Q;
+    case SegmentCode::E1: case SegmentCode::E2: case SegmentCode::E3: return Group::Dot;
+  }
+  return Group::Dot;
+}
+
+}  // namespace
+
+StrokeGeometry strokeGeometry(const Polyline& cleaned) {
+  StrokeGeometry g;
+  g.length = geometry::length(cleaned);
+  const int n = std::max(3, int(std::lround(g.length / kStep)) + 1);
+  g.points = geometry::resample(cleaned, n);
+  // Turning angle over a window of about 10 px (or a tenth of a short
+  // stroke) on each side, clipped at the ends so that a short hook at the
+  // tail still shows as a sharp turn.
+  const double step = g.length / (n - 1);
+  const int w = std::clamp(int(std::lround(std::min(10.0, 0.12 * g.length) / std::max(step, 1e-9))), 1, 8);
+  std::vector<double> turn(std::size_t(n), 0.0);
+  for (int i = 1; i + 1 < n; ++i) {
+    const int back = std::min(w, i), fwd = std::min(w, n - 1 - i);
+    turn[std::size_t(i)] = turnAngle(g.points[std::size_t(i)] - g.points[std::size_t(i - back)],
+                                     g.points[std::size_t(i + fwd)] - g.points[std::size_t(i)]);
+  }
+  for (int i = 1; i + 1 < n; ++i) {
+    const double t = turn[std::size_t(i)];
+    if (t < kMinCandidateTurn) continue;
+    bool isMax = true;
+    for (int j = std::max(1, i - w); j <= std::min(n - 2, i + w) && isMax; ++j)
+      if (turn[std::size_t(j)] > t || (turn[std::size_t(j)] == t && j < i)) isMax = false;
+    if (isMax) g.corners.push_back({i, t});
+  }
+  return g;
+}
+
+std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int maxSegments) {
+  // The medians (like a tablet trace) start with the brush's entry, a short
+  // spur at the head; it is part of the first segment, never one of its
+  // own. Hooks at the tail are real and may be short.
+  const double headGuard = std::max(12.0, std::min(25.0, 0.3 * g.length)), tailGuard = 5.0;
+  std::vector<Corner> byStrength;
+  for (const Corner& c : g.corners) {
+    const double s = c.index * (g.length / std::max<std::size_t>(1, g.points.size() - 1));
+    if (s >= headGuard && g.length - s >= tailGuard) byStrength.push_back(c);
+  }
+  std::stable_sort(byStrength.begin(), byStrength.end(), [](const Corner& a, const Corner& b) { return a.turn > b.turn; });
+  int take = 0;
+  while (take < int(byStrength.size()) && byStrength[std::size_t(take)].turn >= kCornerTurn) ++take;
+  take = std::clamp(take, minSegments - 1, maxSegments - 1);
+  take = std::min(take, int(byStrength.size()));
+  std::vector<int> out;
+  for (int i = 0; i < take; ++i) out.push_back(byStrength[std::size_t(i)].index);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<Polyline> splitAt(const Polyline& points, const std::vector<int>& corners) {
+  std::vector<Polyline> out;
+  int from = 0;
+  for (int c : corners) {
+    out.emplace_back(points.begin() + from, points.begin() + c + 1);
+    from = c;
+  }
+  out.emplace_back(points.begin() + from, points.end());
+  return out;
+}
+
+SegmentShape segmentShape(const Polyline& s) {
+  SegmentShape shape;
+  if (s.size() < 2) return shape;
+  const Point d = s.back() - s.front();
+  shape.angle = angleOf(d);
+  shape.chord = glm::length(d);
+  shape.length = geometry::length(s);
+  shape.deviation = shape.chord > 0 ? geometry::maxChordDeviation(s) / shape.chord : 0;
+  const double part = 0.2 * shape.length;
+  shape.startAngle = angleOf(geometry::pointAt(s, part) - s.front());
+  shape.endAngle = angleOf(s.back() - geometry::pointAt(s, shape.length - part));
+  return shape;
+}
+
+// seed 000 §4.3.1, Figure 4.6. The figure itself did not survive the OCR;
+// its text gives the rings (E up to 60-80 px, F up to 120 px, the long
+// types beyond), E1's and E2's sectors, and the deviation order C1 < C2 < C3
+// and B1 < G1. The other sectors are our reading, documented in docs/phase1.md.
+// Angles: degrees, y up; slope s corresponds to angle atan(s).
+SegmentCode classifySegment(const SegmentShape& sh) {
+  const double a = sh.angle, len = sh.chord;
+  // Ring E: spots, "independent" sectors (no overlap).
+  if (len < 80 && inRange(a, -45.0, -5.7)) return SegmentCode::E1;  // slope -1 .. -0.1
+  if (len < 60) {
+    if (inRange(a, -71.6, -45.0)) return SegmentCode::E1;   // slope -3 .. -1
+    if (inRange(a, -116.6, -71.6)) return SegmentCode::E2;  // slope 2..inf and -inf..-3, downwards
+    if (inRange(a, -165.0, -116.6)) return SegmentCode::E3; // short down-left spot
+    if (inRange(a, 20.0, 70.0)) return SegmentCode::E4;     // short rising spot
+  }
+  // Ring F: medium strokes, and hooks (which turn up or left) at any length.
+  // Hooks turn up or left. A long stroke travelling left is a flat 撇.
+  if (inRange(a, 70.0, 150.0) || ((a > 150.0 || a <= -165.0) && len < 60)) return SegmentCode::F3;
+  if (inRange(a, 20.0, 70.0)) return SegmentCode::F1;  // a rise at any length
+  if (len < 120) {
+    if (inRange(a, 20.0, 70.0)) return SegmentCode::F1;      // rise 挑
+    if (inRange(a, -165.0, -116.6)) return SegmentCode::F2;  // short left-falling
+    if (inRange(a, -71.6, -45.0)) return SegmentCode::F4;    // medium right-falling
+    if (inRange(a, -116.6, -71.6)) return SegmentCode::F5;   // medium vertical
+  }
+  // Long ring: the sectors overlap, deviation decides.
+  // B2 is a vertical that bends into a horizontal: starts down, ends right.
+  if (sh.deviation > 0.2 && inRange(sh.startAngle, -120.0, -60.0) && inRange(sh.endAngle, -30.0, 30.0))
+    return SegmentCode::B2;
+  if (inRange(a, -25.0, 20.0)) return SegmentCode::A1;
+  if (inRange(a, -70.0, -25.0)) return sh.deviation < 0.12 ? SegmentCode::D1 : SegmentCode::H1;
+  if (inRange(a, -110.0, -70.0)) return sh.deviation < 0.08 ? SegmentCode::B1 : SegmentCode::G1;
+  if (sh.deviation < 0.06) return SegmentCode::C1;
+  return sh.deviation < 0.15 ? SegmentCode::C2 : SegmentCode::C3;
+}
+
+SegmentRange segmentRange(StrokeClass c) {
+  switch (c) {
+    case StrokeClass::HengZheZhePie: return {4, 4};
+    case StrokeClass::ShuWan: return {1, 2};
+    case StrokeClass::HengZhe: return {2, 2};
+    case StrokeClass::Dian2: return {1, 1};
+    case StrokeClass::HengPieHengGou: return {2, 2};
+    case StrokeClass::Shu: return {1, 1};
+    case StrokeClass::ShuGou: return {2, 2};
+    case StrokeClass::ShuTi: return {2, 2};
+    case StrokeClass::Ti: return {1, 1};
+    case StrokeClass::Heng: return {1, 1};
+    case StrokeClass::Dian: return {1, 1};
+    case StrokeClass::Na: return {1, 1};
+    case StrokeClass::PieDian: return {2, 2};
+    case StrokeClass::PieZhe: return {2, 2};
+    case StrokeClass::HengXieGou: return {3, 3};
+    case StrokeClass::HengZheTi: return {3, 3};
+    case StrokeClass::HengZheZheZhe: return {4, 4};
+    case StrokeClass::HengZheGou: return {3, 3};
+    case StrokeClass::Pie: return {1, 1};
+    case StrokeClass::WanGou: return {2, 2};
+    case StrokeClass::ShuWanGou: return {2, 3};
+    case StrokeClass::HengZheZheWan: return {2, 3};
+    case StrokeClass::HengZheZheZheGou: return {4, 5};
+    case StrokeClass::ShuZhePieZheZhe: return {3, 3};
+    case StrokeClass::XieGouWoGou: return {2, 2};
+    case StrokeClass::ShuZheZheGou: return {4, 4};
+  }
+  return {1, 1};
+}
+
+const char* expectedCodes(StrokeClass c) {
+  switch (c) {
+    case StrokeClass::HengZheZhePie: return "A1 C* A1 C*";
+    case StrokeClass::ShuWan: return "B2 | B1 A1";
+    case StrokeClass::HengZhe: return "A1 B1|C*";
+    case StrokeClass::Dian2: return "E*";
+    case StrokeClass::HengPieHengGou: return "A1 C*|F3";
+    case StrokeClass::Shu: return "B1|F5";
+    case StrokeClass::ShuGou: return "B1|G1 F3";
+    case StrokeClass::ShuTi: return "B1|F5 F1";
+    case StrokeClass::Ti: return "F1|E4";
+    case StrokeClass::Heng: return "A1";
+    case StrokeClass::Dian: return "E1|E2|E3";
+    case StrokeClass::Na: return "D1|H1";
+    case StrokeClass::PieDian: return "C*|F2 E1|D1";
+    case StrokeClass::PieZhe: return "C*|F2 A1|F1";
+    case StrokeClass::HengXieGou: return "A1 D1|H1 F3";
+    case StrokeClass::HengZheTi: return "A1 B1|C* F1";
+    case StrokeClass::HengZheZheZhe: return "A1 B1 A1 B1";
+    case StrokeClass::HengZheGou: return "A1 B1|C* F3";
+    case StrokeClass::Pie: return "C*|F2";
+    case StrokeClass::WanGou: return "G1|C* F3";
+    case StrokeClass::ShuWanGou: return "B2 F3 | B1 A1 F3";
+    case StrokeClass::HengZheZheWan: return "A1 B2 | A1 B1 A1";
+    case StrokeClass::HengZheZheZheGou: return "A1 C* A1 B1 F3 | A1 C* B2|G1 F3";
+    case StrokeClass::ShuZhePieZheZhe: return "B1 A1 C* | B1 A1 B1";
+    case StrokeClass::XieGouWoGou: return "D1|H1 F3";
+    case StrokeClass::ShuZheZheGou: return "B1 A1 B1 F3";
+  }
+  return "";
+}
+
+StrokeClass nameByRules(const StrokeGeometry& g) {
+  const std::vector<int> corners = chooseCorners(g, 1, 5);
+  const std::vector<Polyline> parts = splitAt(g.points, corners);
+  std::vector<SegmentCode> codes;
+  std::vector<Group> gs;
+  for (const Polyline& p : parts) {
+    codes.push_back(classifySegment(p));
+    gs.push_back(groupOf(codes.back()));
+  }
+  using G = Group;
+  using S = StrokeClass;
+  const auto is = [&](std::initializer_list<G> pattern) {
+    return gs.size() == pattern.size() && std::equal(pattern.begin(), pattern.end(), gs.begin());
+  };
+  if (gs.size() == 1) {
+    const SegmentCode c = codes[0];
+    switch (gs[0]) {
+      case G::H: return S::Heng;
+      case G::V: return S::Shu;
+      case G::L: return S::Pie;
+      case G::R: return g.length > 90 ? S::Na : S::Dian;
+      case G::U: return S::Ti;
+      case G::K: return S::Dian;
+      case G::G: return S::Shu;
+      case G::W: return S::Na;
+      case G::Q: return S::ShuWan;
+      case G::Dot:
+        if (c == SegmentCode::E3 && g.length > 45) return S::Pie;
+        if (c == SegmentCode::E2 && g.length > 45) return S::Shu;
+        return S::Dian;
+    }
+  }
+  if (gs.size() == 2) {
+    if (is({G::H, G::V}) || is({G::H, G::G})) return S::HengZhe;
+    if (is({G::H, G::L}) || is({G::H, G::K}) || is({G::H, G::Dot})) return S::HengPieHengGou;
+    if (is({G::H, G::Q})) return S::HengZheZheWan;
+    if (is({G::V, G::K}) || is({G::G, G::K})) return gs[0] == G::G ? S::WanGou : S::ShuGou;
+    if (is({G::V, G::U})) return S::ShuTi;
+    if (is({G::V, G::H})) return S::ShuWan;
+    if (is({G::Q, G::K})) return S::ShuWanGou;
+    if (is({G::L, G::H}) || is({G::L, G::U})) return S::PieZhe;
+    if (is({G::L, G::R}) || is({G::L, G::Dot})) return S::PieDian;
+    if (is({G::L, G::K})) return S::WanGou;
+    if (is({G::R, G::K}) || is({G::W, G::K})) return S::XieGouWoGou;
+    if (gs[1] == G::K) return S::ShuGou;
+    if (gs[0] == G::H) return S::HengZhe;
+    return S::ShuWan;
+  }
+  if (gs.size() == 3) {
+    if (gs[0] == G::H && gs[2] == G::K) return gs[1] == G::R || gs[1] == G::W ? S::HengXieGou : S::HengZheGou;
+    if (is({G::H, G::V, G::U}) || is({G::H, G::L, G::U})) return S::HengZheTi;
+    if (gs[0] == G::H && gs[2] == G::H) return S::HengZheZheWan;
+    if (is({G::V, G::H, G::K})) return S::ShuWanGou;
+    if (gs[0] == G::V || gs[0] == G::L) return S::ShuZhePieZheZhe;
+    return S::HengZheGou;
+  }
+  if (gs.size() == 4) {
+    if (gs[0] == G::V) return S::ShuZheZheGou;
+    if (gs[3] == G::K) return S::HengZheZheZheGou;
+    if (gs[1] == G::L || gs[3] == G::L) return S::HengZheZhePie;
+    return S::HengZheZheZhe;
+  }
+  return S::HengZheZheZheGou;
+}
+
+}  // namespace bifa::engine

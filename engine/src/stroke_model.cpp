@@ -1,0 +1,258 @@
+#include "bifa/engine/stroke_model.h"
+
+#include "random_p.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bifa::engine {
+namespace {
+
+using geometry::Point;
+using geometry::Polyline;
+
+// Resamples the arc-length window [s0, s1] of the line into n points.
+void windowPoints(const Polyline& line, double s0, double s1, int n, Polyline& out) {
+  out.clear();
+  for (int i = 0; i < n; ++i) out.push_back(geometry::pointAt(line, s0 + (s1 - s0) * i / (n - 1)));
+}
+
+}  // namespace
+
+// Feature layout (124 floats). Shape features are normalised by the arc
+// length, so they describe the form; position features are in the 400 frame.
+//   [0,48)    24 resampled points relative to the start, / length
+//   [48,94)   23 unit directions between them (cos, sin)
+//   [94,106)  the last 25% of the arc, 6 points relative to its start, / window length
+//   [106,112) the first 20% of the arc, 3 points relative to the start, / window length
+//   [112,116) start and end, / 400 - 0.5
+//   [116,120) log(length / 100), chord / length, box width / length, box height / length
+//   [120,124) length / longest stroke, writing order / count, start relative to the character box
+FeatureVector strokeFeatures(const Polyline& points, const StrokeContext& context) {
+  FeatureVector f{};
+  const double len = std::max(geometry::length(points), 1e-6);
+  const Polyline r = geometry::resample(points, 24);
+  int k = 0;
+  const Point start = r.front();
+  for (const Point& p : r) {
+    f[std::size_t(k++)] = float((p.x - start.x) / len);
+    f[std::size_t(k++)] = float((p.y - start.y) / len);
+  }
+  for (std::size_t i = 1; i < r.size(); ++i) {
+    const Point d = r[i] - r[i - 1];
+    const double n = glm::length(d);
+    f[std::size_t(k++)] = n > 0 ? float(d.x / n) : 0.f;
+    f[std::size_t(k++)] = n > 0 ? float(d.y / n) : 0.f;
+  }
+  Polyline w;
+  windowPoints(points, 0.75 * len, len, 6, w);
+  for (const Point& p : w) {
+    f[std::size_t(k++)] = float((p.x - w.front().x) / (0.25 * len));
+    f[std::size_t(k++)] = float((p.y - w.front().y) / (0.25 * len));
+  }
+  windowPoints(points, 0.0, 0.2 * len, 4, w);
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    f[std::size_t(k++)] = float((w[i].x - w.front().x) / (0.2 * len));
+    f[std::size_t(k++)] = float((w[i].y - w.front().y) / (0.2 * len));
+  }
+  f[std::size_t(k++)] = float(points.front().x / 400.0 - 0.5);
+  f[std::size_t(k++)] = float(points.front().y / 400.0 - 0.5);
+  f[std::size_t(k++)] = float(points.back().x / 400.0 - 0.5);
+  f[std::size_t(k++)] = float(points.back().y / 400.0 - 0.5);
+  const geometry::Box box = geometry::bounds(points);
+  f[std::size_t(k++)] = float(std::log(len / 100.0));
+  f[std::size_t(k++)] = float(glm::distance(points.front(), points.back()) / len);
+  f[std::size_t(k++)] = float(box.width() / len);
+  f[std::size_t(k++)] = float(box.height() / len);
+  f[std::size_t(k++)] = float(len / std::max(context.longestStroke, 1e-6));
+  f[std::size_t(k++)] = context.count > 1 ? float(context.index) / float(context.count - 1) : 0.f;
+  const geometry::Box& cb = context.characterBox;
+  f[std::size_t(k++)] = float((points.front().x - cb.min.x) / std::max(cb.width(), 1.0));
+  f[std::size_t(k++)] = float((points.front().y - cb.min.y) / std::max(cb.height(), 1.0));
+  assert(k == kFeatureCount);
+  return f;
+}
+
+std::array<float, kStrokeClassCount> StrokeModel::predict(const FeatureVector& x) const {
+  std::array<float, kStrokeClassCount> out{};
+  if (isEmpty()) return out;
+  float xs[kFeatureCount];
+  for (int i = 0; i < kFeatureCount; ++i) xs[i] = (x[std::size_t(i)] - m_mean[std::size_t(i)]) * m_scale[std::size_t(i)];
+  std::vector<float> h(static_cast<std::size_t>(m_hidden));
+  for (int j = 0; j < m_hidden; ++j) {
+    const float* w = &m_w1[std::size_t(j) * kFeatureCount];
+    float s = m_b1[std::size_t(j)];
+    for (int i = 0; i < kFeatureCount; ++i) s += w[i] * xs[i];
+    h[std::size_t(j)] = s > 0 ? s : 0;
+  }
+  float maxLogit = -1e30f;
+  for (int c = 0; c < kStrokeClassCount; ++c) {
+    const float* w = &m_w2[std::size_t(c) * m_hidden];
+    float s = m_b2[std::size_t(c)];
+    for (int j = 0; j < m_hidden; ++j) s += w[j] * h[std::size_t(j)];
+    out[std::size_t(c)] = s;
+    maxLogit = std::max(maxLogit, s);
+  }
+  float sum = 0;
+  for (float& v : out) sum += (v = std::exp(v - maxLogit));
+  for (float& v : out) v /= sum;
+  return out;
+}
+
+StrokeClass StrokeModel::classify(const FeatureVector& features, float* confidence) const {
+  const auto p = predict(features);
+  const auto best = std::max_element(p.begin(), p.end());
+  if (confidence) *confidence = *best;
+  return StrokeClass(best - p.begin());
+}
+
+StrokeModel StrokeModel::train(const Sampler& sampler, const TrainingOptions& options) {
+  StrokeModel m;
+  const int H = options.hidden, F = kFeatureCount, C = kStrokeClassCount;
+  m.m_hidden = H;
+  Rng rng(options.seed);
+  std::vector<TrainingSample> samples;
+  sampler(0, samples);
+  assert(!samples.empty());
+  // Standardise each feature with the first epoch's mean and deviation.
+  m.m_mean.assign(std::size_t(F), 0.f);
+  m.m_scale.assign(std::size_t(F), 1.f);
+  std::vector<double> sum(static_cast<std::size_t>(F)), sum2(static_cast<std::size_t>(F));
+  for (const TrainingSample& s : samples)
+    for (int i = 0; i < F; ++i) { sum[std::size_t(i)] += s.features[std::size_t(i)]; sum2[std::size_t(i)] += double(s.features[std::size_t(i)]) * s.features[std::size_t(i)]; }
+  for (int i = 0; i < F; ++i) {
+    const double mean = sum[std::size_t(i)] / double(samples.size());
+    const double var = sum2[std::size_t(i)] / double(samples.size()) - mean * mean;
+    m.m_mean[std::size_t(i)] = float(mean);
+    m.m_scale[std::size_t(i)] = float(1.0 / std::sqrt(std::max(var, 1e-8)));
+  }
+  // He initialisation.
+  m.m_w1.resize(std::size_t(H) * F);
+  m.m_b1.assign(std::size_t(H), 0.f);
+  m.m_w2.resize(std::size_t(C) * H);
+  m.m_b2.assign(std::size_t(C), 0.f);
+  for (float& w : m.m_w1) w = float(rng.normal() * std::sqrt(2.0 / F));
+  for (float& w : m.m_w2) w = float(rng.normal() * std::sqrt(2.0 / H));
+
+  // Adam (Kingma & Ba 2015) with plain L2 decay; moments per parameter.
+  struct Param { std::vector<float>* w; std::vector<float> g, m1, m2; };
+  std::vector<Param> params;
+  for (std::vector<float>* w : {&m.m_w1, &m.m_b1, &m.m_w2, &m.m_b2})
+    params.push_back({w, std::vector<float>(w->size()), std::vector<float>(w->size()), std::vector<float>(w->size())});
+  const double b1 = 0.9, b2 = 0.999, eps = 1e-8;
+  long step = 0;
+  std::vector<float> xs(static_cast<std::size_t>(F)), h(static_cast<std::size_t>(H)), dh(static_cast<std::size_t>(H)), p(static_cast<std::size_t>(C));
+  std::vector<std::size_t> order;
+  for (int epoch = 0; epoch < options.epochs; ++epoch) {
+    if (epoch > 0) { samples.clear(); sampler(epoch, samples); }
+    order.resize(samples.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+    // Cosine decay of the learning rate over the epochs.
+    const double lr = options.learningRate * 0.5 * (1 + std::cos(M_PI * epoch / options.epochs));
+    for (std::size_t start = 0; start < order.size(); start += std::size_t(options.batch)) {
+      const std::size_t end = std::min(order.size(), start + std::size_t(options.batch));
+      for (Param& pr : params) std::fill(pr.g.begin(), pr.g.end(), 0.f);
+      for (std::size_t bi = start; bi < end; ++bi) {
+        const TrainingSample& s = samples[order[bi]];
+        for (int i = 0; i < F; ++i) xs[std::size_t(i)] = (s.features[std::size_t(i)] - m.m_mean[std::size_t(i)]) * m.m_scale[std::size_t(i)];
+        for (int j = 0; j < H; ++j) {
+          const float* w = &m.m_w1[std::size_t(j) * F];
+          float a = m.m_b1[std::size_t(j)];
+          for (int i = 0; i < F; ++i) a += w[i] * xs[std::size_t(i)];
+          h[std::size_t(j)] = a > 0 ? a : 0;
+        }
+        float mx = -1e30f;
+        for (int c = 0; c < C; ++c) {
+          const float* w = &m.m_w2[std::size_t(c) * H];
+          float a = m.m_b2[std::size_t(c)];
+          for (int j = 0; j < H; ++j) a += w[j] * h[std::size_t(j)];
+          p[std::size_t(c)] = a;
+          mx = std::max(mx, a);
+        }
+        float z = 0;
+        for (float& v : p) z += (v = std::exp(v - mx));
+        for (float& v : p) v /= z;
+        p[std::size_t(s.label)] -= 1.f;  // dLoss/dlogits of softmax cross-entropy
+        std::fill(dh.begin(), dh.end(), 0.f);
+        for (int c = 0; c < C; ++c) {
+          const float g = p[std::size_t(c)];
+          float* gw = &params[2].g[std::size_t(c) * H];
+          const float* w = &m.m_w2[std::size_t(c) * H];
+          for (int j = 0; j < H; ++j) { gw[j] += g * h[std::size_t(j)]; dh[std::size_t(j)] += g * w[j]; }
+          params[3].g[std::size_t(c)] += g;
+        }
+        for (int j = 0; j < H; ++j) {
+          if (h[std::size_t(j)] <= 0) continue;
+          const float g = dh[std::size_t(j)];
+          float* gw = &params[0].g[std::size_t(j) * F];
+          for (int i = 0; i < F; ++i) gw[i] += g * xs[std::size_t(i)];
+          params[1].g[std::size_t(j)] += g;
+        }
+      }
+      ++step;
+      const float inv = 1.f / float(end - start);
+      const double c1 = 1 - std::pow(b1, double(step)), c2 = 1 - std::pow(b2, double(step));
+      for (Param& pr : params) {
+        std::vector<float>& w = *pr.w;
+        for (std::size_t i = 0; i < w.size(); ++i) {
+          const double g = pr.g[i] * inv + options.weightDecay * w[i];
+          pr.m1[i] = float(b1 * pr.m1[i] + (1 - b1) * g);
+          pr.m2[i] = float(b2 * pr.m2[i] + (1 - b2) * g * g);
+          w[i] -= float(lr * (pr.m1[i] / c1) / (std::sqrt(pr.m2[i] / c2) + eps));
+        }
+      }
+    }
+  }
+  return m;
+}
+
+bool StrokeModel::save(const std::filesystem::path& file, Diagnostics& diagnostics) const {
+  std::ofstream out(file);
+  if (!out) {
+    diagnostics.push_back({Severity::Error, "model.write", "cannot write the model file", {file.string(), -1, -1, -1, {}}});
+    return false;
+  }
+  out << "bifa-phase1-mlp/1\n" << kFeatureCount << ' ' << m_hidden << ' ' << kStrokeClassCount << '\n';
+  out.precision(9);
+  for (const std::vector<float>* v : {&m_mean, &m_scale, &m_w1, &m_b1, &m_w2, &m_b2}) {
+    for (std::size_t i = 0; i < v->size(); ++i) out << (*v)[i] << (i + 1 == v->size() ? '\n' : ' ');
+  }
+  return bool(out);
+}
+
+std::optional<StrokeModel> StrokeModel::load(const std::filesystem::path& file, Diagnostics& diagnostics) {
+  const auto fail = [&](int line, std::string msg) -> std::optional<StrokeModel> {
+    Diagnostic d{Severity::Error, "model.malformed", std::move(msg), {file.string(), line, -1, -1, {}}};
+    diagnostics.push_back(d);
+    return std::nullopt;
+  };
+  std::ifstream in(file);
+  if (!in) return fail(-1, "cannot read the phase-1 model (build it with `bifa train phase1`)");
+  std::string header;
+  std::getline(in, header);
+  if (header != "bifa-phase1-mlp/1") return fail(1, "not a bifa-phase1-mlp/1 model");
+  int features = 0, hidden = 0, classes = 0;
+  if (!(in >> features >> hidden >> classes) || features != kFeatureCount || classes != kStrokeClassCount ||
+      hidden <= 0 || hidden > 4096)
+    return fail(2, "model sizes do not match this build (features " + std::to_string(kFeatureCount) + ", classes " +
+                       std::to_string(kStrokeClassCount) + ")");
+  StrokeModel m;
+  m.m_hidden = hidden;
+  const std::size_t sizes[] = {std::size_t(features), std::size_t(features), std::size_t(hidden) * features,
+                               std::size_t(hidden), std::size_t(classes) * hidden, std::size_t(classes)};
+  std::vector<float>* vecs[] = {&m.m_mean, &m.m_scale, &m.m_w1, &m.m_b1, &m.m_w2, &m.m_b2};
+  for (int v = 0; v < 6; ++v) {
+    vecs[v]->resize(sizes[v]);
+    for (float& x : *vecs[v])
+      if (!(in >> x) || !std::isfinite(x)) return fail(3 + v, "truncated or non-finite weights");
+  }
+  return m;
+}
+
+}  // namespace bifa::engine

@@ -1,0 +1,176 @@
+#include "bifa/engine/traces_io.h"
+
+#include "bifa/engine/clips_contract.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace bifa::engine {
+namespace {
+
+using nlohmann::json;
+
+Diagnostic problem(const std::string& file, std::string code, std::string message, std::string path,
+                   Severity severity = Severity::Error) {
+  Diagnostic d;
+  d.severity = severity;
+  d.code = std::move(code);
+  d.message = std::move(message);
+  d.where.file = file;
+  d.where.path = std::move(path);
+  return d;
+}
+
+// Byte offset -> 1-based line and column.
+void locate(std::string_view text, std::size_t offset, Location& where) {
+  offset = std::min(offset, text.size());
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+  }
+  where.line = line;
+  where.column = column;
+  where.offset = std::int64_t(offset);
+}
+
+bool readPoint(const json& p, geometry::Point& out) {
+  if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) return false;
+  out = {p[0].get<double>(), p[1].get<double>()};
+  return true;
+}
+
+}  // namespace
+
+TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
+  TracesLoad result;
+  json doc;
+  try {
+    doc = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    Diagnostic d = problem(fileName, "traces.json-syntax", e.what(), {});
+    // nlohmann reports the byte after the offending one (1-based).
+    locate(text, e.byte > 0 ? e.byte - 1 : 0, d.where);
+    result.diagnostics.push_back(d);
+    return result;
+  }
+  if (!doc.is_object()) {
+    result.diagnostics.push_back(problem(fileName, "traces.not-object", "the top level must be a JSON object", "/"));
+    return result;
+  }
+  const auto format = doc.find("format");
+  if (format == doc.end() || !format->is_string() || *format != "bifa-traces/1") {
+    result.diagnostics.push_back(
+        problem(fileName, "traces.format", "expected \"format\": \"bifa-traces/1\"", "/format"));
+    return result;
+  }
+  if (const auto frame = doc.find("frame"); frame != doc.end()) {
+    if (!frame->is_array() || frame->size() != 2 || !(*frame)[0].is_number() || !(*frame)[1].is_number() ||
+        (*frame)[0].get<double>() <= 0 || (*frame)[1].get<double>() <= 0 ||
+        !std::isfinite((*frame)[0].get<double>()) || !std::isfinite((*frame)[1].get<double>())) {
+      result.diagnostics.push_back(problem(fileName, "traces.frame", "frame must be [width, height] > 0", "/frame"));
+      return result;
+    }
+    result.document.frame = {(*frame)[0].get<double>(), (*frame)[1].get<double>()};
+  }
+  const double sx = 400.0 / result.document.frame[0], sy = 400.0 / result.document.frame[1];
+  const auto chars = doc.find("characters");
+  if (chars == doc.end() || !chars->is_array()) {
+    result.diagnostics.push_back(problem(fileName, "traces.characters", "expected an array \"characters\"", "/characters"));
+    return result;
+  }
+  for (std::size_t c = 0; c < chars->size(); ++c) {
+    const json& jc = (*chars)[c];
+    const std::string base = "/characters/" + std::to_string(c);
+    if (!jc.is_object() || !jc.contains("strokes") || !jc["strokes"].is_array()) {
+      result.diagnostics.push_back(problem(fileName, "traces.character", "a character needs an array \"strokes\"", base));
+      continue;
+    }
+    CharacterTraces ch;
+    if (const auto id = jc.find("id"); id != jc.end()) ch.id = id->is_string() ? id->get<std::string>() : id->dump();
+    else ch.id = std::to_string(c);
+    bool ok = true;
+    for (std::size_t s = 0; s < jc["strokes"].size() && ok; ++s) {
+      const json& js = jc["strokes"][s];
+      const std::string path = base + "/strokes/" + std::to_string(s);
+      if (!js.is_object() || !js.contains("points") || !js["points"].is_array()) {
+        result.diagnostics.push_back(problem(fileName, "traces.stroke", "a stroke needs an array \"points\"", path));
+        ok = false;
+        break;
+      }
+      Trajectory t;
+      for (std::size_t p = 0; p < js["points"].size(); ++p) {
+        geometry::Point pt;
+        if (!readPoint(js["points"][p], pt)) {
+          result.diagnostics.push_back(
+              problem(fileName, "traces.point", "a point must be [x, y] numbers", path + "/points/" + std::to_string(p)));
+          ok = false;
+          break;
+        }
+        t.points.push_back({pt.x * sx, pt.y * sy});
+      }
+      if (const auto pr = js.find("pressure"); ok && pr != js.end()) {
+        if (!pr->is_array()) {
+          result.diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
+          ok = false;
+          break;
+        }
+        for (const json& v : *pr) {
+          if (!v.is_number()) {
+            result.diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
+            ok = false;
+            break;
+          }
+          t.pressure.push_back(v.get<double>());
+        }
+      }
+      ch.strokes.push_back(std::move(t));
+    }
+    if (ok) result.document.characters.push_back(std::move(ch));
+  }
+  return result;
+}
+
+TracesLoad readTraces(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    TracesLoad r;
+    r.diagnostics.push_back(problem(file.string(), "traces.read", "cannot read the file", {}));
+    return r;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parseTraces(ss.str(), file.string());
+}
+
+std::string writeTraces(const std::vector<CharacterTraces>& characters) {
+  // Written by hand, not through json::dump, to keep the shortest round-trip
+  // numbers and one stroke per line (diffable goldens).
+  std::string out = "{\"format\": \"bifa-traces/1\", \"frame\": [400, 400], \"characters\": [";
+  for (std::size_t c = 0; c < characters.size(); ++c) {
+    out += c ? ",\n  " : "\n  ";
+    out += "{\"id\": " + json(characters[c].id).dump() + ", \"strokes\": [";
+    for (std::size_t s = 0; s < characters[c].strokes.size(); ++s) {
+      const Trajectory& t = characters[c].strokes[s];
+      out += s ? ",\n    " : "\n    ";
+      out += "{\"points\": [";
+      for (std::size_t p = 0; p < t.points.size(); ++p) {
+        if (p) out += ", ";
+        out += "[" + shortestNumber(t.points[p].x) + ", " + shortestNumber(t.points[p].y) + "]";
+      }
+      out += "]";
+      if (!t.pressure.empty()) {
+        out += ", \"pressure\": [";
+        for (std::size_t p = 0; p < t.pressure.size(); ++p) out += (p ? ", " : "") + shortestNumber(t.pressure[p]);
+        out += "]";
+      }
+      out += "}";
+    }
+    out += "]}";
+  }
+  out += "\n]}\n";
+  return out;
+}
+
+}  // namespace bifa::engine
