@@ -1,6 +1,8 @@
 bifa_add_library(engine
-  SOURCES src/codes.cpp src/clips_contract.cpp
-  PUBLIC_DEPS bifa::geometry)
+  SOURCES src/codes.cpp src/clips_contract.cpp src/segmentation.cpp src/stroke_model.cpp
+          src/perturb.cpp src/analysis.cpp src/traces_io.cpp
+  PUBLIC_DEPS bifa::geometry
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # The rule session embeds CLIPS 6.30 (Debian libclips-dev: a static
 # /usr/lib/libclips.a, no pkg-config file). clips.h stays inside
