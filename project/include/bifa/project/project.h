@@ -97,6 +97,8 @@ class Project {
   static std::optional<Project> open(const std::string& path, Diagnostics& diagnostics,
                                      OpenMode mode = OpenMode::OpenOrCreate);
 
+  // Closing never fails visibly: every edit was committed or rolled back already.
+  // A moved-from Project may only be destroyed or assigned to.
   ~Project();
   Project(Project&&) noexcept;
   Project& operator=(Project&&) noexcept;
