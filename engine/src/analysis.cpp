@@ -219,14 +219,17 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
       r.confidence = confidence;
     }
     const SegmentRange range = segmentRange(r.name);
-    for (Polyline& part : splitAt(g.points, chooseCorners(g, range.min, range.max))) {
+    std::vector<Polyline> parts = splitAt(g.points, chooseCorners(g, range.min, range.max));
+    std::vector<SegmentShape> shapes;
+    for (const Polyline& part : parts) shapes.push_back(segmentShape(part));
+    const std::vector<SegmentCode> codes = codesForName(r.name, shapes);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
       Segment s;
       s.stroke = i;
-      const SegmentShape shape = segmentShape(part);
-      s.code = classifySegment(shape);
-      s.length = shape.length;
-      s.deviation = shape.deviation;
-      s.points = std::move(part);
+      s.code = codes[k];
+      s.length = shapes[k].length;
+      s.deviation = shapes[k].deviation;
+      s.points = std::move(parts[k]);
       result.segments.push_back(std::move(s));
     }
     r.segmentCount = int(result.segments.size()) - r.firstSegment;

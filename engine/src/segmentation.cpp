@@ -154,68 +154,136 @@ SegmentCode classifySegment(const SegmentShape& sh) {
   return sh.deviation < 0.15 ? SegmentCode::C2 : SegmentCode::C3;
 }
 
-SegmentRange segmentRange(StrokeClass c) {
+namespace {
+
+// Expected segment families per standard name, one pattern per segment
+// count; '|' separates alternatives at one position. Families: H 横, V 竖,
+// L 撇, R 捺, U 提, K 钩, G 弯 (vertical arc), W 卧 (long arc), Q 竖弯 (B2),
+// D 点. See docs/phase1.md, "From names to segment codes".
+struct NamePattern {
+  const char* patterns[2];  // by segment count, ascending; nullptr if unused
+};
+
+NamePattern patternOf(StrokeClass c) {
   switch (c) {
-    case StrokeClass::HengZheZhePie: return {4, 4};
-    case StrokeClass::ShuWan: return {1, 2};
-    case StrokeClass::HengZhe: return {2, 2};
-    case StrokeClass::Dian2: return {1, 1};
-    case StrokeClass::HengPieHengGou: return {2, 2};
-    case StrokeClass::Shu: return {1, 1};
-    case StrokeClass::ShuGou: return {2, 2};
-    case StrokeClass::ShuTi: return {2, 2};
-    case StrokeClass::Ti: return {1, 1};
-    case StrokeClass::Heng: return {1, 1};
-    case StrokeClass::Dian: return {1, 1};
-    case StrokeClass::Na: return {1, 1};
-    case StrokeClass::PieDian: return {2, 2};
-    case StrokeClass::PieZhe: return {2, 2};
-    case StrokeClass::HengXieGou: return {3, 3};
-    case StrokeClass::HengZheTi: return {3, 3};
-    case StrokeClass::HengZheZheZhe: return {4, 4};
-    case StrokeClass::HengZheGou: return {3, 3};
-    case StrokeClass::Pie: return {1, 1};
-    case StrokeClass::WanGou: return {2, 2};
-    case StrokeClass::ShuWanGou: return {2, 3};
-    case StrokeClass::HengZheZheWan: return {2, 3};
-    case StrokeClass::HengZheZheZheGou: return {4, 5};
-    case StrokeClass::ShuZhePieZheZhe: return {3, 3};
-    case StrokeClass::XieGouWoGou: return {2, 2};
-    case StrokeClass::ShuZheZheGou: return {4, 4};
+    case StrokeClass::HengZheZhePie: return {{"H L|V H L", nullptr}};
+    case StrokeClass::ShuWan: return {{"Q", "V H"}};
+    case StrokeClass::HengZhe: return {{"H V|L", nullptr}};
+    case StrokeClass::Dian2: return {{"U|D", nullptr}};
+    case StrokeClass::HengPieHengGou: return {{"H L|K", nullptr}};
+    case StrokeClass::Shu: return {{"V", nullptr}};
+    case StrokeClass::ShuGou: return {{"V|G K", nullptr}};
+    case StrokeClass::ShuTi: return {{"V U", nullptr}};
+    case StrokeClass::Ti: return {{"U", nullptr}};
+    case StrokeClass::Heng: return {{"H", nullptr}};
+    case StrokeClass::Dian: return {{"D", nullptr}};
+    case StrokeClass::Na: return {{"R|W", nullptr}};
+    case StrokeClass::PieDian: return {{"L R|D", nullptr}};
+    case StrokeClass::PieZhe: return {{"L H|U", nullptr}};
+    case StrokeClass::HengXieGou: return {{"H R|W|Q K", nullptr}};
+    case StrokeClass::HengZheTi: return {{"H V|L U", nullptr}};
+    case StrokeClass::HengZheZheZhe: return {{"H V H V", nullptr}};
+    case StrokeClass::HengZheGou: return {{"H V|L K", nullptr}};
+    case StrokeClass::Pie: return {{"L", nullptr}};
+    case StrokeClass::WanGou: return {{"G|V|L K", nullptr}};
+    case StrokeClass::ShuWanGou: return {{"Q K", "V H K"}};
+    case StrokeClass::HengZheZheWan: return {{"H Q", "H V H"}};
+    case StrokeClass::HengZheZheZheGou: return {{"H L Q|G K", "H L H V K"}};
+    case StrokeClass::ShuZhePieZheZhe: return {{"V H L|V", nullptr}};
+    case StrokeClass::XieGouWoGou: return {{"R|W K", nullptr}};
+    case StrokeClass::ShuZheZheGou: return {{"V H V K", nullptr}};
   }
-  return {1, 1};
+  return {{"H", nullptr}};
 }
 
-const char* expectedCodes(StrokeClass c) {
-  switch (c) {
-    case StrokeClass::HengZheZhePie: return "A1 C* A1 C*";
-    case StrokeClass::ShuWan: return "B2 | B1 A1";
-    case StrokeClass::HengZhe: return "A1 B1|C*";
-    case StrokeClass::Dian2: return "E*";
-    case StrokeClass::HengPieHengGou: return "A1 C*|F3";
-    case StrokeClass::Shu: return "B1|F5";
-    case StrokeClass::ShuGou: return "B1|G1 F3";
-    case StrokeClass::ShuTi: return "B1|F5 F1";
-    case StrokeClass::Ti: return "F1|E4";
-    case StrokeClass::Heng: return "A1";
-    case StrokeClass::Dian: return "E1|E2|E3";
-    case StrokeClass::Na: return "D1|H1";
-    case StrokeClass::PieDian: return "C*|F2 E1|D1";
-    case StrokeClass::PieZhe: return "C*|F2 A1|F1";
-    case StrokeClass::HengXieGou: return "A1 D1|H1 F3";
-    case StrokeClass::HengZheTi: return "A1 B1|C* F1";
-    case StrokeClass::HengZheZheZhe: return "A1 B1 A1 B1";
-    case StrokeClass::HengZheGou: return "A1 B1|C* F3";
-    case StrokeClass::Pie: return "C*|F2";
-    case StrokeClass::WanGou: return "G1|C* F3";
-    case StrokeClass::ShuWanGou: return "B2 F3 | B1 A1 F3";
-    case StrokeClass::HengZheZheWan: return "A1 B2 | A1 B1 A1";
-    case StrokeClass::HengZheZheZheGou: return "A1 C* A1 B1 F3 | A1 C* B2|G1 F3";
-    case StrokeClass::ShuZhePieZheZhe: return "B1 A1 C* | B1 A1 B1";
-    case StrokeClass::XieGouWoGou: return "D1|H1 F3";
-    case StrokeClass::ShuZheZheGou: return "B1 A1 B1 F3";
+int countTokens(const char* p) {
+  int n = 1;
+  for (; *p; ++p) n += *p == ' ';
+  return n;
+}
+
+// The family letters allowed at one position of a pattern.
+std::string familiesAt(const char* pattern, int position) {
+  std::string out;
+  int pos = 0;
+  for (const char* p = pattern; *p; ++p) {
+    if (*p == ' ') { ++pos; continue; }
+    if (pos == position && *p != '|') out += *p;
   }
-  return "";
+  return out;
+}
+
+char familyOf(SegmentCode c) {
+  switch (groupOf(c)) {
+    case Group::H: return 'H';
+    case Group::V: return 'V';
+    case Group::L: return 'L';
+    case Group::R: return 'R';
+    case Group::U: return 'U';
+    case Group::K: return 'K';
+    case Group::G: return 'G';
+    case Group::W: return 'W';
+    case Group::Q: return 'Q';
+    case Group::Dot: return 'D';
+  }
+  return 'D';
+}
+
+// Inside a family the rings of the direction graph (length) and deviation
+// pick the code, as in classifySegment.
+SegmentCode codeInFamily(char family, const SegmentShape& sh) {
+  const double len = sh.chord;
+  switch (family) {
+    case 'H': return SegmentCode::A1;
+    case 'V': return len >= 120 ? (sh.deviation < 0.1 ? SegmentCode::B1 : SegmentCode::G1)
+                                : len >= 60 ? SegmentCode::F5 : SegmentCode::E2;
+    case 'L': return len >= 120 ? (sh.deviation < 0.06 ? SegmentCode::C1 : sh.deviation < 0.15 ? SegmentCode::C2 : SegmentCode::C3)
+                                : len >= 60 ? SegmentCode::F2 : SegmentCode::E3;
+    case 'R': return len >= 120 ? (sh.deviation < 0.12 ? SegmentCode::D1 : SegmentCode::H1)
+                                : len >= 60 ? SegmentCode::F4 : SegmentCode::E1;
+    case 'U': return len >= 60 ? SegmentCode::F1 : SegmentCode::E4;
+    case 'K': return SegmentCode::F3;
+    case 'G': return SegmentCode::G1;
+    case 'W': return SegmentCode::H1;
+    case 'Q': return SegmentCode::B2;
+    default: break;
+  }
+  // A spot: its sector of ring E, whatever its length.
+  const double a = sh.angle;
+  if (inRange(a, -116.6, -71.6)) return SegmentCode::E2;
+  if (inRange(a, -180.0, -116.6) || a > 150.0) return SegmentCode::E3;
+  if (inRange(a, 5.7, 150.0)) return SegmentCode::E4;
+  return SegmentCode::E1;
+}
+
+}  // namespace
+
+SegmentRange segmentRange(StrokeClass c) {
+  const NamePattern p = patternOf(c);
+  const int lo = countTokens(p.patterns[0]);
+  return {lo, p.patterns[1] ? countTokens(p.patterns[1]) : lo};
+}
+
+std::string expectedCodes(StrokeClass c) {
+  const NamePattern p = patternOf(c);
+  return p.patterns[1] ? std::string(p.patterns[0]) + " / " + p.patterns[1] : std::string(p.patterns[0]);
+}
+
+std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<SegmentShape>& shapes) {
+  const NamePattern np = patternOf(name);
+  const char* pattern = np.patterns[0];
+  if (np.patterns[1] && int(shapes.size()) == countTokens(np.patterns[1])) pattern = np.patterns[1];
+  std::vector<SegmentCode> out;
+  const int n = countTokens(pattern);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const std::string allowed = int(i) < n ? familiesAt(pattern, int(i)) : std::string("H");
+    // The direction graph chooses among the alternatives; if it lands
+    // outside them, the first alternative is taken.
+    const char raw = familyOf(classifySegment(shapes[i]));
+    const char family = allowed.find(raw) != std::string::npos ? raw : allowed.front();
+    out.push_back(codeInFamily(family, shapes[i]));
+  }
+  return out;
 }
 
 StrokeClass nameByRules(const StrokeGeometry& g) {

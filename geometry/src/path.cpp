@@ -23,11 +23,13 @@ class PathReader {
     char command = 0;
     Point current{0, 0};
     Contour* contour = nullptr;
+    std::size_t commandAt = 0;  // offset of the current command letter
     skipSeparators();
     while (m_pos < m_text.size()) {
       const char c = m_text[m_pos];
       if (std::isalpha(static_cast<unsigned char>(c))) {
         command = c;
+        commandAt = m_pos;
         ++m_pos;
         if (c != 'M' && c != 'm' && c != 'L' && c != 'l' && c != 'Q' && c != 'q' && c != 'C' && c != 'c' &&
             c != 'Z' && c != 'z') {
@@ -55,7 +57,7 @@ class PathReader {
           break;
         }
         case 'L': case 'l': case 'Q': case 'q': case 'C': case 'c': {
-          if (!contour) { fail(result, m_pos, "path.no-moveto", "drawing command before any M"); return result; }
+          if (!contour) { fail(result, commandAt, "path.no-moveto", "drawing command before any M"); return result; }
           PathSegment seg;
           const char up = char(std::toupper(static_cast<unsigned char>(command)));
           if (up == 'L') {
@@ -76,7 +78,7 @@ class PathReader {
           break;
         }
         case 'Z': case 'z':
-          if (!contour) { fail(result, m_pos - 1, "path.no-moveto", "Z before any M"); return result; }
+          if (!contour) { fail(result, commandAt, "path.no-moveto", "Z before any M"); return result; }
           contour->closed = true;
           current = contour->start;
           break;

@@ -135,7 +135,7 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   return 0;
 }
 
-int runTrain(const Context& ctx, const std::string& output, int epochs) {
+int runTrain(const Context& ctx, const std::string& output, int epochs, int hidden) {
   corpus::CorpusOptions co;
   co.split = corpus::Split::Train;  // never TEST
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
@@ -144,6 +144,7 @@ int runTrain(const Context& ctx, const std::string& output, int epochs) {
   const engine::Analyzer features;  // feature extraction only
   engine::TrainingOptions options;
   options.epochs = epochs;
+  options.hidden = hidden;
   const auto sampler = [&](int epoch, std::vector<engine::TrainingSample>& out) {
     for (const corpus::CorpusCharacter& ch : load.characters) {
       engine::CharacterTraces t = tracesOf(ch);
@@ -210,7 +211,9 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
   auto epochs = std::make_shared<int>(engine::TrainingOptions{}.epochs);
   tp1->add_option("-o,--output", *outPath, "model file")->capture_default_str();
   tp1->add_option("--epochs", *epochs, "training epochs")->capture_default_str();
-  tp1->callback([&ctx, outPath, epochs] { ctx.exitCode = runTrain(ctx, *outPath, *epochs); });
+  auto hidden = std::make_shared<int>(engine::TrainingOptions{}.hidden);
+  tp1->add_option("--hidden", *hidden, "hidden units")->capture_default_str();
+  tp1->callback([&ctx, outPath, epochs, hidden] { ctx.exitCode = runTrain(ctx, *outPath, *epochs, *hidden); });
 }
 
 }  // namespace bifa::cli

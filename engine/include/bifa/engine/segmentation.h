@@ -7,6 +7,7 @@
 #include "bifa/engine/stroke_names.h"
 #include "bifa/geometry/polyline.h"
 
+#include <string>
 #include <vector>
 
 namespace bifa::engine {
@@ -52,8 +53,12 @@ inline SegmentCode classifySegment(const geometry::Polyline& s) { return classif
 // 竖弯 -> [1, 2] (one rounded B2, or B1 then A1).
 struct SegmentRange { int min = 1, max = 1; };
 SegmentRange segmentRange(StrokeClass name);
-// Expected codes, as documentation and for tests: e.g. 横折钩 -> "A1 B1|C1 F3".
-const char* expectedCodes(StrokeClass name);
+// Expected segment families, e.g. 横折钩 -> "H V|L K" (docs/phase1.md).
+std::string expectedCodes(StrokeClass name);
+// The codes of a named stroke's segments: the name fixes each segment's
+// family (横, 竖, 撇, 钩, ...), the direction graph chooses among a
+// position's alternatives, and length and deviation choose the code.
+std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<SegmentShape>& shapes);
 
 // The hand-rule namer: natural corners, codes by the direction graph, then
 // the name from the code pattern. Explainable, no learning.

@@ -32,8 +32,8 @@ using FeatureVector = std::array<float, kFeatureCount>;
 FeatureVector strokeFeatures(const geometry::Polyline& points, const StrokeContext& context);
 
 struct TrainingOptions {
-  int hidden = 96;        // hidden units
-  int epochs = 24;
+  int hidden = 160;       // hidden units
+  int epochs = 40;
   int batch = 64;
   double learningRate = 2e-3;  // Adam
   double weightDecay = 1e-5;
