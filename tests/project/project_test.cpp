@@ -347,8 +347,11 @@ TEST(Project, KilledWriterLosesAtMostTheEditInFlight) {
     EXPECT_TRUE(p->integrityCheck(d)) << all(d);
     const std::vector<std::string> labels = p->characterLabels();
     const std::set<std::string> present(labels.begin(), labels.end());
-    for (int i = 0; i <= lastCommitted; ++i)
-      ASSERT_TRUE(present.count("c" + std::to_string(i))) << "lost committed edit " << i;
+    for (int i = 0; i <= lastCommitted; ++i) {
+      std::string label = "c";  // appended, not "c" + ...: GCC 12 warns falsely (-Wrestrict)
+      label += std::to_string(i);
+      ASSERT_TRUE(present.count(label)) << "lost committed edit " << i;
+    }
     // Nothing beyond the one edit in flight.
     EXPECT_LE(int(labels.size()), lastCommitted + 2);
     const auto c = p->character("c" + std::to_string(lastCommitted));
