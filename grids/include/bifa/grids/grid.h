@@ -1,0 +1,77 @@
+#pragma once
+// A repertory grid (seed 000 §2.3, Appendix): columns are the attributes of
+// engine::kAttributeSchema (INPUT ... NEXT2) plus the conclusion STYLE; rows
+// are rules. Columns are derived from the schema, never listed by hand.
+#include "bifa/grids/condition.h"
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bifa::grids {
+
+inline constexpr int kColumnCount = engine::kAttributeCount + 1;  // attributes + STYLE
+inline constexpr int kStyleColumn = engine::kAttributeCount;      // 0-based index of STYLE
+inline constexpr std::string_view kStyleColumnName = "STYLE";
+
+// Name of a 0-based column: the schema's names, then "STYLE".
+// Precondition: 0 <= column < kColumnCount.
+std::string_view columnName(int column);
+
+// The style codes of seed Figure 4.5: a segment code plus a letter, e.g. A1a.
+// Per code, the last letter in use (A1: a..k, B1: a..j, C2: a..b, ...);
+// codes absent from the table have no style.
+struct StyleFamily {
+  engine::SegmentCode code;
+  char last;  // variants 'a' .. last
+};
+inline constexpr std::array<StyleFamily, 18> kStyleFamilies = {{
+    {engine::SegmentCode::A1, 'k'}, {engine::SegmentCode::B1, 'j'}, {engine::SegmentCode::B2, 'a'},
+    {engine::SegmentCode::C1, 'g'}, {engine::SegmentCode::C2, 'b'}, {engine::SegmentCode::C3, 'b'},
+    {engine::SegmentCode::D1, 'j'}, {engine::SegmentCode::E1, 'c'}, {engine::SegmentCode::E2, 'a'},
+    {engine::SegmentCode::E3, 'a'}, {engine::SegmentCode::E4, 'a'}, {engine::SegmentCode::F1, 'a'},
+    {engine::SegmentCode::F2, 'a'}, {engine::SegmentCode::F3, 'a'}, {engine::SegmentCode::F4, 'a'},
+    {engine::SegmentCode::F5, 'b'}, {engine::SegmentCode::G1, 'a'}, {engine::SegmentCode::H1, 'b'},
+}};
+// True for "A1a" ... "H1b" exactly as listed in Figure 4.5 (case-sensitive).
+bool isStyleCode(std::string_view text);
+// All style codes of Figure 4.5 in table order (A1a, A1b, ..., H1b).
+std::vector<std::string> allStyleCodes();
+
+// One cell: the text as written (kept verbatim for byte-exact export) and its
+// parsed condition. `valid` is false when the text did not parse; such a cell
+// never holds.
+struct Cell {
+  std::string text;
+  Condition condition;
+  bool valid = true;
+  bool operator==(const Cell&) const = default;
+};
+
+// One rule. `id` is "r<N>", N the 1-based data-row number in the grid (the
+// CSV header is row 0), assigned on import; stable as long as rows are not
+// reordered. `style` is the conclusion, a style code such as "A1a".
+struct Row {
+  std::string id;
+  std::array<Cell, engine::kAttributeCount> cells;  // indexed by engine::Attr
+  std::string style;
+  const Cell& cell(engine::Attr a) const { return cells[std::size_t(a)]; }
+  Cell& cell(engine::Attr a) { return cells[std::size_t(a)]; }
+  bool operator==(const Row&) const = default;
+};
+
+struct Grid {
+  std::string name;        // e.g. "yan"; used to name compiled rules
+  std::vector<Row> rows;   // rule order = row order
+  bool operator==(const Grid&) const = default;
+};
+
+// Builds a cell by parsing `text` for column `a`; appends the parser's
+// diagnostics to `diagnostics`.
+Cell makeCell(std::string text, engine::Attr a, const CellPosition& at, Diagnostics& diagnostics);
+
+// The row id for 1-based data row `n`: "r<n>".
+std::string rowIdFor(int n);
+
+}  // namespace bifa::grids

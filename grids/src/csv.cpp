@@ -1,0 +1,328 @@
+// RFC 4180 reader/writer for grids. A hand-written state machine rather than
+// a library: diagnostics need the exact line, column and byte offset, and the
+// writer must reproduce canonical input byte for byte (issue 3, "round-trips
+// byte-exact").
+#include "bifa/grids/csv.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace bifa::grids {
+
+std::int64_t firstInvalidUtf8(std::string_view text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    if (c < 0x80) { ++i; continue; }
+    std::size_t len = 0;
+    unsigned int cp = 0;
+    if (c >= 0xC2 && c <= 0xDF) { len = 2; cp = c & 0x1Fu; }
+    else if (c >= 0xE0 && c <= 0xEF) { len = 3; cp = c & 0x0Fu; }
+    else if (c >= 0xF0 && c <= 0xF4) { len = 4; cp = c & 0x07u; }
+    else return std::int64_t(i);  // continuation byte, C0/C1 overlong lead, or > F4
+    if (i + len > n) return std::int64_t(i);
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((s[i + k] & 0xC0u) != 0x80u) return std::int64_t(i);
+      cp = (cp << 6) | (s[i + k] & 0x3Fu);
+    }
+    // Overlong 3/4-byte forms, UTF-16 surrogates, beyond U+10FFFF.
+    if ((len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
+        (cp >= 0xD800 && cp <= 0xDFFF))
+      return std::int64_t(i);
+    i += len;
+  }
+  return -1;
+}
+
+namespace {
+
+// Byte offset -> 1-based line and column.
+class LineIndex {
+ public:
+  explicit LineIndex(std::string_view text) {
+    m_starts.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') m_starts.push_back(std::int64_t(i) + 1);
+  }
+  Location locate(std::int64_t offset, std::string_view file) const {
+    const auto it = std::upper_bound(m_starts.begin(), m_starts.end(), offset);
+    const auto line = std::size_t(it - m_starts.begin());  // >= 1
+    Location where;
+    where.file = std::string(file);
+    where.line = int(line);
+    where.column = int(offset - m_starts[line - 1]) + 1;
+    where.offset = offset;
+    return where;
+  }
+
+ private:
+  std::vector<std::int64_t> m_starts;
+};
+
+Diagnostic make(Severity s, const char* code, std::string message, Location where) {
+  Diagnostic d;
+  d.severity = s;
+  d.code = code;
+  d.message = std::move(message);
+  d.where = std::move(where);
+  return d;
+}
+
+bool needsQuotes(std::string_view t) {
+  return t.find_first_of(",\"\r\n") != std::string_view::npos;
+}
+
+}  // namespace
+
+CsvTable readCsv(std::string_view text, std::string_view fileName) {
+  CsvTable out;
+  const LineIndex lines(text);
+  const std::int64_t bad = firstInvalidUtf8(text);
+  if (bad >= 0) {
+    out.diagnostics.push_back(make(Severity::Error, "csv.bad-utf8", "the file is not valid UTF-8",
+                                   lines.locate(bad, fileName)));
+    return out;
+  }
+  std::size_t pos = 0;
+  const std::size_t n = text.size();
+  bool sawCrlf = false, sawNeedlessQuotes = false, missingFinalNewline = false;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    pos = 3;
+    out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
+                                   "UTF-8 byte-order mark ignored; export writes none", lines.locate(0, fileName)));
+  }
+  if (pos >= n) {
+    out.diagnostics.push_back(make(Severity::Error, "csv.empty", "the file has no records", lines.locate(0, fileName)));
+    return out;
+  }
+  bool fatal = false;
+  while (pos < n && !fatal) {
+    CsvRecord record;
+    record.line = lines.locate(std::int64_t(pos), fileName).line;
+    bool endOfRecord = false;
+    while (!endOfRecord && !fatal) {
+      CsvField field;
+      const Location at = lines.locate(std::int64_t(pos), fileName);
+      field.line = at.line;
+      field.column = at.column;
+      field.offset = at.offset;
+      if (pos < n && text[pos] == '"') {
+        field.quoted = true;
+        std::size_t i = pos + 1;
+        bool closed = false;
+        while (i < n) {
+          if (text[i] == '"') {
+            if (i + 1 < n && text[i + 1] == '"') { field.text += '"'; i += 2; continue; }
+            closed = true;
+            ++i;
+            break;
+          }
+          field.text += text[i++];
+        }
+        if (!closed) {
+          out.diagnostics.push_back(make(Severity::Error, "csv.unterminated-quote",
+                                         "quoted field is not closed before the end of the file", at));
+          fatal = true;
+          break;
+        }
+        if (!needsQuotes(field.text)) sawNeedlessQuotes = true;
+        pos = i;
+        if (pos < n && text[pos] != ',' && text[pos] != '\n' && text[pos] != '\r') {
+          out.diagnostics.push_back(make(Severity::Error, "csv.text-after-quote",
+                                         "expected ',' or end of line after a closing quote",
+                                         lines.locate(std::int64_t(pos), fileName)));
+          fatal = true;
+          break;
+        }
+      } else {
+        std::size_t i = pos;
+        while (i < n && text[i] != ',' && text[i] != '\n' && text[i] != '\r') {
+          if (text[i] == '"') {
+            out.diagnostics.push_back(make(Severity::Error, "csv.quote-in-field",
+                                           "a '\"' inside an unquoted field (quote the whole field and double it)",
+                                           lines.locate(std::int64_t(i), fileName)));
+            fatal = true;
+            break;
+          }
+          ++i;
+        }
+        if (fatal) break;
+        field.text.assign(text.substr(pos, i - pos));
+        pos = i;
+      }
+      record.fields.push_back(std::move(field));
+      // Field separator or record end.
+      if (pos >= n) {
+        missingFinalNewline = true;
+        endOfRecord = true;
+      } else if (text[pos] == ',') {
+        ++pos;
+      } else if (text[pos] == '\n') {
+        ++pos;
+        endOfRecord = true;
+      } else {  // '\r'
+        if (pos + 1 < n && text[pos + 1] == '\n') {
+          sawCrlf = true;
+          pos += 2;
+          endOfRecord = true;
+        } else {
+          out.diagnostics.push_back(make(Severity::Error, "csv.bare-cr",
+                                         "carriage return not followed by line feed",
+                                         lines.locate(std::int64_t(pos), fileName)));
+          fatal = true;
+        }
+      }
+    }
+    if (!fatal) out.records.push_back(std::move(record));
+  }
+  if (sawCrlf)
+    out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
+                                   "CRLF line ends read; export writes LF", lines.locate(0, fileName)));
+  if (sawNeedlessQuotes)
+    out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
+                                   "quotes around fields that need none; export drops them",
+                                   lines.locate(0, fileName)));
+  if (missingFinalNewline && !fatal)
+    out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
+                                   "no line end after the last record; export adds one",
+                                   lines.locate(std::int64_t(n), fileName)));
+  return out;
+}
+
+CsvImport importCsv(std::string_view text, std::string_view fileName, std::string_view gridName) {
+  CsvImport out;
+  if (!gridName.empty()) out.grid.name = std::string(gridName);
+  else if (!fileName.empty()) out.grid.name = std::filesystem::path(std::string(fileName)).stem().string();
+  if (out.grid.name.empty()) out.grid.name = "grid";
+
+  CsvTable table = readCsv(text, fileName);
+  out.diagnostics = std::move(table.diagnostics);
+  if (table.records.empty()) return out;
+  const LineIndex lines(text);
+
+  // Header: exactly the schema's column names, in order.
+  const CsvRecord& header = table.records.front();
+  bool headerOk = true;
+  for (std::size_t i = 0; i < header.fields.size(); ++i) {
+    const CsvField& f = header.fields[i];
+    int found = -1;
+    for (int c = 0; c < kColumnCount; ++c)
+      if (columnName(c) == f.text) found = c;
+    Location where = lines.locate(f.offset, fileName);
+    if (found < 0) {
+      out.diagnostics.push_back(make(Severity::Error, "csv.unknown-column",
+                                     "unknown column '" + f.text + "' in the header", where));
+      headerOk = false;
+    } else if (found != int(i)) {
+      out.diagnostics.push_back(make(Severity::Error, "csv.column-order",
+                                     "column '" + f.text + "' must be column " + std::to_string(found + 1) +
+                                         ", not " + std::to_string(i + 1),
+                                     where));
+      headerOk = false;
+    }
+  }
+  for (int c = 0; c < kColumnCount; ++c) {
+    bool present = false;
+    for (const CsvField& f : header.fields) present = present || f.text == columnName(c);
+    if (!present) {
+      out.diagnostics.push_back(make(Severity::Error, "csv.missing-column",
+                                     "the header lacks column '" + std::string(columnName(c)) + "'",
+                                     lines.locate(header.fields.front().offset, fileName)));
+      headerOk = false;
+    }
+  }
+  if (!headerOk) return out;
+
+  for (std::size_t r = 1; r < table.records.size(); ++r) {
+    const CsvRecord& rec = table.records[r];
+    const int rowNumber = int(r);
+    if (rec.fields.size() != std::size_t(kColumnCount)) {
+      out.diagnostics.push_back(make(Severity::Error, "csv.field-count",
+                                     "row " + std::to_string(rowNumber) + " has " +
+                                         std::to_string(rec.fields.size()) + " fields, expected " +
+                                         std::to_string(kColumnCount),
+                                     lines.locate(rec.fields.front().offset, fileName)));
+      continue;
+    }
+    Row row;
+    row.id = rowIdFor(rowNumber);
+    for (int c = 0; c < engine::kAttributeCount; ++c) {
+      const CsvField& f = rec.fields[std::size_t(c)];
+      CellPosition at{rowNumber, c + 1, row.id};
+      Diagnostics cellDiagnostics;
+      row.cells[std::size_t(c)] = makeCell(f.text, engine::Attr(c), at, cellDiagnostics);
+      for (Diagnostic& d : cellDiagnostics) {
+        // Map the in-cell offset to the file: walk the raw field, where a
+        // doubled quote is one decoded byte (only quoted fields differ).
+        std::int64_t raw = f.offset + (f.quoted ? 1 : 0);
+        for (std::int64_t k = 0; k < d.where.offset && raw < std::int64_t(text.size()); ++k)
+          raw += (f.quoted && text[std::size_t(raw)] == '"') ? 2 : 1;
+        Location where = lines.locate(raw, fileName);
+        where.path = d.where.path;
+        d.message += " (row " + std::to_string(rowNumber) + ", column " + std::string(columnName(c)) + ")";
+        d.where = std::move(where);
+        out.diagnostics.push_back(std::move(d));
+      }
+    }
+    const CsvField& style = rec.fields[std::size_t(kStyleColumn)];
+    row.style = style.text;
+    if (!isStyleCode(style.text)) {
+      Location where = lines.locate(style.offset, fileName);
+      where.path = row.id + ".STYLE[0]";
+      out.diagnostics.push_back(make(Severity::Error, "grid.unknown-style",
+                                     "'" + style.text + "' is not a style code of seed Figure 4.5 (row " +
+                                         std::to_string(rowNumber) + ")",
+                                     where));
+    } else {
+      const Cell& input = row.cell(engine::Attr::INPUT);
+      if (input.valid && input.condition.alternatives.size() == 1 &&
+          input.condition.alternatives[0].atoms.size() == 1) {
+        const auto* t = std::get_if<SymbolTerm>(&input.condition.alternatives[0].atoms[0].term);
+        if (t && !t->negated && engine::name(t->code) != style.text.substr(0, 2)) {
+          Location where = lines.locate(style.offset, fileName);
+          where.path = row.id + ".STYLE[0]";
+          out.diagnostics.push_back(make(Severity::Warning, "grid.style-input-mismatch",
+                                         "style " + style.text + " does not belong to INPUT " +
+                                             std::string(engine::name(t->code)) + " (row " +
+                                             std::to_string(rowNumber) + ")",
+                                         where));
+        }
+      }
+    }
+    out.grid.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::string csvField(std::string_view text) {
+  if (!needsQuotes(text)) return std::string(text);
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+std::string exportCsv(const Grid& grid) {
+  std::string out;
+  for (int c = 0; c < kColumnCount; ++c) {
+    if (c) out += ',';
+    out += columnName(c);
+  }
+  out += '\n';
+  for (const Row& row : grid.rows) {
+    for (const Cell& cell : row.cells) {
+      out += csvField(cell.text);
+      out += ',';
+    }
+    out += csvField(row.style);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace bifa::grids
