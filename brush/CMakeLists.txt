@@ -1,0 +1,10 @@
+# bifa::brush — stroke model, profiles, renderers, writers, copybook, layout.
+# Qt-free; links PUBLIC only bifa::geometry (style codes are plain strings).
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+
+bifa_add_library(brush
+  SOURCES src/profile.cpp src/stroke.cpp src/fill.cpp src/render.cpp src/svg.cpp
+          src/image_io.cpp src/copybook.cpp src/layout.cpp
+  PUBLIC_DEPS bifa::geometry
+  PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype)

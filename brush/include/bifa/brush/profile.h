@@ -1,0 +1,119 @@
+#pragma once
+// Stroke profiles and style packs (seed 000 §4.1, "stroke profile": a
+// sequence of percentage ranges along the stroke, each giving the deviation,
+// the ellipse radii and the orientation of the brush in that range).
+//
+// Frame: the 400x400 copybook frame, y down (seed 000 §3.1). All lengths in
+// this header are pixels of that frame; angles are degrees, positive turning
+// clockwise on the page (from +x towards +y). The file format is described in
+// docs/stroke-profile.md and docs/stroke-profile.schema.json.
+#include "bifa/geometry/diagnostic.h"
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bifa::brush {
+
+// The brush bundle (seed 000 §4.1, Figure 4.2): an inverted cone of stem
+// radius R and bundle length L. Pressing the tip down by depth d (0..L)
+// gives a contact radius r = R * d / L; a profile range may give `press`
+// (d / L) instead of explicit radii. Defaults (400 frame):
+//
+//   field            default  meaning
+//   stemRadius       18 px    R, the largest contact radius (press 1.0)
+//   bundleLength     54 px    L (the seed's 0.9 cm : 3 cm ratio)
+//   minRadius        0.35 px  radii below this are raised to it when rendering
+struct BrushParams {
+  double stemRadius = 18.0;
+  double bundleLength = 54.0;
+  double minRadius = 0.35;
+  // Contact radius for a press fraction p = d / L, clamped to [0, 1].
+  double contactRadius(double press) const;
+};
+
+enum class OrientationMode {
+  Relative,  // angle is measured from the direction of travel (default)
+  Absolute,  // angle is measured from the page's +x axis
+};
+
+enum class Interpolation {
+  Linear,      // values sit at range midpoints; linear between midpoints
+  Smoothstep,  // same knots, eased with 3t^2 - 2t^3
+  Step,        // each range is constant over [from, to)
+};
+
+// One percentage range [from, to) of a stroke, in percent of arc length.
+struct ProfileRange {
+  double from = 0.0;       // percent, 0..100
+  double to = 100.0;       // percent, 0..100, > from
+  double deviation = 0.0;  // px; lateral offset of the brush centre from the
+                           // trajectory, positive = writer's right of travel
+                           // (on the y-down page: d=(1,0) -> +y)
+  double major = 8.0;      // px; ellipse semi-axis along the orientation
+  double minor = 6.0;      // px; semi-axis across it
+  double angle = 0.0;      // degrees; orientation of the major axis
+};
+
+// Interpolated footprint parameters at one place along a stroke.
+struct ProfileSample {
+  double deviation = 0.0;
+  double major = 0.0;
+  double minor = 0.0;
+  double angle = 0.0;  // degrees, in the profile's OrientationMode
+};
+
+struct StrokeProfile {
+  std::string code;  // the style code it was loaded under, e.g. "A1b"
+  std::string description;
+  OrientationMode orientation = OrientationMode::Relative;
+  Interpolation interpolation = Interpolation::Linear;
+  std::vector<ProfileRange> ranges;  // contiguous, sorted, covering [0, 100]
+
+  // Parameters at fraction u (0..1) of the stroke's arc length. Precondition:
+  // the profile passes validate() (no diagnostics with Error severity).
+  ProfileSample sample(double u) const;
+};
+
+// Checks the contract above: at least one range, from/to finite in [0, 100],
+// first from 0, last to 100, no overlaps ("profile.range-overlap"), no holes
+// ("profile.range-hole"), radii finite and > 0 ("profile.bad-radius"), all
+// numbers finite ("profile.not-finite"). `path` prefixes the JSON paths.
+Diagnostics validate(const StrokeProfile& profile, std::string_view path = "");
+
+// A style pack: one profile per style code, plus base-code defaults.
+struct StylePack {
+  std::string name;  // e.g. "yan"
+  std::string description;
+  BrushParams brush;
+  std::map<std::string, StrokeProfile, std::less<>> profiles;
+
+  // Exact lookup; nullptr if absent.
+  const StrokeProfile* find(std::string_view code) const;
+  // Exact code, else its base code ("A1x" -> "A1") with a Warning
+  // "profile.style-fallback", else nullptr with an Error
+  // "profile.unknown-style". Diagnostics are appended to `diagnostics`.
+  const StrokeProfile* resolve(std::string_view code, Diagnostics& diagnostics) const;
+};
+
+struct StylePackParseResult {
+  StylePack pack;           // profiles with errors are left out
+  Diagnostics diagnostics;  // Location.path is a JSON pointer, e.g. "/profiles/A1a/ranges/2/major"
+  bool ok() const { return !hasErrors(diagnostics); }
+};
+
+// Parses a pack. Fatal: bad JSON ("profile.bad-json", with byte offset),
+// missing or unsupported "version" ("profile.missing-version",
+// "profile.unsupported-version"). Tolerated with a Warning: unknown keys
+// ("profile.unknown-key") and codes not in Figure 4.5 ("profile.unknown-code").
+// A profile with an Error is left out of the pack; the rest still load
+// (partial success is marked by ok() == false with a non-empty pack).
+StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName = "");
+// Reads and parses a file ("profile.io-error" if it cannot be read).
+StylePackParseResult loadStylePack(const std::string& path);
+// Serialises a pack back to the file format (radii explicit, version 1),
+// sorted by code, so that files are stable for diffs.
+std::string toJson(const StylePack& pack);
+
+}  // namespace bifa::brush

@@ -1,0 +1,125 @@
+#pragma once
+// Rendering characters: each stroke's trajectory plus its style code becomes
+// an outline, emitted into an abstract StrokeSink (HOUSE_STYLE "Interfaces at
+// the seams", after libmypaint's MyPaintSurface). Sinks here: RasterCanvas
+// (anti-aliased grey raster), SvgWriter (one <path> per stroke, one <g> per
+// character), RecordingSink (tests).
+#include "bifa/brush/profile.h"
+#include "bifa/brush/stroke.h"
+#include "bifa/geometry/raster.h"
+
+#include <string>
+#include <vector>
+
+namespace bifa::brush {
+
+// Output sizes are clamped to this (Warning "brush.size-clamped").
+inline constexpr int kMaxOutputSize = 8192;
+
+struct StrokeMeta {
+  int index = 0;      // 0-based stroke number in the character
+  std::string type;   // segment code, e.g. "A1" (phase 1)
+  std::string style;  // style code, e.g. "A1b" (phase 2); "" = base profile of `type`
+  std::string rule;   // the rule that chose the style; "" if none
+};
+
+struct CharacterMeta {
+  std::string id;    // e.g. a code point "U+6C38" or a traces id
+  std::string text;  // UTF-8, e.g. "永"
+  int width = 400;   // output size in px / SVG units
+  int height = 400;
+};
+
+class StrokeSink {
+public:
+  virtual ~StrokeSink() = default;
+  virtual void beginCharacter(const CharacterMeta& character) { (void)character; }
+  // `outline`: closed polygons in the output frame; fill with non-zero
+  // winding. Never empty for a drawn stroke.
+  virtual void stroke(const StrokeMeta& meta, const std::vector<Polyline>& outline) = 0;
+  virtual void endCharacter() {}
+};
+
+struct StrokeInput {
+  Polyline trajectory;  // 400 frame, y down, in writing order
+  StrokeMeta meta;      // index is set by renderCharacter from the position
+};
+
+struct CharacterInput {
+  CharacterMeta meta;
+  std::vector<StrokeInput> strokes;
+};
+
+// Options for one character. Defaults: 400x400 output of the 400 frame.
+struct RenderOptions {
+  int width = 400;           // output px, 1..kMaxOutputSize
+  int height = 400;
+  double frameSize = 400.0;  // trajectory frame side; output = frame * width / frameSize
+  SweepParams sweep;
+  std::uint8_t ink = 255;  // ink value of full coverage (0 none .. 255 black)
+  int subRows = 5;         // fillNonZero sample rows per pixel (odd: unbiased 50% edge)
+};
+
+// Frame -> output map for the options (uniform scale by width / frameSize,
+// centred vertically if height differs).
+geometry::Affine frameToOutput(const RenderOptions& options);
+
+// Cleans the size at the entry point: Error "brush.bad-size" for <= 0 (false
+// returned), Warning "brush.size-clamped" and clamp for > kMaxOutputSize.
+bool checkOutputSize(int& width, int& height, Diagnostics& diagnostics);
+
+// Renders every stroke into the sink. A stroke whose style is unknown falls
+// back to its base code (Warning) or is skipped (Error "profile.unknown-style");
+// Location.path is "strokes[i]". The sink sees begin/end even if all fail.
+Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pack, const RenderOptions& options,
+                            StrokeSink& sink);
+
+// Grey raster sink: collects a character's outlines and fills them as one
+// union on endCharacter() (so overlapping strokes leave no AA seams).
+class RasterCanvas : public StrokeSink {
+public:
+  explicit RasterCanvas(int width = 400, int height = 400, std::uint8_t ink = 255, int subRows = 5);
+  void beginCharacter(const CharacterMeta& character) override;
+  void stroke(const StrokeMeta& meta, const std::vector<Polyline>& outline) override;
+  void endCharacter() override;
+  const geometry::GreyImage& image() const { return m_image; }
+  geometry::GreyImage takeImage() { return std::move(m_image); }
+
+private:
+  geometry::GreyImage m_image;
+  std::vector<Polyline> m_pending;
+  std::uint8_t m_ink;
+  int m_subRows;
+};
+
+// Records what it is given (for tests and tools).
+class RecordingSink : public StrokeSink {
+public:
+  struct Record {
+    CharacterMeta character;
+    std::vector<std::pair<StrokeMeta, std::vector<Polyline>>> strokes;
+  };
+  void beginCharacter(const CharacterMeta& character) override { m_records.push_back({character, {}}); }
+  void stroke(const StrokeMeta& meta, const std::vector<Polyline>& outline) override {
+    if (m_records.empty()) m_records.push_back({});
+    m_records.back().strokes.emplace_back(meta, outline);
+  }
+  const std::vector<Record>& records() const { return m_records; }
+
+private:
+  std::vector<Record> m_records;
+};
+
+// Convenience: one character to a raster of options.width x options.height.
+// On a bad size the image is empty (0x0) and the diagnostics say why.
+struct RasterResult {
+  geometry::GreyImage image;
+  Diagnostics diagnostics;
+};
+RasterResult renderRaster(const CharacterInput& character, const StylePack& pack, const RenderOptions& options = {});
+
+// The same character with the stamping reference (slow twin).
+RasterResult renderRasterReference(const CharacterInput& character, const StylePack& pack,
+                                   const RenderOptions& options = {});
+
+}  // namespace bifa::brush

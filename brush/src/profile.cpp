@@ -1,0 +1,368 @@
+#include "bifa/brush/profile.h"
+
+#include "bifa/brush/style_codes.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bifa::brush {
+
+using nlohmann::json;
+
+bool isKnownCode(std::string_view code) {
+  return std::find(kStyleCodes.begin(), kStyleCodes.end(), code) != kStyleCodes.end() ||
+         std::find(kBaseCodes.begin(), kBaseCodes.end(), code) != kBaseCodes.end();
+}
+
+std::string_view baseCode(std::string_view code) { return code.size() < 2 ? std::string_view{} : code.substr(0, 2); }
+
+double BrushParams::contactRadius(double press) const {
+  // Seed 000 §4.1: the bundle is an inverted cone; a tip pressed down by
+  // d = press * L touches the paper in a disc of radius R * d / L.
+  const double p = std::clamp(std::isfinite(press) ? press : 0.0, 0.0, 1.0);
+  return stemRadius * p;
+}
+
+namespace {
+
+double smoothstep(double t) { return t * t * (3.0 - 2.0 * t); }
+
+ProfileSample valueOf(const ProfileRange& r) { return {r.deviation, r.major, r.minor, r.angle}; }
+
+ProfileSample mix(const ProfileSample& a, const ProfileSample& b, double t) {
+  return {a.deviation + (b.deviation - a.deviation) * t, a.major + (b.major - a.major) * t,
+          a.minor + (b.minor - a.minor) * t, a.angle + (b.angle - a.angle) * t};
+}
+
+Diagnostic diag(Severity s, std::string code, std::string message, std::string path, std::string_view file = "") {
+  Diagnostic d;
+  d.severity = s;
+  d.code = std::move(code);
+  d.message = std::move(message);
+  d.where.path = std::move(path);
+  d.where.file = std::string(file);
+  return d;
+}
+
+}  // namespace
+
+ProfileSample StrokeProfile::sample(double u) const {
+  if (ranges.empty()) return {};
+  const double pct = std::clamp(u, 0.0, 1.0) * 100.0;
+  if (interpolation == Interpolation::Step) {
+    for (const ProfileRange& r : ranges)
+      if (pct < r.to) return valueOf(r);
+    return valueOf(ranges.back());
+  }
+  // Knots at range midpoints (docs/stroke-profile.md "Interpolation"); the
+  // first and last values are held out to 0% and 100%.
+  const auto mid = [](const ProfileRange& r) { return 0.5 * (r.from + r.to); };
+  if (pct <= mid(ranges.front())) return valueOf(ranges.front());
+  for (std::size_t k = 1; k < ranges.size(); ++k) {
+    const double m1 = mid(ranges[k]);
+    if (pct <= m1) {
+      const double m0 = mid(ranges[k - 1]);
+      double t = m1 > m0 ? (pct - m0) / (m1 - m0) : 1.0;
+      if (interpolation == Interpolation::Smoothstep) t = smoothstep(t);
+      return mix(valueOf(ranges[k - 1]), valueOf(ranges[k]), t);
+    }
+  }
+  return valueOf(ranges.back());
+}
+
+Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
+  Diagnostics out;
+  const std::string base = std::string(path) + "/ranges";
+  if (profile.ranges.empty()) {
+    out.push_back(diag(Severity::Error, "profile.no-ranges", "a profile needs at least one range", base));
+    return out;
+  }
+  constexpr double kEps = 1e-9;
+  for (std::size_t k = 0; k < profile.ranges.size(); ++k) {
+    const ProfileRange& r = profile.ranges[k];
+    const std::string p = base + "/" + std::to_string(k);
+    for (auto [name, v] : {std::pair{"deviation", r.deviation}, std::pair{"angle", r.angle},
+                           std::pair{"from", r.from}, std::pair{"to", r.to}})
+      if (!std::isfinite(v))
+        out.push_back(diag(Severity::Error, "profile.not-finite", std::string(name) + " is not a finite number", p + "/" + name));
+    for (auto [name, v] : {std::pair{"major", r.major}, std::pair{"minor", r.minor}})
+      if (!(std::isfinite(v) && v > 0.0))
+        out.push_back(diag(Severity::Error, "profile.bad-radius",
+                           std::string(name) + " radius must be a finite number > 0", p + "/" + name));
+    if (std::isfinite(r.from) && std::isfinite(r.to)) {
+      if (r.from < -kEps || r.to > 100.0 + kEps)
+        out.push_back(diag(Severity::Error, "profile.range-out-of-bounds", "range must lie within [0, 100] percent", p));
+      if (!(r.to > r.from))
+        out.push_back(diag(Severity::Error, "profile.empty-range", "range needs to > from", p));
+    }
+    if (k == 0 && std::fabs(r.from) > kEps)
+      out.push_back(diag(Severity::Error, "profile.range-hole", "the first range must start at 0%", p + "/from"));
+    if (k + 1 == profile.ranges.size() && std::fabs(r.to - 100.0) > kEps)
+      out.push_back(diag(Severity::Error, "profile.range-hole", "the last range must end at 100%", p + "/to"));
+    if (k > 0) {
+      const double prevTo = profile.ranges[k - 1].to;
+      if (r.from < prevTo - kEps)
+        out.push_back(diag(Severity::Error, "profile.range-overlap",
+                           "range starts at " + std::to_string(r.from) + "% before the previous one ends at " +
+                               std::to_string(prevTo) + "%",
+                           p + "/from"));
+      else if (r.from > prevTo + kEps)
+        out.push_back(diag(Severity::Error, "profile.range-hole",
+                           "hole between " + std::to_string(prevTo) + "% and " + std::to_string(r.from) + "%", p + "/from"));
+    }
+  }
+  return out;
+}
+
+const StrokeProfile* StylePack::find(std::string_view code) const {
+  const auto it = profiles.find(code);
+  return it == profiles.end() ? nullptr : &it->second;
+}
+
+const StrokeProfile* StylePack::resolve(std::string_view code, Diagnostics& diagnostics) const {
+  if (const StrokeProfile* p = find(code)) return p;
+  const std::string_view b = baseCode(code);
+  if (!b.empty())
+    if (const StrokeProfile* p = find(b)) {
+      diagnostics.push_back(diag(Severity::Warning, "profile.style-fallback",
+                                 "style '" + std::string(code) + "' not in pack '" + name + "', using base profile '" +
+                                     std::string(b) + "'",
+                                 "/profiles/" + std::string(code)));
+      return p;
+    }
+  diagnostics.push_back(diag(Severity::Error, "profile.unknown-style",
+                             "style '" + std::string(code) + "' is not in pack '" + name + "' and has no base profile",
+                             "/profiles/" + std::string(code)));
+  return nullptr;
+}
+
+namespace {
+
+// One parsing pass; collects diagnostics with JSON pointers (seed 000 §4.1
+// gives the format's content; HOUSE_STYLE "Errors and bad input" its rules).
+class PackParser {
+public:
+  PackParser(std::string_view file, Diagnostics& out) : m_file(file), m_out(out) {}
+
+  void add(Severity s, std::string code, std::string message, std::string path) {
+    m_out.push_back(diag(s, std::move(code), std::move(message), std::move(path), m_file));
+  }
+
+  void checkKeys(const json& obj, std::initializer_list<std::string_view> allowed, const std::string& path) {
+    for (auto it = obj.begin(); it != obj.end(); ++it)
+      if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end())
+        add(Severity::Warning, "profile.unknown-key", "unknown key '" + it.key() + "' ignored", path + "/" + it.key());
+  }
+
+  // Reads an optional number; a wrong type is an Error.
+  bool number(const json& obj, const char* key, double& out, const std::string& path, bool required) {
+    const auto it = obj.find(key);
+    if (it == obj.end()) {
+      if (required) add(Severity::Error, "profile.missing-key", std::string("missing '") + key + "'", path + "/" + key);
+      return !required;
+    }
+    if (!it->is_number()) {
+      add(Severity::Error, "profile.bad-type", std::string("'") + key + "' must be a number", path + "/" + key);
+      return false;
+    }
+    out = it->get<double>();
+    return true;
+  }
+
+  bool parseRange(const json& j, const std::string& path, const BrushParams& brush, ProfileRange& r) {
+    if (!j.is_object()) {
+      add(Severity::Error, "profile.bad-type", "a range must be an object", path);
+      return false;
+    }
+    checkKeys(j, {"from", "to", "deviation", "major", "minor", "angle", "press", "aspect", "note"}, path);
+    bool ok = number(j, "from", r.from, path, true);
+    ok = number(j, "to", r.to, path, true) && ok;
+    ok = number(j, "deviation", r.deviation, path, false) && ok;
+    ok = number(j, "angle", r.angle, path, false) && ok;
+    const bool hasPress = j.contains("press"), hasMajor = j.contains("major");
+    if (hasPress && hasMajor) {
+      add(Severity::Error, "profile.ambiguous-radius", "give either 'press' or 'major'/'minor', not both", path);
+      return false;
+    }
+    if (hasPress) {
+      double press = 0.0, aspect = 1.0;
+      ok = number(j, "press", press, path, true) && ok;
+      ok = number(j, "aspect", aspect, path, false) && ok;
+      if (ok && !(press > 0.0 && press <= 1.0)) {
+        add(Severity::Error, "profile.bad-radius", "press must be in (0, 1]", path + "/press");
+        return false;
+      }
+      if (ok && !(aspect > 0.0)) {
+        add(Severity::Error, "profile.bad-radius", "aspect must be > 0", path + "/aspect");
+        return false;
+      }
+      r.major = brush.contactRadius(press);
+      r.minor = r.major * aspect;
+    } else {
+      if (j.contains("aspect")) add(Severity::Warning, "profile.unknown-key", "'aspect' is only used with 'press'", path + "/aspect");
+      ok = number(j, "major", r.major, path, true) && ok;
+      r.minor = r.major;
+      ok = number(j, "minor", r.minor, path, false) && ok;
+    }
+    return ok;
+  }
+
+  bool parseProfile(const json& j, const std::string& path, const BrushParams& brush, StrokeProfile& p) {
+    if (!j.is_object()) {
+      add(Severity::Error, "profile.bad-type", "a profile must be an object", path);
+      return false;
+    }
+    checkKeys(j, {"description", "orientation", "interpolation", "ranges"}, path);
+    bool ok = true;
+    if (const auto it = j.find("description"); it != j.end() && it->is_string()) p.description = it->get<std::string>();
+    if (const auto it = j.find("orientation"); it != j.end()) {
+      if (*it == "relative") p.orientation = OrientationMode::Relative;
+      else if (*it == "absolute") p.orientation = OrientationMode::Absolute;
+      else {
+        add(Severity::Error, "profile.bad-enum", "orientation must be \"relative\" or \"absolute\"", path + "/orientation");
+        ok = false;
+      }
+    }
+    if (const auto it = j.find("interpolation"); it != j.end()) {
+      if (*it == "linear") p.interpolation = Interpolation::Linear;
+      else if (*it == "smoothstep") p.interpolation = Interpolation::Smoothstep;
+      else if (*it == "step") p.interpolation = Interpolation::Step;
+      else {
+        add(Severity::Error, "profile.bad-enum", "interpolation must be \"linear\", \"smoothstep\" or \"step\"",
+            path + "/interpolation");
+        ok = false;
+      }
+    }
+    const auto it = j.find("ranges");
+    if (it == j.end() || !it->is_array()) {
+      add(Severity::Error, "profile.no-ranges", "'ranges' must be an array of ranges", path + "/ranges");
+      return false;
+    }
+    for (std::size_t k = 0; k < it->size(); ++k) {
+      ProfileRange r;
+      ok = parseRange((*it)[k], path + "/ranges/" + std::to_string(k), brush, r) && ok;
+      p.ranges.push_back(r);
+    }
+    if (!ok) return false;
+    Diagnostics v = validate(p, path);
+    for (Diagnostic& d : v) d.where.file = m_file;
+    const bool valid = !hasErrors(v);
+    m_out.insert(m_out.end(), v.begin(), v.end());
+    return valid;
+  }
+
+  void parse(const json& root, StylePack& pack) {
+    if (!root.is_object()) {
+      add(Severity::Error, "profile.bad-type", "a style pack must be a JSON object", "");
+      return;
+    }
+    checkKeys(root, {"$schema", "version", "pack", "description", "brush", "profiles"}, "");
+    const auto v = root.find("version");
+    if (v == root.end()) {
+      add(Severity::Error, "profile.missing-version", "missing 'version' (expected 1)", "/version");
+      return;
+    }
+    if (!v->is_number_integer() || v->get<long long>() != 1) {
+      add(Severity::Error, "profile.unsupported-version", "unsupported version " + v->dump() + " (expected 1)", "/version");
+      return;
+    }
+    if (const auto it = root.find("pack"); it != root.end() && it->is_string()) pack.name = it->get<std::string>();
+    if (const auto it = root.find("description"); it != root.end() && it->is_string())
+      pack.description = it->get<std::string>();
+    if (const auto it = root.find("brush"); it != root.end()) {
+      if (!it->is_object()) {
+        add(Severity::Error, "profile.bad-type", "'brush' must be an object", "/brush");
+      } else {
+        checkKeys(*it, {"stemRadius", "bundleLength", "minRadius"}, "/brush");
+        BrushParams b;
+        bool ok = number(*it, "stemRadius", b.stemRadius, "/brush", false);
+        ok = number(*it, "bundleLength", b.bundleLength, "/brush", false) && ok;
+        ok = number(*it, "minRadius", b.minRadius, "/brush", false) && ok;
+        if (ok && (!(b.stemRadius > 0) || !(b.bundleLength > 0) || !(b.minRadius > 0))) {
+          add(Severity::Error, "profile.bad-radius", "brush stemRadius, bundleLength and minRadius must be > 0", "/brush");
+          ok = false;
+        }
+        if (ok) pack.brush = b;
+      }
+    }
+    const auto ps = root.find("profiles");
+    if (ps == root.end() || !ps->is_object()) {
+      add(Severity::Error, "profile.no-profiles", "'profiles' must be an object mapping style codes to profiles", "/profiles");
+      return;
+    }
+    for (auto it = ps->begin(); it != ps->end(); ++it) {
+      const std::string path = "/profiles/" + it.key();
+      if (!isKnownCode(it.key()))
+        add(Severity::Warning, "profile.unknown-code", "'" + it.key() + "' is not a style code of seed Figure 4.5", path);
+      StrokeProfile p;
+      p.code = it.key();
+      if (parseProfile(it.value(), path, pack.brush, p)) pack.profiles.emplace(it.key(), std::move(p));
+    }
+  }
+
+private:
+  std::string m_file;
+  Diagnostics& m_out;
+};
+
+}  // namespace
+
+StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName) {
+  StylePackParseResult result;
+  json root;
+  try {
+    root = json::parse(jsonText);
+  } catch (const json::parse_error& e) {
+    Diagnostic d = diag(Severity::Error, "profile.bad-json", e.what(), "", fileName);
+    d.where.offset = std::int64_t(e.byte);
+    result.diagnostics.push_back(d);
+    return result;
+  }
+  PackParser(fileName, result.diagnostics).parse(root, result.pack);
+  return result;
+}
+
+StylePackParseResult loadStylePack(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    StylePackParseResult r;
+    r.diagnostics.push_back(diag(Severity::Error, "profile.io-error", "cannot read style pack", "", path));
+    return r;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseStylePack(text.str(), path);
+}
+
+std::string toJson(const StylePack& pack) {
+  json root;
+  root["version"] = 1;
+  root["pack"] = pack.name;
+  if (!pack.description.empty()) root["description"] = pack.description;
+  root["brush"] = {{"stemRadius", pack.brush.stemRadius},
+                   {"bundleLength", pack.brush.bundleLength},
+                   {"minRadius", pack.brush.minRadius}};
+  json profiles = json::object();
+  for (const auto& [code, p] : pack.profiles) {
+    json jp;
+    if (!p.description.empty()) jp["description"] = p.description;
+    jp["orientation"] = p.orientation == OrientationMode::Absolute ? "absolute" : "relative";
+    jp["interpolation"] = p.interpolation == Interpolation::Step         ? "step"
+                          : p.interpolation == Interpolation::Smoothstep ? "smoothstep"
+                                                                         : "linear";
+    json rs = json::array();
+    for (const ProfileRange& r : p.ranges)
+      rs.push_back({{"from", r.from}, {"to", r.to}, {"deviation", r.deviation},
+                    {"major", r.major}, {"minor", r.minor}, {"angle", r.angle}});
+    jp["ranges"] = rs;
+    profiles[code] = jp;
+  }
+  root["profiles"] = profiles;
+  return root.dump(2) + "\n";
+}
+
+}  // namespace bifa::brush

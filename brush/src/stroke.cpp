@@ -1,0 +1,379 @@
+#include "bifa/brush/stroke.h"
+
+#include "arc_walker_p.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace bifa::brush {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Footprints per stroke at least: keeps tiny strokes' profiles resolved.
+constexpr int kMinSamples = 17;
+
+double wrapAngle(double a) {  // to (-pi, pi]
+  a = std::fmod(a, kTwoPi);
+  if (a <= -kPi) a += kTwoPi;
+  if (a > kPi) a -= kTwoPi;
+  return a;
+}
+
+Point dirOf(double a) { return {std::cos(a), std::sin(a)}; }
+
+// Geometry of one ellipse needed by the envelope: support width and support
+// point for a unit normal at angle theta.
+//   w(theta) = sqrt(A^2 cos^2(theta - phi) + B^2 sin^2(theta - phi))
+//   p(theta) = c + (A^2 cos(theta-phi) u + B^2 sin(theta-phi) v) / w
+struct Ellipse {
+  Point c;
+  double a2, b2, phi;
+  Point u, v;
+  explicit Ellipse(const Footprint& f)
+      : c(f.centre), a2(f.major * f.major), b2(f.minor * f.minor), phi(f.angle), u(dirOf(f.angle)),
+        v(-u.y, u.x) {}
+  double width(double theta) const {
+    const double cs = std::cos(theta - phi), sn = std::sin(theta - phi);
+    return std::sqrt(a2 * cs * cs + b2 * sn * sn);
+  }
+  double widthDerivative(double theta) const {
+    const double cs = std::cos(theta - phi), sn = std::sin(theta - phi);
+    return (b2 - a2) * sn * cs / std::sqrt(a2 * cs * cs + b2 * sn * sn);
+  }
+  Point support(double theta) const {
+    const double cs = std::cos(theta - phi), sn = std::sin(theta - phi);
+    const double w = std::sqrt(a2 * cs * cs + b2 * sn * sn);
+    return c + (a2 * cs * u + b2 * sn * v) / w;
+  }
+  // Largest radius of curvature (A^2/B): sets the angular step for arcs.
+  double maxCurvatureRadius() const { return std::max(a2 / std::sqrt(b2), b2 / std::sqrt(a2)); }
+};
+
+double arcStep(const Ellipse& e, double flatness) {
+  // Chord error of an arc of radius rho over angle d is rho * d^2 / 8.
+  const double rho = std::max(e.maxCurvatureRadius(), 1e-6);
+  return std::clamp(std::sqrt(8.0 * flatness / rho), 0.02, 0.5);
+}
+
+// Appends support points for normal angles strictly between from and
+// from + sweep (sweep > 0: increasing angle, the outline's orientation).
+void appendArc(Polyline& out, const Ellipse& e, double from, double sweep, double flatness) {
+  const int n = int(std::ceil(sweep / arcStep(e, flatness)));
+  for (int k = 1; k < n; ++k) out.push_back(e.support(from + sweep * k / n));
+}
+
+// Common outer tangent of E0 and E1 (seed 001 §7.1, slope theorem: the
+// boundary of the swept shape consists of brush points whose tangent is
+// parallel to the trajectory; for the discrete pair of footprints this is
+// the line touching both). Solves g(theta) = n.(c1 - c0) + w1 - w0 = 0 by
+// Newton from the chord normal theta0. `side` is +1 for the normal at
+// chord + 90 degrees, -1 for chord - 90 degrees. Fails when one footprint
+// contains the other on that side (no common tangent near the chord normal).
+bool commonTangent(const Ellipse& e0, const Ellipse& e1, int side, double& theta) {
+  const Point dc = e1.c - e0.c;
+  const double len = glm::length(dc);
+  if (!(len > 1e-9)) return false;
+  const double theta0 = std::atan2(dc.y, dc.x) + side * 0.5 * kPi;
+  theta = theta0;
+  for (int it = 0; it < 12; ++it) {
+    const Point n = dirOf(theta), nPerp{-n.y, n.x};
+    const double g = glm::dot(n, dc) + e1.width(theta) - e0.width(theta);
+    const double dg = glm::dot(nPerp, dc) + e1.widthDerivative(theta) - e0.widthDerivative(theta);
+    // A proper tangent has dg of sign -side (|dc| dominates); else the pair nests.
+    if (!(dg * -side > 1e-12)) return false;
+    const double step = g / dg;
+    theta -= std::clamp(step, -0.5, 0.5);
+    if (std::fabs(wrapAngle(theta - theta0)) > 0.5 * kPi - 1e-3) return false;
+    if (std::fabs(step) < 1e-10) break;
+  }
+  const Point n = dirOf(theta);
+  return std::fabs(glm::dot(n, dc) + e1.width(theta) - e0.width(theta)) < 1e-6 * (1.0 + len);
+}
+
+// Convex hull (Andrew's monotone chain), positive orientation.
+Polyline convexHull(Polyline pts) {
+  std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (pts.size() < 3) return pts;
+  const auto cross = [](const Point& o, const Point& a, const Point& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  Polyline h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+Polyline ellipsePolygon(const Ellipse& e, double flatness) {
+  Polyline out;
+  const int n = std::max(8, int(std::ceil(kTwoPi / arcStep(e, flatness))));
+  out.reserve(std::size_t(n));
+  for (int k = 0; k < n; ++k) out.push_back(e.support(kTwoPi * k / n));
+  return out;
+}
+
+double uniformScale(const geometry::Affine& m) {
+  const double s = std::sqrt(std::fabs(m.a * m.d - m.b * m.c));
+  return s > 1e-12 ? s : 1.0;
+}
+
+Footprint footprintFromWalker(const ArcWalker& walk, const StrokeProfile& profile, const BrushParams& brush, double s,
+                              double h) {
+  const double total = walk.length();
+  s = std::clamp(s, 0.0, total);
+  Point d = walk.pointAt(std::min(total, s + h)) - walk.pointAt(std::max(0.0, s - h));
+  const double dl = glm::length(d);
+  d = dl > 1e-12 ? d / dl : Point{1.0, 0.0};
+  const ProfileSample ps = profile.sample(total > 0.0 ? s / total : 0.5);
+  // Deviation: positive = writer's right on the y-down page, i.e. the normal
+  // (-d.y, d.x) (docs/stroke-profile.md "Deviation").
+  Footprint f;
+  f.centre = walk.pointAt(s) + ps.deviation * Point{-d.y, d.x};
+  const double rel = profile.orientation == OrientationMode::Relative ? std::atan2(d.y, d.x) : 0.0;
+  f.angle = rel + ps.angle * kPi / 180.0;
+  f.major = std::max(ps.major, brush.minRadius);
+  f.minor = std::max(ps.minor, brush.minRadius);
+  return f;
+}
+
+bool checkProfile(const StrokeProfile& profile, Diagnostics& diagnostics) {
+  Diagnostics v = validate(profile, "/profiles/" + profile.code);
+  const bool ok = !hasErrors(v);
+  diagnostics.insert(diagnostics.end(), v.begin(), v.end());
+  return ok;
+}
+
+}  // namespace
+
+Footprint footprintAt(const Polyline& trajectory, const StrokeProfile& profile, const BrushParams& brush, double s,
+                      double directionWindow) {
+  return footprintFromWalker(ArcWalker(trajectory), profile, brush, s, directionWindow);
+}
+
+Polyline footprintPolygon(const Footprint& footprint, double flatness) { return ellipsePolygon(Ellipse(footprint), flatness); }
+
+bool checkTrajectory(const Polyline& trajectory, Diagnostics& diagnostics, std::string_view path) {
+  Diagnostic d;
+  d.where.path = std::string(path);
+  if (trajectory.empty()) {
+    d.code = "brush.empty-trajectory";
+    d.message = "trajectory has no points; nothing drawn";
+    diagnostics.push_back(d);
+    return false;
+  }
+  for (const Point& p : trajectory)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      d.code = "brush.bad-trajectory";
+      d.message = "trajectory has a non-finite point; nothing drawn";
+      diagnostics.push_back(d);
+      return false;
+    }
+  if (geometry::length(trajectory) <= 1e-9) {
+    d.severity = Severity::Warning;
+    d.code = "brush.zero-length-trajectory";
+    d.message = "trajectory has zero length; drawn as one footprint";
+    diagnostics.push_back(d);
+  }
+  return true;
+}
+
+std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfile& profile, const BrushParams& brush,
+                                   const geometry::Affine& toOutput, const SweepParams& params,
+                                   Diagnostics& diagnostics) {
+  std::vector<Polyline> pieces;
+  if (!checkTrajectory(trajectory, diagnostics) || !checkProfile(profile, diagnostics)) return pieces;
+  const ArcWalker walk(trajectory);
+  const double scale = uniformScale(toOutput);
+  const double flat = std::max(1e-3, params.flatness) / scale;  // in the frame
+  const double total = walk.length();
+
+  // Footprints every sampleStep output px (seed 000 §4.1: the footprint
+  // follows the profile range by range), at least 2 when the stroke has length.
+  const double step = std::max(1e-3, params.sampleStep) / scale;
+  std::vector<double> at;  // arc lengths of the footprints
+  if (total > 1e-9) {
+    const int grid = std::clamp(int(std::ceil(total / step)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
+    at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + trajectory.size());
+    for (int i = 0; i < grid; ++i) at.push_back(total * i / (grid - 1));
+    // The trajectory's own vertices: corners and zig-zags are kept exactly.
+    for (double s : walk.cumulative()) at.push_back(s);
+    // Also sample at every profile knot (range midpoints; both range ends
+    // for Step), so that short strokes keep their profile's extremes
+    // (docs/stroke-profile.md "Interpolation").
+    for (const ProfileRange& r : profile.ranges) {
+      if (profile.interpolation == Interpolation::Step) {
+        at.push_back(total * r.from / 100.0);
+        at.push_back(std::max(0.0, total * r.to / 100.0 - 1e-6 * total));
+      } else {
+        at.push_back(total * 0.005 * (r.from + r.to));
+      }
+    }
+    std::sort(at.begin(), at.end());
+    const double minGap = 1e-4 * step;
+    at.erase(std::unique(at.begin(), at.end(), [&](double a, double b) { return b - a < minGap; }), at.end());
+    at.back() = total;
+  } else {
+    at.push_back(0.0);
+  }
+  const int n = int(at.size());
+  std::vector<Ellipse> es;
+  es.reserve(std::size_t(n));
+  for (double s : at) es.emplace_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
+
+  const auto emit = [&](Polyline poly) {
+    if (poly.size() >= 3) pieces.push_back(toOutput.apply(poly));
+  };
+  if (n == 1) {
+    emit(ellipsePolygon(es[0], flat));
+    return pieces;
+  }
+
+  // Per interval: the two common tangents (side -1 and +1). An interval
+  // without both ("bad": one footprint nests in the next, or the chord
+  // vanished) is drawn as the convex hull of its two footprints, which is
+  // always correct; runs of good intervals become one envelope polygon.
+  const int m = n - 1;
+  std::vector<double> tMinus(static_cast<std::size_t>(m)), tPlus(static_cast<std::size_t>(m));
+  std::vector<char> good(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    double a = 0, b = 0;
+    bool ok = commonTangent(es[i], es[i + 1], -1, a) && commonTangent(es[i], es[i + 1], +1, b);
+    if (ok) {
+      // The tangent segments must run forward along the chord on both sides.
+      const Point dc = es[i + 1].c - es[i].c;
+      ok = glm::dot(es[i + 1].support(a) - es[i].support(a), dc) > 0.0 &&
+           glm::dot(es[i + 1].support(b) - es[i].support(b), dc) > 0.0;
+    }
+    good[std::size_t(i)] = ok;
+    tMinus[std::size_t(i)] = a;
+    tPlus[std::size_t(i)] = b;
+    if (!ok) {
+      Polyline pts = ellipsePolygon(es[i], flat);
+      const Polyline q = ellipsePolygon(es[i + 1], flat);
+      pts.insert(pts.end(), q.begin(), q.end());
+      emit(convexHull(std::move(pts)));
+    }
+  }
+
+  for (int i0 = 0; i0 < m;) {
+    if (!good[std::size_t(i0)]) { ++i0; continue; }
+    int i1 = i0;
+    while (i1 + 1 < m && good[std::size_t(i1 + 1)]) ++i1;
+    // Chain over intervals i0..i1, footprints i0..i1+1. Outline orientation:
+    // forward along side -1, around the end, back along side +1, around the
+    // start; every arc turns with increasing angle (positive orientation), so
+    // with non-zero filling the overlapping loops at inner turns count twice
+    // rather than cancel (the pivot join, as Skia's stroker does).
+    Polyline poly;
+    poly.reserve(std::size_t(6 * (i1 - i0 + 2)));
+    const auto join = [&](int k, double from, double to) {
+      const double turn = wrapAngle(to - from);
+      if (turn > 0.0) {
+        appendArc(poly, es[k], from, turn, flat);  // outer side: round join
+      } else {
+        poly.push_back(es[k].c);  // inner side: pivot through the centre
+        if (-turn > params.innerJoinTurn) emit(ellipsePolygon(es[k], flat));
+      }
+    };
+    // Start cap: from the +1 normal around the back to the -1 normal.
+    {
+      const double from = tPlus[std::size_t(i0)];
+      double sweep = std::fmod(tMinus[std::size_t(i0)] - from, kTwoPi);
+      if (sweep < 0) sweep += kTwoPi;
+      poly.push_back(es[i0].support(from));
+      appendArc(poly, es[i0], from, sweep, flat);
+    }
+    for (int i = i0; i <= i1; ++i) {
+      const double t = tMinus[std::size_t(i)];
+      if (i > i0) join(i, tMinus[std::size_t(i - 1)], t);
+      poly.push_back(es[i].support(t));
+      poly.push_back(es[i + 1].support(t));
+    }
+    {
+      const double from = tMinus[std::size_t(i1)];
+      double sweep = std::fmod(tPlus[std::size_t(i1)] - from, kTwoPi);
+      if (sweep < 0) sweep += kTwoPi;
+      appendArc(poly, es[i1 + 1], from, sweep, flat);
+    }
+    for (int i = i1; i >= i0; --i) {
+      const double t = tPlus[std::size_t(i)];
+      poly.push_back(es[i + 1].support(t));
+      poly.push_back(es[i].support(t));
+      if (i > i0) join(i, t, tPlus[std::size_t(i - 1)]);
+    }
+    emit(std::move(poly));
+    i0 = i1 + 1;
+  }
+  return pieces;
+}
+
+void stampReference(geometry::GreyImage& image, const Polyline& trajectory, const StrokeProfile& profile,
+                    const BrushParams& brush, const geometry::Affine& toOutput, const SweepParams& params,
+                    Diagnostics& diagnostics, std::uint8_t ink) {
+  if (image.width <= 0 || image.height <= 0) return;
+  if (!checkTrajectory(trajectory, diagnostics) || !checkProfile(profile, diagnostics)) return;
+  const ArcWalker walk(trajectory);
+  const double scale = uniformScale(toOutput);
+  const double total = walk.length();
+  const int ss = std::max(1, params.stampSamples);
+  const int mw = image.width * ss, mh = image.height * ss;
+  std::vector<std::uint8_t> mask(std::size_t(mw) * std::size_t(mh), 0);
+
+  // Inverse of toOutput: sample points go back to the frame, where the
+  // ellipse test is the plain quadratic form (no polygons involved).
+  const geometry::Affine& m = toOutput;
+  const double det = m.a * m.d - m.b * m.c;
+  if (std::fabs(det) < 1e-15) return;
+  const double ia = m.d / det, ib = -m.b / det, ic = -m.c / det, id = m.a / det;
+
+  const double step = std::max(1e-3, params.stampStep) / scale;
+  // At least 201 stamps (every 0.5% of the stroke), so that short strokes
+  // are as densely stamped in profile terms as long ones.
+  const int n = total <= 1e-9 ? 1 : std::max(201, int(std::ceil(total / step)) + 1);
+  for (int i = 0; i < n; ++i) {
+    // Seed 000 §4.1 / §3.1: the seed drew every footprint with glDrawPixels;
+    // this is that stamping, done on a super-sampled mask.
+    const Footprint f = footprintFromWalker(walk, profile, brush, n == 1 ? 0.0 : total * i / (n - 1),
+                                            params.directionWindow);
+    const Point u = dirOf(f.angle), v{-u.y, u.x};
+    // Axis-aligned half extents of the ellipse, then of its affine image.
+    const double ex = std::hypot(f.major * u.x, f.minor * v.x), ey = std::hypot(f.major * u.y, f.minor * v.y);
+    const double hx = std::fabs(m.a) * ex + std::fabs(m.b) * ey + 1.0, hy = std::fabs(m.c) * ex + std::fabs(m.d) * ey + 1.0;
+    const Point c = toOutput.apply(f.centre);
+    const int x0 = std::max(0, int(std::floor((c.x - hx) * ss))), x1 = std::min(mw - 1, int(std::ceil((c.x + hx) * ss)));
+    const int y0 = std::max(0, int(std::floor((c.y - hy) * ss))), y1 = std::min(mh - 1, int(std::ceil((c.y + hy) * ss)));
+    const double ia2 = 1.0 / (f.major * f.major), ib2 = 1.0 / (f.minor * f.minor);
+    for (int y = y0; y <= y1; ++y) {
+      const double py = (y + 0.5) / ss - m.ty;
+      for (int x = x0; x <= x1; ++x) {
+        const double px = (x + 0.5) / ss - m.tx;
+        const Point q = Point{ia * px + ib * py, ic * px + id * py} - f.centre;
+        const double du = glm::dot(q, u), dv = glm::dot(q, v);
+        if (du * du * ia2 + dv * dv * ib2 <= 1.0) mask[std::size_t(y) * mw + x] = 1;
+      }
+    }
+  }
+  const int full = ss * ss;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      int count = 0;
+      for (int j = 0; j < ss; ++j)
+        for (int i = 0; i < ss; ++i) count += mask[std::size_t(y * ss + j) * mw + x * ss + i];
+      if (!count) continue;
+      const auto value = std::uint8_t((count * int(ink) + full / 2) / full);
+      image.at(x, y) = std::max(image.at(x, y), value);
+    }
+}
+
+}  // namespace bifa::brush
