@@ -209,14 +209,16 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
       continue;
     }
     const StrokeGeometry& g = geometries[std::size_t(i)];
-    r.ruleName = nameByRules(g);
-    r.name = r.ruleName;
-    r.confidence = 1.0;
-    if (m_model && m_options.namer == AnalyzerOptions::Namer::Learned) {
+    const bool learned = m_model && m_options.namer == AnalyzerOptions::Namer::Learned;
+    if (learned) {
       context.index = i;
       float confidence = 0;
-      r.name = m_model->classify(strokeFeatures(cleaned[std::size_t(i)], context), &confidence);
+      r.name = m_model->classify(strokeFeatures(cleaned[i], context), &confidence);
       r.confidence = confidence;
+      r.ruleName = m_options.ruleNames ? nameByRules(g) : r.name;
+    } else {
+      r.name = r.ruleName = nameByRules(g);
+      r.confidence = 1.0;
     }
     const SegmentRange range = segmentRange(r.name);
     std::vector<Polyline> parts = splitAt(g.points, chooseCorners(g, range.min, range.max));

@@ -42,7 +42,7 @@ struct Segment {
 
 struct StrokeResult {
   StrokeClass name = StrokeClass::Heng;
-  StrokeClass ruleName = StrokeClass::Heng;  // the hand rules' answer (explainable baseline)
+  StrokeClass ruleName = StrokeClass::Heng;  // the hand rules' answer, when AnalyzerOptions::ruleNames
   double confidence = 0;   // classifier's probability for `name`, 0..1
   int firstSegment = 0;    // index into CharacterAnalysis::segments
   int segmentCount = 0;
@@ -59,6 +59,9 @@ struct CharacterAnalysis {
 struct AnalyzerOptions {
   // Which namer gives StrokeResult::name.
   enum class Namer { Learned, HandRules } namer = Namer::Learned;
+  // Also run the hand-rule namer beside the learned one (StrokeResult::ruleName),
+  // as the explainable baseline. Off, ruleName equals name.
+  bool ruleNames = true;
   // HEAD/TAIL touch tolerance: a segment end touches another segment when it
   // lies within this distance of it (px, 400 frame). See docs/phase1.md.
   double touchTolerance = 12.0;

@@ -1,0 +1,22 @@
+// bifa-bench [group] [--benchmark_* flags]
+// Groups map to benchmark name prefixes: phase1, brush, infer, validate.
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+  std::vector<char*> args{argv[0]};
+  std::string filter;
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-' && filter.empty()) filter = "--benchmark_filter=^" + std::string(argv[i]) + "/";
+    else args.push_back(argv[i]);
+  }
+  if (!filter.empty()) args.push_back(filter.data());
+  int n = int(args.size());
+  benchmark::Initialize(&n, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
