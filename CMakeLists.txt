@@ -29,10 +29,11 @@ endif()
 
 # Layers, bottom to top; each links only to the layers below it.
 add_subdirectory(geometry)
-add_subdirectory(corpus)
 add_subdirectory(engine)
-add_subdirectory(brush)
+add_subdirectory(grids)
 add_subdirectory(project)
+add_subdirectory(brush)
+add_subdirectory(corpus)
 add_subdirectory(workbench)
 if(BIFA_BUILD_BENCH)
   add_subdirectory(bench)
