@@ -82,9 +82,14 @@ std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int max
   // own. Hooks at the tail are real and may be short.
   const double headGuard = std::max(12.0, std::min(25.0, 0.3 * g.length)), tailGuard = 5.0;
   std::vector<Corner> byStrength;
+  const double step = g.length / double(std::max<std::size_t>(1, g.points.size() - 1));
   for (const Corner& c : g.corners) {
-    const double s = c.index * (g.length / std::max<std::size_t>(1, g.points.size() - 1));
-    if (s >= headGuard && g.length - s >= tailGuard) byStrength.push_back(c);
+    const double s = c.index * step;
+    // A short flat head is a real 横 (the 横 of 横折钩 in 门), not an entry
+    // spur, which leans down into the stroke.
+    const Point head = g.points[c.index] - g.points.front();
+    const bool flatHead = s >= 10.0 && std::abs(angleOf(head)) < 20.0;
+    if ((s >= headGuard || flatHead) && g.length - s >= tailGuard) byStrength.push_back(c);
   }
   std::stable_sort(byStrength.begin(), byStrength.end(), [](const Corner& a, const Corner& b) { return a.turn > b.turn; });
   int take = 0;
@@ -147,16 +152,16 @@ SegmentCode classifySegment(const SegmentShape& sh) {
   if (len < 120) {
     if (inRange(a, 20.0, 70.0)) return SegmentCode::F1;      // rise 挑
     if (inRange(a, -165.0, -116.6)) return SegmentCode::F2;  // short left-falling
-    if (inRange(a, -71.6, -45.0)) return SegmentCode::F4;    // medium right-falling
-    if (inRange(a, -116.6, -71.6)) return SegmentCode::F5;   // medium vertical
+    if (inRange(a, -62.0, -45.0)) return SegmentCode::F4;    // medium right-falling
+    if (inRange(a, -116.6, -62.0)) return SegmentCode::F5;   // medium vertical (Kai verticals lean)
   }
   // Long ring: the sectors overlap, deviation decides.
   // B2 is a vertical that bends into a horizontal: starts down, ends right.
   if (sh.deviation > 0.2 && inRange(sh.startAngle, -120.0, -60.0) && inRange(sh.endAngle, -30.0, 30.0))
     return SegmentCode::B2;
   if (inRange(a, -25.0, 20.0)) return SegmentCode::A1;
-  if (inRange(a, -70.0, -25.0)) return sh.deviation < 0.12 ? SegmentCode::D1 : SegmentCode::H1;
-  if (inRange(a, -110.0, -70.0)) return sh.deviation < 0.08 ? SegmentCode::B1 : SegmentCode::G1;
+  if (inRange(a, -62.0, -25.0)) return sh.deviation < 0.12 ? SegmentCode::D1 : SegmentCode::H1;
+  if (inRange(a, -110.0, -62.0)) return sh.deviation < 0.08 ? SegmentCode::B1 : SegmentCode::G1;
   if (sh.deviation < 0.06) return SegmentCode::C1;
   return sh.deviation < 0.15 ? SegmentCode::C2 : SegmentCode::C3;
 }
@@ -305,8 +310,10 @@ StrokeClass nameByRules(const StrokeGeometry& g) {
   const std::vector<Polyline> parts = splitAt(g.points, corners);
   std::vector<SegmentCode> codes;
   std::vector<Group> gs;
+  std::vector<SegmentShape> shapes;
   for (const Polyline& p : parts) {
-    codes.push_back(classifySegment(p));
+    shapes.push_back(segmentShape(p));
+    codes.push_back(classifySegment(shapes.back()));
     gs.push_back(groupOf(codes.back()));
   }
   using G = Group;
@@ -314,23 +321,38 @@ StrokeClass nameByRules(const StrokeGeometry& g) {
   const auto is = [&](std::initializer_list<G> pattern) {
     return gs.size() == pattern.size() && std::equal(pattern.begin(), pattern.end(), gs.begin());
   };
+  // Travel directions at the ends tell a rounded compound stroke (no sharp
+  // corner in the trace) from a simple one, and a curving 撇 from a 竖.
+  const auto downwards = [](double a) { return inRange(a, -115.0, -65.0); };
+  const auto leftDown = [](double a) { return a <= -115.0 || a > 160.0; };
+  const auto flat = [](double a) { return inRange(a, -25.0, 25.0); };
   if (gs.size() == 1) {
     const SegmentCode c = codes[0];
+    const SegmentShape& sh = shapes[0];
+    if (g.length > 60 && flat(sh.startAngle) && sh.deviation > 0.15) {
+      if (downwards(sh.endAngle)) return S::HengZhe;
+      if (leftDown(sh.endAngle)) return S::HengPieHengGou;
+    }
     switch (gs[0]) {
       case G::H: return S::Heng;
-      case G::V: return S::Shu;
+      case G::V:
+      case G::G: return leftDown(sh.endAngle) && sh.angle < -95.0 ? S::Pie : S::Shu;
       case G::L: return S::Pie;
       case G::R: return g.length > 90 ? S::Na : S::Dian;
       case G::U: return S::Ti;
       case G::K: return S::Dian;
-      case G::G: return S::Shu;
       case G::W: return S::Na;
       case G::Q: return S::ShuWan;
       case G::Dot:
         if (c == SegmentCode::E3 && g.length > 45) return S::Pie;
-        if (c == SegmentCode::E2 && g.length > 45) return S::Shu;
+        if (c == SegmentCode::E2 && g.length > 25) return S::Shu;
         return S::Dian;
     }
+  }
+  if (gs.size() == 2 && gs[0] == G::H && (gs[1] == G::L || gs[1] == G::R || gs[1] == G::Dot)) {
+    // The down stroke of 横折 may lean; what separates it from 横撇 is
+    // whether it ends going straight down or sweeping left.
+    if (downwards(shapes[1].endAngle) || inRange(shapes[1].angle, -118.0, -62.0)) return S::HengZhe;
   }
   if (gs.size() == 2) {
     if (is({G::H, G::V}) || is({G::H, G::G})) return S::HengZhe;
