@@ -1,5 +1,6 @@
 add_subdirectory(geometry)
 add_subdirectory(corpus)
 add_subdirectory(engine)
+add_subdirectory(grids)
 add_subdirectory(project)
 add_subdirectory(brush)

@@ -236,7 +236,7 @@ CompileResult compileToClips(const Grid& grid, const CompileOptions& options) {
     s += "\n; " + oneLine(row.id) + ": grid " + oneLine(grid.name) + ", row " + std::to_string(r + 1) + " -> " +
          row.style + "\n";
     s += "(defrule " + clipsRuleName(grid, row) + "\n  " + pattern + "\n";
-    for (const std::string& t : tests) s += "  (test " + t + ")\n";
+    if (!tests.empty()) s += "  (test " + andOf(tests) + ")\n";
     s += "  =>\n  (assert (conclusion (segment ?id) (style " + row.style + ") (rule " + clipsString(row.id) +
          "))))\n";
   }

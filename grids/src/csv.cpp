@@ -202,37 +202,40 @@ CsvImport importCsv(std::string_view text, std::string_view fileName, std::strin
   if (table.records.empty()) return out;
   const LineIndex lines(text);
 
-  // Header: exactly the schema's column names, in order.
+  // Header: exactly the schema's column names, in order. Order is checked
+  // only when every name is known and present, so one missing or misspelt
+  // column does not also report every column after it as misplaced.
   const CsvRecord& header = table.records.front();
   bool headerOk = true;
+  std::vector<int> found(header.fields.size(), -1);
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
     const CsvField& f = header.fields[i];
-    int found = -1;
     for (int c = 0; c < kColumnCount; ++c)
-      if (columnName(c) == f.text) found = c;
-    Location where = lines.locate(f.offset, fileName);
-    if (found < 0) {
+      if (columnName(c) == f.text) found[i] = c;
+    if (found[i] < 0) {
       out.diagnostics.push_back(make(Severity::Error, "csv.unknown-column",
-                                     "unknown column '" + f.text + "' in the header", where));
-      headerOk = false;
-    } else if (found != int(i)) {
-      out.diagnostics.push_back(make(Severity::Error, "csv.column-order",
-                                     "column '" + f.text + "' must be column " + std::to_string(found + 1) +
-                                         ", not " + std::to_string(i + 1),
-                                     where));
+                                     "unknown column '" + f.text + "' in the header",
+                                     lines.locate(f.offset, fileName)));
       headerOk = false;
     }
   }
   for (int c = 0; c < kColumnCount; ++c) {
-    bool present = false;
-    for (const CsvField& f : header.fields) present = present || f.text == columnName(c);
-    if (!present) {
+    if (std::find(found.begin(), found.end(), c) == found.end()) {
       out.diagnostics.push_back(make(Severity::Error, "csv.missing-column",
                                      "the header lacks column '" + std::string(columnName(c)) + "'",
                                      lines.locate(header.fields.front().offset, fileName)));
       headerOk = false;
     }
   }
+  if (headerOk)
+    for (std::size_t i = 0; i < header.fields.size(); ++i)
+      if (found[i] != int(i)) {
+        out.diagnostics.push_back(make(Severity::Error, "csv.column-order",
+                                       "column '" + header.fields[i].text + "' must be column " +
+                                           std::to_string(found[i] + 1) + ", not " + std::to_string(i + 1),
+                                       lines.locate(header.fields[i].offset, fileName)));
+        headerOk = false;
+      }
   if (!headerOk) return out;
 
   for (std::size_t r = 1; r < table.records.size(); ++r) {
