@@ -86,7 +86,8 @@ namespace {
 // build chosen at run time (no FMA contraction in ISO C++ mode, so both
 // builds round identically). Measured: 5x the plain row-major loop.
 __attribute__((target_clones("avx2", "default")))
-void affine(const float* w, const float* b, const float* x, int inputs, int outputs, float* out) {
+void affine(const float* __restrict w, const float* __restrict b, const float* __restrict x, int inputs, int outputs,
+            float* __restrict out) {
   for (int j = 0; j < outputs; ++j) out[j] = b[j];
   for (int i = 0; i < inputs; ++i) {
     const float xi = x[i];
