@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "bifa 0.1.0");
   bifa::cli::addPhase1Commands(app, ctx);
+  bifa::cli::addGridCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
