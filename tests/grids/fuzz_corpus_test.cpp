@@ -15,7 +15,7 @@ TEST(FuzzCorpus, ReplaysWithoutCrashing) {
   ASSERT_TRUE(fs::is_directory(dir)) << dir;
   std::size_t files = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
+    if (!e.is_regular_file() || e.path().extension() == ".md") continue;
     std::ifstream in(e.path(), std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
