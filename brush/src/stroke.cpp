@@ -36,19 +36,24 @@ struct Ellipse {
   explicit Ellipse(const Footprint& f)
       : c(f.centre), a2(f.major * f.major), b2(f.minor * f.minor), phi(f.angle), u(dirOf(f.angle)),
         v(-u.y, u.x) {}
-  double width(double theta) const {
-    const double cs = std::cos(theta - phi), sn = std::sin(theta - phi);
-    return std::sqrt(a2 * cs * cs + b2 * sn * sn);
+  // The same three functions for a unit normal n given directly: one sincos
+  // per Newton step instead of six (measured: outline time 1.46 -> see
+  // bench/brush_bench.cpp).
+  double width(Point n) const {
+    const double cu = glm::dot(n, u), cv = glm::dot(n, v);
+    return std::sqrt(a2 * cu * cu + b2 * cv * cv);
   }
-  double widthDerivative(double theta) const {
-    const double cs = std::cos(theta - phi), sn = std::sin(theta - phi);
-    return (b2 - a2) * sn * cs / std::sqrt(a2 * cs * cs + b2 * sn * sn);
+  double widthDerivative(Point n) const {  // d w / d theta, n = (cos theta, sin theta)
+    const Point np{-n.y, n.x};
+    const double cu = glm::dot(n, u), cv = glm::dot(n, v);
+    return (a2 * cu * glm::dot(np, u) + b2 * cv * glm::dot(np, v)) / std::sqrt(a2 * cu * cu + b2 * cv * cv);
   }
-  Point support(double theta) const {
-    const double cs = std::cos(theta - phi), sn = std::sin(theta - phi);
-    const double w = std::sqrt(a2 * cs * cs + b2 * sn * sn);
-    return c + (a2 * cs * u + b2 * sn * v) / w;
+  Point support(Point n) const {
+    const double cu = glm::dot(n, u), cv = glm::dot(n, v);
+    const double w = std::sqrt(a2 * cu * cu + b2 * cv * cv);
+    return c + (a2 * cu * u + b2 * cv * v) / w;
   }
+  Point support(double theta) const { return support(dirOf(theta)); }
   // Largest radius of curvature (A^2/B): sets the angular step for arcs.
   double maxCurvatureRadius() const { return std::max(a2 / std::sqrt(b2), b2 / std::sqrt(a2)); }
 };
@@ -77,21 +82,42 @@ bool commonTangent(const Ellipse& e0, const Ellipse& e1, int side, double& theta
   const Point dc = e1.c - e0.c;
   const double len = glm::length(dc);
   if (!(len > 1e-9)) return false;
-  const double theta0 = std::atan2(dc.y, dc.x) + side * 0.5 * kPi;
-  theta = theta0;
-  for (int it = 0; it < 12; ++it) {
-    const Point n = dirOf(theta), nPerp{-n.y, n.x};
-    const double g = glm::dot(n, dc) + e1.width(theta) - e0.width(theta);
-    const double dg = glm::dot(nPerp, dc) + e1.widthDerivative(theta) - e0.widthDerivative(theta);
+  // Start at the chord normal; keep the normal as a unit vector and rotate it
+  // by each Newton step (a polynomial sincos for the small steps), so that a
+  // solve costs a few dot products instead of a few libm sincos calls.
+  const Point d = dc / len;
+  const Point n0 = side > 0 ? Point{-d.y, d.x} : Point{d.y, -d.x};
+  // First-order guess: rotate by the width difference over the chord.
+  const double w0 = (e1.width(n0) - e0.width(n0)) / len;
+  const double guess = std::clamp(side * w0, -0.5, 0.5);
+  Point n = Point{std::cos(guess) * n0.x - std::sin(guess) * n0.y, std::sin(guess) * n0.x + std::cos(guess) * n0.y};
+  const double tol = 1e-7 * (1.0 + len);  // px; far below the fill's resolution
+  for (int it = 0; it < 16; ++it) {
+    const Point nPerp{-n.y, n.x};
+    const double g = glm::dot(n, dc) + e1.width(n) - e0.width(n);
+    if (std::fabs(g) < tol) {
+      theta = std::atan2(n.y, n.x);
+      return true;
+    }
+    const double dg = glm::dot(nPerp, dc) + e1.widthDerivative(n) - e0.widthDerivative(n);
     // A proper tangent has dg of sign -side (|dc| dominates); else the pair nests.
     if (!(dg * -side > 1e-12)) return false;
-    const double step = g / dg;
-    theta -= std::clamp(step, -0.5, 0.5);
-    if (std::fabs(wrapAngle(theta - theta0)) > 0.5 * kPi - 1e-3) return false;
-    if (std::fabs(step) < 1e-10) break;
+    const double step = -std::clamp(g / dg, -0.5, 0.5);
+    double cs, sn;
+    if (std::fabs(step) < 0.05) {
+      const double s2 = step * step;
+      cs = 1.0 - s2 * (0.5 - s2 / 24.0);
+      sn = step * (1.0 - s2 * (1.0 / 6.0 - s2 / 120.0));
+    } else {
+      cs = std::cos(step);
+      sn = std::sin(step);
+    }
+    n = Point{cs * n.x - sn * n.y, sn * n.x + cs * n.y};
+    n /= glm::length(n);
+    // More than 90 degrees from the chord normal: not the tangent we want.
+    if (glm::dot(n, n0) < 1e-3) return false;
   }
-  const Point n = dirOf(theta);
-  return std::fabs(glm::dot(n, dc) + e1.width(theta) - e0.width(theta)) < 1e-6 * (1.0 + len);
+  return false;
 }
 
 // Convex hull (Andrew's monotone chain), positive orientation.
@@ -226,10 +252,43 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   } else {
     at.push_back(0.0);
   }
+  // Refine where the footprint changes fast between neighbours (rotation
+  // or radius change of more than ~flatness x 4): the hull of two footprints
+  // misses the tips of the rotated ones in between, so split the interval
+  // (up to 4 times) until consecutive footprints are close.
+  std::vector<Footprint> fs;
+  fs.reserve(at.size());
+  for (double s : at) fs.push_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
+  const auto far = [&](const Footprint& a, const Footprint& b) {
+    const double rot = std::fabs(wrapAngle(b.angle - a.angle)) * std::fabs(std::max(a.major, b.major) - std::min(a.minor, b.minor));
+    return std::max({rot, std::fabs(b.major - a.major), std::fabs(b.minor - a.minor)}) > 4.0 * flat;
+  };
+  for (int pass = 0; pass < 4 && at.size() > 1; ++pass) {
+    std::vector<double> at2;
+    std::vector<Footprint> fs2;
+    at2.reserve(at.size() * 2);
+    fs2.reserve(at.size() * 2);
+    bool split = false;
+    for (std::size_t i = 0; i + 1 < at.size(); ++i) {
+      at2.push_back(at[i]);
+      fs2.push_back(fs[i]);
+      if (at[i + 1] - at[i] > 1e-3 * step && far(fs[i], fs[i + 1])) {
+        const double mid = 0.5 * (at[i] + at[i + 1]);
+        at2.push_back(mid);
+        fs2.push_back(footprintFromWalker(walk, profile, brush, mid, params.directionWindow));
+        split = true;
+      }
+    }
+    at2.push_back(at.back());
+    fs2.push_back(fs.back());
+    at.swap(at2);
+    fs.swap(fs2);
+    if (!split) break;
+  }
   const int n = int(at.size());
   std::vector<Ellipse> es;
   es.reserve(std::size_t(n));
-  for (double s : at) es.emplace_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
+  for (const Footprint& f : fs) es.emplace_back(f);
 
   const auto emit = [&](Polyline poly) {
     if (poly.size() >= 3) pieces.push_back(toOutput.apply(poly));
@@ -282,7 +341,18 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
       if (turn > 0.0) {
         appendArc(poly, es[k], from, turn, flat);  // outer side: round join
       } else {
-        poly.push_back(es[k].c);  // inner side: pivot through the centre
+        // Inner side. When both neighbouring quads reach past the wedge
+        // between the two support radii (r sin|turn| below half of both
+        // chords and below the flatness, so any error is sub-flatness), the
+        // direct edge's small reversed loop lies where the quads overlap
+        // (winding 2 - 1 = 1), so it is exact and adds no edge. Otherwise
+        // pivot through the centre, so the loop counts twice instead.
+        // (Pivoting always is also correct, but on a straight stroke the
+        // noise-level turns put a pivot at every sample: ~400 long edges
+        // per stroke, and the fill was 4x slower.)
+        const double r = std::sqrt(std::max(es[k].a2, es[k].b2));
+        const double chord = std::min(glm::length(es[k].c - es[k - 1].c), glm::length(es[k + 1].c - es[k].c));
+        if (r * std::sin(std::min(-turn, 0.5 * kPi)) > std::min(0.5 * chord, flat)) poly.push_back(es[k].c);
         if (-turn > params.innerJoinTurn) emit(ellipsePolygon(es[k], flat));
       }
     };
@@ -294,11 +364,17 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
       poly.push_back(es[i0].support(from));
       appendArc(poly, es[i0], from, sweep, flat);
     }
+    // Consecutive tangent points on one footprint nearly coincide on smooth
+    // stretches; dropping those closer than the flatness halves the edges.
+    const double dupe2 = 0.25 * flat * flat;
+    const auto push = [&](Point p) {
+      if (poly.empty() || glm::dot(p - poly.back(), p - poly.back()) > dupe2) poly.push_back(p);
+    };
     for (int i = i0; i <= i1; ++i) {
       const double t = tMinus[std::size_t(i)];
       if (i > i0) join(i, tMinus[std::size_t(i - 1)], t);
-      poly.push_back(es[i].support(t));
-      poly.push_back(es[i + 1].support(t));
+      push(es[i].support(t));
+      push(es[i + 1].support(t));
     }
     {
       const double from = tMinus[std::size_t(i1)];
@@ -308,8 +384,8 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     }
     for (int i = i1; i >= i0; --i) {
       const double t = tPlus[std::size_t(i)];
-      poly.push_back(es[i + 1].support(t));
-      poly.push_back(es[i].support(t));
+      push(es[i + 1].support(t));
+      push(es[i].support(t));
       if (i > i0) join(i, t, tPlus[std::size_t(i - 1)]);
     }
     emit(std::move(poly));

@@ -1,1 +1,175 @@
+#include "bifa/brush/profile.h"
+#include "bifa/brush/style_codes.h"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bifa::brush {
+namespace {
+
+const std::string kData = std::string(BIFA_TEST_DATA) + "/brush";
+const std::string kStyles = std::string(BIFA_SOURCE_DIR) + "/styles";
+
+const Diagnostic* findCode(const Diagnostics& ds, std::string_view code) {
+  const auto it = std::find_if(ds.begin(), ds.end(), [&](const Diagnostic& d) { return d.code == code; });
+  return it == ds.end() ? nullptr : &*it;
+}
+
+// Bad-input folder (libmypaint's tests/brushes/bad/): each file is marked
+// "load" (tolerated, warning) or "fail" with its expected diagnostic.
+TEST(ProfileBadInput, EveryFileGivesItsExpectedDiagnostic) {
+  std::ifstream list(kData + "/bad/expected.txt");
+  ASSERT_TRUE(list) << "missing expected.txt";
+  std::string line;
+  int n = 0;
+  while (std::getline(list, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::string file, should, code, path;
+    row >> file >> should >> code >> path;
+    const StylePackParseResult r = loadStylePack(kData + "/bad/" + file);
+    const Diagnostic* d = findCode(r.diagnostics, code);
+    ASSERT_NE(d, nullptr) << file << ": expected " << code;
+    EXPECT_EQ(should == "fail", !r.ok()) << file;
+    if (should == "load") EXPECT_EQ(d->severity, Severity::Warning) << file;
+    if (path != "-") EXPECT_EQ(d->where.path, path) << file;
+    EXPECT_NE(d->where.file.find(file), std::string::npos) << file;
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+}
+
+struct ParseCase {
+  const char* name;
+  const char* json;
+  bool ok;
+  const char* code;  // a diagnostic that must be present, or ""
+};
+
+TEST(ProfileParse, TableDriven) {
+  const ParseCase cases[] = {
+      {"minimal", R"({"version":1,"profiles":{"A1":{"ranges":[{"from":0,"to":100,"major":5}]}}})", true, ""},
+      {"press", R"({"version":1,"brush":{"stemRadius":20},"profiles":{"A1":{"ranges":[{"from":0,"to":100,"press":0.5,"aspect":0.5}]}}})", true, ""},
+      {"not-object", R"([1,2])", false, "profile.bad-type"},
+      {"bad-brush", R"({"version":1,"brush":{"stemRadius":-1},"profiles":{}})", false, "profile.bad-radius"},
+      {"no-profiles", R"({"version":1})", false, "profile.no-profiles"},
+      {"string-version", R"({"version":"1","profiles":{}})", false, "profile.unsupported-version"},
+      {"empty-range", R"({"version":1,"profiles":{"A1":{"ranges":[{"from":0,"to":0,"major":5},{"from":0,"to":100,"major":5}]}}})", false, "profile.empty-range"},
+      {"out-of-bounds", R"({"version":1,"profiles":{"A1":{"ranges":[{"from":0,"to":120,"major":5}]}}})", false, "profile.range-out-of-bounds"},
+      {"missing-from", R"({"version":1,"profiles":{"A1":{"ranges":[{"to":100,"major":5}]}}})", false, "profile.missing-key"},
+      {"bad-interp", R"({"version":1,"profiles":{"A1":{"interpolation":"cubic","ranges":[{"from":0,"to":100,"major":5}]}}})", false, "profile.bad-enum"},
+  };
+  for (const ParseCase& c : cases) {
+    const StylePackParseResult r = parseStylePack(c.json, c.name);
+    EXPECT_EQ(r.ok(), c.ok) << c.name << (r.diagnostics.empty() ? "" : ": " + format(r.diagnostics[0]));
+    if (*c.code) EXPECT_NE(findCode(r.diagnostics, c.code), nullptr) << c.name;
+  }
+  const StylePackParseResult press = parseStylePack(cases[1].json);
+  ASSERT_NE(press.pack.find("A1"), nullptr);
+  EXPECT_DOUBLE_EQ(press.pack.find("A1")->ranges[0].major, 10.0);  // R * press
+  EXPECT_DOUBLE_EQ(press.pack.find("A1")->ranges[0].minor, 5.0);
+}
+
+TEST(ProfileParse, PartialSuccessKeepsGoodProfiles) {
+  const StylePackParseResult r = parseStylePack(
+      R"({"version":1,"profiles":{"A1a":{"ranges":[{"from":0,"to":100,"major":5}]},
+                                   "A1b":{"ranges":[{"from":0,"to":50,"major":5}]}}})");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.pack.find("A1a"), nullptr);
+  EXPECT_EQ(r.pack.find("A1b"), nullptr);
+}
+
+TEST(ProfileSample, InterpolationModes) {
+  StrokeProfile p;
+  p.ranges = {{0, 20, 0, 2, 2, 0}, {20, 80, 10, 12, 6, 90}, {80, 100, 0, 4, 4, 0}};
+  // Knots at the midpoints 10, 50, 90; held to the ends.
+  EXPECT_DOUBLE_EQ(p.sample(0.0).major, 2.0);
+  EXPECT_DOUBLE_EQ(p.sample(0.1).major, 2.0);
+  EXPECT_DOUBLE_EQ(p.sample(0.3).major, 7.0);  // halfway 10% -> 50%
+  EXPECT_DOUBLE_EQ(p.sample(0.5).deviation, 10.0);
+  EXPECT_DOUBLE_EQ(p.sample(0.7).angle, 45.0);
+  EXPECT_DOUBLE_EQ(p.sample(1.0).major, 4.0);
+  p.interpolation = Interpolation::Smoothstep;
+  EXPECT_DOUBLE_EQ(p.sample(0.3).major, 7.0);  // smoothstep(0.5) = 0.5
+  EXPECT_LT(p.sample(0.2).major, 2.0 + 10.0 * 0.25);
+  p.interpolation = Interpolation::Step;
+  EXPECT_DOUBLE_EQ(p.sample(0.19).major, 2.0);
+  EXPECT_DOUBLE_EQ(p.sample(0.2).major, 12.0);
+  EXPECT_DOUBLE_EQ(p.sample(1.0).major, 4.0);
+}
+
+TEST(ProfileValidate, ProgrammaticNaNAndHoles) {
+  StrokeProfile p;
+  p.ranges = {{0, 50, 0, std::nan(""), 2, 0}, {60, 100, std::nan(""), 3, 3, 0}};
+  const Diagnostics ds = validate(p, "/x");
+  EXPECT_NE(findCode(ds, "profile.bad-radius"), nullptr);
+  EXPECT_NE(findCode(ds, "profile.range-hole"), nullptr);
+  EXPECT_NE(findCode(ds, "profile.not-finite"), nullptr);
+  EXPECT_EQ(findCode(ds, "profile.bad-radius")->where.path, "/x/ranges/0/major");
+}
+
+TEST(StylePacks, YanAndLiuCoverEveryCodeOfFigure45AndEveryBaseCode) {
+  for (const char* name : {"yan", "liu"}) {
+    const StylePackParseResult r = loadStylePack(kStyles + "/" + name + "/profiles.json");
+    EXPECT_TRUE(r.ok()) << name;
+    EXPECT_TRUE(r.diagnostics.empty()) << name << ": " << (r.diagnostics.empty() ? "" : format(r.diagnostics[0]));
+    EXPECT_EQ(r.pack.name, name);
+    for (std::string_view c : kStyleCodes) EXPECT_NE(r.pack.find(c), nullptr) << name << " " << c;
+    for (std::string_view c : kBaseCodes) EXPECT_NE(r.pack.find(c), nullptr) << name << " " << c;
+    EXPECT_EQ(r.pack.profiles.size(), kStyleCodes.size() + kBaseCodes.size());
+  }
+}
+
+double maxWidth(const StrokeProfile& p) {
+  double w = 0;
+  for (const ProfileRange& r : p.ranges) w = std::max(w, std::max(r.major, r.minor));
+  return w;
+}
+
+TEST(StylePacks, SeedContrastsHold) {
+  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  const StylePack liu = loadStylePack(kStyles + "/liu/profiles.json").pack;
+  EXPECT_GT(maxWidth(*yan.find("D1c")), maxWidth(*yan.find("D1d")) * 1.3);  // Figure 4.8: wider vs narrower
+  EXPECT_GT(maxWidth(*yan.find("E1a")), maxWidth(*yan.find("E1b")));        // Figure 4.7b: imposing first dot
+  // Figure 4.7d: A1d has the heavier head, A1e the heavier end.
+  EXPECT_GT(yan.find("A1d")->sample(0.07).minor, yan.find("A1e")->sample(0.07).minor);
+  EXPECT_LT(yan.find("A1d")->sample(0.92).minor, yan.find("A1e")->sample(0.92).minor);
+  // Figure 4.7a: the long A1b has a slimmer body than the short A1g.
+  EXPECT_LT(yan.find("A1b")->sample(0.5).minor, yan.find("A1g")->sample(0.5).minor);
+  // Liu is thinner than Yan everywhere.
+  for (const auto& [code, p] : yan.profiles) EXPECT_LT(maxWidth(*liu.find(code)), maxWidth(p)) << code;
+}
+
+TEST(StylePacks, ResolveFallsBackThenFails) {
+  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  Diagnostics ds;
+  EXPECT_EQ(yan.resolve("A1b", ds), yan.find("A1b"));
+  EXPECT_TRUE(ds.empty());
+  EXPECT_EQ(yan.resolve("A1x", ds), yan.find("A1"));
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].code, "profile.style-fallback");
+  EXPECT_EQ(yan.resolve("Z9q", ds), nullptr);
+  EXPECT_EQ(ds.back().code, "profile.unknown-style");
+  EXPECT_EQ(ds.back().severity, Severity::Error);
+}
+
+TEST(StylePacks, JsonRoundTrip) {
+  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  const StylePackParseResult again = parseStylePack(toJson(yan));
+  ASSERT_TRUE(again.ok());
+  ASSERT_EQ(again.pack.profiles.size(), yan.profiles.size());
+  for (const auto& [code, p] : yan.profiles) {
+    const StrokeProfile* q = again.pack.find(code);
+    ASSERT_NE(q, nullptr);
+    ASSERT_EQ(q->ranges.size(), p.ranges.size());
+    for (std::size_t i = 0; i < p.ranges.size(); ++i) EXPECT_DOUBLE_EQ(q->ranges[i].major, p.ranges[i].major);
+  }
+  EXPECT_EQ(toJson(again.pack), toJson(yan));  // deterministic
+}
+
+}  // namespace
+}  // namespace bifa::brush

@@ -18,5 +18,6 @@ struct Context {
 // Each returns nothing; sub-commands set ctx.exitCode in their callbacks.
 void addPhase1Commands(CLI::App& app, Context& ctx);  // classify, eval phase1, train phase1
 void addGridCommands(CLI::App& app, Context& ctx);    // grid import|export|show, compile
+void addInferCommands(CLI::App& app, Context& ctx);   // infer, pack export
 
 }  // namespace bifa::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "bifa 0.1.0");
   bifa::cli::addPhase1Commands(app, ctx);
   bifa::cli::addGridCommands(app, ctx);
+  bifa::cli::addInferCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -33,6 +33,8 @@ struct Footprint {
 //
 //   field            default  meaning
 //   sampleStep       1.0      output px between footprints of the outline
+//                             (plus the trajectory's vertices and the
+//                             profile's knots)
 //   directionWindow  3.0      frame px; travel direction at s is P(s+h)-P(s-h)
 //   flatness         0.1      output px; max chord error of ellipse arcs
 //   innerJoinTurn    0.5      rad; inner turns above this also get the full

@@ -1,0 +1,99 @@
+// brush group of bifa-bench: 400x400 characters per second (outline plus
+// raster, 12 strokes), the stamping reference in the same run, and the
+// physical floor (filling 160 KB of grey, one 400x400 8-bit image).
+//   bifa-bench brush
+// chars/s = items_per_second; ratio = fast / stamping; floor fraction =
+// (floor time) / (fast time per character).
+#include "bifa/brush/render.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+namespace {
+
+using bifa::brush::CharacterInput;
+using bifa::geometry::Polyline;
+
+// A 12-stroke synthetic character in the 400 frame (the corpus version is
+// added when corpus trajectories are wired into the bench).
+CharacterInput twelveStrokes() {
+  CharacterInput c;
+  c.meta = {"bench", "", 400, 400};
+  const auto add = [&](Polyline t, const char* type, const char* style) {
+    c.strokes.push_back({std::move(t), {0, type, style, ""}});
+  };
+  add({{190, 40}, {212, 72}}, "E1", "E1a");
+  add({{90, 100}, {310, 94}}, "A1", "A1b");
+  add({{120, 150}, {280, 146}}, "A1", "A1g");
+  add({{200, 100}, {202, 360}}, "B1", "B1b");
+  add({{110, 200}, {110, 300}}, "B1", "B1a");
+  add({{110, 200}, {290, 196}, {288, 300}}, "B2", "B2a");
+  add({{130, 250}, {270, 247}}, "A1", "A1d");
+  add({{120, 300}, {280, 298}}, "A1", "A1e");
+  add({{180, 150}, {150, 220}, {70, 330}}, "C1", "C1a");
+  add({{220, 150}, {280, 240}, {350, 330}}, "D1", "D1c");
+  add({{300, 40}, {320, 70}}, "E1", "E1b");
+  add({{60, 360}, {140, 330}}, "F1", "F1a");
+  return c;
+}
+
+const bifa::brush::StylePack& yanPack() {
+  // Loaded once per process for the benchmark harness only (not library
+  // code, so the no-statics rule of the libraries does not apply here).
+  static const bifa::brush::StylePack pack =
+      bifa::brush::loadStylePack(std::string(BIFA_SOURCE_DIR) + "/styles/yan/profiles.json").pack;
+  return pack;
+}
+
+void BM_BrushCharacter(benchmark::State& state) {
+  const CharacterInput c = twelveStrokes();
+  const auto& pack = yanPack();
+  for (auto _ : state) {
+    bifa::brush::RasterResult r = bifa::brush::renderRaster(c, pack);
+    benchmark::DoNotOptimize(r.image.pixels.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("chars (400x400, 12 strokes, outline + raster)");
+}
+BENCHMARK(BM_BrushCharacter)->Name("brush/character_fast")->Unit(benchmark::kMicrosecond);
+
+void BM_BrushOutlineOnly(benchmark::State& state) {
+  const CharacterInput c = twelveStrokes();
+  const auto& pack = yanPack();
+  for (auto _ : state) {
+    bifa::brush::RecordingSink rec;
+    benchmark::DoNotOptimize(bifa::brush::renderCharacter(c, pack, {}, rec));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BrushOutlineOnly)->Name("brush/character_outline_only")->Unit(benchmark::kMicrosecond);
+
+void BM_BrushStamping(benchmark::State& state) {
+  const CharacterInput c = twelveStrokes();
+  const auto& pack = yanPack();
+  for (auto _ : state) {
+    bifa::brush::RasterResult r = bifa::brush::renderRasterReference(c, pack);
+    benchmark::DoNotOptimize(r.image.pixels.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("chars, stamping reference");
+}
+BENCHMARK(BM_BrushStamping)->Name("brush/character_stamping")->Unit(benchmark::kMillisecond);
+
+void BM_BrushFloor(benchmark::State& state) {
+  // The physical floor: allocate and fill one 400x400 grey image (160 KB).
+  for (auto _ : state) {
+    bifa::geometry::GreyImage img(400, 400);
+    std::memset(img.pixels.data(), 0x80, img.pixels.size());
+    benchmark::DoNotOptimize(img.pixels.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetBytesProcessed(state.iterations() * 160000);
+}
+BENCHMARK(BM_BrushFloor)->Name("brush/floor_fill_160k")->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,82 @@
+#pragma once
+// A style pack (issue 3; seed 000 §6 "modifying the stroke profiles and
+// inference rules" gives a new master): a folder styles/<name>/ holding
+//   grid.csv       the repertory grid (required; see grids/csv.h)
+//   profiles.json  the brush profiles (optional here; only its path is kept,
+//                  bifa::brush reads it)
+//   pack.json      optional metadata, schema "bifa-style-pack/1" in
+//                  docs/style-pack.md; it may point the grid elsewhere
+//                  ("grid": "../yan/grid.csv"), relative to the pack folder.
+//
+// Exports: a self-contained "bifa-pack/1" JSON bundle (grid CSV text,
+// compiled CLIPS text, profiles JSON) or a folder, so other programs can run
+// the rules without Bifa's parser.
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/grids/grid.h"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace bifa::inference {
+
+inline constexpr std::string_view kPackFormat = "bifa-style-pack/1";  // pack.json
+inline constexpr std::string_view kBundleFormat = "bifa-pack/1";      // exported bundle
+
+struct StylePack {
+  std::string name;         // pack.json "name", else the folder's name; names the compiled rules
+  std::string description;  // free text, may be empty
+  std::string version;      // free text, e.g. "1.0.0"; may be empty
+  std::string master;       // the calligrapher, e.g. "Yan Zhenqing"; may be empty
+  std::filesystem::path directory;     // the pack folder as given (not canonicalised)
+  std::filesystem::path gridPath;      // the grid file actually read
+  std::filesystem::path profilesPath;  // empty when the pack has no profiles file
+  std::string gridCsv;      // the grid file's bytes, verbatim
+  grids::Grid grid;         // parsed from gridCsv; grid.name == name
+};
+
+struct StylePackLoad {
+  StylePack pack;           // meaningful only when ok()
+  Diagnostics diagnostics;  // see loadStylePack
+  bool ok() const { return !hasErrors(diagnostics); }
+};
+
+// Loads the pack in folder `dir`.
+// Fatal (Error, ok() false):
+//   pack.not-found        `dir` is not a folder
+//   pack.bad-json         pack.json is not JSON (line/column of the parse error)
+//   pack.bad-field        pack.json is not an object, "format" is not
+//                         "bifa-style-pack/1", or a field has the wrong type
+//   pack.missing-grid     the grid file does not exist or cannot be read
+//   csv.* / condition.* / grid.*  errors of grids::importCsv on the grid
+// Tolerable (Warning / Info, ok() true):
+//   pack.unknown-field    a key pack.json does not define (Warning)
+//   pack.no-profiles      no profiles file (Warning)
+//   pack.no-metadata      no pack.json; name = folder name (Info)
+//   and the grid's own warnings / infos.
+StylePackLoad loadStylePack(const std::filesystem::path& dir);
+
+// `nameOrDir` is a pack name looked up as stylesDir/<name>, or, if it contains
+// a '/' or names an existing folder, a folder path.
+StylePackLoad loadStylePack(std::string_view nameOrDir, const std::filesystem::path& stylesDir);
+
+struct PackExport {
+  std::string text;         // the bundle; empty when !ok()
+  Diagnostics diagnostics;  // compile.* from the grid compiler, pack.bad-profiles
+  bool ok() const { return !hasErrors(diagnostics); }
+};
+
+// The "bifa-pack/1" bundle: one JSON object, keys sorted, deterministic:
+//   {"format": "bifa-pack/1", "name", "description", "version", "master",
+//    "grid": {"file": "grid.csv", "csv": "<CSV text>"},
+//    "rules": {"file": "<name>.clp", "clips": "<CLIPS text>"},
+//    "profiles": <profiles.json's object, or null>}
+PackExport exportBundle(const StylePack& pack);
+
+// Writes the pack as a folder: pack.json (grid "grid.csv"), grid.csv,
+// <name>.clp and profiles.json (if the pack has one). Creates `dir` if
+// needed; existing files of those names are replaced. On error some files may
+// already be written (the diagnostics name them).
+Diagnostics exportFolder(const StylePack& pack, const std::filesystem::path& dir);
+
+}  // namespace bifa::inference

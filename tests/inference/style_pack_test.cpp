@@ -1,0 +1,137 @@
+// Style packs: the shipped packs, the bad-input folder, exports.
+#include "test_support.h"
+
+#include "bifa/grids/compiler.h"
+#include "bifa/inference/style_pack.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include <unistd.h>
+
+namespace bifa::inference {
+namespace {
+
+namespace fs = std::filesystem;
+using test::readText;
+
+bool hasCode(const Diagnostics& diags, const std::string& code) {
+  return std::any_of(diags.begin(), diags.end(), [&](const Diagnostic& d) { return d.code == code; });
+}
+
+std::string dump(const Diagnostics& diags) {
+  std::string out;
+  for (const Diagnostic& d : diags) out += format(d) + "\n";
+  return out;
+}
+
+TEST(StylePack, LoadsShippedYan) {
+  const StylePackLoad load = loadStylePack("yan", test::stylesDir());
+  ASSERT_TRUE(load.ok()) << dump(load.diagnostics);
+  EXPECT_EQ(load.pack.name, "yan");
+  EXPECT_FALSE(load.pack.master.empty());
+  EXPECT_FALSE(load.pack.version.empty());
+  EXPECT_EQ(load.pack.grid.name, "yan");
+  EXPECT_EQ(load.pack.grid.rows.size(), 70u);
+  EXPECT_EQ(load.pack.profilesPath, test::stylesDir() / "yan" / "profiles.json");
+  EXPECT_EQ(load.pack.gridCsv, readText(test::stylesDir() / "yan" / "grid.csv"));
+}
+
+TEST(StylePack, LiuReusesYansGridByRelativePath) {
+  const StylePackLoad liu = loadStylePack("liu", test::stylesDir());
+  ASSERT_TRUE(liu.ok()) << dump(liu.diagnostics);
+  const StylePackLoad yan = loadStylePack("yan", test::stylesDir());
+  EXPECT_EQ(liu.pack.name, "liu");
+  EXPECT_EQ(liu.pack.gridPath, test::stylesDir() / "liu" / "../yan/grid.csv");
+  EXPECT_EQ(liu.pack.gridCsv, yan.pack.gridCsv);
+  EXPECT_EQ(liu.pack.grid.rows, yan.pack.grid.rows);
+  EXPECT_EQ(liu.pack.grid.name, "liu");  // rules are named after the pack
+  EXPECT_EQ(liu.pack.profilesPath, test::stylesDir() / "liu" / "profiles.json");
+}
+
+TEST(StylePack, FolderPathOrName) {
+  const StylePackLoad byPath = loadStylePack((test::stylesDir() / "yan").string(), "/nonexistent");
+  ASSERT_TRUE(byPath.ok()) << dump(byPath.diagnostics);
+  EXPECT_EQ(byPath.pack.name, "yan");
+  const StylePackLoad missing = loadStylePack("no-such-style", test::stylesDir());
+  EXPECT_FALSE(missing.ok());
+  EXPECT_TRUE(hasCode(missing.diagnostics, "pack.not-found"));
+}
+
+// Every folder of tests/data/inference/bad/ says whether it should load.
+TEST(StylePack, BadInputFolder) {
+  int cases = 0;
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(test::dataDir() / "bad"))
+    if (e.is_directory()) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  for (const fs::path& dir : dirs) {
+    std::istringstream expect(readText(dir / "EXPECT"));
+    std::string should, verdict, code;
+    expect >> should >> verdict >> code;
+    ASSERT_EQ(should, "should") << dir;
+    const StylePackLoad load = loadStylePack(dir);
+    SCOPED_TRACE(dir.filename().string() + "\n" + dump(load.diagnostics));
+    if (verdict == "load") EXPECT_TRUE(load.ok());
+    else EXPECT_FALSE(load.ok());
+    EXPECT_TRUE(hasCode(load.diagnostics, code)) << "expected " << code;
+    ++cases;
+  }
+  EXPECT_GE(cases, 10);
+}
+
+TEST(StylePack, BadJsonHasLocation) {
+  const StylePackLoad load = loadStylePack(test::dataDir() / "bad" / "bad-json");
+  ASSERT_FALSE(load.diagnostics.empty());
+  const auto it = std::find_if(load.diagnostics.begin(), load.diagnostics.end(),
+                               [](const Diagnostic& d) { return d.code == "pack.bad-json"; });
+  ASSERT_NE(it, load.diagnostics.end());
+  EXPECT_GE(it->where.line, 2);
+  EXPECT_NE(it->where.file.find("pack.json"), std::string::npos);
+}
+
+TEST(StylePack, BundleIsDeterministicAndSelfContained) {
+  const StylePackLoad load = loadStylePack("yan", test::stylesDir());
+  ASSERT_TRUE(load.ok());
+  const PackExport a = exportBundle(load.pack);
+  const PackExport b = exportBundle(load.pack);
+  ASSERT_TRUE(a.ok()) << dump(a.diagnostics);
+  EXPECT_EQ(a.text, b.text);
+  const nlohmann::json j = nlohmann::json::parse(a.text);
+  EXPECT_EQ(j["format"], "bifa-pack/1");
+  EXPECT_EQ(j["name"], "yan");
+  EXPECT_EQ(j["grid"]["csv"].get<std::string>(), load.pack.gridCsv);
+  EXPECT_EQ(j["rules"]["clips"].get<std::string>(), grids::compileToClips(load.pack.grid).clips);
+  EXPECT_EQ(j["rules"]["file"], "yan.clp");
+  EXPECT_TRUE(j["profiles"].is_object());
+  EXPECT_EQ(j["profiles"], nlohmann::json::parse(readText(load.pack.profilesPath)));
+
+  // Another program can run the bundled rules as they are.
+  engine::RuleSession session;
+  const Diagnostics loaded = session.load(j["rules"]["clips"].get<std::string>(), "bundle");
+  EXPECT_FALSE(hasErrors(loaded)) << dump(loaded);
+  EXPECT_EQ(session.ruleCount(), 70);
+}
+
+TEST(StylePack, FolderExportRoundTrips) {
+  const StylePackLoad load = loadStylePack("liu", test::stylesDir());
+  ASSERT_TRUE(load.ok());
+  const fs::path out = fs::temp_directory_path() / ("bifa-pack-export-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const Diagnostics diags = exportFolder(load.pack, out);
+  ASSERT_FALSE(hasErrors(diags)) << dump(diags);
+  EXPECT_TRUE(fs::exists(out / "liu.clp"));
+  const StylePackLoad back = loadStylePack(out);
+  ASSERT_TRUE(back.ok()) << dump(back.diagnostics);
+  EXPECT_EQ(back.pack.name, "liu");
+  EXPECT_EQ(back.pack.master, load.pack.master);
+  EXPECT_EQ(back.pack.gridCsv, load.pack.gridCsv);
+  EXPECT_EQ(back.pack.grid, load.pack.grid);
+  EXPECT_EQ(readText(out / "liu.clp"), grids::compileToClips(load.pack.grid).clips);
+  EXPECT_EQ(readText(out / "profiles.json"), readText(load.pack.profilesPath));
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace bifa::inference

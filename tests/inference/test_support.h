@@ -1,0 +1,49 @@
+#pragma once
+// Shared by the inference tests: the shipped model, packs and corpus traces.
+#include "bifa/corpus/corpus.h"
+#include "bifa/engine/stroke_model.h"
+#include "bifa/inference/inferencer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace bifa::inference::test {
+
+inline std::filesystem::path stylesDir() { return std::filesystem::path(BIFA_SOURCE_DIR) / "styles"; }
+inline std::filesystem::path dataDir() { return std::filesystem::path(BIFA_TEST_DATA) / "inference"; }
+
+inline std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The shipped phase-1 model, names only (as inference uses it).
+inline engine::Analyzer shippedAnalyzer() {
+  Diagnostics diags;
+  auto model = engine::StrokeModel::load(std::filesystem::path(BIFA_SOURCE_DIR) / "engine/models/phase1_mlp.txt", diags);
+  EXPECT_TRUE(model.has_value()) << (diags.empty() ? "" : format(diags[0]));
+  engine::AnalyzerOptions o;
+  o.ruleNames = false;
+  return model ? engine::Analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)), o) : engine::Analyzer();
+}
+
+inline engine::CharacterTraces tracesOf(const corpus::CorpusCharacter& ch) {
+  engine::CharacterTraces t;
+  t.id = ch.text;  // an opaque label; inference never reads it
+  for (const corpus::CorpusStroke& s : ch.strokes) t.strokes.push_back({s.median, {}});
+  return t;
+}
+
+inline std::optional<Inferencer> makeInferencer(const StylePack& pack, engine::Analyzer analyzer) {
+  InferencerBuild build = Inferencer::create(pack, std::move(analyzer));
+  EXPECT_TRUE(build.inferencer.has_value()) << (build.diagnostics.empty() ? "" : format(build.diagnostics[0]));
+  return std::move(build.inferencer);
+}
+
+}  // namespace bifa::inference::test
