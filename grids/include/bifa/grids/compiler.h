@@ -3,14 +3,14 @@
 //   a header comment, engine::clipsTemplates() (the contract of
 //   engine/clips_contract.h), then one defrule per row, in row order:
 //
-//   ; r12: grid yan, row 12, A1 -> A1a
+//   ; r12: grid yan, row 12 -> A1a
 //   (defrule yan-r12
 //     (segment (id ?id) (INPUT A1) (LENGX ?LENGX&:(and (>= ?LENGX 100) (< ?LENGX 150))) (HEAD NULL))
 //     =>
 //     (assert (conclusion (segment ?id) (style A1a) (rule "r12"))))
 //
 // Relational cells (`=STRKN`) bind the other slot of the same fact and test
-// in a (test ...) CE after the pattern. Output is deterministic: same grid,
+// in one (test (and ...)) CE after the pattern. Output is deterministic: same grid,
 // same bytes.
 #include "bifa/grids/grid.h"
 
