@@ -62,3 +62,23 @@ void handRules(benchmark::State& state) { run(state, bifa::engine::Analyzer()); 
 
 BENCHMARK(learned)->Name("phase1/learned+attributes")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(handRules)->Name("phase1/hand-rules+attributes (baseline)")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+namespace {
+
+// The learned namer's kernel alone, on the TEST strokes' features.
+void mlpOnly(benchmark::State& state) {
+  const Phase1Data& d = data();
+  if (!d.model) { state.SkipWithError("no shipped model"); return; }
+  std::vector<bifa::engine::FeatureVector> features;
+  const bifa::engine::Analyzer analyzer;
+  for (const auto& c : d.characters)
+    for (const auto& f : analyzer.features(c))
+      if (f) features.push_back(*f);
+  for (auto _ : state)
+    for (const auto& f : features) benchmark::DoNotOptimize(d.model->predict(f));
+  state.counters["strokes/s"] = benchmark::Counter(double(features.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK(mlpOnly)->Name("phase1/mlp-only")->Unit(benchmark::kMillisecond)->MinTime(1.0);

@@ -18,8 +18,7 @@ using geometry::Polyline;
 
 // Resamples the arc-length window [s0, s1] of the line into n points.
 void windowPoints(const Polyline& line, double s0, double s1, int n, Polyline& out) {
-  out.clear();
-  for (int i = 0; i < n; ++i) out.push_back(geometry::pointAt(line, s0 + (s1 - s0) * i / (n - 1)));
+  out = geometry::resampleRange(line, s0, s1, n);
 }
 
 }  // namespace

@@ -91,6 +91,27 @@ Polyline resample(const Polyline& line, int n) {
   return out;
 }
 
+Polyline resampleRange(const Polyline& line, double s0, double s1, int n) {
+  assert(!line.empty() && n >= 2 && s0 <= s1);
+  Polyline out;
+  out.reserve(std::size_t(n));
+  std::size_t i = 1;
+  double walked = 0.0;  // arc length at line[i-1]
+  double seg = line.size() > 1 ? glm::distance(line[0], line[1]) : 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double target = s0 + (s1 - s0) * k / (n - 1);
+    while (i + 1 < line.size() && walked + seg < target) {
+      walked += seg;
+      ++i;
+      seg = glm::distance(line[i - 1], line[i]);
+    }
+    if (line.size() == 1) { out.push_back(line.front()); continue; }
+    const double t = seg > 0.0 ? std::clamp((target - walked) / seg, 0.0, 1.0) : 0.0;
+    out.push_back(line[i - 1] + (line[i] - line[i - 1]) * t);
+  }
+  return out;
+}
+
 Polyline dedupe(const Polyline& line, double eps) {
   Polyline out;
   out.reserve(line.size());

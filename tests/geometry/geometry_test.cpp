@@ -139,3 +139,19 @@ TEST(Raster, IouOfKnownMasks) {
   EXPECT_DOUBLE_EQ(iou(empty, empty), 1.0);
   EXPECT_DOUBLE_EQ(iou(a, empty), 0.0);
 }
+
+// Differential: the one-pass window resampler against pointAt per point.
+TEST(Polyline, ResampleRangeMatchesPointAt) {
+  const Polyline line{{0, 0}, {10, 0}, {10, 10}, {3, 12}, {3, 12}, {-5, 30}};
+  const double len = length(line);
+  for (double s0 : {0.0, 1.5, 0.75 * len})
+    for (int n : {2, 3, 6, 24}) {
+      const Polyline r = resampleRange(line, s0, len, n);
+      ASSERT_EQ(r.size(), std::size_t(n));
+      for (int k = 0; k < n; ++k) {
+        const Point p = pointAt(line, s0 + (len - s0) * k / (n - 1));
+        EXPECT_NEAR(r[k].x, p.x, 1e-9);
+        EXPECT_NEAR(r[k].y, p.y, 1e-9);
+      }
+    }
+}

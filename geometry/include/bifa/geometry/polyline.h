@@ -32,6 +32,10 @@ double projectArcLength(Point p, const Polyline& line);
 // and last points are kept. A line of zero length yields n copies of its point.
 // Precondition: line has at least one point.
 Polyline resample(const Polyline& line, int n);
+// n >= 2 points equally spaced by arc length over [s0, s1] (clamped to the
+// line), in one forward walk. resample(line, n) == resampleRange(line, 0, length, n)
+// up to rounding. Precondition: line has at least one point, s0 <= s1.
+Polyline resampleRange(const Polyline& line, double s0, double s1, int n);
 // Point at arc length s (clamped to [0, length]).
 Point pointAt(const Polyline& line, double s);
 // Removes consecutive duplicate points (closer than eps).
