@@ -8,6 +8,7 @@
 #include "bifa/inference/style_pack.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -209,6 +210,8 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
   long segments = 0, single = 0, agreeing = 0, none = 0, conflicting = 0, disagreements = 0, incomplete = 0;
   std::map<std::string, long> firings;
   std::vector<CharacterCount> gaps, conflicts;
+  // Per INPUT code: segments, no style, several styles (where the grid has holes).
+  std::array<std::array<long, 3>, engine::kSegmentCodeCount> byCode{};
   double seconds = 0;
   for (const corpus::CorpusCharacter& ch : load.characters) {
     const engine::CharacterTraces traces = tracesOf(ch);
@@ -217,7 +220,12 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r.complete) ++incomplete;
     CharacterCount g{ch.text, 0, int(r.segments.size())}, c{ch.text, 0, int(r.segments.size())};
-    for (const inference::SegmentStyle& s : r.segments) {
+    for (std::size_t i = 0; i < r.segments.size(); ++i) {
+      const inference::SegmentStyle& s = r.segments[i];
+      auto& code = byCode[std::size_t(r.analysis.segments[i].code)];
+      ++code[0];
+      code[1] += s.outcome == engine::Outcome::NoStyle;
+      code[2] += s.outcome == engine::Outcome::Conflicting;
       ++segments;
       switch (s.outcome) {
         case engine::Outcome::NoStyle: ++none; ++g.count; break;
@@ -245,7 +253,12 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
   std::printf("speed: %.0f characters/s (phase 1 + attributes + CLIPS, one core)\n",
               double(load.characters.size()) / seconds);
   if (o.check) std::printf("differential check (CLIPS vs reference evaluator): %ld disagreeing segments\n", disagreements);
-  std::printf("\nfirings per rule (row, style, count):\n");
+  std::printf("\nby INPUT code (segments, no style, several styles):\n");
+  for (int k = 0; k < engine::kSegmentCodeCount; ++k)
+    if (byCode[std::size_t(k)][0])
+      std::printf("  %-3s %7ld %7ld %7ld\n", std::string(engine::name(engine::SegmentCode(k))).c_str(),
+                  byCode[std::size_t(k)][0], byCode[std::size_t(k)][1], byCode[std::size_t(k)][2]);
+  std::printf("\nfirings per rule (row, INPUT, style, count):\n");
   for (const grids::Row& row : inf->pack().grid.rows) {
     const auto it = firings.find(row.id);
     std::printf("  %-4s %-4s %s %7ld\n", row.id.c_str(), row.cells[0].text.c_str(), row.style.c_str(),
