@@ -19,5 +19,6 @@ struct Context {
 void addPhase1Commands(CLI::App& app, Context& ctx);  // classify, eval phase1, train phase1
 void addGridCommands(CLI::App& app, Context& ctx);    // grid import|export|show, compile
 void addInferCommands(CLI::App& app, Context& ctx);   // infer, pack export
+void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 
 }  // namespace bifa::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   bifa::cli::addPhase1Commands(app, ctx);
   bifa::cli::addGridCommands(app, ctx);
   bifa::cli::addInferCommands(app, ctx);
+  bifa::cli::addValidateCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

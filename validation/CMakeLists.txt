@@ -1,0 +1,6 @@
+# bifa::validation: exact overlap / gap / subsumption analysis of repertory
+# grids (issue 5; seed 000 §2.3), corpus ranking, boundary sensitivity and
+# fix proposals. Qt-free.
+bifa_add_library(validation
+  SOURCES src/table_analysis.cpp src/grid_table.cpp src/validate.cpp src/fixes.cpp
+  PUBLIC_DEPS bifa::grids)
