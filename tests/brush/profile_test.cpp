@@ -35,8 +35,12 @@ TEST(ProfileBadInput, EveryFileGivesItsExpectedDiagnostic) {
     const Diagnostic* d = findCode(r.diagnostics, code);
     ASSERT_NE(d, nullptr) << file << ": expected " << code;
     EXPECT_EQ(should == "fail", !r.ok()) << file;
-    if (should == "load") EXPECT_EQ(d->severity, Severity::Warning) << file;
-    if (path != "-") EXPECT_EQ(d->where.path, path) << file;
+    if (should == "load") {
+      EXPECT_EQ(d->severity, Severity::Warning) << file;
+    }
+    if (path != "-") {
+      EXPECT_EQ(d->where.path, path) << file;
+    }
     EXPECT_NE(d->where.file.find(file), std::string::npos) << file;
     ++n;
   }
@@ -66,7 +70,9 @@ TEST(ProfileParse, TableDriven) {
   for (const ParseCase& c : cases) {
     const StylePackParseResult r = parseStylePack(c.json, c.name);
     EXPECT_EQ(r.ok(), c.ok) << c.name << (r.diagnostics.empty() ? "" : ": " + format(r.diagnostics[0]));
-    if (*c.code) EXPECT_NE(findCode(r.diagnostics, c.code), nullptr) << c.name;
+    if (*c.code) {
+      EXPECT_NE(findCode(r.diagnostics, c.code), nullptr) << c.name;
+    }
   }
   const StylePackParseResult press = parseStylePack(cases[1].json);
   ASSERT_NE(press.pack.find("A1"), nullptr);
