@@ -11,6 +11,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -212,11 +213,13 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
   std::vector<CharacterCount> gaps, conflicts;
   // Per INPUT code: segments, no style, several styles (where the grid has holes).
   std::array<std::array<long, 3>, engine::kSegmentCodeCount> byCode{};
-  double seconds = 0;
+  double seconds = 0, cpuSeconds = 0;
   for (const corpus::CorpusCharacter& ch : load.characters) {
     const engine::CharacterTraces traces = tracesOf(ch);
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const inference::CharacterInference r = inf->infer(traces);
+    cpuSeconds += double(std::clock() - c0) / CLOCKS_PER_SEC;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r.complete) ++incomplete;
     CharacterCount g{ch.text, 0, int(r.segments.size())}, c{ch.text, 0, int(r.segments.size())};
@@ -250,8 +253,8 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
   std::printf("no style:          %6.2f%% (%ld)\n", pct(none), none);
   std::printf("several styles:    %6.2f%% (%ld)\n", pct(conflicting), conflicting);
   if (incomplete) std::printf("incomplete CLIPS runs: %ld characters\n", incomplete);
-  std::printf("speed: %.0f characters/s (phase 1 + attributes + CLIPS, one core)\n",
-              double(load.characters.size()) / seconds);
+  std::printf("speed: %.0f characters/s per CPU second, %.0f per wall second (phase 1 + attributes + CLIPS, one core)\n",
+              double(load.characters.size()) / cpuSeconds, double(load.characters.size()) / seconds);
   if (o.check) std::printf("differential check (CLIPS vs reference evaluator): %ld disagreeing segments\n", disagreements);
   std::printf("\nby INPUT code (segments, no style, several styles):\n");
   for (int k = 0; k < engine::kSegmentCodeCount; ++k)
