@@ -165,7 +165,10 @@ void rankByCorpus(ValidationReport& report, const std::vector<LabeledVector>& ve
     }
   }
   std::stable_sort(report.findings.begin(), report.findings.end(),
-                   [](const Finding& x, const Finding& y) { return x.corpus.count > y.corpus.count; });
+                   [](const Finding& x, const Finding& y) {
+                     return std::pair(severityRank(x.severity), -double(x.corpus.count)) <
+                            std::pair(severityRank(y.severity), -double(y.corpus.count));
+                   });
   report.ranked = true;
 }
 

@@ -92,8 +92,8 @@ struct LabeledVector {
 };
 
 // Counts, per finding, the vectors inside its region (same INPUT group), keeps
-// up to `maxExamples` labels, and re-sorts findings by count (descending;
-// ties keep the stable order). Sets report.ranked.
+// up to `maxExamples` labels, and re-sorts findings by severity, then count
+// (descending; ties keep the stable order). Sets report.ranked.
 void rankByCorpus(ValidationReport& report, const std::vector<LabeledVector>& vectors, std::size_t maxExamples = 5);
 
 // A vector whose conclusion (the set of matching styles) changes when one
