@@ -1,1 +1,18 @@
+find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
+qt_standard_project_setup()
 
+# The grid model alone (Qt Core/Gui), so tests can link it without a window.
+qt_add_library(bifa_workbench_models STATIC grid_table_model.cpp grid_table_model.h)
+target_include_directories(bifa_workbench_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bifa_workbench_models PUBLIC Qt6::Gui bifa::grids)
+bifa_apply_options(bifa_workbench_models)
+
+qt_add_executable(bifa-workbench
+  main.cpp main_window.cpp main_window.h character_panel.cpp character_panel.h)
+target_link_libraries(bifa-workbench PRIVATE bifa_workbench_models Qt6::Widgets Qt6::Charts
+  bifa::inference bifa::validation bifa::brush bifa::corpus)
+target_compile_definitions(bifa-workbench PRIVATE
+  BIFA_DEFAULT_DATA_DIR="${BIFA_DATA_DIR}"
+  BIFA_DEFAULT_STYLES_DIR="${PROJECT_SOURCE_DIR}/styles"
+  BIFA_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/engine/models/phase1_mlp.txt")
+bifa_apply_options(bifa-workbench)

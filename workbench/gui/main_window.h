@@ -1,0 +1,64 @@
+#pragma once
+// The workbench window: the repertory grid as an editable table, the
+// validator's findings (re-run on every edit), and the three panes of seed
+// 000 Figure 5.1 for a character, with a chart of the styles it received.
+#include "bifa/brush/copybook.h"
+#include "bifa/brush/profile.h"
+#include "bifa/inference/inferencer.h"
+#include "bifa/inference/style_pack.h"
+
+#include <QMainWindow>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+class QLineEdit;
+class QListWidget;
+class QTableView;
+class QChartView;
+
+namespace bifa::workbench {
+
+class CharacterPanel;
+class GridTableModel;
+
+struct WorkbenchPaths {
+  std::filesystem::path dataDir;    // the corpus (.cache/data)
+  std::filesystem::path stylesDir;  // shipped packs
+  std::filesystem::path modelPath;  // phase-1 model
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(WorkbenchPaths paths, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Loads styles/<name> (or a pack folder); false with a message on failure.
+  bool openPack(const QString& nameOrDir);
+  // Shows a character of the corpus in the three panes.
+  void showCharacter(const QString& text);
+  GridTableModel* model() const { return m_model; }
+
+ private:
+  void rebuildRules();
+  void validate();
+  void saveGrid();
+
+  WorkbenchPaths m_paths;
+  GridTableModel* m_model;
+  QTableView* m_table;
+  QListWidget* m_findings;
+  CharacterPanel* m_panel;
+  QLineEdit* m_character;
+  QChartView* m_chart;
+  std::optional<inference::StylePack> m_pack;
+  std::optional<inference::Inferencer> m_inferencer;
+  brush::StylePack m_profiles;
+  brush::Font m_font;
+  std::shared_ptr<const engine::StrokeModel> m_phase1;
+};
+
+}  // namespace bifa::workbench
