@@ -4,6 +4,7 @@
 
 #include "bifa/grids/compiler.h"
 #include "bifa/grids/csv.h"
+#include "bifa/project/project.h"
 
 #include <fstream>
 #include <iostream>
@@ -17,8 +18,44 @@ struct GridOptions {
   std::string input;
   std::string output;
   std::string name;
+  std::string project;  // a .bifa project file (SQLite), see docs/project-file.md
   bool quiet = false;
 };
+
+// grids::Grid <-> the project file's plain rows of cell texts. The grid
+// keeps every cell's text verbatim, so the round trip loses nothing.
+project::Grid toProjectGrid(const grids::Grid& g) {
+  project::Grid out;
+  out.name = g.name;
+  for (int c = 0; c < grids::kColumnCount; ++c) out.columns.emplace_back(grids::columnName(c));
+  for (const grids::Row& r : g.rows) {
+    project::GridRow row;
+    row.id = r.id;
+    for (int c = 0; c < engine::kAttributeCount; ++c)
+      if (!r.cells[c].text.empty()) row.cells.push_back({std::string(grids::columnName(c)), r.cells[c].text});
+    if (!r.style.empty()) row.cells.push_back({std::string(grids::kStyleColumnName), r.style});
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+// Rebuilds the CSV text of a project grid, then imports it, so that a
+// stored grid gets exactly the diagnostics a file would.
+std::string projectGridCsv(const project::Grid& g) {
+  std::string csv;
+  for (int c = 0; c < grids::kColumnCount; ++c) csv += (c ? "," : "") + std::string(grids::columnName(c));
+  csv += '\n';
+  for (const project::GridRow& r : g.rows) {
+    for (int c = 0; c < grids::kColumnCount; ++c) {
+      std::string text;
+      for (const project::Cell& cell : r.cells)
+        if (cell.column == grids::columnName(c)) text = cell.condition;
+      csv += (c ? "," : "") + grids::csvField(text);
+    }
+    csv += '\n';
+  }
+  return csv;
+}
 
 bool readFile(const std::string& path, std::string& text) {
   std::ifstream in(path, std::ios::binary);
@@ -153,19 +190,54 @@ void addGridCommands(CLI::App& app, Context& ctx) {
   imp->add_option("-o,--output", opts->output, "write the canonical CSV here (only if there are no errors)");
   imp->add_option("--name", opts->name, "grid name (default: the file's stem)");
   imp->add_flag("-q,--quiet", opts->quiet, "hide info diagnostics");
+  imp->add_option("--project", opts->project, "also store the grid in this .bifa project (created if missing)");
   imp->callback([opts, &ctx] {
     grids::CsvImport r;
     if (!loadGrid(*opts, r, ctx)) return;
     std::cerr << opts->input << ": " << r.grid.rows.size() << " rows, 0 errors, "
               << countOf(r.diagnostics, Severity::Warning) << " warning(s)\n";
     if (!opts->output.empty()) emit(*opts, grids::exportCsv(r.grid), ctx);
+    if (!opts->project.empty()) {
+      Diagnostics d;
+      auto p = project::Project::open(opts->project, d);
+      if (!p || !p->saveGrid(toProjectGrid(r.grid), d)) {
+        printDiagnostics(d, false);
+        ctx.exitCode = 1;
+        return;
+      }
+      std::cerr << opts->project << ": stored grid '" << r.grid.name << "'\n";
+    }
   });
 
   auto* exp = grid->add_subcommand("export", "Write a grid as canonical CSV (LF, minimal quoting)");
-  exp->add_option("csv", opts->input, "grid CSV")->required();
+  exp->add_option("csv", opts->input, "grid CSV (or use --project and --name)");
   exp->add_option("-o,--output", opts->output, "output file (default: standard output)");
+  exp->add_option("--project", opts->project, "read the grid from this .bifa project");
+  exp->add_option("--name", opts->name, "with --project: the grid's name");
   exp->add_flag("-q,--quiet", opts->quiet, "hide info diagnostics");
   exp->callback([opts, &ctx] {
+    if (!opts->project.empty()) {
+      Diagnostics d;
+      auto p = project::Project::open(opts->project, d, project::OpenMode::ReadOnly);
+      std::optional<project::Grid> g;
+      if (p) g = p->grid(opts->name, d);
+      if (!g) {
+        printDiagnostics(d, false);
+        if (d.empty()) std::cerr << "bifa: error: " << opts->project << " has no grid '" << opts->name << "'\n";
+        ctx.exitCode = 1;
+        return;
+      }
+      const grids::CsvImport r = grids::importCsv(projectGridCsv(*g), opts->project + ":" + opts->name, g->name);
+      printDiagnostics(r.diagnostics, opts->quiet);
+      if (!r.ok()) { ctx.exitCode = 1; return; }
+      emit(*opts, grids::exportCsv(r.grid), ctx);
+      return;
+    }
+    if (opts->input.empty()) {
+      std::cerr << "bifa: error: grid export needs a CSV file or --project\n";
+      ctx.exitCode = 2;
+      return;
+    }
     grids::CsvImport r;
     if (!loadGrid(*opts, r, ctx)) return;
     emit(*opts, grids::exportCsv(r.grid), ctx);

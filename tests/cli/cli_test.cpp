@@ -1,0 +1,84 @@
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct RunResult {
+  int exitCode = -1;
+  std::string out;
+};
+
+// Runs `bifa <args>` through the shell; stdout captured, stderr to a file.
+RunResult bifa(const std::string& args, const std::string& errFile = "/dev/null") {
+  const std::string cmd = std::string(BIFA_BIN_DIR) + "/bifa " + args + " 2>" + errFile;
+  RunResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kData = BIFA_TEST_DATA;
+const std::string kSource = BIFA_SOURCE_DIR;
+
+}  // namespace
+
+TEST(Cli, ClassifyTracesFileAsJson) {
+  const RunResult r = bifa("classify " + kData + "/engine/bad-traces/ok-frame-800.json --json");
+  ASSERT_EQ(r.exitCode, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "bifa-classify/1");
+  const auto& stroke = j["characters"][0]["strokes"][0];
+  EXPECT_EQ(stroke["name"], "横");
+  EXPECT_EQ(stroke["segments"][0]["code"], "A1");
+  EXPECT_EQ(stroke["segments"][0]["HEADX"], 10);
+  EXPECT_EQ(stroke["segments"][0]["STRKN"], 1);
+}
+
+TEST(Cli, BadInputGivesAnErrorNotACrash) {
+  const std::string err = ::testing::TempDir() + "/cli_err.txt";
+  for (const char* file : {"syntax-unterminated.json", "one-point.json", "far-outside.json", "wrong-format.json"}) {
+    const RunResult r = bifa("classify " + kData + "/engine/bad-traces/" + file, err);
+    EXPECT_EQ(r.exitCode, 1) << file;
+    EXPECT_NE(readAll(err).find("error"), std::string::npos) << file;
+  }
+  const RunResult unknown = bifa("classify A", err);
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_NE(readAll(err).find("corpus.unknown-character"), std::string::npos);
+}
+
+TEST(Cli, GridRoundTripsThroughAProjectFile) {
+  const std::string dir = ::testing::TempDir();
+  const std::string project = dir + "/cli_test.bifa", out = dir + "/cli_test_out.csv";
+  std::filesystem::remove(project);
+  const std::string grid = kSource + "/styles/yan/grid.csv";
+  ASSERT_EQ(bifa("grid import " + grid + " --project " + project + " --name yan").exitCode, 0);
+  ASSERT_EQ(bifa("grid export --project " + project + " --name yan -o " + out).exitCode, 0);
+  EXPECT_EQ(readAll(out), readAll(grid));
+  EXPECT_EQ(bifa("grid export --project " + project + " --name missing").exitCode, 1);
+  // A file that is not a project is refused and left as it was.
+  const std::string notProject = dir + "/cli_not_a_project.bifa";
+  { std::ofstream(notProject) << "hello"; }
+  EXPECT_EQ(bifa("grid import " + grid + " --project " + notProject).exitCode, 1);
+  EXPECT_EQ(readAll(notProject), "hello");
+}
