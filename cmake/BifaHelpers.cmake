@@ -3,7 +3,10 @@
 # bifa::<module> alias, so no target copies flags by hand.
 function(bifa_apply_options target)
   target_compile_options(${target} PRIVATE
-    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
+    # GCC 12 reports -Wrestrict on std::string concatenation in libstdc++
+    # itself (GCC bug 105329), a false positive that buries real warnings.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(BIFA_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
