@@ -3,6 +3,8 @@
 #include "bifa/engine/segmentation.h"
 #include "bifa/engine/stroke_model.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -159,14 +161,17 @@ Analyzer::Prepared Analyzer::prepare(const CharacterTraces& traces, Diagnostics&
     p.valid[i] = cleanTrajectory(traces.strokes[i], i, m_options, p.cleaned[i], diagnostics);
   }
   // What the features may know of the other strokes: their box and lengths.
-  Polyline all;
+  bool first = true;
   for (int i = 0; i < count; ++i) {
     if (!p.valid[i]) continue;
-    all.insert(all.end(), p.cleaned[i].begin(), p.cleaned[i].end());
+    const geometry::Box b = geometry::bounds(p.cleaned[i]);
+    if (first) p.context.characterBox = b;
+    p.context.characterBox.min = glm::min(p.context.characterBox.min, b.min);
+    p.context.characterBox.max = glm::max(p.context.characterBox.max, b.max);
+    first = false;
     p.geometries[i] = strokeGeometry(p.cleaned[i]);
     p.context.longestStroke = std::max(p.context.longestStroke, p.geometries[i].length);
   }
-  p.context.characterBox = geometry::bounds(all);
   p.context.count = count;
   return p;
 }

@@ -97,14 +97,21 @@ void affine(const float* __restrict w, const float* __restrict b, const float* _
 
 }  // namespace
 
+// The output layer is padded from 26 to 32 classes with zero weights, so
+// its rows are whole AVX2 vectors (no scalar tail); the padding is never read.
+constexpr int kPaddedClasses = 32;
+
 void StrokeModel::buildTransposed() {
   const int F = kFeatureCount, H = m_hidden, C = kStrokeClassCount;
   m_w1t.assign(m_w1.size(), 0.f);
-  m_w2t.assign(m_w2.size(), 0.f);
+  m_w2t.assign(std::size_t(H) * kPaddedClasses, 0.f);
+  m_b2p.assign(kPaddedClasses, 0.f);
   for (int j = 0; j < H; ++j)
     for (int i = 0; i < F; ++i) m_w1t[std::size_t(i) * H + j] = m_w1[std::size_t(j) * F + i];
-  for (int c = 0; c < C; ++c)
-    for (int j = 0; j < H; ++j) m_w2t[std::size_t(j) * C + c] = m_w2[std::size_t(c) * H + j];
+  for (int c = 0; c < C; ++c) {
+    m_b2p[c] = m_b2[c];
+    for (int j = 0; j < H; ++j) m_w2t[std::size_t(j) * kPaddedClasses + c] = m_w2[std::size_t(c) * H + j];
+  }
 }
 
 std::array<float, kStrokeClassCount> StrokeModel::predict(const FeatureVector& x) const {
@@ -115,7 +122,9 @@ std::array<float, kStrokeClassCount> StrokeModel::predict(const FeatureVector& x
   float h[4096];
   affine(m_w1t.data(), m_b1.data(), xs, kFeatureCount, m_hidden, h);
   for (int j = 0; j < m_hidden; ++j) h[j] = h[j] > 0 ? h[j] : 0;
-  affine(m_w2t.data(), m_b2.data(), h, m_hidden, kStrokeClassCount, out.data());
+  float logits[kPaddedClasses];
+  affine(m_w2t.data(), m_b2p.data(), h, m_hidden, kPaddedClasses, logits);
+  std::copy(logits, logits + kStrokeClassCount, out.begin());
   float maxLogit = -1e30f;
   for (float v : out) maxLogit = std::max(maxLogit, v);
   float sum = 0;

@@ -74,7 +74,7 @@ class StrokeModel {
   // The same weights transposed (features x hidden, hidden x classes), so the
   // inner loop runs over independent outputs and vectorises without
   // reordering any sum; rebuilt by train() and load().
-  std::vector<float> m_w1t, m_w2t;
+  std::vector<float> m_w1t, m_w2t, m_b2p;
   void buildTransposed();
 };
 
