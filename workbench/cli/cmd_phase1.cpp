@@ -49,7 +49,7 @@ struct EvalOptions {
   std::string split = "test";
   long perturbSeed = -1;
   bool handRules = false;
-  int showSuspects = 20;
+  int showSuspects = 1000;
 };
 
 int runEval(const Context& ctx, const EvalOptions& o) {
