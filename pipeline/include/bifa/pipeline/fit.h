@@ -1,0 +1,68 @@
+#pragma once
+// Fitting stroke profiles by measurement (issue 4, "kai-ref"): for each style
+// code, the deviation, the ellipse radii and the orientation per percentage
+// range (seed 000 §4.1) that maximise IoU with the reference outlines of the
+// TRAIN strokes the rules assign to that code.
+//
+// Method (docs/rendering.md, "Fitting kai-ref"):
+//   1. Measure: at each range's midpoint along every segment of the code,
+//      cast rays across the travel direction to the stroke's outline (half
+//      widths left and right -> radius across travel and deviation), and
+//      along it at both ends (overhang -> radius along travel). Medians over
+//      the segments give the first profile.
+//   2. Refine: coordinate descent on each parameter, objective = mean IoU of
+//      each sampled stroke (all its segments, each with its code's current
+//      profile) against its outline, rendered at `fitScale` of the 400 frame.
+// Deterministic: samples are taken in input order with a fixed stride, no
+// randomness, no threads.
+#include "bifa/brush/profile.h"
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/pipeline/fidelity.h"
+#include "bifa/pipeline/pipeline.h"
+
+#include <string>
+#include <vector>
+
+namespace bifa::pipeline {
+
+// A TRAIN stroke with its styled segments (phase 1 + 2) and its outline.
+struct FitStroke {
+  std::vector<StyledSegment> segments;  // the segments of this stroke, writing order
+  Outline outline;                      // 400 frame
+};
+
+// Defaults:
+//   knots          0 3 10 30 50 70 90 97 100   range bounds, percent (8 ranges)
+//   maxStrokes     160    strokes per code in the descent (fixed stride over all)
+//   minStrokes     8      fewer: the code takes its base code's profile
+//   passes         3      coordinate-descent passes (steps halve each pass)
+//   fitScale       0.5    raster px per frame px while refining (a 200 px character)
+struct FitOptions {
+  std::vector<double> bounds = {0, 3, 10, 30, 50, 70, 90, 97, 100};
+  int maxStrokes = 160;
+  int minStrokes = 8;
+  int passes = 3;
+  double fitScale = 0.5;
+};
+
+struct CodeFit {
+  std::string code;
+  int segments = 0;       // TRAIN segments styled with it
+  int strokes = 0;        // strokes used in the descent
+  double measuredIou = 0;  // objective after step 1
+  double fittedIou = 0;    // after step 2
+  std::string source;     // "fitted", "base" (too few samples: copied from its base code), "template"
+};
+
+struct FitResult {
+  brush::StylePack pack;  // every code of Figure 4.5 plus the base codes
+  std::vector<CodeFit> codes;  // sorted by code
+  Diagnostics diagnostics;
+};
+
+// Fits a pack named `name`. `templatePack` supplies the brush parameters and
+// profiles for codes with no TRAIN samples at all (base code absent too).
+FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
+                      const std::string& name, const FitOptions& options = {});
+
+}  // namespace bifa::pipeline

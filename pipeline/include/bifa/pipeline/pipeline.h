@@ -1,0 +1,119 @@
+#pragma once
+// The render pipeline (seed 000 Figure 4.1, modules 1-5; §5): trajectories ->
+// phase 1 (engine::Analyzer: segments with base codes) -> phase 2
+// (inference::Inferencer: a style code and the rule that chose it, per
+// segment) -> the brush (bifa::brush: outline, raster, SVG).
+//
+// Frames: traces are in the 400x400 copybook frame, y down (seed 000 §3.1);
+// outputs are `size` x `size` px with the frame scaled by size / 400.
+//
+// Honesty rule: the pipeline sees trajectories and the pack only, never a
+// character's identity (CharacterTraces::id is an opaque label).
+#include "bifa/brush/layout.h"
+#include "bifa/brush/profile.h"
+#include "bifa/brush/render.h"
+#include "bifa/engine/analysis.h"
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/geometry/raster.h"
+#include "bifa/inference/style_pack.h"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bifa::inference {
+class Inferencer;
+}
+
+namespace bifa::pipeline {
+
+// One segment after phase 2: what the brush draws.
+struct StyledSegment {
+  int stroke = 0;              // index of the trajectory it comes from
+  std::string type;            // phase-1 base code, e.g. "A1"
+  std::string style;           // phase-2 style code, e.g. "A1b"; == type when no rule gave one
+  std::string rule;            // the rule id(s) that chose it, e.g. "r12" or "r3+r7"; "" if none
+  bool fallback = false;       // true: no single style concluded (no rule, conflict, or no rules at all)
+  geometry::Polyline points;   // the segment's piece of the trajectory, 400 frame
+};
+
+struct StyledCharacter {
+  std::string id;                       // the traces' opaque label
+  std::vector<StyledSegment> segments;  // writing order
+  Diagnostics diagnostics;              // analyzer + rule session diagnostics
+};
+
+// A loaded style: the rules (inference pack: grid) and the brush profiles.
+struct Style {
+  std::string name;
+  inference::StylePack rules;   // grid and paths
+  brush::StylePack profiles;    // profiles.json of the pack
+};
+
+struct StyleLoad {
+  std::optional<Style> style;
+  Diagnostics diagnostics;  // pack.* (rules), profile.* (brush); Error "pipeline.no-profiles"
+};
+
+// `nameOrDir`: a pack name under stylesDir ("yan", "liu", "kai-ref") or a
+// folder. Fails (nullopt) on a pack or profile error, or when the pack has no
+// profiles file. Unknown names give pack.not-found.
+StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& stylesDir);
+
+struct PipelineBuild;
+
+// Owns the analyzer, the inferencer (CLIPS session) and the profiles.
+// Movable, not copyable; one thread at a time (the rule session).
+class Pipeline {
+ public:
+  // Builds the inferencer from the style's grid. When the grid does not
+  // compile or load, the pipeline still works with every segment styled by
+  // its base code (Warning "pipeline.no-rules"), see StyledSegment::fallback.
+  static PipelineBuild create(Style style, engine::Analyzer analyzer);
+  ~Pipeline();
+  Pipeline(Pipeline&&) noexcept;
+  Pipeline& operator=(Pipeline&&) noexcept;
+
+  // Phases 1 and 2.
+  StyledCharacter style(const engine::CharacterTraces& traces);
+  const Style& styleInfo() const { return m_style; }
+  bool hasRules() const { return m_inferencer != nullptr; }
+
+ private:
+  Pipeline(Style style, engine::Analyzer analyzer, std::unique_ptr<inference::Inferencer> inferencer);
+  Style m_style;
+  engine::Analyzer m_analyzer;
+  std::unique_ptr<inference::Inferencer> m_inferencer;
+};
+
+struct PipelineBuild {
+  std::optional<Pipeline> pipeline;
+  Diagnostics diagnostics;
+};
+
+// The brush's input for a styled character: one StrokeInput per segment,
+// meta = {index, type, style, rule}. `id`/`text` go into CharacterMeta.
+brush::CharacterInput brushInput(const StyledCharacter& styled, const std::string& text = "");
+
+// Output size check at the entry point: Error "brush.bad-size" for <= 0;
+// > 8192 is clamped to 8192 with a Warning "brush.size-clamped".
+bool checkSize(int& size, Diagnostics& diagnostics);
+
+struct Rendered {
+  geometry::GreyImage image;  // size x size ink (0 none, 255 black); 0x0 on a bad size
+  std::string svg;            // one <g> for the character, one <path> per segment with metadata
+  Diagnostics diagnostics;
+};
+
+// The brush stage alone: raster (fast outline fill) and SVG of a styled
+// character at `size` px. `withSvg` false skips the SVG text.
+Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& profiles, int size = 400,
+                      bool withSvg = true);
+
+// Ink image -> its text label positions for sheets: each segment's label
+// "A1b r12" at its midpoint, in px of a `size` pane.
+std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size);
+
+}  // namespace bifa::pipeline

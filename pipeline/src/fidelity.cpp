@@ -1,0 +1,67 @@
+#include "bifa/pipeline/fidelity.h"
+
+#include "bifa/brush/stroke.h"
+#include "bifa/geometry/transform.h"
+
+#include <algorithm>
+
+namespace bifa::pipeline {
+namespace {
+
+std::vector<geometry::Polyline> scaled(const Outline& outline, double k) {
+  std::vector<geometry::Polyline> out = outline;
+  for (geometry::Polyline& p : out)
+    for (geometry::Point& q : p) q *= k;
+  return out;
+}
+
+}  // namespace
+
+geometry::GreyImage outlineRaster(const std::vector<Outline>& outlines, int size) {
+  geometry::GreyImage image(std::max(0, size), std::max(0, size));
+  std::vector<geometry::Polyline> all;
+  for (const Outline& o : outlines) {
+    std::vector<geometry::Polyline> s = scaled(o, size / 400.0);
+    all.insert(all.end(), s.begin(), s.end());
+  }
+  // The same fill as the renderer's RasterCanvas, so both masks share one
+  // pixel convention and one AA (issue 4: "on the same raster").
+  brush::fillNonZero(image, all);
+  return image;
+}
+
+CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::StylePack& profiles,
+                              const std::vector<Outline>& outlines, int size, bool perStroke) {
+  CharacterScore out;
+  Rendered r = renderStyled(styled, profiles, size, false);
+  out.rendered = std::move(r.image);
+  out.reference = outlineRaster(outlines, size);
+  if (out.rendered.width != out.reference.width) return out;
+  out.iou = geometry::iou(out.rendered, out.reference);
+  if (!perStroke) return out;
+  out.strokeIou.assign(outlines.size(), 0.0);
+  for (std::size_t i = 0; i < outlines.size(); ++i) {
+    StyledCharacter one;
+    for (const StyledSegment& s : styled.segments)
+      if (s.stroke == int(i)) one.segments.push_back(s);
+    const geometry::GreyImage mine = renderStyled(one, profiles, size, false).image;
+    out.strokeIou[i] = geometry::iou(mine, outlineRaster({outlines[i]}, size));
+  }
+  return out;
+}
+
+Summary summarize(std::vector<double> values) {
+  Summary s;
+  s.count = values.size();
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / double(values.size());
+  const std::size_t n = values.size();
+  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  s.min = values.front();
+  return s;
+}
+
+}  // namespace bifa::pipeline

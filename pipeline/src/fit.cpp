@@ -1,0 +1,342 @@
+#include "bifa/pipeline/fit.h"
+
+#include "bifa/brush/stroke.h"
+#include "bifa/brush/style_codes.h"
+#include "bifa/geometry/transform.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace bifa::pipeline {
+namespace {
+
+using geometry::Point;
+using geometry::Polyline;
+
+constexpr double kWindow = 3.0;       // frame px, as brush::footprintAt's travel direction
+constexpr double kMaxReach = 80.0;    // frame px; rays longer than this missed the stroke
+constexpr double kCropMargin = 30.0;  // frame px around a stroke's box when refining
+
+// One range's parameters (seed 000 §4.1: deviation, radii, orientation).
+struct Knot {
+  double across = 6.0;  // minor semi-axis, px (orientation 0 = along travel)
+  double along = 6.0;   // major semi-axis, px
+  double angle = 0.0;   // degrees, relative to travel
+  double deviation = 0.0;
+};
+
+brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>& knots,
+                               const std::vector<double>& bounds) {
+  brush::StrokeProfile p;
+  p.code = code;
+  p.description = "fitted from TRAIN outlines (bifa fit-profiles)";
+  p.orientation = brush::OrientationMode::Relative;
+  p.interpolation = brush::Interpolation::Linear;
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    brush::ProfileRange r;
+    r.from = bounds[i];
+    r.to = bounds[i + 1];
+    // Round to 0.01 so the committed file is short and stable.
+    const auto round2 = [](double v) { return std::round(v * 100.0) / 100.0; };
+    r.deviation = round2(knots[i].deviation);
+    r.major = round2(std::max(0.3, knots[i].along));
+    r.minor = round2(std::max(0.3, knots[i].across));
+    r.angle = round2(knots[i].angle);
+    p.ranges.push_back(r);
+  }
+  return p;
+}
+
+Point directionAt(const Polyline& line, double s, double len) {
+  const Point a = geometry::pointAt(line, std::max(0.0, s - kWindow));
+  const Point b = geometry::pointAt(line, std::min(len, s + kWindow));
+  const Point d = b - a;
+  const double n = std::hypot(d.x, d.y);
+  return n > 1e-12 ? d / n : Point{1.0, 0.0};
+}
+
+// Distance along the ray p + t*dir (t > 0) to the first outline edge; +inf
+// when it meets none.
+double rayHit(Point p, Point dir, const Outline& outline) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polyline& poly : outline) {
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point a = poly[i], b = poly[(i + 1) % n];
+      const Point e = b - a;
+      const double den = dir.x * e.y - dir.y * e.x;
+      if (std::abs(den) < 1e-12) continue;
+      const Point w = a - p;
+      const double t = (w.x * e.y - w.y * e.x) / den;
+      const double u = (w.x * dir.y - w.y * dir.x) / den;
+      if (t > 0 && u >= 0 && u < 1) best = std::min(best, t);
+    }
+  }
+  return best;
+}
+
+double median(std::vector<double> v, double fallback) {
+  if (v.empty()) return fallback;
+  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// A stroke prepared for refinement: its crop, map and reference mask.
+struct Prepared {
+  const FitStroke* stroke = nullptr;
+  geometry::Affine map;
+  int width = 0, height = 0;
+  geometry::GreyImage reference;
+};
+
+Prepared prepare(const FitStroke& s, double scale) {
+  Prepared p;
+  p.stroke = &s;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  const auto grow = [&](const Polyline& line) {
+    for (const Point& q : line) {
+      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+    }
+  };
+  for (const Polyline& l : s.outline) grow(l);
+  for (const StyledSegment& g : s.segments) grow(g.points);
+  x0 -= kCropMargin, y0 -= kCropMargin, x1 += kCropMargin, y1 += kCropMargin;
+  p.map = geometry::Affine::translate(-x0, -y0).then(geometry::Affine::scale(scale, scale));
+  p.width = std::max(1, int(std::ceil((x1 - x0) * scale)));
+  p.height = std::max(1, int(std::ceil((y1 - y0) * scale)));
+  p.reference = geometry::GreyImage(p.width, p.height);
+  std::vector<Polyline> polys;
+  for (const Polyline& l : s.outline) polys.push_back(p.map.apply(l));
+  brush::fillNonZero(p.reference, polys);
+  return p;
+}
+
+double strokeIou(const Prepared& p, const brush::StylePack& pack) {
+  geometry::GreyImage image(p.width, p.height);
+  std::vector<Polyline> polys;
+  Diagnostics ignored;  // fallbacks to base codes are expected here
+  const brush::SweepParams sweep;
+  for (const StyledSegment& g : p.stroke->segments) {
+    const brush::StrokeProfile* prof = pack.resolve(g.style, ignored);
+    if (!prof) continue;
+    std::vector<Polyline> o = brush::sweepOutline(g.points, *prof, pack.brush, p.map, sweep, ignored);
+    polys.insert(polys.end(), o.begin(), o.end());
+  }
+  brush::fillNonZero(image, polys);
+  return geometry::iou(image, p.reference);
+}
+
+double objective(const std::vector<Prepared>& set, const brush::StylePack& pack) {
+  if (set.empty()) return 0.0;
+  double sum = 0.0;
+  for (const Prepared& p : set) sum += strokeIou(p, pack);
+  return sum / double(set.size());
+}
+
+// Step 1: measured knots from the segments (seed 000 §4.1's parameters read
+// off the outline: width across travel, offset, overhang at the ends).
+std::vector<Knot> measure(const std::vector<std::pair<const StyledSegment*, const Outline*>>& segs,
+                          const std::vector<double>& bounds) {
+  const std::size_t n = bounds.size() - 1;
+  std::vector<std::vector<double>> across(n), dev(n);
+  std::vector<double> head, tail;
+  for (const auto& [seg, outline] : segs) {
+    const Polyline& line = seg->points;
+    if (line.size() < 2) continue;
+    const double len = geometry::length(line);
+    if (len < 1.0) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s = 0.005 * (bounds[i] + bounds[i + 1]) * len;
+      const Point p = geometry::pointAt(line, s);
+      if (geometry::windingNumber(p, *outline) == 0) continue;
+      const Point d = directionAt(line, s, len);
+      const Point nrm{-d.y, d.x};
+      const double rp = rayHit(p, nrm, *outline), rm = rayHit(p, -nrm, *outline);
+      if (!(rp < kMaxReach && rm < kMaxReach)) continue;
+      across[i].push_back(0.5 * (rp + rm));
+      dev[i].push_back(0.5 * (rp - rm));
+    }
+    const Point p0 = line.front(), p1 = line.back();
+    if (geometry::windingNumber(p0, *outline) != 0) {
+      const double e = rayHit(p0, -directionAt(line, 0.0, len), *outline);
+      if (e < kMaxReach) head.push_back(e);
+    }
+    if (geometry::windingNumber(p1, *outline) != 0) {
+      const double e = rayHit(p1, directionAt(line, len, len), *outline);
+      if (e < kMaxReach) tail.push_back(e);
+    }
+  }
+  std::vector<Knot> knots(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    knots[i].across = std::clamp(median(across[i], 6.0), 0.5, 60.0);
+    knots[i].deviation = std::clamp(median(dev[i], 0.0), -30.0, 30.0);
+    knots[i].along = knots[i].across;
+  }
+  knots.front().along = std::clamp(median(head, knots.front().across), 0.5, 60.0);
+  knots.back().along = std::clamp(median(tail, knots.back().across), 0.5, 60.0);
+  return knots;
+}
+
+std::vector<std::size_t> strided(std::size_t count, int limit) {
+  std::vector<std::size_t> idx;
+  if (limit <= 0 || count <= std::size_t(limit)) {
+    for (std::size_t i = 0; i < count; ++i) idx.push_back(i);
+    return idx;
+  }
+  // Fixed stride over the whole list (deterministic; spreads the sample over
+  // code points, since the input is sorted by code point).
+  for (int k = 0; k < limit; ++k) idx.push_back(std::size_t(double(k) * double(count) / double(limit)));
+  return idx;
+}
+
+}  // namespace
+
+FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
+                      const std::string& name, const FitOptions& options) {
+  FitResult out;
+  const std::vector<double>& bounds = options.bounds;
+  out.pack.name = name;
+  out.pack.description = "Kai reference pack fitted by bifa fit-profiles from TRAIN reference outlines";
+  out.pack.brush = templatePack.brush;
+
+  // Which strokes / segments carry each code.
+  std::map<std::string, std::vector<std::size_t>> strokesOf;  // code -> stroke indices
+  std::map<std::string, std::vector<std::pair<const StyledSegment*, const Outline*>>> segsOf;
+  std::map<std::string, std::vector<std::size_t>> strokesOfBase;  // base -> any stroke with that type
+  std::map<std::string, std::vector<std::pair<const StyledSegment*, const Outline*>>> segsOfBase;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    std::set<std::string> seen, seenBase;
+    for (const StyledSegment& g : strokes[i].segments) {
+      segsOf[g.style].push_back({&g, &strokes[i].outline});
+      segsOfBase[g.type].push_back({&g, &strokes[i].outline});
+      if (seen.insert(g.style).second) strokesOf[g.style].push_back(i);
+      if (seenBase.insert(g.type).second) strokesOfBase[g.type].push_back(i);
+    }
+  }
+
+  std::set<std::string> codes;
+  for (std::string_view c : brush::kBaseCodes) codes.insert(std::string(c));
+  for (std::string_view c : brush::kStyleCodes) codes.insert(std::string(c));
+  for (const auto& [c, v] : strokesOf) codes.insert(c);
+
+  std::map<std::string, std::vector<Knot>> knots;
+  std::map<std::string, CodeFit> fits;
+  std::map<std::string, std::vector<std::size_t>> sampleOf;
+  for (const std::string& code : codes) {
+    CodeFit f;
+    f.code = code;
+    const bool isBase = code.size() == 2;
+    auto segs = segsOf[code];
+    auto strk = strokesOf[code];
+    f.segments = int(segs.size());
+    if (isBase && int(strk.size()) < options.minStrokes) {
+      // A base code is the default of segments the rules left unstyled; with
+      // too few of those, all segments of the type stand in.
+      segs = segsOfBase[code];
+      strk = strokesOfBase[code];
+    }
+    if (int(strk.size()) >= options.minStrokes) {
+      std::vector<std::pair<const StyledSegment*, const Outline*>> sample;
+      for (std::size_t k : strided(segs.size(), 4 * options.maxStrokes)) sample.push_back(segs[k]);
+      knots[code] = measure(sample, bounds);
+      for (std::size_t k : strided(strk.size(), options.maxStrokes)) sampleOf[code].push_back(strk[k]);
+      f.source = "fitted";
+    } else if (!isBase) {
+      f.source = "base";
+    } else {
+      f.source = "template";
+    }
+    fits[code] = f;
+  }
+
+  const auto rebuild = [&]() {
+    out.pack.profiles.clear();
+    for (const std::string& code : codes) {
+      const CodeFit& f = fits[code];
+      if (f.source == "fitted") {
+        out.pack.profiles[code] = toProfile(code, knots[code], bounds);
+      }
+    }
+    for (const std::string& code : codes) {
+      if (fits[code].source == "fitted") continue;
+      const std::string base(brush::baseCode(code));
+      const brush::StrokeProfile* src = nullptr;
+      if (fits[code].source == "base" && out.pack.profiles.count(base)) src = &out.pack.profiles[base];
+      if (!src) src = templatePack.find(code) ? templatePack.find(code) : templatePack.find(base);
+      if (!src) {
+        fits[code].source = "none";
+        continue;
+      }
+      brush::StrokeProfile p = *src;
+      p.code = code;
+      out.pack.profiles[code] = p;
+      if (fits[code].source == "base" && !out.pack.profiles.count(base)) fits[code].source = "template";
+    }
+  };
+  rebuild();
+
+  // Step 2: coordinate descent per code, the others held (seed 000 §4.1:
+  // the parameters "specify the stroke shape"; here IoU judges the shape).
+  for (const std::string& code : codes) {
+    CodeFit& f = fits[code];
+    if (f.source != "fitted") continue;
+    std::vector<Prepared> set;
+    for (std::size_t i : sampleOf[code]) set.push_back(prepare(strokes[i], options.fitScale));
+    f.strokes = int(set.size());
+    std::vector<Knot>& k = knots[code];
+    const auto eval = [&]() {
+      out.pack.profiles[code] = toProfile(code, k, bounds);
+      return objective(set, out.pack);
+    };
+    double best = eval();
+    f.measuredIou = best;
+    const std::size_t n = k.size();
+    for (int pass = 0; pass < options.passes; ++pass) {
+      const double h = std::ldexp(1.0, -pass);
+      // Parameter list: (knot, field, step, multiplicative?).
+      struct Move {
+        std::size_t knot;
+        int field;  // 0 across, 1 deviation, 2 along, 3 angle
+      };
+      std::vector<Move> moves;
+      for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 0});
+      for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 1});
+      for (std::size_t i : {std::size_t(0), std::size_t(1), n - 2, n - 1}) moves.push_back({i, 2});
+      for (std::size_t i : {std::size_t(0), n - 1}) moves.push_back({i, 3});
+      for (const Move& m : moves) {
+        for (int sign : {+1, -1}) {
+          const Knot saved = k[m.knot];
+          Knot& q = k[m.knot];
+          switch (m.field) {
+            case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
+            case 1: q.deviation += sign * 1.5 * h; break;
+            case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
+            default: q.angle += sign * 20.0 * h; break;
+          }
+          const double v = eval();
+          if (v > best + 1e-6) {
+            best = v;
+            break;  // keep; the next parameter
+          }
+          k[m.knot] = saved;
+        }
+      }
+    }
+    out.pack.profiles[code] = toProfile(code, k, bounds);
+    f.fittedIou = best;
+  }
+  rebuild();
+
+  for (auto& [code, f] : fits) out.codes.push_back(f);
+  for (const auto& [code, p] : out.pack.profiles) {
+    Diagnostics d = brush::validate(p, "/profiles/" + code);
+    out.diagnostics.insert(out.diagnostics.end(), d.begin(), d.end());
+  }
+  return out;
+}
+
+}  // namespace bifa::pipeline

@@ -1,0 +1,181 @@
+#include "bifa/pipeline/pipeline.h"
+
+#include "bifa/brush/svg.h"
+#include "bifa/engine/codes.h"
+#include "bifa/inference/inferencer.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace bifa::pipeline {
+namespace {
+
+Diagnostic error(std::string code, std::string message) {
+  Diagnostic d;
+  d.code = std::move(code);
+  d.message = std::move(message);
+  return d;
+}
+
+void append(Diagnostics& to, const Diagnostics& from) { to.insert(to.end(), from.begin(), from.end()); }
+
+std::string joinRules(const std::vector<std::string>& rules) {
+  std::string out;
+  for (const std::string& r : rules) out += (out.empty() ? "" : "+") + r;
+  return out;
+}
+
+}  // namespace
+
+StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& stylesDir) {
+  StyleLoad out;
+  inference::StylePackLoad rules = inference::loadStylePack(nameOrDir, stylesDir);
+  append(out.diagnostics, rules.diagnostics);
+  if (!rules.ok()) return out;
+  if (rules.pack.profilesPath.empty()) {
+    out.diagnostics.push_back(
+        error("pipeline.no-profiles", "style pack '" + rules.pack.name + "' has no profiles.json: nothing to draw with"));
+    return out;
+  }
+  brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string());
+  append(out.diagnostics, profiles.diagnostics);
+  if (!profiles.ok()) return out;
+  Style s;
+  s.name = rules.pack.name;
+  s.rules = std::move(rules.pack);
+  s.profiles = std::move(profiles.pack);
+  out.style = std::move(s);
+  return out;
+}
+
+Pipeline::Pipeline(Style style, engine::Analyzer analyzer, std::unique_ptr<inference::Inferencer> inferencer)
+    : m_style(std::move(style)), m_analyzer(std::move(analyzer)), m_inferencer(std::move(inferencer)) {}
+Pipeline::~Pipeline() = default;
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+
+PipelineBuild Pipeline::create(Style style, engine::Analyzer analyzer) {
+  PipelineBuild out;
+  inference::InferencerBuild build = inference::Inferencer::create(style.rules, analyzer);
+  append(out.diagnostics, build.diagnostics);
+  std::unique_ptr<inference::Inferencer> inf;
+  if (build.inferencer) {
+    inf = std::make_unique<inference::Inferencer>(std::move(*build.inferencer));
+  } else {
+    // Phase 2 unavailable: seed 000 §4.3 still gives every segment its base
+    // code from phase 1, and every pack has a base-code profile.
+    Diagnostic d = error("pipeline.no-rules", "the grid of '" + style.name +
+                                                  "' did not compile or load; every segment uses its base code");
+    d.severity = Severity::Warning;
+    out.diagnostics.push_back(d);
+  }
+  out.pipeline = Pipeline(std::move(style), std::move(analyzer), std::move(inf));
+  return out;
+}
+
+StyledCharacter Pipeline::style(const engine::CharacterTraces& traces) {
+  StyledCharacter out;
+  out.id = traces.id;
+  engine::CharacterAnalysis analysis;
+  std::vector<inference::SegmentStyle> styles;
+  if (m_inferencer) {
+    inference::CharacterInference r = m_inferencer->infer(traces);
+    append(out.diagnostics, r.analysis.diagnostics);
+    append(out.diagnostics, r.diagnostics);
+    analysis = std::move(r.analysis);
+    styles = std::move(r.segments);
+  } else {
+    analysis = m_analyzer.analyze(traces);
+    append(out.diagnostics, analysis.diagnostics);
+  }
+  out.segments.reserve(analysis.segments.size());
+  for (std::size_t k = 0; k < analysis.segments.size(); ++k) {
+    const engine::Segment& seg = analysis.segments[k];
+    StyledSegment s;
+    s.stroke = seg.stroke;
+    s.type = std::string(engine::name(seg.code));
+    s.points = seg.points;
+    s.style = s.type;
+    s.fallback = true;
+    if (k < styles.size()) {
+      const inference::SegmentStyle& st = styles[k];
+      if (st.style) {
+        s.style = *st.style;
+        s.rule = joinRules(st.rules);
+        s.fallback = false;
+      } else if (!st.styles.empty()) {
+        // Conflicting rules (seed 000 §4.3.2: the first conclusion wins, as
+        // CLIPS's agenda fires it first); the first fired rule concluded it.
+        s.style = st.styles.front();
+        s.rule = st.rules.empty() ? "" : st.rules.front();
+      }
+    }
+    out.segments.push_back(std::move(s));
+  }
+  return out;
+}
+
+brush::CharacterInput brushInput(const StyledCharacter& styled, const std::string& text) {
+  brush::CharacterInput c;
+  c.meta.id = styled.id;
+  c.meta.text = text;
+  c.strokes.reserve(styled.segments.size());
+  for (std::size_t k = 0; k < styled.segments.size(); ++k) {
+    const StyledSegment& s = styled.segments[k];
+    c.strokes.push_back({s.points, {int(k), s.type, s.style, s.rule}});
+  }
+  return c;
+}
+
+bool checkSize(int& size, Diagnostics& diagnostics) {
+  int h = size;
+  const bool ok = brush::checkOutputSize(size, h, diagnostics);
+  return ok;
+}
+
+Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& profiles, int size, bool withSvg) {
+  Rendered out;
+  if (!checkSize(size, out.diagnostics)) return out;
+  const brush::CharacterInput input = brushInput(styled);
+  brush::RenderOptions options;
+  options.width = options.height = size;
+  // One sweep, two sinks: the raster and the SVG see the same outlines.
+  struct Tee : brush::StrokeSink {
+    brush::RasterCanvas raster;
+    brush::SvgWriter svg;
+    bool withSvg;
+    Tee(int n, bool s) : raster(n, n), svg(n, n), withSvg(s) {}
+    void beginCharacter(const brush::CharacterMeta& c) override {
+      raster.beginCharacter(c);
+      if (withSvg) svg.beginCharacter(c);
+    }
+    void stroke(const brush::StrokeMeta& m, const std::vector<brush::Polyline>& o) override {
+      raster.stroke(m, o);
+      if (withSvg) svg.stroke(m, o);
+    }
+    void endCharacter() override {
+      raster.endCharacter();
+      if (withSvg) svg.endCharacter();
+    }
+  } tee(size, withSvg);
+  append(out.diagnostics, brush::renderCharacter(input, profiles, options, tee));
+  out.image = tee.raster.takeImage();
+  if (withSvg) out.svg = tee.svg.document();
+  return out;
+}
+
+std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size) {
+  std::vector<brush::SheetLabel> labels;
+  const double k = size / 400.0;
+  for (const StyledSegment& s : styled.segments) {
+    if (s.points.empty()) continue;
+    const geometry::Point mid = geometry::pointAt(s.points, 0.5 * geometry::length(s.points));
+    std::string text = s.style;
+    if (!s.rule.empty()) text += " " + s.rule;
+    // Beside the stroke, not on it: a few px right of and below its middle.
+    labels.push_back({{mid.x * k + 6.0, mid.y * k + 4.0}, text});
+  }
+  return labels;
+}
+
+}  // namespace bifa::pipeline
