@@ -20,5 +20,6 @@ void addPhase1Commands(CLI::App& app, Context& ctx);  // classify, eval phase1, 
 void addGridCommands(CLI::App& app, Context& ctx);    // grid import|export|show, compile
 void addInferCommands(CLI::App& app, Context& ctx);   // infer, pack export
 void addValidateCommands(CLI::App& app, Context& ctx);  // validate
+void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
 
 }  // namespace bifa::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   bifa::cli::addGridCommands(app, ctx);
   bifa::cli::addInferCommands(app, ctx);
   bifa::cli::addValidateCommands(app, ctx);
+  bifa::cli::addRenderCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

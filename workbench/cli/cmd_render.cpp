@@ -1,0 +1,520 @@
+// bifa render | page | fit-profiles | eval fidelity: the brush end of the
+// pipeline (seed 000 §4.1, §5; issue 4). See docs/rendering.md.
+#include "commands.h"
+#include "phase1_support.h"
+
+#include "bifa/brush/copybook.h"
+#include "bifa/brush/image_io.h"
+#include "bifa/brush/layout.h"
+#include "bifa/brush/svg.h"
+#include "bifa/pipeline/fidelity.h"
+#include "bifa/pipeline/fit.h"
+#include "bifa/pipeline/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace bifa::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using geometry::GreyImage;
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::optional<pipeline::Pipeline> makePipeline(const Context& ctx, const std::string& style) {
+  pipeline::StyleLoad load = pipeline::loadStyle(style, ctx.stylesDir);
+  for (const Diagnostic& d : load.diagnostics)
+    if (d.severity != Severity::Info) std::cerr << "bifa: " << format(d) << "\n";
+  if (!load.style) {
+    std::cerr << "bifa: error: cannot use style '" << style << "' (packs live in " << ctx.stylesDir.string() << ")\n";
+    return std::nullopt;
+  }
+  pipeline::PipelineBuild build = pipeline::Pipeline::create(std::move(*load.style), makeAnalyzer());
+  printDiagnostics(build.diagnostics);
+  return std::move(build.pipeline);
+}
+
+// Prints warnings once per code (a page would repeat the same fallback).
+void printRenderDiagnostics(const Diagnostics& ds, const std::string& id) {
+  for (const Diagnostic& d : ds)
+    if (d.severity != Severity::Info) std::cerr << "bifa: " << id << ": " << format(d) << "\n";
+}
+
+std::optional<brush::Guide> parseGuide(const std::string& g) {
+  if (g.empty() || g == "none") return brush::Guide::None;
+  if (g == "mi") return brush::Guide::Mi;
+  if (g == "jiu") return brush::Guide::Jiu;
+  if (g == "tian") return brush::Guide::Tian;
+  return std::nullopt;
+}
+
+std::optional<brush::Font> openKaiFont() {
+  for (const std::string& path : brush::defaultKaiFonts()) {
+    brush::Font f;
+    if (f.open(path).empty()) return f;
+  }
+  return std::nullopt;
+}
+
+// The copybook pane: the Kai glyph of a label that is one character (a
+// display aid only; rendering never sees it). Blank otherwise.
+GreyImage copybookFor(const std::string& label, const brush::Font* font, int size) {
+  GreyImage img(size, size);
+  const std::u32string cps = brush::decodeUtf8(label);
+  if (font && cps.size() == 1) {
+    brush::GlyphOptions go;
+    go.size = size;
+    (void)font->renderGlyph(cps[0], img, go);
+  }
+  return img;
+}
+
+std::vector<geometry::Polyline> trajectoriesOf(const engine::CharacterTraces& t) {
+  std::vector<geometry::Polyline> out;
+  for (const engine::Trajectory& s : t.strokes) out.push_back(s.points);
+  return out;
+}
+
+GreyImage makeSheet(const pipeline::StyledCharacter& styled, const engine::CharacterTraces& traces,
+                    const GreyImage& copybook, const GreyImage& result, const brush::Font* font,
+                    const std::string& resultTitle, const std::string& copybookTitle = "copybook") {
+  brush::Sheet sheet;
+  sheet.paneSize = 400;
+  sheet.copybook = copybook;
+  sheet.result = result;
+  sheet.trajectories = brush::drawTrajectories(trajectoriesOf(traces), 400);
+  sheet.labels = pipeline::segmentLabels(styled, 400);
+  sheet.titles[0] = copybookTitle;
+  sheet.titles[1] = resultTitle;
+  Diagnostics ds;
+  GreyImage out = brush::composeSheet(sheet, font, ds);
+  printDiagnostics(ds);
+  return out;
+}
+
+// Stacks images vertically on white (ink 0), left-aligned.
+GreyImage stack(const std::vector<GreyImage>& images, int gap = 16) {
+  int w = 0, h = 0;
+  for (const GreyImage& i : images) w = std::max(w, i.width), h += i.height + (h ? gap : 0);
+  GreyImage out(w, h);
+  int y = 0;
+  for (const GreyImage& i : images) {
+    for (int r = 0; r < i.height; ++r)
+      std::copy_n(i.pixels.begin() + std::ptrdiff_t(r) * i.width, i.width,
+                  out.pixels.begin() + std::ptrdiff_t(y + r) * w);
+    y += i.height + gap;
+  }
+  return out;
+}
+
+GreyImage besideEachOther(const GreyImage& a, const GreyImage& b, int gap = 40) {
+  GreyImage out(a.width + gap + b.width, std::max(a.height, b.height));
+  for (int r = 0; r < a.height; ++r)
+    std::copy_n(a.pixels.begin() + std::ptrdiff_t(r) * a.width, a.width, out.pixels.begin() + std::ptrdiff_t(r) * out.width);
+  for (int r = 0; r < b.height; ++r)
+    std::copy_n(b.pixels.begin() + std::ptrdiff_t(r) * b.width, b.width,
+                out.pixels.begin() + std::ptrdiff_t(r) * out.width + a.width + gap);
+  return out;
+}
+
+bool writeImage(const std::string& path, const GreyImage& image) {
+  const Diagnostics ds = brush::writePng(path, image);
+  printDiagnostics(ds);
+  if (hasErrors(ds)) return false;
+  std::cerr << "bifa: wrote " << path << " (" << image.width << "x" << image.height << ")\n";
+  return true;
+}
+
+bool writeText(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) {
+    std::cerr << "bifa: error: cannot write " << path << "\n";
+    return false;
+  }
+  std::cerr << "bifa: wrote " << path << "\n";
+  return true;
+}
+
+// A file-name-safe form of a traces id (ids are opaque labels).
+std::string safeName(const std::string& id, std::size_t index) {
+  std::string out;
+  for (unsigned char c : id) out += (c == '/' || c == '\\' || c == ':' || c < 0x20) ? '_' : char(c);
+  if (out.empty() || out == "." || out == "..") out = "char" + std::to_string(index + 1);
+  return out;
+}
+
+struct RenderArgs {
+  std::string input;
+  std::string style = "yan";
+  int size = 400;
+  std::string grid;
+  bool sheet = false;
+  std::string output;
+};
+
+int runRender(const Context& ctx, const RenderArgs& a) {
+  const auto guide = parseGuide(a.grid);
+  if (!guide) {
+    std::cerr << "bifa: error: --grid must be mi, jiu or tian (got '" << a.grid << "')\n";
+    return 2;
+  }
+  int size = a.size;
+  Diagnostics sizeDs;
+  if (!pipeline::checkSize(size, sizeDs)) {
+    printDiagnostics(sizeDs);
+    return 2;
+  }
+  printDiagnostics(sizeDs);
+  std::vector<engine::CharacterTraces> traces;
+  if (!loadInput(ctx, a.input, traces) && traces.empty()) return 1;
+  auto pipe = makePipeline(ctx, a.style);
+  if (!pipe) return 2;
+  const std::optional<brush::Font> font = openKaiFont();
+  const bool toDir = endsWith(a.output, "/") || fs::is_directory(a.output);
+  const bool svg = endsWith(a.output, ".svg");
+  if (toDir) fs::create_directories(a.output);
+  if (!toDir && !svg && !endsWith(a.output, ".png")) {
+    std::cerr << "bifa: error: -o must end in .png, .svg or / (a folder)\n";
+    return 2;
+  }
+
+  bool failed = false;
+  std::vector<GreyImage> images;
+  brush::SvgWriter doc(size * int(std::max<std::size_t>(1, traces.size())), size);
+  brush::RenderOptions ro;
+  ro.width = ro.height = size;
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    const pipeline::StyledCharacter styled = pipe->style(traces[i]);
+    printRenderDiagnostics(styled.diagnostics, traces[i].id);
+    if (svg && !a.sheet) {
+      doc.setOffset({double(i) * size, 0.0});
+      brush::CharacterInput in = pipeline::brushInput(styled, traces[i].id);
+      const Diagnostics ds = brush::renderCharacter(in, pipe->styleInfo().profiles, ro, doc);
+      printRenderDiagnostics(ds, traces[i].id);
+      failed = failed || hasErrors(ds);
+      continue;
+    }
+    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo().profiles, a.sheet ? 400 : size, false);
+    printRenderDiagnostics(r.diagnostics, traces[i].id);
+    failed = failed || hasErrors(r.diagnostics);
+    GreyImage img = std::move(r.image);
+    if (a.sheet) {
+      img = makeSheet(styled, traces[i], copybookFor(traces[i].id, font ? &*font : nullptr, 400), img,
+                      font ? &*font : nullptr, "result (" + pipe->styleInfo().name + ")");
+    } else if (*guide != brush::Guide::None) {
+      GreyImage g(size, size);
+      brush::drawGuide(g, 0, 0, size, *guide, 60, 110);
+      for (std::size_t p = 0; p < img.pixels.size(); ++p) img.pixels[p] = std::max(img.pixels[p], g.pixels[p]);
+    }
+    if (toDir) {
+      failed = !writeImage((fs::path(a.output) / (safeName(traces[i].id, i) + ".png")).string(), img) || failed;
+    } else {
+      images.push_back(std::move(img));
+    }
+  }
+  if (toDir) return failed ? 1 : 0;
+  if (svg) {
+    if (a.sheet) std::cerr << "bifa: warning: --sheet writes PNG only; wrote the characters instead\n";
+    const Diagnostics ds = doc.write(a.output);
+    printDiagnostics(ds);
+    if (!hasErrors(ds)) std::cerr << "bifa: wrote " << a.output << "\n";
+    return hasErrors(ds) || failed ? 1 : 0;
+  }
+  if (images.empty()) return 1;
+  GreyImage out;
+  if (images.size() == 1) out = std::move(images.front());
+  else if (a.sheet) out = stack(images);
+  else {
+    brush::PageLayout layout;
+    layout.cellSize = size;
+    layout.flow = brush::PageFlow::RowsLeftToRight;
+    layout.perLine = int(images.size());
+    layout.margin = 0;
+    layout.gap = 0;
+    Diagnostics ds;
+    out = brush::composePage(images, layout, ds);
+    printDiagnostics(ds);
+  }
+  return writeImage(a.output, out) && !failed ? 0 : 1;
+}
+
+struct PageArgs {
+  std::string text;
+  std::string style = "yan";
+  int columns = 3;
+  int cell = 400;
+  std::string grid;
+  bool copybook = false;
+  std::string output;
+};
+
+int runPage(const Context& ctx, const PageArgs& a) {
+  const auto guide = parseGuide(a.grid);
+  if (!guide) {
+    std::cerr << "bifa: error: --grid must be mi, jiu or tian\n";
+    return 2;
+  }
+  if (a.columns < 1) {
+    std::cerr << "bifa: error: --columns must be at least 1\n";
+    return 2;
+  }
+  int cell = a.cell;
+  Diagnostics sizeDs;
+  if (!pipeline::checkSize(cell, sizeDs)) {
+    printDiagnostics(sizeDs);
+    return 2;
+  }
+  std::vector<engine::CharacterTraces> traces;
+  if (!loadInput(ctx, a.text, traces) && traces.empty()) return 1;
+  auto pipe = makePipeline(ctx, a.style);
+  if (!pipe) return 2;
+  std::vector<GreyImage> cells, copy;
+  const std::optional<brush::Font> font = openKaiFont();
+  for (const engine::CharacterTraces& t : traces) {
+    const pipeline::StyledCharacter styled = pipe->style(t);
+    printRenderDiagnostics(styled.diagnostics, t.id);
+    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo().profiles, cell, false);
+    printRenderDiagnostics(r.diagnostics, t.id);
+    cells.push_back(std::move(r.image));
+    if (a.copybook) copy.push_back(copybookFor(t.id, font ? &*font : nullptr, cell));
+  }
+  brush::PageLayout layout;
+  layout.cellSize = cell;
+  layout.flow = brush::PageFlow::ColumnsRightToLeft;
+  layout.perLine = brush::perLineFor(int(cells.size()), a.columns);
+  layout.guide = *guide;
+  Diagnostics ds;
+  GreyImage page = brush::composePage(cells, layout, ds);
+  if (a.copybook) {
+    // Seed Figure 5.5: the original page on the left, the result on the right.
+    GreyImage original = brush::composePage(copy, layout, ds);
+    page = besideEachOther(original, page);
+  }
+  printDiagnostics(ds);
+  if (hasErrors(ds)) return 1;
+  return writeImage(a.output, page) ? 0 : 1;
+}
+
+// TRAIN (or TEST for scoring) characters through phases 1-2, with outlines.
+struct Scored {
+  const corpus::CorpusCharacter* character;
+  pipeline::StyledCharacter styled;
+  std::vector<pipeline::Outline> outlines;
+};
+
+std::vector<pipeline::Outline> outlinesOf(const corpus::CorpusCharacter& ch) {
+  std::vector<pipeline::Outline> out;
+  for (const corpus::CorpusStroke& s : ch.strokes) out.push_back(corpus::outlinePolygons(s, 400.0));
+  return out;
+}
+
+struct FitArgs {
+  std::string rules = "yan";
+  std::string output = "styles/kai-ref";
+  int maxStrokes = pipeline::FitOptions{}.maxStrokes;
+  int passes = pipeline::FitOptions{}.passes;
+};
+
+int runFit(const Context& ctx, const FitArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto pipe = makePipeline(ctx, a.rules);
+  if (!pipe) return 2;
+  corpus::CorpusOptions co;
+  co.split = corpus::Split::Train;  // never TEST (corpus.h: nothing shipped is fitted on TEST)
+  corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
+  printDiagnostics(load.diagnostics);
+  if (load.characters.empty()) {
+    std::cerr << "bifa: error: no TRAIN characters in " << ctx.dataDir.string() << " (run scripts/setup)\n";
+    return 1;
+  }
+  std::vector<pipeline::FitStroke> strokes;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
+    const std::vector<pipeline::Outline> outlines = outlinesOf(ch);
+    for (std::size_t i = 0; i < outlines.size(); ++i) {
+      pipeline::FitStroke fs;
+      for (const pipeline::StyledSegment& g : styled.segments)
+        if (g.stroke == int(i)) fs.segments.push_back(g);
+      fs.outline = outlines[i];
+      if (!fs.segments.empty() && !fs.outline.empty()) strokes.push_back(std::move(fs));
+    }
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes through phases 1-2 with '%s' (%.1f s)\n",
+               load.characters.size(), strokes.size(), a.rules.c_str(), std::chrono::duration<double>(t1 - t0).count());
+  pipeline::FitOptions fo;
+  fo.maxStrokes = a.maxStrokes;
+  fo.passes = a.passes;
+  const std::string name = fs::path(a.output).filename().string().empty() ? "kai-ref" : fs::path(a.output).filename().string();
+  pipeline::FitResult fit = pipeline::fitProfiles(strokes, pipe->styleInfo().profiles, name, fo);
+  printDiagnostics(fit.diagnostics);
+  if (hasErrors(fit.diagnostics)) return 1;
+  const auto t2 = std::chrono::steady_clock::now();
+  std::printf("%-5s %8s %7s %9s %9s  %s\n", "code", "segments", "strokes", "measured", "fitted", "source");
+  for (const pipeline::CodeFit& c : fit.codes)
+    std::printf("%-5s %8d %7d %9.4f %9.4f  %s\n", c.code.c_str(), c.segments, c.strokes, c.measuredIou, c.fittedIou,
+                c.source.c_str());
+  std::fprintf(stderr, "bifa: fitted in %.1f s\n", std::chrono::duration<double>(t2 - t1).count());
+
+  fs::create_directories(a.output);
+  const fs::path out(a.output);
+  if (!writeText((out / "profiles.json").string(), brush::toJson(fit.pack))) return 1;
+  // pack.json: the grid stays the rules pack's (docs/style-pack.md, "grid"
+  // relative to the pack folder), so kai-ref is "Yan's rules, fitted brush".
+  const fs::path grid = fs::relative(fs::absolute(pipe->styleInfo().rules.gridPath), fs::absolute(out));
+  nlohmann::ordered_json pj;
+  pj["format"] = "bifa-style-pack/1";
+  pj["name"] = name;
+  pj["description"] = "Kai reference pack: profiles fitted by `bifa fit-profiles --style-rules " + a.rules +
+                      "` to the AR PL Kai outlines of the TRAIN strokes (hanzi-writer-data); rules from " + a.rules + ".";
+  pj["version"] = "1.0.0";
+  pj["master"] = "AR PL Kai (reference outlines)";
+  pj["grid"] = grid.generic_string();
+  pj["profiles"] = "profiles.json";
+  return writeText((out / "pack.json").string(), pj.dump(1) + "\n") ? 0 : 1;
+}
+
+struct FidelityArgs {
+  std::string split = "test";
+  std::string style = "kai-ref";
+  int size = 256;
+  int worst = 20;
+  std::string worstDir;
+  bool perType = true;
+};
+
+int runFidelity(const Context& ctx, const FidelityArgs& a) {
+  if (a.split != "test" && a.split != "train" && a.split != "all") {
+    std::cerr << "bifa: error: --split must be test, train or all\n";
+    return 2;
+  }
+  int size = a.size;
+  Diagnostics sizeDs;
+  if (!pipeline::checkSize(size, sizeDs)) {
+    printDiagnostics(sizeDs);
+    return 2;
+  }
+  auto pipe = makePipeline(ctx, a.style);
+  if (!pipe) return 2;
+  corpus::CorpusOptions co;
+  if (a.split == "test") co.split = corpus::Split::Test;
+  if (a.split == "train") co.split = corpus::Split::Train;
+  corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
+  printDiagnostics(load.diagnostics);
+  if (load.characters.empty()) {
+    std::cerr << "bifa: error: no characters loaded from " << ctx.dataDir.string() << "\n";
+    return 1;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> ious;
+  std::map<std::string, std::vector<double>> byType;
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t c = 0; c < load.characters.size(); ++c) {
+    const corpus::CorpusCharacter& ch = load.characters[c];
+    const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
+    const pipeline::CharacterScore s =
+        pipeline::scoreCharacter(styled, pipe->styleInfo().profiles, outlinesOf(ch), size, a.perType);
+    ious.push_back(s.iou);
+    ranked.push_back({s.iou, c});
+    for (std::size_t i = 0; i < s.strokeIou.size(); ++i)
+      byType[ch.strokes[i].type ? std::string(engine::name(*ch.strokes[i].type)) : "?"].push_back(s.strokeIou[i]);
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const pipeline::Summary sum = pipeline::summarize(ious);
+  std::printf("fidelity of '%s' on %s: %zu characters at %dx%d (IoU of ink >= 128 vs the union of reference outlines)\n",
+              pipe->styleInfo().name.c_str(), a.split.c_str(), sum.count, size, size);
+  std::printf("  mean %.4f  median %.4f  min %.4f   (%.1f s, %.0f chars/s incl. phases 1-2)\n", sum.mean, sum.median,
+              sum.min, secs, double(sum.count) / secs);
+  if (a.perType) {
+    std::printf("  per stroke type (stroke alone vs its outline):\n  %-22s %6s %7s %7s\n", "type", "count", "mean",
+                "median");
+    std::vector<std::pair<std::string, pipeline::Summary>> rows;
+    for (auto& [t, v] : byType) rows.push_back({t, pipeline::summarize(v)});
+    std::sort(rows.begin(), rows.end(), [](const auto& l, const auto& r) {
+      return l.second.count != r.second.count ? l.second.count > r.second.count : l.first < r.first;
+    });
+    for (const auto& [t, s] : rows) std::printf("  %-22s %6zu %7.4f %7.4f\n", t.c_str(), s.count, s.mean, s.median);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  const int worst = std::min<int>(a.worst, int(ranked.size()));
+  std::printf("  worst %d:", worst);
+  for (int k = 0; k < worst; ++k) std::printf(" %s %.3f", load.characters[ranked[k].second].text.c_str(), ranked[k].first);
+  std::printf("\n");
+  if (!a.worstDir.empty() && worst > 0) {
+    fs::create_directories(a.worstDir);
+    const std::optional<brush::Font> font = openKaiFont();
+    for (int k = 0; k < worst; ++k) {
+      const corpus::CorpusCharacter& ch = load.characters[ranked[k].second];
+      const engine::CharacterTraces t = tracesOf(ch);
+      const pipeline::StyledCharacter styled = pipe->style(t);
+      const pipeline::CharacterScore s = pipeline::scoreCharacter(styled, pipe->styleInfo().profiles, outlinesOf(ch), 400);
+      char title[96];
+      std::snprintf(title, sizeof title, "result (%s) IoU %.3f", pipe->styleInfo().name.c_str(), ranked[k].first);
+      const GreyImage sheet = makeSheet(styled, t, s.reference, s.rendered, font ? &*font : nullptr, title,
+                                        "reference outlines");
+      char file[64];
+      std::snprintf(file, sizeof file, "%02d_U+%04X.png", k + 1, unsigned(ch.codePoint));
+      if (!writeImage((fs::path(a.worstDir) / file).string(), sheet)) return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addRenderCommands(CLI::App& app, Context& ctx) {
+  auto ra = std::make_shared<RenderArgs>();
+  auto* render = app.add_subcommand("render", "draw characters: phase 1, phase 2, the brush (PNG, SVG, sheets)");
+  render->add_option("input", ra->input, "characters (looked up in the corpus) or a bifa-traces/1 .json file")->required();
+  render->add_option("--style", ra->style, "style pack: yan, liu, kai-ref or a folder")->capture_default_str();
+  render->add_option("--size", ra->size, "output px per character (1..8192; larger is clamped)")->capture_default_str();
+  render->add_option("--grid", ra->grid, "practice-grid guides: mi, jiu or tian");
+  render->add_flag("--sheet", ra->sheet, "side-by-side sheet: copybook | result | trajectories, with style codes and rules");
+  render->add_option("-o,--output", ra->output, "out.png, out.svg or DIR/ (one DIR/<id>.png per character)")->required();
+  render->callback([&ctx, ra] { ctx.exitCode = runRender(ctx, *ra); });
+
+  auto pa = std::make_shared<PageArgs>();
+  auto* page = app.add_subcommand("page", "a copybook page: columns right to left (seed Figure 5.5)");
+  page->add_option("text", pa->text, "the characters, in reading order")->required();
+  page->add_option("--style", pa->style, "style pack")->capture_default_str();
+  page->add_option("--columns", pa->columns, "number of columns")->capture_default_str();
+  page->add_option("--cell", pa->cell, "px per character cell")->capture_default_str();
+  page->add_option("--grid", pa->grid, "guides in each cell: mi, jiu or tian");
+  page->add_flag("--with-copybook", pa->copybook, "put the Kai copybook page on the left, as in seed Figure 5.5");
+  page->add_option("-o,--output", pa->output, "page.png")->required();
+  page->callback([&ctx, pa] { ctx.exitCode = runPage(ctx, *pa); });
+
+  auto fa = std::make_shared<FitArgs>();
+  auto* fit = app.add_subcommand("fit-profiles", "fit a pack's profiles to TRAIN reference outlines (deterministic)");
+  fit->add_option("--style-rules", fa->rules, "the pack whose rules assign the style codes")->capture_default_str();
+  fit->add_option("-o,--output", fa->output, "pack folder to write (profiles.json, pack.json)")->capture_default_str();
+  fit->add_option("--max-strokes", fa->maxStrokes, "strokes per code in the refinement")->capture_default_str();
+  fit->add_option("--passes", fa->passes, "coordinate-descent passes")->capture_default_str();
+  fit->callback([&ctx, fa] { ctx.exitCode = runFit(ctx, *fa); });
+
+  CLI::App* eval = nullptr;
+  try {
+    eval = app.get_subcommand("eval");
+  } catch (const CLI::OptionNotFound&) {
+    eval = app.add_subcommand("eval", "measure a module on the corpus");
+    eval->require_subcommand(1);
+  }
+  auto ea = std::make_shared<FidelityArgs>();
+  auto* fid = eval->add_subcommand("fidelity", "IoU of rendered characters vs their reference outlines");
+  fid->add_option("--split", ea->split, "test, train or all")->capture_default_str();
+  fid->add_option("--style", ea->style, "style pack")->capture_default_str();
+  fid->add_option("--size", ea->size, "raster side, px")->capture_default_str();
+  fid->add_option("--worst", ea->worst, "how many worst characters to list")->capture_default_str();
+  fid->add_option("--worst-dir", ea->worstDir, "write the worst characters' sheets here");
+  fid->callback([&ctx, ea] { ctx.exitCode = runFidelity(ctx, *ea); });
+}
+
+}  // namespace bifa::cli
