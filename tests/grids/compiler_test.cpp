@@ -25,7 +25,8 @@ using bifa::engine::SegmentCode;
 namespace {
 
 const fs::path kGolden = fs::path(BIFA_TEST_DATA) / "grids" / "golden";
-const fs::path kYan = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.csv";
+const fs::path kYan = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.csv";  // the fixed grid
+const fs::path kYanAppendix = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.appendix.csv";
 const char* kClips = "/usr/bin/clips";
 
 std::string slurp(const fs::path& p) {
@@ -140,6 +141,7 @@ TEST(StockClips, GoldenAndYanLoadWithoutErrorOrWarning) {
   std::vector<std::pair<std::string, Grid>> grids;
   for (const std::string& c : goldenCases()) grids.emplace_back(c, load(kGolden / c / "grid.csv", c));
   grids.emplace_back("yan", load(kYan, "yan"));
+  grids.emplace_back("yan-appendix", load(kYanAppendix, "yan"));
   for (const auto& [name, g] : grids) {
     SCOPED_TRACE(name);
     const CompileResult r = compileToClips(g);
@@ -255,6 +257,7 @@ void expectAgreement(const Grid& g, const std::vector<SegmentAttributes>& segs, 
 TEST(StockClips, AgreesWithReferenceEvaluatorOnYan) {
   if (!haveClips()) GTEST_SKIP() << "no " << kClips;
   expectAgreement(load(kYan, "yan"), generateSegments(3000, 20261214u), "yan", 750);
+  expectAgreement(load(kYanAppendix, "yan"), generateSegments(3000, 20261214u), "yan-appendix", 750);
 }
 
 TEST(StockClips, AgreesWithReferenceEvaluatorOnGoldenCases) {

@@ -23,7 +23,9 @@ std::string slurp(const fs::path& p) {
 }
 
 const fs::path kData = fs::path(BIFA_TEST_DATA) / "grids";
-const fs::path kYan = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.csv";
+const fs::path kYan = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.csv";  // the fixed grid (FIXES.md)
+// The faithful transcription of the Appendix (GRID_NOTES.md).
+const fs::path kYanAppendix = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.appendix.csv";
 
 std::string header() {
   std::string h;
@@ -53,6 +55,7 @@ TEST(Csv, RoundTripIsByteExact) {
   for (const auto& entry : fs::directory_iterator(kData / "golden"))
     texts.push_back(slurp(entry.path() / "grid.csv"));
   texts.push_back(slurp(kYan));
+  texts.push_back(slurp(kYanAppendix));
   for (const std::string& text : texts) {
     const auto imported = importCsv(text, "t.csv");
     for (const auto& d : imported.diagnostics)
@@ -176,7 +179,7 @@ TEST(Csv, Utf8Validator) {
 }
 
 TEST(YanGrid, ParsesCleanlyWithEveryAppendixRow) {
-  const auto r = importCsv(slurp(kYan), kYan.string(), "yan");
+  const auto r = importCsv(slurp(kYanAppendix), kYanAppendix.string(), "yan");
   for (const auto& d : r.diagnostics) ADD_FAILURE() << bifa::format(d);
   ASSERT_EQ(r.grid.rows.size(), 70u);  // the Appendix prints 70 rows
   EXPECT_EQ(r.grid.name, "yan");
@@ -194,7 +197,7 @@ TEST(YanGrid, ParsesCleanlyWithEveryAppendixRow) {
 }
 
 TEST(YanGrid, StylesWithoutRows) {
-  const auto r = importCsv(slurp(kYan), "grid.csv");
+  const auto r = importCsv(slurp(kYanAppendix), "grid.appendix.csv");
   std::set<std::string> used;
   for (const auto& row : r.grid.rows) used.insert(row.style);
   std::vector<std::string> missing;

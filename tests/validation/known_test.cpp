@@ -40,8 +40,10 @@ TEST(Known, Cases) {
   }
 }
 
-TEST(Known, YanGridFindsOverlapsAndGaps) {
-  const auto imp = grids::importCsv(slurp(std::filesystem::path(BIFA_SOURCE_DIR) / "styles/yan/grid.csv"), "grid.csv", "yan");
+// The faithful transcription of the Appendix (styles/yan/GRID_NOTES.md).
+TEST(Known, YanAppendixGridFindsOverlapsAndGaps) {
+  const auto imp = grids::importCsv(slurp(std::filesystem::path(BIFA_SOURCE_DIR) / "styles/yan/grid.appendix.csv"),
+                                    "grid.appendix.csv", "yan");
   const ValidationReport r = validateGrid(imp.grid);
   EXPECT_FALSE(r.ok());
   EXPECT_GT(r.count(FindingKind::Overlap), 0u);
@@ -49,6 +51,19 @@ TEST(Known, YanGridFindsOverlapsAndGaps) {
   // Applying the proposals repeatedly leaves no errors.
   const grids::Grid fixed = fixUntilClean(imp.grid);
   EXPECT_TRUE(validateGrid(fixed).ok()) << formatReport(validateGrid(fixed));
+}
+
+// The shipped grid, fixed by hand (styles/yan/FIXES.md): exclusive and
+// complete, small, and without same-style overlaps or redundant rows.
+TEST(Known, ShippedYanGridIsExclusiveAndComplete) {
+  const auto imp = grids::importCsv(slurp(std::filesystem::path(BIFA_SOURCE_DIR) / "styles/yan/grid.csv"), "grid.csv", "yan");
+  ASSERT_FALSE(imp.grid.rows.empty());
+  EXPECT_LT(imp.grid.rows.size(), 120u);
+  const ValidationReport r = validateGrid(imp.grid);
+  EXPECT_TRUE(r.ok()) << formatReport(r);
+  EXPECT_EQ(r.count(FindingKind::Overlap), 0u);
+  EXPECT_EQ(r.count(FindingKind::Gap), 0u);
+  EXPECT_EQ(r.count(Severity::Warning), 0u) << formatReport(r);
 }
 
 TEST(Known, FixesCloseGapsAndSplitConflicts) {
