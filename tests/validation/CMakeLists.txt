@@ -1,3 +1,5 @@
 bifa_add_test(validation_test
-  SOURCES table_test.cpp differential_test.cpp known_test.cpp
-  DEPS bifa::validation)
+  SOURCES table_test.cpp differential_test.cpp known_test.cpp cli_test.cpp
+  DEPS bifa::validation nlohmann_json::nlohmann_json)
+# cli_test runs the built CLI (BIFA_BIN_DIR/bifa).
+add_dependencies(validation_test bifa)

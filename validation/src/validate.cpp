@@ -8,7 +8,9 @@
 #include "bifa/grids/evaluator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 
 namespace bifa::validation {
@@ -145,7 +147,113 @@ ValidationReport validateGrid(const grids::Grid& grid, const ValidationOptions& 
     return std::tuple(severityRank(x.severity), int(x.group), int(x.kind), x.rows) <
            std::tuple(severityRank(y.severity), int(y.group), int(y.kind), y.rows);
   });
+  placeWitnesses(report, grid, nullptr, options);
   return report;
+}
+
+namespace {
+
+// The typical value of a column without data: the middle of the set's first
+// interval (a free coordinate sits at 200, not at 0), NULL for touches and
+// neighbours, STRKN 12 / NTH 6 or the nearest admissible pair.
+std::optional<double> defaultValue(const Column& col, const CellSet& set, int c) {
+  if (col.kind == ColumnKind::Real) {
+    if (set.any || set.intervals.empty()) return (col.min + col.max) / 2;
+    const Interval& iv = set.intervals.front();
+    const double lo = std::max(iv.lo, col.min), hi = std::min(iv.hi, col.max);
+    const double mid = (lo + hi) / 2, r = std::round(mid);
+    return contains(col, set, r) ? r : mid;
+  }
+  if (c == kPairColumn) {
+    std::optional<double> best;
+    int bestCost = 1 << 30;
+    for (int strkn = 1; strkn <= kPairSide; ++strkn)
+      for (int nth = 1; nth <= kPairSide; ++nth) {
+        const int v = (strkn - 1) * kPairSide + nth - 1;
+        const bool admissible = col.admissible.empty() || (col.admissible[std::size_t(v / 64)] >> (v % 64) & 1u);
+        if (!admissible || !contains(col, set, v)) continue;
+        const int cost = std::abs(strkn - 12) * 4 + std::abs(nth - 6);
+        if (cost < bestCost) bestCost = cost, best = double(v);
+      }
+    return best;
+  }
+  const double null = double(col.size - 1);
+  if (contains(col, set, null)) return null;
+  return std::nullopt;
+}
+
+}  // namespace
+
+void placeWitnesses(ValidationReport& report, const grids::Grid& grid, const std::vector<LabeledVector>* vectors,
+                    const ValidationOptions& options) {
+  const std::vector<Column> cols = gridColumns(options);
+  Table shape;
+  shape.columns = cols;
+  std::vector<Point> points;
+  if (vectors) {
+    points.reserve(vectors->size());
+    for (const LabeledVector& v : *vectors) points.push_back(toPoint(v.attributes));
+  }
+  for (Finding& f : report.findings) {
+    if ((f.kind != FindingKind::Gap && f.kind != FindingKind::Overlap) || !f.witness ||
+        f.region.columns.size() != cols.size())
+      continue;
+    // Rows of the group, and the rows the witness must meet exactly.
+    std::vector<int> groupRows;
+    for (std::size_t r = 0; r < grid.rows.size(); ++r) {
+      const grids::Cell& in = grid.rows[r].cell(Attr::INPUT);
+      engine::SegmentAttributes probe;
+      probe.input = f.group;
+      if (in.valid && grids::holds(in.condition, Attr::INPUT, probe)) groupRows.push_back(int(r));
+    }
+    std::vector<int> expected = f.kind == FindingKind::Gap ? std::vector<int>{} : f.rows;
+    std::sort(expected.begin(), expected.end());
+    auto exact = [&](const Point& p) {
+      if (!contains(shape, f.region.columns, p)) return false;
+      const engine::SegmentAttributes s = toSegment(f.group, p);
+      std::vector<int> got;
+      for (int r : groupRows)
+        if (grids::rowMatches(grid.rows[std::size_t(r)], s)) got.push_back(r);
+      return got == expected;
+    };
+    // The vectors of the group inside the region (their medians are typical).
+    std::vector<const Point*> inside;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if ((*vectors)[i].attributes.input == f.group && contains(shape, f.region.columns, points[i])) inside.push_back(&points[i]);
+    Point w = toPoint(*f.witness);
+    if (!exact(w)) continue;  // keep a witness we cannot improve safely
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      std::vector<double> candidates;
+      if (!inside.empty()) {
+        std::vector<double> v;
+        v.reserve(inside.size());
+        for (const Point* p : inside) v.push_back((*p)[c]);
+        std::sort(v.begin(), v.end());
+        if (cols[c].kind == ColumnKind::Real) {
+          candidates.push_back(v[(v.size() - 1) / 2]);  // lower median: a real value
+        } else {
+          // Most frequent value; ties go to the smaller value (deterministic).
+          double mode = v.front();
+          std::size_t best = 0;
+          for (std::size_t i = 0; i < v.size();) {
+            std::size_t j = i;
+            while (j < v.size() && v[j] == v[i]) ++j;
+            if (j - i > best) best = j - i, mode = v[i];
+            i = j;
+          }
+          candidates.push_back(mode);
+        }
+      }
+      if (const auto d = defaultValue(cols[c], f.region.columns[c], int(c))) candidates.push_back(*d);
+      for (double value : candidates) {
+        const double old = w[c];
+        w[c] = value;
+        if (exact(w)) break;
+        w[c] = old;
+      }
+    }
+    f.witness = toSegment(f.group, w);
+  }
 }
 
 void rankByCorpus(ValidationReport& report, const std::vector<LabeledVector>& vectors, std::size_t maxExamples) {

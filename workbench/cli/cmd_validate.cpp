@@ -1,5 +1,6 @@
 // bifa validate <grid.csv | pack dir> [--corpus] [--json] [--fix-proposals]
 //               [--apply-fixes -o fixed.csv] [--epsilon 2]
+//               [--draw-witnesses DIR [--draw-top 10] [--profiles FILE]]
 // Issue 5: exits 1 when the report has errors, so it can gate CI.
 // JSON schema: docs/validation.md.
 #include "commands.h"
@@ -7,6 +8,7 @@
 
 #include "bifa/grids/csv.h"
 #include "bifa/validation/validate.h"
+#include "bifa/validation/witness_drawing.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +28,9 @@ struct ValidateOptions {
   std::string output;
   double epsilon = 2.0;
   int showSensitive = 20;
+  std::string drawDir;
+  std::size_t drawTop = 10;
+  std::string profiles;
 };
 
 nlohmann::json setJson(const validation::CellSet& s) {
@@ -91,6 +96,7 @@ int run(const Context& ctx, const ValidateOptions& o) {
     }
     corpusSegments = vectors.size();
     validation::rankByCorpus(report, vectors);
+    validation::placeWitnesses(report, imp.grid, &vectors, vo);
     sensitive = validation::boundarySensitivity(imp.grid, vectors, o.epsilon);
   }
   std::vector<validation::FixProposal> fixes;
@@ -162,6 +168,20 @@ int run(const Context& ctx, const ValidateOptions& o) {
       for (const auto& p : fixes) std::cout << "  " << p.description << "\n";
     }
   }
+  if (!o.drawDir.empty()) {
+    validation::WitnessDrawingOptions wo;
+    wo.directory = o.drawDir;
+    wo.top = o.drawTop;
+    wo.profiles = o.profiles;
+    // A pack folder: its profiles.json by default.
+    if (wo.profiles.empty() && std::filesystem::is_directory(o.path) &&
+        std::filesystem::exists(std::filesystem::path(o.path) / "profiles.json"))
+      wo.profiles = (std::filesystem::path(o.path) / "profiles.json").string();
+    const validation::WitnessDrawingResult drawn = validation::drawWitnesses(report, wo);
+    for (const Diagnostic& d : drawn.diagnostics) std::cerr << format(d) << "\n";
+    if (!drawn.ok()) return 2;
+    std::cerr << "bifa: drew " << drawn.drawings.size() << " witnesses into " << o.drawDir << " (" << drawn.index << ")\n";
+  }
   if (o.applyFixes) {
     const grids::Grid fixed = validation::fixUntilClean(imp.grid, vo);
     const std::string csv = grids::exportCsv(fixed);
@@ -194,6 +214,9 @@ void addValidateCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("-o,--output", o->output, "where --apply-fixes writes the fixed grid (default stdout)");
   cmd->add_option("--epsilon", o->epsilon, "boundary sensitivity step, px (default 2)");
   cmd->add_option("--show-sensitive", o->showSensitive, "how many sensitive segments to list (default 20)");
+  cmd->add_option("--draw-witnesses", o->drawDir, "draw each overlap / gap witness as a stroke beside a corpus glyph: PNGs and index.html in this folder");
+  cmd->add_option("--draw-top", o->drawTop, "how many findings to draw (default 10)");
+  cmd->add_option("--profiles", o->profiles, "brush profiles for the drawings (default: the pack's profiles.json)");
   cmd->callback([o, &ctx] { ctx.exitCode = run(ctx, *o); });
 }
 

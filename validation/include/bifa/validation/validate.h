@@ -96,6 +96,18 @@ struct LabeledVector {
 // (descending; ties keep the stable order). Sets report.ranked.
 void rankByCorpus(ValidationReport& report, const std::vector<LabeledVector>& vectors, std::size_t maxExamples = 5);
 
+// Moves each overlap / gap witness to a typical point of its region, column by
+// column (issue 5, "nicer witnesses"): with `vectors`, the median (Real) or the
+// most frequent value (STRKN x NTH, touches, neighbours) of the vectors of the
+// finding's group inside its region; without, or where no vector lies inside,
+// the middle of the column's first interval (200 for a free coordinate), NULL
+// for a free touch or neighbour, STRKN 12 / NTH 6 (or the nearest admissible
+// pair) for a free STRKN x NTH. A move is kept only if the witness stays in the
+// region and still meets exactly the finding's rows (none for a gap), so the
+// witness contract above holds. validateGrid calls it without vectors.
+void placeWitnesses(ValidationReport& report, const grids::Grid& grid, const std::vector<LabeledVector>* vectors = nullptr,
+                    const ValidationOptions& options = {});
+
 // A vector whose conclusion (the set of matching styles) changes when one
 // Real attribute moves by +-epsilon (clamped to [0, 400]).
 struct SensitiveVector {
