@@ -1,0 +1,3 @@
+bifa_add_test(pipeline_test
+  SOURCES pipeline_test.cpp differential_test.cpp
+  DEPS bifa::pipeline bifa::corpus)

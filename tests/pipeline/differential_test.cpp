@@ -1,0 +1,74 @@
+// Fast outline raster vs the stamping reference on every corpus stroke
+// (issue 4: "the two must agree to IoU >= 0.98 on every corpus stroke"),
+// each segment with the profile the pipeline picks (phases 1-2, Yan's rules).
+//
+// Size: kDiffSize = 128 px per character (not 400).
+// output px into a 5x5 super-sampled mask, so its cost grows with size^2 per
+// stroke; at 400 px the whole corpus (~72k strokes) takes too long for CI.
+#include "test_support.h"
+
+#include "bifa/brush/stroke.h"
+
+#include <algorithm>
+
+namespace bifa::pipeline::test {
+namespace {
+
+constexpr int kDiffSize = 128;
+
+struct Worst {
+  double iou = 1.0;
+  std::string where;
+};
+
+void runDifferential(const std::string& style, std::size_t expectMinStrokes) {
+  corpus::CorpusLoad load = corpus::loadCorpus(BIFA_DATA_DIR);
+  ASSERT_TRUE(load.ok()) << (load.diagnostics.empty() ? "" : format(load.diagnostics[0]));
+  auto pipe = makePipeline(style);
+  ASSERT_TRUE(pipe.has_value());
+  const brush::StylePack& pack = pipe->styleInfo().profiles;
+  brush::RenderOptions ro;
+  ro.width = ro.height = kDiffSize;
+  const geometry::Affine map = brush::frameToOutput(ro);
+  std::size_t compared = 0, below = 0;
+  Worst worst;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    const StyledCharacter styled = pipe->style(tracesOf(ch));
+    for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
+      geometry::GreyImage fast(kDiffSize, kDiffSize), slow(kDiffSize, kDiffSize);
+      std::vector<geometry::Polyline> outline;
+      Diagnostics ds;
+      bool any = false;
+      for (const StyledSegment& g : styled.segments) {
+        if (g.stroke != int(i)) continue;
+        const brush::StrokeProfile* p = pack.resolve(g.style, ds);
+        ASSERT_NE(p, nullptr) << ch.text << " stroke " << i << " style " << g.style;
+        std::vector<geometry::Polyline> o = brush::sweepOutline(g.points, *p, pack.brush, map, ro.sweep, ds);
+        outline.insert(outline.end(), o.begin(), o.end());
+        brush::stampReference(slow, g.points, *p, pack.brush, map, ro.sweep, ds);
+        any = true;
+      }
+      if (!any) continue;
+      brush::fillNonZero(fast, outline);
+      const double v = geometry::iou(fast, slow);
+      ++compared;
+      if (v < 0.98) ++below;
+      if (v < worst.iou) worst = {v, ch.text + " stroke " + std::to_string(i + 1)};
+    }
+  }
+  ::testing::Test::RecordProperty("strokes_compared", int(compared));
+  ::testing::Test::RecordProperty("min_iou", std::to_string(worst.iou));
+  std::printf("[%s] %zu strokes compared at %dx%d; min IoU %.4f (%s); %zu below 0.98\n", style.c_str(), compared,
+              kDiffSize, kDiffSize, worst.iou, worst.where.c_str(), below);
+  EXPECT_GE(compared, expectMinStrokes);
+  EXPECT_EQ(below, 0u) << "worst " << worst.where << " IoU " << worst.iou;
+}
+
+// 6,807 labelled characters; every stroke has at least one segment.
+constexpr std::size_t kCorpusStrokes = 70000;
+
+TEST(PipelineDifferential, EveryCorpusStrokeYan) { runDifferential("yan", kCorpusStrokes); }
+TEST(PipelineDifferential, EveryCorpusStrokeKaiRef) { runDifferential("kai-ref", kCorpusStrokes); }
+
+}  // namespace
+}  // namespace bifa::pipeline::test

@@ -1,0 +1,190 @@
+// The pipeline on small inputs: metadata, determinism, bad input (issue 4,
+// "Bad input": a clear error or a documented clamp, never a crash).
+#include "test_support.h"
+
+#include "bifa/brush/profile.h"
+#include "bifa/pipeline/fidelity.h"
+#include "bifa/pipeline/fit.h"
+
+#include <cmath>
+#include <limits>
+
+namespace bifa::pipeline::test {
+namespace {
+
+engine::CharacterTraces sampleTraces() {
+  engine::CharacterTraces t;
+  t.id = "sample";
+  t.strokes.push_back({{{100, 120}, {200, 118}, {300, 116}}, {}});  // a horizontal
+  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}});   // a vertical
+  t.strokes.push_back({{{180, 220}, {140, 280}, {90, 330}}, {}});   // a left-falling
+  return t;
+}
+
+bool hasCode(const Diagnostics& ds, const std::string& code) {
+  for (const Diagnostic& d : ds)
+    if (d.code == code) return true;
+  return false;
+}
+
+TEST(Pipeline, StylesEverySegmentAndCarriesMetadataIntoSvg) {
+  auto pipe = makePipeline("yan");
+  ASSERT_TRUE(pipe);
+  EXPECT_TRUE(pipe->hasRules());
+  const StyledCharacter s = pipe->style(sampleTraces());
+  ASSERT_GE(s.segments.size(), 3u);
+  for (const StyledSegment& g : s.segments) {
+    EXPECT_EQ(g.style.substr(0, 2), g.type);
+    EXPECT_EQ(g.fallback, g.rule.empty());
+  }
+  const Rendered r = renderStyled(s, pipe->styleInfo().profiles, 200);
+  ASSERT_EQ(r.image.width, 200);
+  EXPECT_FALSE(hasErrors(r.diagnostics));
+  long ink = 0;
+  for (auto v : r.image.pixels) ink += v > 127;
+  EXPECT_GT(ink, 1000);
+  EXPECT_NE(r.svg.find("data-style=\"" + s.segments[0].style + "\""), std::string::npos);
+  EXPECT_NE(r.svg.find("data-type=\"" + s.segments[0].type + "\""), std::string::npos);
+  EXPECT_NE(r.svg.find("data-stroke=\"0\""), std::string::npos);
+  if (!s.segments[0].rule.empty()) {
+    EXPECT_NE(r.svg.find("data-rule=\"" + s.segments[0].rule + "\""), std::string::npos);
+  }
+}
+
+TEST(Pipeline, DeterministicOutput) {
+  auto a = makePipeline("yan");
+  auto b = makePipeline("yan");
+  ASSERT_TRUE(a && b);
+  const Rendered ra = renderStyled(a->style(sampleTraces()), a->styleInfo().profiles, 160);
+  const Rendered rb = renderStyled(b->style(sampleTraces()), b->styleInfo().profiles, 160);
+  EXPECT_EQ(ra.image.pixels, rb.image.pixels);
+  EXPECT_EQ(ra.svg, rb.svg);
+}
+
+TEST(Pipeline, EveryShippedPackLoadsAndDraws) {
+  for (const char* name : {"yan", "liu", "kai-ref"}) {
+    auto pipe = makePipeline(name);
+    ASSERT_TRUE(pipe) << name;
+    const Rendered r = renderStyled(pipe->style(sampleTraces()), pipe->styleInfo().profiles, 128, false);
+    EXPECT_EQ(r.image.width, 128) << name;
+    EXPECT_FALSE(hasErrors(r.diagnostics)) << name;
+  }
+}
+
+TEST(PipelineBadInput, UnknownStylePackIsAnError) {
+  const StyleLoad load = loadStyle("no-such-style", stylesDir());
+  EXPECT_FALSE(load.style.has_value());
+  EXPECT_TRUE(hasCode(load.diagnostics, "pack.not-found"));
+}
+
+TEST(PipelineBadInput, PackWithoutProfilesIsAnError) {
+  const StyleLoad load = loadStyle((dataDir() / "bad/no-profiles").string(), stylesDir());
+  EXPECT_FALSE(load.style.has_value());
+  EXPECT_TRUE(hasCode(load.diagnostics, "pipeline.no-profiles"));
+}
+
+TEST(PipelineBadInput, PackWithBadProfileIsAnError) {
+  // Overlapping ranges and a negative radius (docs/stroke-profile.md).
+  const StyleLoad load = loadStyle((dataDir() / "bad/bad-profile").string(), stylesDir());
+  EXPECT_FALSE(load.style.has_value());
+  EXPECT_TRUE(hasCode(load.diagnostics, "profile.range-overlap"));
+  EXPECT_TRUE(hasCode(load.diagnostics, "profile.bad-radius"));
+}
+
+TEST(PipelineBadInput, UnknownStyleCodeFallsBackOrIsSkipped) {
+  auto pipe = makePipeline("yan");
+  ASSERT_TRUE(pipe);
+  StyledCharacter s = pipe->style(sampleTraces());
+  ASSERT_GE(s.segments.size(), 2u);
+  s.segments[0].style = "A1z";  // not in Figure 4.5: base-code fallback
+  s.segments[1].style = "Q9x";  // nothing to fall back to: skipped
+  const Rendered r = renderStyled(s, pipe->styleInfo().profiles, 100);
+  EXPECT_TRUE(hasCode(r.diagnostics, "profile.style-fallback"));
+  EXPECT_TRUE(hasCode(r.diagnostics, "profile.unknown-style"));
+  EXPECT_EQ(r.image.width, 100);
+}
+
+TEST(PipelineBadInput, SizesAreCheckedAtTheEntry) {
+  auto pipe = makePipeline("yan");
+  ASSERT_TRUE(pipe);
+  const StyledCharacter s = pipe->style(sampleTraces());
+  for (int bad : {0, -5}) {
+    const Rendered r = renderStyled(s, pipe->styleInfo().profiles, bad);
+    EXPECT_EQ(r.image.width, 0);
+    EXPECT_TRUE(hasCode(r.diagnostics, "brush.bad-size"));
+  }
+  int big = 9000;
+  Diagnostics ds;
+  EXPECT_TRUE(checkSize(big, ds));
+  EXPECT_EQ(big, 8192);
+  EXPECT_TRUE(hasCode(ds, "brush.size-clamped"));
+}
+
+TEST(PipelineBadInput, ZeroLengthAndBrokenTrajectoriesDoNotCrash) {
+  auto pipe = makePipeline("yan");
+  ASSERT_TRUE(pipe);
+  engine::CharacterTraces t = sampleTraces();
+  t.strokes.push_back({{{150, 150}, {150, 150}, {150, 150}}, {}});  // zero length
+  t.strokes.push_back({{{150, 150}}, {}});                          // one point
+  t.strokes.push_back({{}, {}});                                    // empty
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  t.strokes.push_back({{{nan, 10}, {20, 20}}, {}});  // NaN
+  const StyledCharacter s = pipe->style(t);
+  EXPECT_FALSE(s.diagnostics.empty());
+  const Rendered r = renderStyled(s, pipe->styleInfo().profiles, 120);
+  EXPECT_EQ(r.image.width, 120);
+  // A zero-length segment given to the brush directly: one footprint.
+  StyledCharacter dot;
+  dot.segments.push_back({0, "A1", "A1", "", true, {{200, 200}, {200, 200}}});
+  const Rendered rd = renderStyled(dot, pipe->styleInfo().profiles, 100);
+  EXPECT_TRUE(hasCode(rd.diagnostics, "brush.zero-length-trajectory"));
+  long ink = 0;
+  for (auto v : rd.image.pixels) ink += v > 0;
+  EXPECT_GT(ink, 0);
+}
+
+TEST(Fidelity, IdenticalMasksScoreOneAndSummaryIsExact) {
+  const Outline square = {{{100, 100}, {300, 100}, {300, 300}, {100, 300}}};
+  const geometry::GreyImage a = outlineRaster({square}, 128);
+  EXPECT_DOUBLE_EQ(geometry::iou(a, a), 1.0);
+  const Summary s = summarize({0.5, 1.0, 0.7, 0.9});
+  EXPECT_EQ(s.count, 4u);
+  EXPECT_DOUBLE_EQ(s.mean, 0.775);
+  EXPECT_DOUBLE_EQ(s.median, 0.8);
+  EXPECT_DOUBLE_EQ(s.min, 0.5);
+}
+
+TEST(Fit, RecoversTheWidthOfASyntheticStroke) {
+  // A straight bar 24 px thick with rounded-off ends: the fitted A1 profile
+  // should be close to half-width 12 across travel, and reproducible.
+  std::vector<FitStroke> strokes;
+  for (int k = 0; k < 10; ++k) {
+    const double y = 60 + 30 * k;
+    FitStroke fs;
+    fs.segments.push_back({0, "A1", "A1", "", true, {{110, y}, {290, y}}});
+    fs.outline = {{{100, y - 12}, {300, y - 12}, {300, y + 12}, {100, y + 12}}};
+    strokes.push_back(fs);
+  }
+  StyleLoad yan = loadStyle("yan", stylesDir());
+  ASSERT_TRUE(yan.style);
+  FitOptions o;
+  o.passes = 1;
+  const FitResult a = fitProfiles(strokes, yan.style->profiles, "synthetic", o);
+  const FitResult b = fitProfiles(strokes, yan.style->profiles, "synthetic", o);
+  EXPECT_EQ(brush::toJson(a.pack), brush::toJson(b.pack));
+  const brush::StrokeProfile* p = a.pack.find("A1");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->sample(0.5).minor, 12.0, 1.5);
+  bool sawA1 = false;
+  for (const CodeFit& c : a.codes)
+    if (c.code == "A1") {
+      sawA1 = true;
+      EXPECT_EQ(c.source, "fitted");
+      EXPECT_GT(c.fittedIou, 0.9);
+    }
+  EXPECT_TRUE(sawA1);
+  EXPECT_NE(a.pack.find("H1b"), nullptr);  // every code is present
+}
+
+}  // namespace
+}  // namespace bifa::pipeline::test

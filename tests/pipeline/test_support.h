@@ -1,0 +1,41 @@
+#pragma once
+// Shared by the pipeline tests: the shipped model and packs, corpus traces.
+#include "bifa/corpus/corpus.h"
+#include "bifa/engine/stroke_model.h"
+#include "bifa/pipeline/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+namespace bifa::pipeline::test {
+
+inline std::filesystem::path stylesDir() { return std::filesystem::path(BIFA_SOURCE_DIR) / "styles"; }
+inline std::filesystem::path dataDir() { return std::filesystem::path(BIFA_TEST_DATA) / "pipeline"; }
+
+inline engine::Analyzer shippedAnalyzer() {
+  Diagnostics diags;
+  auto model = engine::StrokeModel::load(std::filesystem::path(BIFA_SOURCE_DIR) / "engine/models/phase1_mlp.txt", diags);
+  EXPECT_TRUE(model.has_value()) << (diags.empty() ? "" : format(diags[0]));
+  engine::AnalyzerOptions o;
+  o.ruleNames = false;
+  return model ? engine::Analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)), o) : engine::Analyzer();
+}
+
+inline engine::CharacterTraces tracesOf(const corpus::CorpusCharacter& ch) {
+  engine::CharacterTraces t;
+  t.id = ch.text;  // an opaque label; the pipeline never reads it
+  for (const corpus::CorpusStroke& s : ch.strokes) t.strokes.push_back({s.median, {}});
+  return t;
+}
+
+inline std::optional<Pipeline> makePipeline(const std::string& style) {
+  StyleLoad load = loadStyle(style, stylesDir());
+  EXPECT_TRUE(load.style.has_value()) << (load.diagnostics.empty() ? "" : format(load.diagnostics[0]));
+  if (!load.style) return std::nullopt;
+  PipelineBuild build = Pipeline::create(std::move(*load.style), shippedAnalyzer());
+  return std::move(build.pipeline);
+}
+
+}  // namespace bifa::pipeline::test
