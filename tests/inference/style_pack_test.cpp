@@ -33,7 +33,11 @@ TEST(StylePack, LoadsShippedYan) {
   EXPECT_FALSE(load.pack.master.empty());
   EXPECT_FALSE(load.pack.version.empty());
   EXPECT_EQ(load.pack.grid.name, "yan");
-  EXPECT_EQ(load.pack.grid.rows.size(), 70u);
+  // One rule per data record of the shipped CSV (header excluded).
+  const std::string csv = readText(test::stylesDir() / "yan" / "grid.csv");
+  const auto records = std::size_t(std::count(csv.begin(), csv.end(), '\n')) - 1;
+  EXPECT_EQ(load.pack.grid.rows.size(), records);
+  EXPECT_GE(records, 70u);
   EXPECT_EQ(load.pack.profilesPath, test::stylesDir() / "yan" / "profiles.json");
   EXPECT_EQ(load.pack.gridCsv, readText(test::stylesDir() / "yan" / "grid.csv"));
 }
@@ -111,7 +115,7 @@ TEST(StylePack, BundleIsDeterministicAndSelfContained) {
   engine::RuleSession session;
   const Diagnostics loaded = session.load(j["rules"]["clips"].get<std::string>(), "bundle");
   EXPECT_FALSE(hasErrors(loaded)) << dump(loaded);
-  EXPECT_EQ(session.ruleCount(), 70);
+  EXPECT_EQ(session.ruleCount(), int(load.pack.grid.rows.size()));
 }
 
 TEST(StylePack, FolderExportRoundTrips) {
