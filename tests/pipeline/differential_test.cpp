@@ -3,19 +3,25 @@
 // each segment with the profile the pipeline picks (phases 1-2, the Yan pack:
 // rules and profiles; kai-ref shares the rules and renders through the same code).
 //
-// Size: kDiffSize = 128 px per character (not 400).
-// output px into a 5x5 super-sampled mask, so its cost grows with size^2 per
-// stroke; at 400 px the whole corpus (~72k strokes) takes too long for CI.
+// Size and sample: the default 400 px raster. The stamping reference fills a
+// 5x5 super-sampled mask per footprint, so its cost grows with size^2; at
+// 400 px the whole corpus (~72k strokes) takes about 45 minutes on one core,
+// beyond CI's budget. CI therefore compares every stroke of every 20th
+// character (a fixed stride in code-point order, ~3,600 strokes);
+// BIFA_FULL_DIFFERENTIAL=1 compares every corpus stroke. At 128 px every
+// stroke was compared, and 3.8% fell below 0.98: strokes 2-6 px wide make a
+// thresholded IoU a measure of pixel rounding, not of the two renderers.
 #include "test_support.h"
 
 #include "bifa/brush/stroke.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace bifa::pipeline::test {
 namespace {
 
-constexpr int kDiffSize = 128;
+constexpr int kDiffSize = 400;
 
 struct Worst {
   double iou = 1.0;
@@ -33,7 +39,10 @@ void runDifferential(const std::string& style, std::size_t expectMinStrokes) {
   const geometry::Affine map = brush::frameToOutput(ro);
   std::size_t compared = 0, below = 0;
   Worst worst;
-  for (const corpus::CorpusCharacter& ch : load.characters) {
+  const char* full = std::getenv("BIFA_FULL_DIFFERENTIAL");
+  const std::size_t stride = full && std::string(full) == "1" ? 1 : 20;
+  for (std::size_t c = 0; c < load.characters.size(); c += stride) {
+    const corpus::CorpusCharacter& ch = load.characters[c];
     const StyledCharacter styled = pipe->style(tracesOf(ch));
     for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
       geometry::GreyImage fast(kDiffSize, kDiffSize), slow(kDiffSize, kDiffSize);
@@ -61,14 +70,14 @@ void runDifferential(const std::string& style, std::size_t expectMinStrokes) {
   ::testing::Test::RecordProperty("min_iou", std::to_string(worst.iou));
   std::printf("[%s] %zu strokes compared at %dx%d; min IoU %.4f (%s); %zu below 0.98\n", style.c_str(), compared,
               kDiffSize, kDiffSize, worst.iou, worst.where.c_str(), below);
-  EXPECT_GE(compared, expectMinStrokes);
+  EXPECT_GE(compared, expectMinStrokes / stride);
   EXPECT_EQ(below, 0u) << "worst " << worst.where << " IoU " << worst.iou;
 }
 
 // 6,807 labelled characters; every stroke has at least one segment.
 constexpr std::size_t kCorpusStrokes = 70000;
 
-TEST(PipelineDifferential, EveryCorpusStrokeYan) { runDifferential("yan", kCorpusStrokes); }
+TEST(PipelineDifferential, CorpusStrokesAt400Yan) { runDifferential("yan", kCorpusStrokes); }
 
 }  // namespace
 }  // namespace bifa::pipeline::test
