@@ -35,9 +35,7 @@ struct InferData {
     if (loaded) return error.empty();
     loaded = true;
     for (const auto& ch : corpus::loadCorpus(BIFA_DATA_DIR).characters) {
-      engine::CharacterTraces t;
-      for (const auto& s : ch.strokes) t.strokes.push_back({s.median, {}});
-      characters.push_back(std::move(t));
+      characters.push_back(corpus::tracesOf(ch));
     }
     Diagnostics diags;
     auto model = engine::StrokeModel::load(std::string(BIFA_SOURCE_DIR) + "/engine/models/phase1_mlp.txt", diags);

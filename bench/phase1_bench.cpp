@@ -23,8 +23,7 @@ const Phase1Data& data() {
     bifa::corpus::CorpusOptions o;
     o.split = bifa::corpus::Split::Test;
     for (const auto& ch : bifa::corpus::loadCorpus(BIFA_DATA_DIR, o).characters) {
-      bifa::engine::CharacterTraces t;
-      for (const auto& s : ch.strokes) t.strokes.push_back({s.median, {}});
+      bifa::engine::CharacterTraces t = bifa::corpus::tracesOf(ch);
       out.strokes += long(t.strokes.size());
       out.characters.push_back(std::move(t));
     }

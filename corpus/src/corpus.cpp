@@ -100,6 +100,13 @@ bool CorpusCharacter::labelled() const {
   return !strokes.empty() && std::all_of(strokes.begin(), strokes.end(), [](const CorpusStroke& s) { return s.type.has_value(); });
 }
 
+engine::CharacterTraces tracesOf(const CorpusCharacter& character) {
+  engine::CharacterTraces t;
+  t.id = character.text;
+  for (const CorpusStroke& s : character.strokes) t.strokes.push_back({s.median, {}});
+  return t;
+}
+
 std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size, Diagnostics* diagnostics) {
   auto parsed = geometry::parsePath(stroke.outline);
   if (diagnostics) diagnostics->insert(diagnostics->end(), parsed.diagnostics.begin(), parsed.diagnostics.end());

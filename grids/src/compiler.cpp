@@ -13,10 +13,7 @@ namespace {
 using engine::Attr;
 using engine::AttrType;
 
-bool isNumeric(Attr a) {
-  const AttrType t = engine::spec(a).type;
-  return t == AttrType::Real || t == AttrType::Integer;
-}
+using engine::isNumeric;
 
 std::string var(Attr a) {
   std::string out(1, '?');

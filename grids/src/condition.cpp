@@ -38,7 +38,7 @@ namespace {
 using engine::Attr;
 using engine::AttrType;
 
-bool isNumeric(AttrType t) { return t == AttrType::Real || t == AttrType::Integer; }
+using engine::isNumeric;
 
 enum class TokenKind { End, Op, Bang, Or, Word, Bad };
 

@@ -15,10 +15,7 @@ namespace {
 using engine::Attr;
 using engine::AttrType;
 
-bool isNumeric(Attr a) {
-  const AttrType t = engine::spec(a).type;
-  return t == AttrType::Real || t == AttrType::Integer;
-}
+using engine::isNumeric;
 
 bool cellHolds(const Cell& cell, Attr a, const engine::SegmentAttributes& s) {
   return cell.valid && holds(cell.condition, a, s);

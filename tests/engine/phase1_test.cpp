@@ -36,11 +36,6 @@ std::shared_ptr<const StrokeModel> shippedModel() {
   return m ? std::make_shared<const StrokeModel>(std::move(*m)) : nullptr;
 }
 
-CharacterTraces tracesOf(const corpus::CorpusCharacter& ch) {
-  CharacterTraces t;
-  for (const auto& s : ch.strokes) t.strokes.push_back({s.median, {}});
-  return t;
-}
 
 bool hasCode(const Diagnostics& d, const std::string& code) {
   for (const auto& x : d)
@@ -262,7 +257,7 @@ TEST(Phase1Golden, NamesAndCodes) {
     ASSERT_EQ(cells.size(), 2u);
     const corpus::CharacterLoad load = corpus::loadCharacter(BIFA_DATA_DIR, cells[0]);
     ASSERT_TRUE(load.character) << cells[0];
-    const CharacterAnalysis a = analyzer.analyze(tracesOf(*load.character));
+    const CharacterAnalysis a = analyzer.analyze(corpus::tracesOf(*load.character));
     const std::vector<std::string> fixed = splitOn(cells[1], ';');
     ASSERT_EQ(fixed.size(), a.strokes.size()) << cells[0];
     for (std::size_t i = 0; i < fixed.size(); ++i) {
@@ -291,7 +286,7 @@ TEST(Phase1Accuracy, TestSplitMeetsTheBar) {
   ASSERT_TRUE(load.ok());
   long total = 0, clean = 0, perturbed = 0;
   for (const auto& ch : load.characters) {
-    const CharacterTraces t = tracesOf(ch);
+    const CharacterTraces t = corpus::tracesOf(ch);
     const CharacterAnalysis a = analyzer.analyze(t);
     const CharacterAnalysis p = analyzer.analyze(perturb(t, 1 * 1000003u + ch.codePoint));
     for (std::size_t i = 0; i < ch.strokes.size(); ++i) {

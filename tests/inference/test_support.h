@@ -33,12 +33,7 @@ inline engine::Analyzer shippedAnalyzer() {
   return model ? engine::Analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)), o) : engine::Analyzer();
 }
 
-inline engine::CharacterTraces tracesOf(const corpus::CorpusCharacter& ch) {
-  engine::CharacterTraces t;
-  t.id = ch.text;  // an opaque label; inference never reads it
-  for (const corpus::CorpusStroke& s : ch.strokes) t.strokes.push_back({s.median, {}});
-  return t;
-}
+using corpus::tracesOf;  // the medians as traces; the id is an opaque label
 
 inline std::optional<Inferencer> makeInferencer(const StylePack& pack, engine::Analyzer analyzer) {
   InferencerBuild build = Inferencer::create(pack, std::move(analyzer));

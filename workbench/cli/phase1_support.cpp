@@ -25,13 +25,6 @@ engine::Analyzer makeAnalyzer(bool handRules) {
   return engine::Analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)));
 }
 
-engine::CharacterTraces tracesOf(const corpus::CorpusCharacter& ch) {
-  engine::CharacterTraces t;
-  t.id = ch.text;
-  for (const corpus::CorpusStroke& s : ch.strokes) t.strokes.push_back({s.median, {}});
-  return t;
-}
-
 bool loadInput(const Context& ctx, const std::string& spec, std::vector<engine::CharacterTraces>& out) {
   if (spec.size() > 5 && spec.substr(spec.size() - 5) == ".json") {
     engine::TracesLoad load = engine::readTraces(spec);

@@ -21,7 +21,7 @@ std::filesystem::path defaultModelPath();
 engine::Analyzer makeAnalyzer(bool handRules = false);
 
 // A corpus character's medians as traces. The id is a display label only.
-engine::CharacterTraces tracesOf(const corpus::CorpusCharacter& ch);
+using corpus::tracesOf;
 
 // `spec` is a traces.json file, or one or more characters looked up in the
 // corpus. Prints diagnostics to stderr; returns false on errors.

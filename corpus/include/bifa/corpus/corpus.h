@@ -10,6 +10,7 @@
 // Honesty rule: the character's identity (codePoint, text) is for loading,
 // splitting and scoring only. Classification, inference and rendering take
 // trajectories, never a CorpusCharacter.
+#include "bifa/engine/analysis.h"
 #include "bifa/engine/stroke_names.h"
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/path.h"
@@ -42,6 +43,11 @@ struct CorpusCharacter {
   // True when cnchar-order gives a type for every stroke (stroke counts agree).
   bool labelled() const;
 };
+
+// The character's medians as trajectories, the stand-in for a tablet trace.
+// The id is the character's text, a display label only: nothing downstream
+// reads it (the honesty rule above).
+engine::CharacterTraces tracesOf(const CorpusCharacter& character);
 
 // The outline of one stroke as closed polygons in a size x size copybook frame.
 std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size = 400.0,

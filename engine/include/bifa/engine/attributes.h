@@ -64,6 +64,9 @@ inline constexpr std::array<AttributeSpec, kAttributeCount> kAttributeSchema = {
 }};
 
 inline const AttributeSpec& spec(Attr a) { return kAttributeSchema[std::size_t(a)]; }
+// Real and Integer attributes are numeric; the others are symbols.
+inline bool isNumeric(AttrType t) { return t == AttrType::Real || t == AttrType::Integer; }
+inline bool isNumeric(Attr a) { return isNumeric(spec(a).type); }
 std::optional<Attr> parseAttr(std::string_view name);  // exact upper-case name
 
 // One segment's attribute values.
