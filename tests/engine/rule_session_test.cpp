@@ -420,8 +420,10 @@ TEST(RuleSession, DirectFactsMatchTextFacts) {
 }
 
 // A synthetic grid of the expected size: per INPUT code, rules on LENGX bands
-// and HEADX halves, like a compiled repertory grid. Prints characters/s.
-TEST(RuleSession, Speed) {
+// and HEADX halves, like a compiled repertory grid. Asserts the conclusions
+// (one rule per segment); the time is only printed, since tests never assert
+// on time (the measured figure lives in `bifa-bench infer`).
+TEST(RuleSession, ManyRulesManyCharacters) {
   std::string text = clipsTemplates();
   int rules = 0;
   for (int c = 0; c < kSegmentCodeCount; ++c) {
@@ -467,10 +469,6 @@ TEST(RuleSession, Speed) {
   std::cout << "[ speed    ] " << total << " characters x 15 segments, " << rules
             << " rules: " << perSecond << " characters/s\n";
   RecordProperty("characters_per_second", std::to_string(perSecond));
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  // The target is 2,000/s; the guard is lower because the test machine is shared.
-  EXPECT_GT(perSecond, 1000.0);
-#endif
 }
 
 }  // namespace
