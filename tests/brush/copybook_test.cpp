@@ -33,7 +33,7 @@ Moments moments(const geometry::GreyImage& img) {
 
 TEST(Copybook, KaiGlyphIsNonEmptyAndCentred) {
   const std::vector<std::string> fonts = defaultKaiFonts();
-  if (fonts.empty()) GTEST_SKIP() << "no Kai font installed";
+  if (fonts.empty()) FAIL() << "no Kai font installed (scripts/setup installs fonts-arphic-ukai)";
   for (const std::string& path : fonts) {
     Font font;
     ASSERT_TRUE(font.open(path).empty()) << path;

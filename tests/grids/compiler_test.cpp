@@ -137,7 +137,7 @@ TEST(Compiler, RuleNamesAreClipsSymbols) {
 bool haveClips() { return fs::exists(kClips); }
 
 TEST(StockClips, GoldenAndYanLoadWithoutErrorOrWarning) {
-  if (!haveClips()) GTEST_SKIP() << "no " << kClips << " (Debian package clips)";
+  if (!haveClips()) FAIL() << "no " << kClips << " (Debian package clips; scripts/setup installs it)";
   std::vector<std::pair<std::string, Grid>> grids;
   for (const std::string& c : goldenCases()) grids.emplace_back(c, load(kGolden / c / "grid.csv", c));
   grids.emplace_back("yan", load(kYan, "yan"));
@@ -255,13 +255,13 @@ void expectAgreement(const Grid& g, const std::vector<SegmentAttributes>& segs, 
 }
 
 TEST(StockClips, AgreesWithReferenceEvaluatorOnYan) {
-  if (!haveClips()) GTEST_SKIP() << "no " << kClips;
+  if (!haveClips()) FAIL() << "no " << kClips << " (scripts/setup installs it)";
   expectAgreement(load(kYan, "yan"), generateSegments(3000, 20261214u), "yan", 750);
   expectAgreement(load(kYanAppendix, "yan"), generateSegments(3000, 20261214u), "yan-appendix", 750);
 }
 
 TEST(StockClips, AgreesWithReferenceEvaluatorOnGoldenCases) {
-  if (!haveClips()) GTEST_SKIP() << "no " << kClips;
+  if (!haveClips()) FAIL() << "no " << kClips << " (scripts/setup installs it)";
   for (const std::string& c : goldenCases()) {
     SCOPED_TRACE(c);
     expectAgreement(load(kGolden / c / "grid.csv", c), generateSegments(1500, 7u), c, 30);

@@ -69,7 +69,7 @@ void expectStableOrder(const nlohmann::json& j) {
 class Cli : public testing::Test {
 protected:
   void SetUp() override {
-    if (!fs::exists(kBifa)) GTEST_SKIP() << "no " << kBifa << " (build the bifa target)";
+    if (!fs::exists(kBifa)) FAIL() << "no " << kBifa << " (build the bifa target)";
   }
 };
 
