@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+void registerPhase1Benchmarks();  // phase1_bench.cpp
+
 int main(int argc, char** argv) {
+  registerPhase1Benchmarks();
   std::vector<char*> args{argv[0]};
   std::string filter;
   for (int i = 1; i < argc; ++i) {
