@@ -164,30 +164,39 @@ CorpusLoad loadCorpus(const fs::path& dataDir, const CorpusOptions& options) {
   return result;
 }
 
-CharacterLoad loadCharacter(const fs::path& dataDir, const std::string& text) {
-  CharacterLoad result;
-  const auto cp = firstCodePoint(text);
-  if (!cp || toUtf8(*cp) != text) {
-    result.diagnostics.push_back(error("corpus.bad-character", "expected exactly one character, got '" + text + "'", {}));
-    return result;
-  }
-  const fs::path file = dataDir / "hanzi-writer-data" / (text + ".json");
-  const auto content = readFile(file);
-  if (!content) {
-    result.diagnostics.push_back(error("corpus.unknown-character", "the corpus has no character '" + text + "'", file));
-    return result;
-  }
-  std::string letters;
+std::vector<CharacterLoad> loadCharacters(const fs::path& dataDir, const std::vector<std::string>& texts) {
+  std::vector<CharacterLoad> results(texts.size());
   StrokeTables tables;
-  Diagnostics ignored;
-  if (loadTables(dataDir, tables, ignored))
-    for (const auto& [t, l] : tables.orders)
-      if (t == text) letters = l;
-  CorpusCharacter ch;
-  ch.codePoint = *cp;
-  ch.text = text;
-  if (parseCharacter(file, *content, letters, ch, result.diagnostics)) result.character = std::move(ch);
-  return result;
+  Diagnostics ignored;  // without the tables a character still loads, untyped
+  const bool haveTables = loadTables(dataDir, tables, ignored);
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    const std::string& text = texts[i];
+    CharacterLoad& result = results[i];
+    const auto cp = firstCodePoint(text);
+    if (!cp || toUtf8(*cp) != text) {
+      result.diagnostics.push_back(error("corpus.bad-character", "expected exactly one character, got '" + text + "'", {}));
+      continue;
+    }
+    const fs::path file = dataDir / "hanzi-writer-data" / (text + ".json");
+    const auto content = readFile(file);
+    if (!content) {
+      result.diagnostics.push_back(error("corpus.unknown-character", "the corpus has no character '" + text + "'", file));
+      continue;
+    }
+    std::string letters;
+    if (haveTables)
+      for (const auto& [t, l] : tables.orders)
+        if (t == text) letters = l;
+    CorpusCharacter ch;
+    ch.codePoint = *cp;
+    ch.text = text;
+    if (parseCharacter(file, *content, letters, ch, result.diagnostics)) result.character = std::move(ch);
+  }
+  return results;
+}
+
+CharacterLoad loadCharacter(const fs::path& dataDir, const std::string& text) {
+  return std::move(loadCharacters(dataDir, {text}).front());
 }
 
 }  // namespace bifa::corpus

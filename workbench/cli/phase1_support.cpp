@@ -32,7 +32,7 @@ bool loadInput(const Context& ctx, const std::string& spec, std::vector<engine::
     for (auto& c : load.document.characters) out.push_back(std::move(c));
     return load.ok();
   }
-  bool ok = true;
+  std::vector<std::string> texts;
   std::size_t pos = 0;
   while (pos < spec.size()) {
     const auto cp = corpus::firstCodePoint(spec.substr(pos));
@@ -40,12 +40,14 @@ bool loadInput(const Context& ctx, const std::string& spec, std::vector<engine::
       std::cerr << "bifa: error: '" << spec << "' is not valid UTF-8 at byte " << pos << "\n";
       return false;
     }
-    const std::string one = corpus::toUtf8(*cp);
-    corpus::CharacterLoad load = corpus::loadCharacter(ctx.dataDir, one);
+    texts.push_back(corpus::toUtf8(*cp));
+    pos += texts.back().size();
+  }
+  bool ok = true;
+  for (corpus::CharacterLoad& load : corpus::loadCharacters(ctx.dataDir, texts)) {
     printDiagnostics(load.diagnostics);
     if (load.character) out.push_back(tracesOf(*load.character));
     else ok = false;
-    pos += one.size();
   }
   return ok;
 }

@@ -75,6 +75,8 @@ struct CharacterLoad {
 };
 // Loads one character by its UTF-8 text; a clear error if the data has none.
 CharacterLoad loadCharacter(const std::filesystem::path& dataDir, const std::string& text);
+// Loads several, reading cnchar-order's tables once: one result per text, in order.
+std::vector<CharacterLoad> loadCharacters(const std::filesystem::path& dataDir, const std::vector<std::string>& texts);
 
 // Decodes the first UTF-8 code point of text; nullopt if malformed.
 std::optional<char32_t> firstCodePoint(const std::string& text);
