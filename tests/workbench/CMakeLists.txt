@@ -1,3 +1,7 @@
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Gui Test)
 # The Qt grid model under QAbstractItemModelTester; links Qt Core, Gui and Test only.
 bifa_add_test(grid_model_test SOURCES grid_model_test.cpp DEPS bifa_workbench_models Qt6::Test)
+
+# The whole window, offscreen: opens the Yan pack, infers 永, saves a screenshot.
+bifa_add_test(workbench_smoke_test SOURCES workbench_smoke_test.cpp DEPS Qt6::Gui)
+add_dependencies(workbench_smoke_test bifa-workbench)
