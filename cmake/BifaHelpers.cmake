@@ -36,6 +36,7 @@ function(bifa_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     BIFA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     BIFA_DATA_DIR="${BIFA_DATA_DIR}"

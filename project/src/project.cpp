@@ -93,6 +93,14 @@ const char* blobTable(BlobKind kind) {
   return kind == BlobKind::Profile ? "profiles" : "copybook_images";
 }
 
+// The first column of every row of a query, in order (the name lists).
+std::vector<std::string> firstColumn(sqlite3* db, const std::string& sql) {
+  std::vector<std::string> out;
+  Statement s(db, sql.c_str());
+  while (s.step() == SQLITE_ROW) out.push_back(s.text(0));
+  return out;
+}
+
 }  // namespace
 
 struct Project::Impl {
@@ -373,10 +381,7 @@ bool Project::integrityCheck(Diagnostics& diags) const {
 // --- grids -----------------------------------------------------------------
 
 std::vector<std::string> Project::gridNames() const {
-  std::vector<std::string> out;
-  Statement s(m_impl->db, "SELECT name FROM grids ORDER BY name");
-  while (s.step() == SQLITE_ROW) out.push_back(s.text(0));
-  return out;
+  return firstColumn(m_impl->db, "SELECT name FROM grids ORDER BY name");
 }
 
 std::optional<Grid> Project::grid(std::string_view name, Diagnostics& diags) const {
@@ -608,10 +613,7 @@ bool Project::removeStylePack(std::string_view name, Diagnostics& diags) {
 // --- traced characters -----------------------------------------------------
 
 std::vector<std::string> Project::characterLabels() const {
-  std::vector<std::string> out;
-  Statement s(m_impl->db, "SELECT label FROM characters ORDER BY label");
-  while (s.step() == SQLITE_ROW) out.push_back(s.text(0));
-  return out;
+  return firstColumn(m_impl->db, "SELECT label FROM characters ORDER BY label");
 }
 
 std::optional<TracedCharacter> Project::character(std::string_view label) const {
@@ -656,10 +658,7 @@ bool Project::removeCharacter(std::string_view label, Diagnostics& diags) {
 // --- blobs -----------------------------------------------------------------
 
 std::vector<std::string> Project::blobNames(BlobKind kind) const {
-  std::vector<std::string> out;
-  Statement s(m_impl->db, (std::string("SELECT name FROM ") + blobTable(kind) + " ORDER BY name").c_str());
-  while (s.step() == SQLITE_ROW) out.push_back(s.text(0));
-  return out;
+  return firstColumn(m_impl->db, std::string("SELECT name FROM ") + blobTable(kind) + " ORDER BY name");
 }
 
 std::optional<Blob> Project::blob(BlobKind kind, std::string_view name) const {

@@ -5,6 +5,8 @@
 #include "bifa/engine/stroke_model.h"
 #include "bifa/engine/traces_io.h"
 
+#include "shipped_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +22,6 @@ using geometry::Polyline;
 namespace {
 
 const std::string kData = BIFA_TEST_DATA;
-const std::string kModel = std::string(BIFA_SOURCE_DIR) + "/engine/models/phase1_mlp.txt";
 
 std::vector<std::string> splitOn(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -28,12 +29,6 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
   std::istringstream in(s);
   while (std::getline(in, cell, sep)) out.push_back(cell);
   return out;
-}
-
-std::shared_ptr<const StrokeModel> shippedModel() {
-  Diagnostics diags;
-  auto m = StrokeModel::load(kModel, diags);
-  return m ? std::make_shared<const StrokeModel>(std::move(*m)) : nullptr;
 }
 
 
@@ -244,8 +239,8 @@ TEST(StrokeModel, TrainingIsDeterministic) {
 // ---- On the real corpus, with the shipped model ----------------------------
 
 TEST(Phase1Golden, NamesAndCodes) {
-  auto model = shippedModel();
-  ASSERT_TRUE(model) << "missing " << kModel;
+  auto model = test::shippedModel();
+  ASSERT_TRUE(model) << "missing " << test::shippedModelPath();
   const Analyzer analyzer(model);
   std::ifstream in(kData + "/engine/golden_phase1.tsv");
   ASSERT_TRUE(in);
@@ -277,7 +272,7 @@ TEST(Phase1Golden, NamesAndCodes) {
 // The bar, as a behaviour: >= 99.0% on TEST, <= 1 point lost to
 // hand-trace perturbations. Counts, not time.
 TEST(Phase1Accuracy, TestSplitMeetsTheBar) {
-  auto model = shippedModel();
+  auto model = test::shippedModel();
   ASSERT_TRUE(model);
   const Analyzer analyzer(model);
   corpus::CorpusOptions o;

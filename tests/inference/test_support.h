@@ -4,6 +4,8 @@
 #include "bifa/engine/stroke_model.h"
 #include "bifa/inference/inferencer.h"
 
+#include "shipped_model.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,15 +25,7 @@ inline std::string readText(const std::filesystem::path& file) {
   return ss.str();
 }
 
-// The shipped phase-1 model, names only (as inference uses it).
-inline engine::Analyzer shippedAnalyzer() {
-  Diagnostics diags;
-  auto model = engine::StrokeModel::load(std::filesystem::path(BIFA_SOURCE_DIR) / "engine/models/phase1_mlp.txt", diags);
-  EXPECT_TRUE(model.has_value()) << (diags.empty() ? "" : format(diags[0]));
-  engine::AnalyzerOptions o;
-  o.ruleNames = false;
-  return model ? engine::Analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)), o) : engine::Analyzer();
-}
+using bifa::test::shippedAnalyzer;  // tests/support/shipped_model.h
 
 using corpus::tracesOf;  // the medians as traces; the id is an opaque label
 

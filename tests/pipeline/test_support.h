@@ -4,6 +4,8 @@
 #include "bifa/engine/stroke_model.h"
 #include "bifa/pipeline/pipeline.h"
 
+#include "shipped_model.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,14 +16,7 @@ namespace bifa::pipeline::test {
 inline std::filesystem::path stylesDir() { return std::filesystem::path(BIFA_SOURCE_DIR) / "styles"; }
 inline std::filesystem::path dataDir() { return std::filesystem::path(BIFA_TEST_DATA) / "pipeline"; }
 
-inline engine::Analyzer shippedAnalyzer() {
-  Diagnostics diags;
-  auto model = engine::StrokeModel::load(std::filesystem::path(BIFA_SOURCE_DIR) / "engine/models/phase1_mlp.txt", diags);
-  EXPECT_TRUE(model.has_value()) << (diags.empty() ? "" : format(diags[0]));
-  engine::AnalyzerOptions o;
-  o.ruleNames = false;
-  return model ? engine::Analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)), o) : engine::Analyzer();
-}
+using bifa::test::shippedAnalyzer;  // tests/support/shipped_model.h
 
 using corpus::tracesOf;  // the medians as traces; the id is an opaque label
 
