@@ -3,6 +3,11 @@ bifa_add_library(engine
           src/perturb.cpp src/analysis.cpp src/traces_io.cpp
   PUBLIC_DEPS bifa::geometry
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+# GCC may contract a * b + c into one FMA by default in C++ (unlike ISO C
+# mode) wherever the target has FMA, as in the MLP's AVX-512 build (it did,
+# for a 16-lane kernel): one rounding instead of two changes the shipped
+# model's answers. The kernels must round exactly like the plain loops.
+target_compile_options(bifa_engine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
 # The rule session embeds CLIPS 6.30 (Debian libclips-dev: a static
 # /usr/lib/libclips.a, no pkg-config file). clips.h stays inside

@@ -79,35 +79,106 @@ FeatureVector strokeFeatures(const Polyline& points, const StrokeContext& contex
 
 namespace {
 
-// out[j] = b[j] + sum_i w[i*n + j] * x[i], summed in order of i: exactly the
-// plain dot products, out[j] = b[j] + w_j . x. The loop over j has no
-// dependence, so the compiler vectorises it; target_clones adds an AVX2
-// build chosen at run time (no FMA contraction in ISO C++ mode, so both
-// builds round identically). Measured: 5x the plain row-major loop.
-__attribute__((target_clones("avx2", "default")))
-void affine(const float* __restrict w, const float* __restrict b, const float* __restrict x, int inputs, int outputs,
-            float* __restrict out) {
-  for (int j = 0; j < outputs; ++j) out[j] = b[j];
+// The kernels below compute, for every output j,
+//   out[j] = b[j] + w[0][j] * x[0] + w[1][j] * x[1] + ...   (rows w[i] in order)
+// with each product rounded, then each sum, exactly as the plain loop
+//   for (j) out[j] = b[j];  for (i) for (j) out[j] += w[i][j] * x[i];
+// does. Lanes are 8 independent outputs; GCC's vector extensions round each
+// lane like the scalar operation (no FMA: -ffp-contract=off, engine/CMakeLists.txt), so
+// the blocked order changes no bit. What changes is where the partial sums
+// live: a block of up to 80 outputs stays in registers for the whole pass
+// over the inputs instead of being loaded and stored once per input.
+// 8 lanes (one AVX2 register) rather than 16: GCC splits a 16-lane type
+// badly in the AVX2 build (through the stack); the AVX-512 build runs the
+// same 8-lane code with 32 registers.
+typedef float Lanes __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
+constexpr int kMaxBlock = 10;  // vectors per block: 10 accumulators + 2 temporaries fit AVX2's 16 registers
+
+// One block of kBlocks * 8 outputs over all the inputs. rows(i) is the
+// start of input i's weights for this block.
+template <int kBlocks, class Rows>
+[[gnu::always_inline]] inline void affineBlock(const float* b, const float* x, int inputs, Rows rows, float* out) {
+  Lanes acc[kBlocks];
+  for (int v = 0; v < kBlocks; ++v) __builtin_memcpy(&acc[v], b + v * kLanes, sizeof(Lanes));
   for (int i = 0; i < inputs; ++i) {
-    const float xi = x[i];
-    const float* row = w + std::size_t(i) * outputs;
-    for (int j = 0; j < outputs; ++j) out[j] += row[j] * xi;
+    const Lanes xi = x[i] - Lanes{};  // broadcast; x - (+0) is x, also for -0
+    const float* row = rows(i);
+    for (int v = 0; v < kBlocks; ++v) {
+      Lanes wv;
+      __builtin_memcpy(&wv, row + v * kLanes, sizeof(Lanes));
+      acc[v] += wv * xi;
+    }
   }
+  for (int v = 0; v < kBlocks; ++v) __builtin_memcpy(out + v * kLanes, &acc[v], sizeof(Lanes));
+}
+
+// All `outputs` (a multiple of 8) in as few blocks as possible, of equal
+// size (160 hidden units: two blocks of 10 vectors).
+template <class Rows>
+[[gnu::always_inline]] inline void affineAll(const float* b, const float* x, int inputs, int outputs, Rows rows,
+                                             float* out) {
+  const int vectors = outputs / kLanes;
+  const int blocks = (vectors + kMaxBlock - 1) / kMaxBlock;
+  for (int done = 0, k = 0; k < blocks; ++k) {
+    const int size = (vectors - done) / (blocks - k);
+    const int o = done * kLanes;
+    const auto at = [&](int i) { return rows(i) + o; };
+    switch (size) {
+      case 10: affineBlock<10>(b + o, x, inputs, at, out + o); break;
+      case 9: affineBlock<9>(b + o, x, inputs, at, out + o); break;
+      case 8: affineBlock<8>(b + o, x, inputs, at, out + o); break;
+      case 7: affineBlock<7>(b + o, x, inputs, at, out + o); break;
+      case 6: affineBlock<6>(b + o, x, inputs, at, out + o); break;
+      case 5: affineBlock<5>(b + o, x, inputs, at, out + o); break;
+      case 4: affineBlock<4>(b + o, x, inputs, at, out + o); break;
+      case 3: affineBlock<3>(b + o, x, inputs, at, out + o); break;
+      case 2: affineBlock<2>(b + o, x, inputs, at, out + o); break;
+      default: affineBlock<1>(b + o, x, inputs, at, out + o); break;
+    }
+    done += size;
+  }
+}
+
+// The hidden layer: w is inputs x outputs (row i at w + i * outputs).
+// target_clones adds AVX-512 and AVX2 builds chosen at run time; all round
+// identically (-ffp-contract=off keeps the AVX-512 build from using FMA).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void hiddenLayer(const float* w, const float* b, const float* x, int inputs, int outputs, float* out) {
+  affineAll(b, x, inputs, outputs, [&](int i) { return w + std::size_t(i) * outputs; }, out);
+}
+
+// The output layer over the active hidden units only: x[k] is the value of
+// unit rowIndex[k]. A unit that ReLU set to 0 adds w * 0 = +-0 to a logit,
+// which changes no logit other than possibly the sign of an exact zero, and
+// exp(+-0 - max) is the same number: the softmax is bit for bit the one of
+// the full sum. About half the units are inactive on the corpus.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void outputLayer(const float* w, const float* b, const float* x, const int* rowIndex, int inputs, int outputs,
+                 float* out) {
+  affineAll(b, x, inputs, outputs, [&](int k) { return w + std::size_t(rowIndex[k]) * outputs; }, out);
 }
 
 }  // namespace
 
-// The output layer is padded from 26 to 32 classes with zero weights, so
-// its rows are whole AVX2 vectors (no scalar tail); the padding is never read.
+// The output layer is padded from 26 to 32 classes, and the hidden layer to
+// a multiple of 8 units, with zero weights, so every row is whole vectors
+// (no scalar tail). A padded hidden unit is 0 after ReLU and so never
+// active; padded logits are never read.
 constexpr int kPaddedClasses = 32;
 
+int StrokeModel::paddedHidden() const { return (m_hidden + kLanes - 1) / kLanes * kLanes; }
+
 void StrokeModel::buildTransposed() {
-  const int F = kFeatureCount, H = m_hidden, C = kStrokeClassCount;
-  m_w1t.assign(m_w1.size(), 0.f);
-  m_w2t.assign(std::size_t(H) * kPaddedClasses, 0.f);
+  const int F = kFeatureCount, H = m_hidden, HP = paddedHidden(), C = kStrokeClassCount;
+  m_w1t.assign(std::size_t(F) * HP, 0.f);
+  m_b1p.assign(std::size_t(HP), 0.f);
+  m_w2t.assign(std::size_t(HP) * kPaddedClasses, 0.f);
   m_b2p.assign(kPaddedClasses, 0.f);
-  for (int j = 0; j < H; ++j)
-    for (int i = 0; i < F; ++i) m_w1t[std::size_t(i) * H + j] = m_w1[std::size_t(j) * F + i];
+  for (int j = 0; j < H; ++j) {
+    m_b1p[std::size_t(j)] = m_b1[std::size_t(j)];
+    for (int i = 0; i < F; ++i) m_w1t[std::size_t(i) * HP + j] = m_w1[std::size_t(j) * F + i];
+  }
   for (int c = 0; c < C; ++c) {
     m_b2p[c] = m_b2[c];
     for (int j = 0; j < H; ++j) m_w2t[std::size_t(j) * kPaddedClasses + c] = m_w2[std::size_t(c) * H + j];
@@ -117,13 +188,23 @@ void StrokeModel::buildTransposed() {
 std::array<float, kStrokeClassCount> StrokeModel::predict(const FeatureVector& x) const {
   std::array<float, kStrokeClassCount> out{};
   if (isEmpty()) return out;
+  const int HP = paddedHidden();
   float xs[kFeatureCount];
   for (int i = 0; i < kFeatureCount; ++i) xs[i] = (x[i] - m_mean[i]) * m_scale[i];
   float h[4096];
-  affine(m_w1t.data(), m_b1.data(), xs, kFeatureCount, m_hidden, h);
-  for (int j = 0; j < m_hidden; ++j) h[j] = h[j] > 0 ? h[j] : 0;
+  hiddenLayer(m_w1t.data(), m_b1p.data(), xs, kFeatureCount, HP, h);
+  // ReLU, keeping only the active units, compacted in place (n <= j) and
+  // without a branch (about half the units are active, unpredictably).
+  int activeIndex[4096];
+  int n = 0;
+  for (int j = 0; j < HP; ++j) {
+    const float v = h[j];
+    h[n] = v;
+    activeIndex[n] = j;
+    n += v > 0;
+  }
   float logits[kPaddedClasses];
-  affine(m_w2t.data(), m_b2p.data(), h, m_hidden, kPaddedClasses, logits);
+  outputLayer(m_w2t.data(), m_b2p.data(), h, activeIndex, n, kPaddedClasses, logits);
   std::copy(logits, logits + kStrokeClassCount, out.begin());
   float maxLogit = -1e30f;
   for (float v : out) maxLogit = std::max(maxLogit, v);

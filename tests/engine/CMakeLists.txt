@@ -4,3 +4,8 @@ bifa_add_test(rule_session_test SOURCES rule_session_test.cpp DEPS bifa::engine)
 
 # Phase 1, the attribute set and the traces format; reads the corpus.
 bifa_add_test(phase1_test SOURCES phase1_test.cpp DEPS bifa::engine bifa::corpus)
+
+# Phase 1's fast paths against plain references, bit for bit. The plain
+# loops must round like the kernels they check: no FMA contraction.
+bifa_add_test(phase1_fast_path_test SOURCES phase1_fast_path_test.cpp DEPS bifa::engine bifa::corpus)
+target_compile_options(phase1_fast_path_test PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

@@ -71,10 +71,12 @@ class StrokeModel {
   std::vector<float> m_mean, m_scale;  // feature standardisation
   std::vector<float> m_w1, m_b1;       // hidden x features, hidden
   std::vector<float> m_w2, m_b2;       // classes x hidden, classes
-  // The same weights transposed (features x hidden, hidden x classes), so the
-  // inner loop runs over independent outputs and vectorises without
-  // reordering any sum; rebuilt by train() and load().
-  std::vector<float> m_w1t, m_w2t, m_b2p;
+  // The same weights transposed (features x hidden, hidden x classes) and
+  // zero-padded to whole vectors, so the inner loop runs over independent
+  // outputs and vectorises without reordering any sum; rebuilt by train()
+  // and load().
+  std::vector<float> m_w1t, m_b1p, m_w2t, m_b2p;
+  int paddedHidden() const;
   void buildTransposed();
 };
 
