@@ -3,11 +3,18 @@
 #include "bifa/engine/segmentation.h"
 #include "bifa/engine/stroke_model.h"
 
+#include "arc_p.h"
+#include "phase1_p.h"
+
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace bifa::engine {
 namespace {
@@ -25,8 +32,11 @@ Diagnostic strokeError(int stroke, std::string code, std::string message, Severi
 }
 
 // Cleans one trajectory at the entry point; afterwards everything may assume
-// >= 2 distinct finite points inside the (generous) frame.
-bool cleanTrajectory(const Trajectory& t, int index, const AnalyzerOptions& o, Polyline& out, Diagnostics& diags) {
+// >= 2 distinct finite points inside the (generous) frame. Appends the
+// cleaned line's measured segments (arc_p.h) to seg and sets length to
+// their sum; on failure seg is left as it was.
+bool cleanTrajectory(const Trajectory& t, int index, const AnalyzerOptions& o, Polyline& out, std::vector<double>& seg,
+                     double& length, Diagnostics& diags) {
   if (t.points.size() < 2) {
     diags.push_back(strokeError(index, "traces.too-few-points",
                                 "a trajectory needs at least 2 points, this one has " + std::to_string(t.points.size())));
@@ -48,7 +58,13 @@ bool cleanTrajectory(const Trajectory& t, int index, const AnalyzerOptions& o, P
     diags.push_back(strokeError(index, "traces.pressure-count", "pressure has a different count than points; ignored",
                                 Severity::Warning));
   out = geometry::dedupe(t.points, 1e-6);
-  if (out.size() < 2 || geometry::length(out) < 1e-3) {
+  const std::size_t from = seg.size();
+  seg.resize(from + out.size());
+  const std::span<double> mine = std::span<double>(seg).subspan(from);
+  detail::measureSegments(out, mine);
+  length = detail::measuredLength(mine);
+  if (out.size() < 2 || length < 1e-3) {
+    seg.resize(from);
     diags.push_back(strokeError(index, "traces.zero-length", "the trajectory has zero length"));
     return false;
   }
@@ -58,12 +74,64 @@ bool cleanTrajectory(const Trajectory& t, int index, const AnalyzerOptions& o, P
 double clampFrame(double v) { return std::clamp(v, 0.0, 400.0); }
 
 // A coarse copy of a segment for touch tests: distances to it are exact for
-// the copy, which departs from the segment by well under a pixel.
+// the copy, which departs from the segment by well under a pixel. At most
+// 24 points (longer segments are resampled to 24), with each piece's length
+// and the arc length at its start measured once, so that a touch test costs
+// one square root per piece (geometry::distanceToPolyline then
+// projectArcLength cost three).
 struct TouchShape {
-  Polyline line;
-  geometry::Box box;
-  double length = 0;
+  static constexpr int kPoints = 24;
+  std::array<Point, kPoints> line;
+  std::array<double, kPoints> piece;  // piece[i] = glm::distance(line[i-1], line[i]), i >= 1
+  std::array<double, kPoints> start;  // arc length at line[i-1], i >= 1
+  int size = 0;
+  geometry::Box box;  // of the segment's own points
+  double length = 0;  // geometry::length of the copy
 };
+
+// The segment given as its points and their measured segments (arc_p.h);
+// its arc length is segmentLength. Same copy as
+//   line = points.size() > 24 ? geometry::resample(points, 24) : points.
+void makeTouchShape(const Polyline& points, std::span<const double> seg, double segmentLength, TouchShape& t) {
+  t.box = geometry::bounds(points);
+  if (points.size() > std::size_t(TouchShape::kPoints)) {
+    t.size = TouchShape::kPoints;
+    detail::resampleMeasured(points, seg, segmentLength, TouchShape::kPoints, t.line.data());
+  } else {
+    t.size = int(points.size());
+    std::copy(points.begin(), points.end(), t.line.begin());
+  }
+  double s = 0.0;
+  for (int i = 1; i < t.size; ++i) {
+    t.start[std::size_t(i)] = s;
+    t.piece[std::size_t(i)] = glm::distance(t.line[std::size_t(i) - 1], t.line[std::size_t(i)]);
+    s += t.piece[std::size_t(i)];
+  }
+  t.length = s;
+}
+
+// Distance from p to the copy and the arc length of its nearest point:
+// bit for bit geometry::distanceToPolyline(p, line) and
+// geometry::projectArcLength(p, line), in one pass. Both take, per piece,
+// d = |p - (a + t ab)| with t = clamp((p - a).ab / |ab|^2, 0, 1) (t = 0 for a
+// point piece); the distance is the least d, the arc length that of the
+// first piece reaching it.
+double nearestOnTouchShape(Point p, const TouchShape& t, double& arc) {
+  arc = 0.0;
+  if (t.size == 1) return glm::distance(p, t.line[0]);
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 1; i < t.size; ++i) {
+    const Point a = t.line[std::size_t(i) - 1], ab = t.line[std::size_t(i)] - a;
+    const double len2 = glm::dot(ab, ab);
+    const double u = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = glm::distance(p, a + u * ab);
+    if (d < best) {
+      best = d;
+      arc = t.start[std::size_t(i)] + u * t.piece[std::size_t(i)];
+    }
+  }
+  return best;
+}
 
 Touch findTouch(Point p, int self, const std::vector<TouchShape>& shapes, const std::vector<Segment>& segments,
                 double tolerance) {
@@ -75,10 +143,10 @@ Touch findTouch(Point p, int self, const std::vector<TouchShape>& shapes, const 
     if (p.x < s.box.min.x - tolerance || p.x > s.box.max.x + tolerance || p.y < s.box.min.y - tolerance ||
         p.y > s.box.max.y + tolerance)
       continue;
-    const double d = geometry::distanceToPolyline(p, s.line);
+    double u = 0;
+    const double d = nearestOnTouchShape(p, s, u);
     if (d > tolerance || d >= bestDistance) continue;
     bestDistance = d;
-    const double u = geometry::projectArcLength(p, s.line);
     const double end = std::max(tolerance, 0.15 * s.length);
     best.touches = true;
     best.code = segments[t].code;
@@ -89,13 +157,14 @@ Touch findTouch(Point p, int self, const std::vector<TouchShape>& shapes, const 
 }
 
 // seed 000 §4.3.2.1 and the Appendix: the attribute set of every segment.
-void computeAttributes(std::vector<Segment>& segments, double tolerance) {
+// shapes[i] is segment i's touch shape.
+void computeAttributes(std::vector<Segment>& segments, const std::vector<TouchShape>& shapes, double tolerance) {
   const int n = int(segments.size());
+  assert(shapes.size() == segments.size());
   double maxX = 0, maxY = 0;
-  std::vector<TouchShape> shapes(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     Segment& s = segments[std::size_t(i)];
-    const geometry::Box box = geometry::bounds(s.points);
+    const geometry::Box& box = shapes[std::size_t(i)].box;
     SegmentAttributes& a = s.attributes;
     a.input = s.code;
     a.headX = clampFrame(s.points.front().x);
@@ -108,10 +177,6 @@ void computeAttributes(std::vector<Segment>& segments, double tolerance) {
     a.strkn = n;
     maxX = std::max(maxX, a.lengX);
     maxY = std::max(maxY, a.lengY);
-    TouchShape& t = shapes[std::size_t(i)];
-    t.line = s.points.size() > 24 ? geometry::resample(s.points, 24) : s.points;
-    t.box = box;
-    t.length = geometry::length(t.line);
   }
   for (int i = 0; i < n; ++i) {
     SegmentAttributes& a = segments[std::size_t(i)].attributes;
@@ -139,17 +204,36 @@ Analyzer::Analyzer(std::shared_ptr<const StrokeModel> model, AnalyzerOptions opt
 
 struct Analyzer::Prepared {
   std::vector<Polyline> cleaned;
+  // The cleaned strokes' measured segments (arc_p.h), back to back: stroke
+  // i's are seg[segStart[i], segStart[i] + cleaned[i].size()).
+  std::vector<double> seg;
+  std::vector<std::size_t> segStart;
+  std::vector<geometry::Box> boxes;  // of the cleaned strokes
   std::vector<bool> valid;
   std::vector<StrokeGeometry> geometries;
   StrokeContext context;
+
+  std::span<const double> segOf(std::size_t i) const {
+    return std::span<const double>(seg).subspan(segStart[i], cleaned[i].size());
+  }
+  FeatureVector features(std::size_t i) const {
+    return detail::strokeFeaturesMeasured(cleaned[i], segOf(i), geometries[i].length, boxes[i], context);
+  }
 };
 
 Analyzer::Prepared Analyzer::prepare(const CharacterTraces& traces, Diagnostics& diagnostics) const {
   Prepared p;
   const int count = int(traces.strokes.size());
-  p.cleaned.resize(static_cast<std::size_t>(count));
-  p.valid.assign(static_cast<std::size_t>(count), false);
-  p.geometries.resize(static_cast<std::size_t>(count));
+  const auto n = static_cast<std::size_t>(count);
+  p.cleaned.resize(n);
+  p.segStart.assign(n, 0);
+  p.boxes.resize(n);
+  p.valid.assign(n, false);
+  p.geometries.resize(n);
+  std::size_t points = 0;
+  for (const Trajectory& t : traces.strokes) points += t.points.size();
+  p.seg.reserve(points);
+  std::vector<double> lengths(n, 0.0);
   for (int i = 0; i < count; ++i) {
     if (i >= m_options.maxStrokes) {
       if (i == m_options.maxStrokes)
@@ -158,18 +242,20 @@ Analyzer::Prepared Analyzer::prepare(const CharacterTraces& traces, Diagnostics&
                                               " strokes; the rest are not analysed"));
       continue;
     }
-    p.valid[i] = cleanTrajectory(traces.strokes[i], i, m_options, p.cleaned[i], diagnostics);
+    p.segStart[i] = p.seg.size();
+    p.valid[i] = cleanTrajectory(traces.strokes[i], i, m_options, p.cleaned[i], p.seg, lengths[i], diagnostics);
   }
   // What the features may know of the other strokes: their box and lengths.
+  std::vector<double> cosTurn;  // scratch for every stroke's geometry
   bool first = true;
   for (int i = 0; i < count; ++i) {
     if (!p.valid[i]) continue;
-    const geometry::Box b = geometry::bounds(p.cleaned[i]);
+    const geometry::Box b = p.boxes[i] = geometry::bounds(p.cleaned[i]);
     if (first) p.context.characterBox = b;
     p.context.characterBox.min = glm::min(p.context.characterBox.min, b.min);
     p.context.characterBox.max = glm::max(p.context.characterBox.max, b.max);
     first = false;
-    p.geometries[i] = strokeGeometry(p.cleaned[i]);
+    detail::strokeGeometryMeasured(p.cleaned[i], p.segOf(std::size_t(i)), lengths[i], p.geometries[i], cosTurn);
     p.context.longestStroke = std::max(p.context.longestStroke, p.geometries[i].length);
   }
   p.context.count = count;
@@ -183,7 +269,7 @@ std::vector<std::optional<FeatureVector>> Analyzer::features(const CharacterTrac
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (!p.valid[i]) continue;
     p.context.index = int(i);
-    out[i] = strokeFeatures(p.cleaned[i], p.context);
+    out[i] = p.features(i);
   }
   return out;
 }
@@ -203,12 +289,15 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
   }
   Prepared p = prepare(traces, result.diagnostics);
   const std::vector<bool>& valid = p.valid;
-  const std::vector<Polyline>& cleaned = p.cleaned;
   const std::vector<StrokeGeometry>& geometries = p.geometries;
   StrokeContext& context = p.context;
+  // First the names and the corners they call for, so that the segments
+  // are allocated once, at their final count.
+  std::vector<std::array<int, detail::kMaxCorners>> corners(static_cast<std::size_t>(count));
+  std::vector<Corner> byStrength;  // scratch for chooseCorners
+  std::size_t segmentCount = 0;
   for (int i = 0; i < count; ++i) {
     StrokeResult& r = result.strokes[std::size_t(i)];
-    r.firstSegment = int(result.segments.size());
     if (!valid[std::size_t(i)]) {
       r.valid = false;
       continue;
@@ -218,7 +307,7 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
     if (learned) {
       context.index = i;
       float confidence = 0;
-      r.name = m_model->classify(strokeFeatures(cleaned[i], context), &confidence);
+      r.name = m_model->classify(p.features(std::size_t(i)), &confidence);
       r.confidence = confidence;
       r.ruleName = m_options.ruleNames ? nameByRules(g) : r.name;
     } else {
@@ -226,22 +315,47 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
       r.confidence = 1.0;
     }
     const SegmentRange range = segmentRange(r.name);
-    std::vector<Polyline> parts = splitAt(g.points, chooseCorners(g, range.min, range.max));
-    std::vector<SegmentShape> shapes;
-    for (const Polyline& part : parts) shapes.push_back(segmentShape(part));
-    const std::vector<SegmentCode> codes = codesForName(r.name, shapes);
-    for (std::size_t k = 0; k < parts.size(); ++k) {
+    assert(range.max - 1 <= detail::kMaxCorners);
+    r.segmentCount = 1 + detail::chooseCornersInto(g, range.min, range.max, byStrength, corners[std::size_t(i)].data());
+    segmentCount += std::size_t(r.segmentCount);
+  }
+  result.segments.reserve(segmentCount);
+  std::vector<TouchShape> touchShapes(segmentCount);
+  std::vector<double> pointSeg;  // scratch: the resampled points' measured segments
+  for (int i = 0; i < count; ++i) {
+    StrokeResult& r = result.strokes[std::size_t(i)];
+    r.firstSegment = int(result.segments.size());
+    if (!r.valid) continue;
+    // Cut the resampled points at the corners (the corner point is shared):
+    // splitAt, without the copies.
+    const Polyline& points = geometries[std::size_t(i)].points;
+    detail::measureSegments(points, pointSeg);
+    std::array<std::size_t, detail::kMaxCorners + 2> cut{};
+    const int parts = r.segmentCount;
+    for (int k = 1; k < parts; ++k) cut[std::size_t(k)] = std::size_t(corners[std::size_t(i)][std::size_t(k) - 1]);
+    cut[std::size_t(parts)] = points.size() - 1;
+    std::array<SegmentShape, detail::kMaxCorners + 1> shapes;
+    for (int k = 0; k < parts; ++k) {
+      const std::size_t from = cut[std::size_t(k)], size = cut[std::size_t(k) + 1] - from + 1;
+      shapes[std::size_t(k)] = detail::segmentShapeMeasured(std::span<const Point>(points).subspan(from, size),
+                                                            std::span<const double>(pointSeg).subspan(from, size));
+    }
+    std::array<SegmentCode, detail::kMaxCorners + 1> codes;
+    detail::codesForNameInto(r.name, std::span<const SegmentShape>(shapes.data(), std::size_t(parts)), codes.data());
+    for (int k = 0; k < parts; ++k) {
+      const std::size_t from = cut[std::size_t(k)], size = cut[std::size_t(k) + 1] - from + 1;
       Segment s;
       s.stroke = i;
-      s.code = codes[k];
-      s.length = shapes[k].length;
-      s.deviation = shapes[k].deviation;
-      s.points = std::move(parts[k]);
+      s.code = codes[std::size_t(k)];
+      s.length = shapes[std::size_t(k)].length;
+      s.deviation = shapes[std::size_t(k)].deviation;
+      s.points.assign(points.begin() + std::ptrdiff_t(from), points.begin() + std::ptrdiff_t(from + size));
+      makeTouchShape(s.points, std::span<const double>(pointSeg).subspan(from, size), s.length,
+                     touchShapes[result.segments.size()]);
       result.segments.push_back(std::move(s));
     }
-    r.segmentCount = int(result.segments.size()) - r.firstSegment;
   }
-  computeAttributes(result.segments, m_options.touchTolerance);
+  computeAttributes(result.segments, touchShapes, m_options.touchTolerance);
   return result;
 }
 

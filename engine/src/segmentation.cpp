@@ -1,5 +1,8 @@
 #include "bifa/engine/segmentation.h"
 
+#include "arc_p.h"
+#include "phase1_p.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -15,12 +18,6 @@ constexpr double kDeg = 180.0 / M_PI;
 
 // Direction in degrees with y up (the copybook frame is y down).
 double angleOf(Point d) { return std::atan2(-d.y, d.x) * kDeg; }
-
-double turnAngle(Point a, Point b) {
-  const double na = glm::length(a), nb = glm::length(b);
-  if (na <= 0 || nb <= 0) return 0;
-  return std::acos(std::clamp(glm::dot(a, b) / (na * nb), -1.0, 1.0)) * kDeg;
-}
 
 bool inRange(double a, double lo, double hi) { return a > lo && a <= hi; }
 
@@ -45,11 +42,15 @@ Group groupOf(SegmentCode c) {
 
 }  // namespace
 
-StrokeGeometry strokeGeometry(const Polyline& cleaned) {
-  StrokeGeometry g;
-  g.length = geometry::length(cleaned);
+namespace detail {
+
+void strokeGeometryMeasured(std::span<const Point> cleaned, std::span<const double> seg, double length,
+                            StrokeGeometry& g, std::vector<double>& cosTurn) {
+  g.length = length;
   const int n = std::max(3, int(std::lround(g.length / kStep)) + 1);
-  g.points = geometry::resample(cleaned, n);
+  g.points.resize(std::size_t(n));
+  resampleMeasured(cleaned, seg, length, n, g.points.data());
+  g.corners.clear();
   // Turning angle over a window of about 10 px (or a tenth of a short
   // stroke) on each side, clipped at the ends so that a short hook at the
   // tail still shows as a sharp turn. Worked in cosines (a local maximum of
@@ -57,7 +58,7 @@ StrokeGeometry strokeGeometry(const Polyline& cleaned) {
   // candidates. Same result as comparing angles, 3x cheaper per point.
   const double step = g.length / (n - 1);
   const int w = std::clamp(int(std::lround(std::min(10.0, 0.12 * g.length) / std::max(step, 1e-9))), 1, 8);
-  std::vector<double> cosTurn(static_cast<std::size_t>(n), 1.0);
+  cosTurn.assign(static_cast<std::size_t>(n), 1.0);
   for (int i = 1; i + 1 < n; ++i) {
     const int back = std::min(w, i), fwd = std::min(w, n - 1 - i);
     const Point a = g.points[i] - g.points[i - back], b = g.points[i + fwd] - g.points[i];
@@ -73,15 +74,15 @@ StrokeGeometry strokeGeometry(const Polyline& cleaned) {
       if (cosTurn[j] < c || (cosTurn[j] == c && j < i)) isMin = false;
     if (isMin) g.corners.push_back({i, std::acos(c) * kDeg});
   }
-  return g;
 }
 
-std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int maxSegments) {
+int chooseCornersInto(const StrokeGeometry& g, int minSegments, int maxSegments, std::vector<Corner>& byStrength,
+                      int* out) {
   // The medians (like a tablet trace) start with the brush's entry, a short
   // spur at the head; it is part of the first segment, never one of its
   // own. Hooks at the tail are real and may be short.
   const double headGuard = std::max(12.0, std::min(25.0, 0.3 * g.length)), tailGuard = 5.0;
-  std::vector<Corner> byStrength;
+  byStrength.clear();
   const double step = g.length / double(std::max<std::size_t>(1, g.points.size() - 1));
   for (const Corner& c : g.corners) {
     const double s = c.index * step;
@@ -96,9 +97,42 @@ std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int max
   while (take < int(byStrength.size()) && byStrength[std::size_t(take)].turn >= kCornerTurn) ++take;
   take = std::clamp(take, minSegments - 1, maxSegments - 1);
   take = std::min(take, int(byStrength.size()));
-  std::vector<int> out;
-  for (int i = 0; i < take; ++i) out.push_back(byStrength[std::size_t(i)].index);
-  std::sort(out.begin(), out.end());
+  for (int i = 0; i < take; ++i) out[i] = byStrength[std::size_t(i)].index;
+  std::sort(out, out + take);
+  return take;
+}
+
+SegmentShape segmentShapeMeasured(std::span<const Point> s, std::span<const double> seg) {
+  SegmentShape shape;
+  if (s.size() < 2) return shape;
+  const Point d = s.back() - s.front();
+  shape.angle = angleOf(d);
+  shape.chord = glm::length(d);
+  shape.length = measuredLength(seg);
+  // Deviation: the largest distance from the chord's line, |cross| / chord.
+  double dev = 0;
+  for (const Point& p : s) dev = std::max(dev, std::abs((p.x - s.front().x) * d.y - (p.y - s.front().y) * d.x));
+  shape.deviation = shape.chord > 0 ? dev / (shape.chord * shape.chord) : 0;
+  const double part = 0.2 * shape.length;
+  shape.startAngle = angleOf(pointAtMeasured(s, seg, part) - s.front());
+  shape.endAngle = angleOf(s.back() - pointAtMeasured(s, seg, shape.length - part));
+  return shape;
+}
+
+}  // namespace detail
+
+StrokeGeometry strokeGeometry(const Polyline& cleaned) {
+  std::vector<double> seg, cosTurn;
+  detail::measureSegments(cleaned, seg);
+  StrokeGeometry g;
+  detail::strokeGeometryMeasured(cleaned, seg, detail::measuredLength(seg), g, cosTurn);
+  return g;
+}
+
+std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int maxSegments) {
+  std::vector<Corner> scratch;
+  std::vector<int> out(static_cast<std::size_t>(std::max(0, maxSegments - 1)));
+  out.resize(std::size_t(detail::chooseCornersInto(g, minSegments, maxSegments, scratch, out.data())));
   return out;
 }
 
@@ -114,20 +148,9 @@ std::vector<Polyline> splitAt(const Polyline& points, const std::vector<int>& co
 }
 
 SegmentShape segmentShape(const Polyline& s) {
-  SegmentShape shape;
-  if (s.size() < 2) return shape;
-  const Point d = s.back() - s.front();
-  shape.angle = angleOf(d);
-  shape.chord = glm::length(d);
-  shape.length = geometry::length(s);
-  // Deviation: the largest distance from the chord's line, |cross| / chord.
-  double dev = 0;
-  for (const Point& p : s) dev = std::max(dev, std::abs((p.x - s.front().x) * d.y - (p.y - s.front().y) * d.x));
-  shape.deviation = shape.chord > 0 ? dev / (shape.chord * shape.chord) : 0;
-  const double part = 0.2 * shape.length;
-  shape.startAngle = angleOf(geometry::pointAt(s, part) - s.front());
-  shape.endAngle = angleOf(s.back() - geometry::pointAt(s, shape.length - part));
-  return shape;
+  std::vector<double> seg;
+  detail::measureSegments(s, seg);
+  return detail::segmentShapeMeasured(s, seg);
 }
 
 // seed 000 §4.3.1, Figure 4.6. The figure itself did not survive the OCR;
@@ -286,11 +309,12 @@ std::string expectedCodes(StrokeClass c) {
   return p.patterns[1] ? std::string(p.patterns[0]) + " / " + p.patterns[1] : std::string(p.patterns[0]);
 }
 
-std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<SegmentShape>& shapes) {
+namespace detail {
+
+void codesForNameInto(StrokeClass name, std::span<const SegmentShape> shapes, SegmentCode* out) {
   const NamePattern np = patternOf(name);
   const char* pattern = np.patterns[0];
   if (np.patterns[1] && int(shapes.size()) == countTokens(np.patterns[1])) pattern = np.patterns[1];
-  std::vector<SegmentCode> out;
   const int n = countTokens(pattern);
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     Families allowed;
@@ -300,8 +324,15 @@ std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<Segmen
     // outside them, the first alternative is taken.
     const char raw = familyOf(classifySegment(shapes[i]));
     const char family = allowed.contains(raw) ? raw : allowed.letters[0];
-    out.push_back(codeInFamily(family, shapes[i]));
+    out[i] = codeInFamily(family, shapes[i]);
   }
+}
+
+}  // namespace detail
+
+std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<SegmentShape>& shapes) {
+  std::vector<SegmentCode> out(shapes.size());
+  detail::codesForNameInto(name, shapes, out.data());
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "bifa/engine/stroke_model.h"
 
+#include "arc_p.h"
+#include "phase1_p.h"
 #include "random_p.h"
 
 #include <glm/geometric.hpp>
@@ -16,11 +18,6 @@ namespace {
 using geometry::Point;
 using geometry::Polyline;
 
-// Resamples the arc-length window [s0, s1] of the line into n points.
-void windowPoints(const Polyline& line, double s0, double s1, int n, Polyline& out) {
-  out = geometry::resampleRange(line, s0, s1, n);
-}
-
 }  // namespace
 
 // Feature layout (124 floats). Shape features are normalised by the arc
@@ -32,38 +29,39 @@ void windowPoints(const Polyline& line, double s0, double s1, int n, Polyline& o
 //   [112,116) start and end, / 400 - 0.5
 //   [116,120) log(length / 100), chord / length, box width / length, box height / length
 //   [120,124) length / longest stroke, writing order / count, start relative to the character box
-FeatureVector strokeFeatures(const Polyline& points, const StrokeContext& context) {
+FeatureVector detail::strokeFeaturesMeasured(std::span<const Point> points, std::span<const double> seg,
+                                             double length, const geometry::Box& box, const StrokeContext& context) {
   FeatureVector f{};
-  const double len = std::max(geometry::length(points), 1e-6);
-  const Polyline r = geometry::resample(points, 24);
+  const double len = std::max(length, 1e-6);
+  Point r[24];
+  resampleMeasured(points, seg, length, 24, r);
   int k = 0;
-  const Point start = r.front();
+  const Point start = r[0];
   for (const Point& p : r) {
     f[std::size_t(k++)] = float((p.x - start.x) / len);
     f[std::size_t(k++)] = float((p.y - start.y) / len);
   }
-  for (std::size_t i = 1; i < r.size(); ++i) {
+  for (std::size_t i = 1; i < 24; ++i) {
     const Point d = r[i] - r[i - 1];
     const double n = glm::length(d);
     f[std::size_t(k++)] = n > 0 ? float(d.x / n) : 0.f;
     f[std::size_t(k++)] = n > 0 ? float(d.y / n) : 0.f;
   }
-  Polyline w;
-  windowPoints(points, 0.75 * len, len, 6, w);
+  Point w[6];
+  resampleRangeMeasured(points, seg, 0.75 * len, len, 6, w);
   for (const Point& p : w) {
-    f[std::size_t(k++)] = float((p.x - w.front().x) / (0.25 * len));
-    f[std::size_t(k++)] = float((p.y - w.front().y) / (0.25 * len));
+    f[std::size_t(k++)] = float((p.x - w[0].x) / (0.25 * len));
+    f[std::size_t(k++)] = float((p.y - w[0].y) / (0.25 * len));
   }
-  windowPoints(points, 0.0, 0.2 * len, 4, w);
-  for (std::size_t i = 1; i < w.size(); ++i) {
-    f[std::size_t(k++)] = float((w[i].x - w.front().x) / (0.2 * len));
-    f[std::size_t(k++)] = float((w[i].y - w.front().y) / (0.2 * len));
+  resampleRangeMeasured(points, seg, 0.0, 0.2 * len, 4, w);
+  for (std::size_t i = 1; i < 4; ++i) {
+    f[std::size_t(k++)] = float((w[i].x - w[0].x) / (0.2 * len));
+    f[std::size_t(k++)] = float((w[i].y - w[0].y) / (0.2 * len));
   }
   f[std::size_t(k++)] = float(points.front().x / 400.0 - 0.5);
   f[std::size_t(k++)] = float(points.front().y / 400.0 - 0.5);
   f[std::size_t(k++)] = float(points.back().x / 400.0 - 0.5);
   f[std::size_t(k++)] = float(points.back().y / 400.0 - 0.5);
-  const geometry::Box box = geometry::bounds(points);
   f[std::size_t(k++)] = float(std::log(len / 100.0));
   f[std::size_t(k++)] = float(glm::distance(points.front(), points.back()) / len);
   f[std::size_t(k++)] = float(box.width() / len);
@@ -75,6 +73,12 @@ FeatureVector strokeFeatures(const Polyline& points, const StrokeContext& contex
   f[std::size_t(k++)] = float((points.front().y - cb.min.y) / std::max(cb.height(), 1.0));
   assert(k == kFeatureCount);
   return f;
+}
+
+FeatureVector strokeFeatures(const Polyline& points, const StrokeContext& context) {
+  std::vector<double> seg;
+  detail::measureSegments(points, seg);
+  return detail::strokeFeaturesMeasured(points, seg, detail::measuredLength(seg), geometry::bounds(points), context);
 }
 
 namespace {

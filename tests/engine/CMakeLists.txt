@@ -9,3 +9,5 @@ bifa_add_test(phase1_test SOURCES phase1_test.cpp DEPS bifa::engine bifa::corpus
 # loops must round like the kernels they check: no FMA contraction.
 bifa_add_test(phase1_fast_path_test SOURCES phase1_fast_path_test.cpp DEPS bifa::engine bifa::corpus)
 target_compile_options(phase1_fast_path_test PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# It also checks engine internals (src/arc_p.h) against geometry::.
+target_include_directories(phase1_fast_path_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
