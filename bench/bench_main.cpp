@@ -7,9 +7,11 @@
 #include <vector>
 
 void registerPhase1Benchmarks();  // phase1_bench.cpp
+void registerBrushBenchmarks();   // brush_bench.cpp
 
 int main(int argc, char** argv) {
   registerPhase1Benchmarks();
+  registerBrushBenchmarks();
   std::vector<char*> args{argv[0]};
   std::string filter;
   for (int i = 1; i < argc; ++i) {

@@ -1,15 +1,23 @@
 // brush group of bifa-bench: 400x400 characters per second (outline plus
-// raster, 12 strokes), the stamping reference in the same run, and the
-// physical floor (filling 160 KB of grey, one 400x400 8-bit image).
+// raster), the stamping reference in the same run, and the physical floor
+// (filling 160 KB of grey, one 400x400 8-bit image).
 //   bifa-bench brush
-// chars/s = items_per_second; ratio = fast / stamping; floor fraction =
-// (floor time) / (fast time per character).
+// brush/corpus_*: real characters (every 34th TEST character's medians
+// through phases 1-2 with the yan rules, done once before timing; the brush
+// stage alone is timed, with the yan profiles). brush/character_*: a fixed
+// synthetic 12-stroke character (2-3 point trajectories).
+// chars/s = items_per_second; ratio = stamping time / fast time on the same
+// characters; floor fraction = (floor time) / (fast time per character).
 #include "bifa/brush/render.h"
+#include "bifa/corpus/corpus.h"
+#include "bifa/pipeline/pipeline.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace {
@@ -96,4 +104,59 @@ void BM_BrushFloor(benchmark::State& state) {
 }
 BENCHMARK(BM_BrushFloor)->Name("brush/floor_fill_160k")->Unit(benchmark::kMicrosecond);
 
+struct CorpusBrushData {
+  std::vector<CharacterInput> characters;
+  bifa::brush::StylePack profiles;
+  long strokes = 0;
+};
+using CorpusFixture = std::shared_ptr<std::optional<CorpusBrushData>>;
+
+const CorpusBrushData& corpusData(const CorpusFixture& fixture) {
+  if (!*fixture) {
+    CorpusBrushData out;
+    bifa::pipeline::StyleLoad yan = bifa::pipeline::loadStyle("yan", std::string(BIFA_SOURCE_DIR) + "/styles");
+    if (yan.style) {
+      out.profiles = yan.style->profiles;
+      bifa::pipeline::PipelineBuild build = bifa::pipeline::Pipeline::create(*yan.style, bifa::engine::Analyzer());
+      bifa::corpus::CorpusOptions o;
+      o.split = bifa::corpus::Split::Test;
+      const auto load = bifa::corpus::loadCorpus(BIFA_DATA_DIR, o);
+      for (std::size_t i = 0; build.pipeline && i < load.characters.size(); i += 34) {
+        CharacterInput c = bifa::pipeline::brushInput(build.pipeline->style(bifa::corpus::tracesOf(load.characters[i])));
+        out.strokes += long(c.strokes.size());
+        out.characters.push_back(std::move(c));
+      }
+    }
+    *fixture = std::move(out);
+  }
+  return **fixture;
+}
+
+void runCorpus(benchmark::State& state, const CorpusFixture& fixture, bool stamping) {
+  const CorpusBrushData& d = corpusData(fixture);
+  if (d.characters.empty()) {
+    state.SkipWithError("no corpus characters (run scripts/setup)");
+    return;
+  }
+  for (auto _ : state)
+    for (const CharacterInput& c : d.characters) {
+      bifa::brush::RasterResult r = stamping ? bifa::brush::renderRasterReference(c, d.profiles)
+                                             : bifa::brush::renderRaster(c, d.profiles);
+      benchmark::DoNotOptimize(r.image.pixels.data());
+    }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(d.characters.size()));
+  state.counters["segments/char"] = double(d.strokes) / double(d.characters.size());
+  state.SetLabel(std::to_string(d.characters.size()) + " TEST chars, 400x400, yan");
+}
+
 }  // namespace
+
+void registerBrushBenchmarks() {
+  const CorpusFixture fixture = std::make_shared<std::optional<CorpusBrushData>>();
+  benchmark::RegisterBenchmark("brush/corpus_fast", [fixture](benchmark::State& state) {
+    runCorpus(state, fixture, false);
+  })->Unit(benchmark::kMillisecond)->MinTime(2.0);
+  benchmark::RegisterBenchmark("brush/corpus_stamping", [fixture](benchmark::State& state) {
+    runCorpus(state, fixture, true);
+  })->Unit(benchmark::kMillisecond)->Iterations(1);
+}

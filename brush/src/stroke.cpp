@@ -15,6 +15,13 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Footprints per stroke at least: keeps tiny strokes' profiles resolved.
 constexpr int kMinSamples = 17;
+// Trajectory vertices turning more than this (rad) are sampled exactly.
+constexpr double kCornerTurn = 0.15;
+// Envelope points closer than this fraction of the flatness to the line
+// through their neighbours are merged away.
+constexpr double kCollinear = 0.25;
+// Output px; see `refine` in sweepOutline.
+constexpr double kRefineTolerance = 0.1;
 
 double wrapAngle(double a) {  // to (-pi, pi]
   a = std::fmod(a, kTwoPi);
@@ -24,6 +31,9 @@ double wrapAngle(double a) {  // to (-pi, pi]
 }
 
 Point dirOf(double a) { return {std::cos(a), std::sin(a)}; }
+
+// Angle from unit vector a to unit vector b, in (-pi, pi].
+double signedAngle(Point a, Point b) { return std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b)); }
 
 // Geometry of one ellipse needed by the envelope: support width and support
 // point for a unit normal at angle theta.
@@ -66,9 +76,19 @@ double arcStep(const Ellipse& e, double flatness) {
 
 // Appends support points for normal angles strictly between from and
 // from + sweep (sweep > 0: increasing angle, the outline's orientation).
-void appendArc(Polyline& out, const Ellipse& e, double from, double sweep, double flatness) {
+// `from` is the unit normal at the arc's start.
+void appendArc(Polyline& out, const Ellipse& e, Point from, double sweep, double flatness) {
   const int n = int(std::ceil(sweep / arcStep(e, flatness)));
-  for (int k = 1; k < n; ++k) out.push_back(e.support(from + sweep * k / n));
+  if (n < 2) return;
+  // The normal turns by a constant step: rotate it instead of calling
+  // sincos per point (n < 400, so the rounding drift stays ~1e-13).
+  const double d = sweep / n;
+  const double cd = std::cos(d), sd = std::sin(d);
+  Point nrm = from;
+  for (int k = 1; k < n; ++k) {
+    nrm = Point{cd * nrm.x - sd * nrm.y, sd * nrm.x + cd * nrm.y};
+    out.push_back(e.support(nrm));
+  }
 }
 
 // Common outer tangent of E0 and E1 (seed 001 §7.1, slope theorem: the
@@ -78,7 +98,7 @@ void appendArc(Polyline& out, const Ellipse& e, double from, double sweep, doubl
 // Newton from the chord normal theta0. `side` is +1 for the normal at
 // chord + 90 degrees, -1 for chord - 90 degrees. Fails when one footprint
 // contains the other on that side (no common tangent near the chord normal).
-bool commonTangent(const Ellipse& e0, const Ellipse& e1, int side, double& theta) {
+bool commonTangent(const Ellipse& e0, const Ellipse& e1, int side, Point& normal, const Point* hint = nullptr) {
   const Point dc = e1.c - e0.c;
   const double len = glm::length(dc);
   if (!(len > 1e-9)) return false;
@@ -87,16 +107,26 @@ bool commonTangent(const Ellipse& e0, const Ellipse& e1, int side, double& theta
   // solve costs a few dot products instead of a few libm sincos calls.
   const Point d = dc / len;
   const Point n0 = side > 0 ? Point{-d.y, d.x} : Point{d.y, -d.x};
-  // First-order guess: rotate by the width difference over the chord.
-  const double w0 = (e1.width(n0) - e0.width(n0)) / len;
-  const double guess = std::clamp(side * w0, -0.5, 0.5);
-  Point n = Point{std::cos(guess) * n0.x - std::sin(guess) * n0.y, std::sin(guess) * n0.x + std::cos(guess) * n0.y};
-  const double tol = 1e-7 * (1.0 + len);  // px; far below the fill's resolution
+  Point n;
+  if (hint && glm::dot(*hint, n0) > 0.95) {
+    // Warm start: the neighbouring interval's tangent (footprints a few px
+    // apart change little, so Newton usually stops after one step). Only
+    // within ~18 degrees of this chord's normal: from farther (footprints
+    // turning fast at a tail) Newton can land on another common tangent
+    // (corpus stroke 隰 6 drew a notch, IoU 0.9797 against stamping).
+    n = *hint;
+  } else {
+    // First-order guess: rotate by the width difference over the chord.
+    const double w0 = (e1.width(n0) - e0.width(n0)) / len;
+    const double guess = std::clamp(side * w0, -0.5, 0.5);
+    n = Point{std::cos(guess) * n0.x - std::sin(guess) * n0.y, std::sin(guess) * n0.x + std::cos(guess) * n0.y};
+  }
+  const double tol = 1e-6 * (1.0 + len);  // px; far below the fill's resolution
   for (int it = 0; it < 16; ++it) {
     const Point nPerp{-n.y, n.x};
     const double g = glm::dot(n, dc) + e1.width(n) - e0.width(n);
     if (std::fabs(g) < tol) {
-      theta = std::atan2(n.y, n.x);
+      normal = n;
       return true;
     }
     const double dg = glm::dot(nPerp, dc) + e1.widthDerivative(n) - e0.widthDerivative(n);
@@ -145,7 +175,12 @@ Polyline ellipsePolygon(const Ellipse& e, double flatness) {
   Polyline out;
   const int n = std::max(8, int(std::ceil(kTwoPi / arcStep(e, flatness))));
   out.reserve(std::size_t(n));
-  for (int k = 0; k < n; ++k) out.push_back(e.support(kTwoPi * k / n));
+  const double cd = std::cos(kTwoPi / n), sd = std::sin(kTwoPi / n);
+  Point nrm{1.0, 0.0};
+  for (int k = 0; k < n; ++k) {
+    out.push_back(e.support(nrm));
+    nrm = Point{cd * nrm.x - sd * nrm.y, sd * nrm.x + cd * nrm.y};
+  }
   return out;
 }
 
@@ -222,6 +257,10 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   const ArcWalker walk(trajectory);
   const double scale = uniformScale(toOutput);
   const double flat = std::max(1e-3, params.flatness) / scale;  // in the frame
+  // Footprints are refined to 0.1 output px whatever the flatness: coarser
+  // refinement misses the tips of turning footprints (the differential
+  // tests against stamping fail at 0.2).
+  const double refine = std::min(flat, kRefineTolerance / scale);
   const double total = walk.length();
 
   // Footprints every sampleStep output px (seed 000 §4.1: the footprint
@@ -229,11 +268,29 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   const double step = std::max(1e-3, params.sampleStep) / scale;
   std::vector<double> at;  // arc lengths of the footprints
   if (total > 1e-9) {
+    // The trajectory's corners (turns above kCornerTurn) are kept exactly.
+    // Other vertices are not: traces come densely resampled (phase 1 uses
+    // 2 px), and between footprints a few px apart the polyline leaves the
+    // chord by its sagitta, far below the flatness; sampling every vertex
+    // made the outline 3x slower for nothing.
+    const std::vector<double>& cum = walk.cumulative();
+    std::vector<double> corners;
+    for (std::size_t i = 1; i + 1 < trajectory.size(); ++i) {
+      const Point a = trajectory[i] - trajectory[i - 1], b = trajectory[i + 1] - trajectory[i];
+      const double la = glm::length(a), lb = glm::length(b);
+      if (la > 1e-12 && lb > 1e-12 && glm::dot(a, b) < std::cos(kCornerTurn) * la * lb) corners.push_back(cum[i]);
+    }
     const int grid = std::clamp(int(std::ceil(total / step)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
-    at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + trajectory.size());
+    at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + corners.size());
     for (int i = 0; i < grid; ++i) at.push_back(total * i / (grid - 1));
-    // The trajectory's own vertices: corners and zig-zags are kept exactly.
-    for (double s : walk.cumulative()) at.push_back(s);
+    at.insert(at.end(), corners.begin(), corners.end());
+    // Where the trace zig-zags (corners closer than two steps), the 1 px
+    // grid between them: there the coarse grid disagreed with the stamping
+    // reference (IoU 0.97 on the dense-jitter test stroke).
+    const double fine = 1.0 / scale;
+    for (std::size_t i = 1; i < corners.size(); ++i)
+      if (corners[i] - corners[i - 1] < 2.0 * step)
+        for (double t = corners[i - 1] + fine; t < corners[i]; t += fine) at.push_back(t);
     // Also sample at every profile knot (range midpoints; both range ends
     // for Step), so that short strokes keep their profile's extremes
     // (docs/stroke-profile.md "Interpolation").
@@ -261,7 +318,7 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   for (double s : at) fs.push_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
   const auto far = [&](const Footprint& a, const Footprint& b) {
     const double rot = std::fabs(wrapAngle(b.angle - a.angle)) * std::fabs(std::max(a.major, b.major) - std::min(a.minor, b.minor));
-    return std::max({rot, std::fabs(b.major - a.major), std::fabs(b.minor - a.minor)}) > 4.0 * flat;
+    return std::max({rot, std::fabs(b.major - a.major), std::fabs(b.minor - a.minor)}) > 4.0 * refine;
   };
   for (int pass = 0; pass < 4 && at.size() > 1; ++pass) {
     std::vector<double> at2;
@@ -303,11 +360,14 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   // vanished) is drawn as the convex hull of its two footprints, which is
   // always correct; runs of good intervals become one envelope polygon.
   const int m = n - 1;
-  std::vector<double> tMinus(static_cast<std::size_t>(m)), tPlus(static_cast<std::size_t>(m));
+  // Tangent normals as unit vectors (support points need no sincos).
+  std::vector<Point> tMinus(static_cast<std::size_t>(m)), tPlus(static_cast<std::size_t>(m));
   std::vector<char> good(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i) {
-    double a = 0, b = 0;
-    bool ok = commonTangent(es[i], es[i + 1], -1, a) && commonTangent(es[i], es[i + 1], +1, b);
+    Point a{1.0, 0.0}, b{1.0, 0.0};
+    const bool warm = i > 0 && good[std::size_t(i - 1)];
+    bool ok = commonTangent(es[i], es[i + 1], -1, a, warm ? &tMinus[std::size_t(i - 1)] : nullptr) &&
+              commonTangent(es[i], es[i + 1], +1, b, warm ? &tPlus[std::size_t(i - 1)] : nullptr);
     if (ok) {
       // The tangent segments must run forward along the chord on both sides.
       const Point dc = es[i + 1].c - es[i].c;
@@ -336,8 +396,8 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     // rather than cancel (the pivot join, as Skia's stroker does).
     Polyline poly;
     poly.reserve(std::size_t(6 * (i1 - i0 + 2)));
-    const auto join = [&](int k, double from, double to) {
-      const double turn = wrapAngle(to - from);
+    const auto join = [&](int k, Point from, Point to) {
+      const double turn = signedAngle(from, to);
       if (turn > 0.0) {
         appendArc(poly, es[k], from, turn, flat);  // outer side: round join
       } else {
@@ -358,32 +418,68 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     };
     // Start cap: from the +1 normal around the back to the -1 normal.
     {
-      const double from = tPlus[std::size_t(i0)];
-      double sweep = std::fmod(tMinus[std::size_t(i0)] - from, kTwoPi);
+      const Point from = tPlus[std::size_t(i0)];
+      double sweep = signedAngle(from, tMinus[std::size_t(i0)]);
       if (sweep < 0) sweep += kTwoPi;
       poly.push_back(es[i0].support(from));
       appendArc(poly, es[i0], from, sweep, flat);
     }
     // Consecutive tangent points on one footprint nearly coincide on smooth
     // stretches; dropping those closer than the flatness halves the edges.
+    // On straight stretches the tangent points are collinear: points are
+    // merged away while every dropped one stays within kCollinear x flatness
+    // of the chord from the last kept point (sleeve fitting, after Zhao and
+    // Saalfeld: the chord's direction must stay inside the intersection of
+    // the dropped points' tolerance wedges). A long bar's side becomes a few
+    // edges, and the fill's work follows the edge count.
     const double dupe2 = 0.25 * flat * flat;
+    const double tol = kCollinear * flat;
+    std::size_t anchor = 0;  // index of the last kept point the chord starts at
+    bool wedge = false;      // false: no dropped point constrains the chord yet
+    Point lo{0.0, 0.0}, hi{0.0, 0.0};
+    const auto cross = [](Point u, Point v) { return u.x * v.y - u.y * v.x; };
     const auto push = [&](Point p) {
-      if (poly.empty() || glm::dot(p - poly.back(), p - poly.back()) > dupe2) poly.push_back(p);
+      if (!poly.empty() && glm::dot(p - poly.back(), p - poly.back()) <= dupe2) return;
+      if (poly.size() >= 2 && anchor + 1 == poly.size() - 1) {
+        const Point a = poly[anchor], b = poly.back();
+        const Point ab = b - a, ap = p - a;
+        const double db = glm::length(ab), dp = glm::length(ap);
+        if (db > tol && dp > db && glm::dot(ab, ap) > 0.0) {
+          // b's wedge: directions from a passing within tol of b.
+          const Point u = ab / db;
+          const double sn = tol / db, cs = std::sqrt(1.0 - sn * sn);
+          Point nlo{cs * u.x + sn * u.y, -sn * u.x + cs * u.y}, nhi{cs * u.x - sn * u.y, sn * u.x + cs * u.y};
+          if (wedge) {
+            if (cross(nlo, lo) > 0.0) nlo = lo;
+            if (cross(hi, nhi) > 0.0) nhi = hi;
+          }
+          const Point v = ap / dp;
+          if (cross(nlo, nhi) >= 0.0 && cross(nlo, v) >= 0.0 && cross(v, nhi) >= 0.0) {
+            poly.back() = p;  // drop b
+            lo = nlo, hi = nhi, wedge = true;
+            return;
+          }
+        }
+      }
+      // Keep: the previous last point becomes the chord's start.
+      if (!poly.empty()) anchor = poly.size() - 1;
+      wedge = false;
+      poly.push_back(p);
     };
     for (int i = i0; i <= i1; ++i) {
-      const double t = tMinus[std::size_t(i)];
+      const Point t = tMinus[std::size_t(i)];
       if (i > i0) join(i, tMinus[std::size_t(i - 1)], t);
       push(es[i].support(t));
       push(es[i + 1].support(t));
     }
     {
-      const double from = tMinus[std::size_t(i1)];
-      double sweep = std::fmod(tPlus[std::size_t(i1)] - from, kTwoPi);
+      const Point from = tMinus[std::size_t(i1)];
+      double sweep = signedAngle(from, tPlus[std::size_t(i1)]);
       if (sweep < 0) sweep += kTwoPi;
       appendArc(poly, es[i1 + 1], from, sweep, flat);
     }
     for (int i = i1; i >= i0; --i) {
-      const double t = tPlus[std::size_t(i)];
+      const Point t = tPlus[std::size_t(i)];
       push(es[i + 1].support(t));
       push(es[i].support(t));
       if (i > i0) join(i, t, tPlus[std::size_t(i - 1)]);

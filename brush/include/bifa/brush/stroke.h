@@ -32,11 +32,14 @@ struct Footprint {
 // Sampling parameters shared by both renderers. Defaults:
 //
 //   field            default  meaning
-//   sampleStep       1.0      output px between footprints of the outline
-//                             (plus the trajectory's vertices and the
-//                             profile's knots)
+//   sampleStep       3.0      output px between footprints of the outline
+//                             (plus the trajectory's corners, turns above
+//                             0.15 rad, and the profile's knots; refined
+//                             where neighbouring footprints differ)
 //   directionWindow  3.0      frame px; travel direction at s is P(s+h)-P(s-h)
-//   flatness         0.1      output px; max chord error of ellipse arcs
+//   flatness         0.2      output px; max chord error of ellipse arcs;
+//                             envelope points within a quarter of it of
+//                             their neighbours' chord are merged
 //   innerJoinTurn    0.5      rad; inner turns above this also get the full
 //                             footprint as an extra piece (safety at corners)
 //   maxSamples       20000    footprints per stroke at most (long strokes at
@@ -45,7 +48,7 @@ struct Footprint {
 //   stampSamples     5        reference AA: stampSamples^2 samples per pixel;
 //                             odd, so a 50% covered pixel edge is not biased
 struct SweepParams {
-  double sampleStep = 1.0;
+  double sampleStep = 3.0;
   double directionWindow = 3.0;
   double flatness = 0.1;
   double innerJoinTurn = 0.5;
