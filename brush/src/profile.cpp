@@ -20,11 +20,38 @@ bool isKnownCode(std::string_view code) {
 
 std::string_view baseCode(std::string_view code) { return code.size() < 2 ? std::string_view{} : code.substr(0, 2); }
 
-double BrushParams::contactRadius(double press) const {
+double BrushParams::contactRadius(double pressFraction) const {
   // Seed 000 §4.1: the bundle is an inverted cone; a tip pressed down by
   // d = press * L touches the paper in a disc of radius R * d / L.
-  const double p = std::clamp(std::isfinite(press) ? press : 0.0, 0.0, 1.0);
+  const double p = std::clamp(std::isfinite(pressFraction) ? pressFraction : 0.0, 0.0, 1.0);
   return stemRadius * p;
+}
+
+bool StrokeProfile::adaptive() const {
+  for (const ProfileRange& r : ranges)
+    if (!r.byLength.zero() || !r.byStrokes.zero()) return true;
+  return false;
+}
+
+StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes) {
+  StrokeProfile out = profile;
+  if (!profile.adaptive()) return out;
+  // Log-linear in both: a head's overhang grows about as much from 50 to 100
+  // px as from 100 to 200 (measured on the Kai outlines, docs/rendering.md).
+  const auto term = [](double value, double reference) {
+    if (!(value > 0.0) || !(reference > 0.0)) return 0.0;
+    return std::clamp(std::log2(value / reference), -3.0, 3.0);
+  };
+  const double tl = term(length, profile.lengthReference), ts = term(double(strokes), profile.strokesReference);
+  for (ProfileRange& r : out.ranges) {
+    r.deviation += r.byLength.deviation * tl + r.byStrokes.deviation * ts;
+    r.major = std::max(0.3, r.major + r.byLength.major * tl + r.byStrokes.major * ts);
+    r.minor = std::max(0.3, r.minor + r.byLength.minor * tl + r.byStrokes.minor * ts);
+    r.angle += r.byLength.angle * tl + r.byStrokes.angle * ts;
+    r.byLength = {};
+    r.byStrokes = {};
+  }
+  return out;
 }
 
 namespace {
@@ -82,6 +109,11 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
     return out;
   }
   constexpr double kEps = 1e-9;
+  for (auto [name, v] : {std::pair{"lengthReference", profile.lengthReference},
+                         std::pair{"strokesReference", profile.strokesReference}})
+    if (!(std::isfinite(v) && v > 0.0))
+      out.push_back(diag(Severity::Error, "profile.bad-slope", std::string(name) + " must be a finite number > 0",
+                         std::string(path) + "/" + name));
   for (std::size_t k = 0; k < profile.ranges.size(); ++k) {
     const ProfileRange& r = profile.ranges[k];
     const std::string p = base + "/" + std::to_string(k);
@@ -103,6 +135,13 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
       out.push_back(diag(Severity::Error, "profile.range-hole", "the first range must start at 0%", p + "/from"));
     if (k + 1 == profile.ranges.size() && std::fabs(r.to - 100.0) > kEps)
       out.push_back(diag(Severity::Error, "profile.range-hole", "the last range must end at 100%", p + "/to"));
+    for (auto [key, sl] : {std::pair{"byLength", &r.byLength}, std::pair{"byStrokes", &r.byStrokes}})
+      for (auto [name, v] : {std::pair{"deviation", sl->deviation}, std::pair{"major", sl->major},
+                             std::pair{"minor", sl->minor}, std::pair{"angle", sl->angle}})
+        if (!(std::isfinite(v) && std::fabs(v) <= 20.0))
+          out.push_back(diag(Severity::Error, "profile.bad-slope",
+                             std::string(key) + "." + name + " must be a finite number within [-20, 20] per doubling",
+                             p + "/" + key + "/" + name));
     if (k > 0) {
       const double prevTo = profile.ranges[k - 1].to;
       if (r.from < prevTo - kEps)
@@ -178,8 +217,24 @@ public:
       add(Severity::Error, "profile.bad-type", "a range must be an object", path);
       return false;
     }
-    checkKeys(j, {"from", "to", "deviation", "major", "minor", "angle", "press", "aspect", "note"}, path);
+    checkKeys(j, {"from", "to", "deviation", "major", "minor", "angle", "press", "aspect", "note", "byLength", "byStrokes"},
+              path);
     bool ok = number(j, "from", r.from, path, true);
+    for (auto [key, slopes] : {std::pair{"byLength", &r.byLength}, std::pair{"byStrokes", &r.byStrokes}}) {
+      const auto it = j.find(key);
+      if (it == j.end()) continue;
+      const std::string sp = path + "/" + key;
+      if (!it->is_object()) {
+        add(Severity::Error, "profile.bad-type", std::string("'") + key + "' must be an object", sp);
+        ok = false;
+        continue;
+      }
+      checkKeys(*it, {"deviation", "major", "minor", "angle"}, sp);
+      ok = number(*it, "deviation", slopes->deviation, sp, false) && ok;
+      ok = number(*it, "major", slopes->major, sp, false) && ok;
+      ok = number(*it, "minor", slopes->minor, sp, false) && ok;
+      ok = number(*it, "angle", slopes->angle, sp, false) && ok;
+    }
     ok = number(j, "to", r.to, path, true) && ok;
     ok = number(j, "deviation", r.deviation, path, false) && ok;
     ok = number(j, "angle", r.angle, path, false) && ok;
@@ -216,8 +271,9 @@ public:
       add(Severity::Error, "profile.bad-type", "a profile must be an object", path);
       return false;
     }
-    checkKeys(j, {"description", "orientation", "interpolation", "ranges"}, path);
-    bool ok = true;
+    checkKeys(j, {"description", "orientation", "interpolation", "ranges", "lengthReference", "strokesReference"}, path);
+    bool ok = number(j, "lengthReference", p.lengthReference, path, false);
+    ok = number(j, "strokesReference", p.strokesReference, path, false) && ok;
     if (const auto it = j.find("description"); it != j.end() && it->is_string()) p.description = it->get<std::string>();
     if (const auto it = j.find("orientation"); it != j.end()) {
       if (*it == "relative") p.orientation = OrientationMode::Relative;
@@ -354,10 +410,26 @@ std::string toJson(const StylePack& pack) {
     jp["interpolation"] = p.interpolation == Interpolation::Step         ? "step"
                           : p.interpolation == Interpolation::Smoothstep ? "smoothstep"
                                                                          : "linear";
+    if (p.adaptive()) {
+      jp["lengthReference"] = p.lengthReference;
+      jp["strokesReference"] = p.strokesReference;
+    }
     json rs = json::array();
-    for (const ProfileRange& r : p.ranges)
-      rs.push_back({{"from", r.from}, {"to", r.to}, {"deviation", r.deviation},
-                    {"major", r.major}, {"minor", r.minor}, {"angle", r.angle}});
+    const auto slopes = [](const ProfileRange::Slopes& s) {
+      json o = json::object();
+      if (s.deviation != 0.0) o["deviation"] = s.deviation;
+      if (s.major != 0.0) o["major"] = s.major;
+      if (s.minor != 0.0) o["minor"] = s.minor;
+      if (s.angle != 0.0) o["angle"] = s.angle;
+      return o;
+    };
+    for (const ProfileRange& r : p.ranges) {
+      json jr = {{"from", r.from}, {"to", r.to}, {"deviation", r.deviation},
+                 {"major", r.major}, {"minor", r.minor}, {"angle", r.angle}};
+      if (!r.byLength.zero()) jr["byLength"] = slopes(r.byLength);
+      if (!r.byStrokes.zero()) jr["byStrokes"] = slopes(r.byStrokes);
+      rs.push_back(jr);
+    }
     jp["ranges"] = rs;
     profiles[code] = jp;
   }

@@ -20,6 +20,16 @@ const StrokeProfile* profileFor(const StrokeMeta& meta, const StylePack& pack, D
 
 }  // namespace
 
+std::optional<StrokeProfile> strokeProfile(const CharacterInput& character, std::size_t stroke, const StylePack& pack,
+                                           Diagnostics& diagnostics) {
+  const StrokeInput& s = character.strokes[stroke];
+  const StrokeProfile* p = profileFor(s.meta, pack, diagnostics);
+  if (!p) return std::nullopt;
+  if (!p->adaptive()) return *p;
+  const int n = character.trajectories > 0 ? character.trajectories : int(character.strokes.size());
+  return adapted(*p, geometry::length(s.trajectory), n);
+}
+
 geometry::Affine frameToOutput(const RenderOptions& o) {
   const double frame = o.frameSize > 0 ? o.frameSize : 400.0;
   const double k = std::min(o.width, o.height) / frame;
@@ -63,7 +73,7 @@ Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pa
     const std::size_t mark = ds.size();
     StrokeMeta sm = s.meta;
     sm.index = int(i);
-    if (const StrokeProfile* p = profileFor(sm, pack, ds)) {
+    if (const std::optional<StrokeProfile> p = strokeProfile(character, i, pack, ds)) {
       std::vector<Polyline> outline = sweepOutline(s.trajectory, *p, pack.brush, map, o.sweep, ds);
       if (!outline.empty()) sink.stroke(sm, outline);
     }
@@ -111,8 +121,7 @@ RasterResult renderRasterReference(const CharacterInput& character, const StyleP
   const geometry::Affine map = frameToOutput(o);
   for (std::size_t i = 0; i < character.strokes.size(); ++i) {
     const std::size_t mark = r.diagnostics.size();
-    StrokeMeta sm = character.strokes[i].meta;
-    if (const StrokeProfile* p = profileFor(sm, pack, r.diagnostics))
+    if (const std::optional<StrokeProfile> p = strokeProfile(character, i, pack, r.diagnostics))
       stampReference(r.image, character.strokes[i].trajectory, *p, pack.brush, map, o.sweep, r.diagnostics, o.ink);
     prefix(r.diagnostics, mark, strokePath(int(i)));
   }

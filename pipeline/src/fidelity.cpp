@@ -42,6 +42,7 @@ CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::StyleP
   out.strokeIou.assign(outlines.size(), 0.0);
   for (std::size_t i = 0; i < outlines.size(); ++i) {
     StyledCharacter one;
+    one.trajectories = styled.trajectories;  // the press law counts the whole character
     for (const StyledSegment& s : styled.segments)
       if (s.stroke == int(i)) one.segments.push_back(s);
     const geometry::GreyImage mine = renderStyled(one, profiles, size, false).image;

@@ -26,11 +26,22 @@ struct Knot {
   double along = 6.0;   // major semi-axis, px
   double angle = 0.0;   // degrees, relative to travel
   double deviation = 0.0;
+  // Context slopes per doubling of length (L) and of stroke count (S),
+  // brush::ProfileRange::byLength / byStrokes.
+  double acrossL = 0, acrossS = 0, alongL = 0, alongS = 0, deviationL = 0, deviationS = 0;
+};
+
+// The context of a code's segments: where its slopes are zero.
+struct Reference {
+  double length = 100.0;
+  double strokes = 10.0;
 };
 
 brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>& knots,
-                               const std::vector<double>& bounds) {
+                               const std::vector<double>& bounds, const Reference& ref) {
   brush::StrokeProfile p;
+  p.lengthReference = ref.length;
+  p.strokesReference = ref.strokes;
   p.code = code;
   p.description = "fitted from TRAIN outlines (bifa fit-profiles)";
   p.orientation = brush::OrientationMode::Relative;
@@ -45,6 +56,8 @@ brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>&
     r.major = round2(std::max(0.3, knots[i].along));
     r.minor = round2(std::max(0.3, knots[i].across));
     r.angle = round2(knots[i].angle);
+    r.byLength = {round2(knots[i].deviationL), round2(knots[i].alongL), round2(knots[i].acrossL), 0.0};
+    r.byStrokes = {round2(knots[i].deviationS), round2(knots[i].alongS), round2(knots[i].acrossS), 0.0};
     p.ranges.push_back(r);
   }
   return p;
@@ -123,7 +136,11 @@ double strokeIou(const Prepared& p, const brush::StylePack& pack) {
   for (const StyledSegment& g : p.stroke->segments) {
     const brush::StrokeProfile* prof = pack.resolve(g.style, ignored);
     if (!prof) continue;
-    std::vector<Polyline> o = brush::sweepOutline(g.points, *prof, pack.brush, p.map, sweep, ignored);
+    std::vector<Polyline> o =
+        prof->adaptive() ? brush::sweepOutline(g.points, brush::adapted(*prof, geometry::length(g.points),
+                                                                        p.stroke->characterStrokes),
+                                               pack.brush, p.map, sweep, ignored)
+                         : brush::sweepOutline(g.points, *prof, pack.brush, p.map, sweep, ignored);
     polys.insert(polys.end(), o.begin(), o.end());
   }
   brush::fillNonZero(image, polys);
@@ -139,45 +156,149 @@ double objective(const std::vector<Prepared>& set, const brush::StylePack& pack)
 
 // Step 1: measured knots from the segments (seed 000 §4.1's parameters read
 // off the outline: width across travel, offset, overhang at the ends).
-std::vector<Knot> measure(const std::vector<std::pair<const StyledSegment*, const Outline*>>& segs,
-                          const std::vector<double>& bounds) {
+struct SegmentRef {
+  const StyledSegment* segment = nullptr;
+  const Outline* outline = nullptr;
+  int characterStrokes = 0;
+};
+
+// Half-width across travel at fraction u of a segment (ray casts to the
+// outline both ways), or NaN when the point is outside or the rays miss.
+double halfWidthAt(const Polyline& line, double len, double u, const Outline& outline, double* deviation = nullptr) {
+  const double s = u * len;
+  const Point p = geometry::pointAt(line, s);
+  if (geometry::windingNumber(p, outline) == 0) return std::nan("");
+  const Point d = directionAt(line, s, len);
+  const Point nrm{-d.y, d.x};
+  const double rp = rayHit(p, nrm, outline), rm = rayHit(p, -nrm, outline);
+  if (!(rp < kMaxReach && rm < kMaxReach)) return std::nan("");
+  if (deviation) *deviation = 0.5 * (rp - rm);
+  return 0.5 * (rp + rm);
+}
+
+// One measured value in its context: v ~ a + b * tl + c * ts, with tl, ts
+// the clamped log2 ratios of brush::adapted.
+struct Sample {
+  double value, tl, ts;
+};
+
+double logTerm(double value, double reference) {
+  if (!(value > 0.0) || !(reference > 0.0)) return 0.0;
+  return std::clamp(std::log2(value / reference), -3.0, 3.0);
+}
+
+struct Line {
+  double a = 0, b = 0, c = 0;
+};
+
+// Least squares of v on (1, tl, ts), trimmed once: residuals beyond 2.5
+// median absolute deviations (ray casts that slipped into a crossing stroke)
+// are dropped and the fit repeated. Fewer than `minCount` samples, or a
+// singular system: the median with zero slopes (the plain profile).
+Line robustLine(const std::vector<Sample>& samples, double fallback, std::size_t minCount) {
+  Line out;
+  std::vector<double> vs;
+  for (const Sample& s : samples) vs.push_back(s.value);
+  out.a = median(vs, fallback);
+  if (samples.size() < minCount) return out;
+  std::vector<char> keep(samples.size(), 1);
+  for (int round = 0; round < 2; ++round) {
+    double m[3][4] = {};
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (!keep[k]) continue;
+      const double x[3] = {1.0, samples[k].tl, samples[k].ts};
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] += x[i] * x[j];
+        m[i][3] += x[i] * samples[k].value;
+      }
+    }
+    // Gauss-Jordan with partial pivoting on the 3x3 normal equations.
+    for (int c = 0; c < 3; ++c) {
+      int piv = c;
+      for (int r = c + 1; r < 3; ++r)
+        if (std::fabs(m[r][c]) > std::fabs(m[piv][c])) piv = r;
+      if (std::fabs(m[piv][c]) < 1e-9) return out;
+      for (int j = 0; j < 4; ++j) std::swap(m[c][j], m[piv][j]);
+      for (int r = 0; r < 3; ++r) {
+        if (r == c) continue;
+        const double f = m[r][c] / m[c][c];
+        for (int j = 0; j < 4; ++j) m[r][j] -= f * m[c][j];
+      }
+    }
+    const Line fit{m[0][3] / m[0][0], m[1][3] / m[1][1], m[2][3] / m[2][2]};
+    if (!(std::isfinite(fit.a) && std::isfinite(fit.b) && std::isfinite(fit.c))) return out;
+    out = fit;
+    if (round == 1) break;
+    std::vector<double> res;
+    for (const Sample& s : samples) res.push_back(std::fabs(s.value - (fit.a + fit.b * s.tl + fit.c * s.ts)));
+    const double mad = std::max(1e-6, median(res, 0.0));
+    for (std::size_t k = 0; k < samples.size(); ++k) keep[k] = res[k] <= 2.5 * 1.4826 * mad;
+  }
+  return out;
+}
+
+// The reference context of a code: the median segment length and stroke
+// count of its sample, rounded (so that the slopes' zero is a typical case).
+Reference referenceOf(const std::vector<SegmentRef>& segs) {
+  std::vector<double> lengths, counts;
+  for (const SegmentRef& r : segs) {
+    lengths.push_back(geometry::length(r.segment->points));
+    if (r.characterStrokes > 0) counts.push_back(double(r.characterStrokes));
+  }
+  Reference ref;
+  ref.length = std::max(1.0, std::round(median(lengths, 100.0)));
+  ref.strokes = std::max(1.0, std::round(median(counts, 10.0)));
+  return ref;
+}
+
+std::vector<Knot> measure(const std::vector<SegmentRef>& segs, const std::vector<double>& bounds, const Reference& ref,
+                          bool slopes) {
   const std::size_t n = bounds.size() - 1;
-  std::vector<std::vector<double>> across(n), dev(n);
-  std::vector<double> head, tail;
-  for (const auto& [seg, outline] : segs) {
-    const Polyline& line = seg->points;
+  std::vector<std::vector<Sample>> across(n), dev(n);
+  std::vector<Sample> head, tail;
+  for (const SegmentRef& sref : segs) {
+    const Polyline& line = sref.segment->points;
+    const Outline* outline = sref.outline;
     if (line.size() < 2) continue;
     const double len = geometry::length(line);
     if (len < 1.0) continue;
+    const double tl = logTerm(len, ref.length), ts = logTerm(double(sref.characterStrokes), ref.strokes);
     for (std::size_t i = 0; i < n; ++i) {
-      const double s = 0.005 * (bounds[i] + bounds[i + 1]) * len;
-      const Point p = geometry::pointAt(line, s);
-      if (geometry::windingNumber(p, *outline) == 0) continue;
-      const Point d = directionAt(line, s, len);
-      const Point nrm{-d.y, d.x};
-      const double rp = rayHit(p, nrm, *outline), rm = rayHit(p, -nrm, *outline);
-      if (!(rp < kMaxReach && rm < kMaxReach)) continue;
-      across[i].push_back(0.5 * (rp + rm));
-      dev[i].push_back(0.5 * (rp - rm));
+      double deviation = 0.0;
+      const double w = halfWidthAt(line, len, 0.005 * (bounds[i] + bounds[i + 1]), *outline, &deviation);
+      if (!std::isfinite(w)) continue;
+      across[i].push_back({w, tl, ts});
+      dev[i].push_back({deviation, tl, ts});
     }
     const Point p0 = line.front(), p1 = line.back();
     if (geometry::windingNumber(p0, *outline) != 0) {
       const double e = rayHit(p0, -directionAt(line, 0.0, len), *outline);
-      if (e < kMaxReach) head.push_back(e);
+      if (e < kMaxReach) head.push_back({e, tl, ts});
     }
     if (geometry::windingNumber(p1, *outline) != 0) {
       const double e = rayHit(p1, directionAt(line, len, len), *outline);
-      if (e < kMaxReach) tail.push_back(e);
+      if (e < kMaxReach) tail.push_back({e, tl, ts});
     }
   }
+  // Slopes need enough samples to mean something: below this a knot keeps
+  // the plain median (as every knot does with slopes off).
+  const std::size_t minCount = slopes ? 80 : std::numeric_limits<std::size_t>::max();
+  const auto clampSlope = [](double v) { return std::clamp(v, -8.0, 8.0); };
   std::vector<Knot> knots(n);
   for (std::size_t i = 0; i < n; ++i) {
-    knots[i].across = std::clamp(median(across[i], 6.0), 0.5, 60.0);
-    knots[i].deviation = std::clamp(median(dev[i], 0.0), -30.0, 30.0);
+    const Line w = robustLine(across[i], 6.0, minCount), d = robustLine(dev[i], 0.0, minCount);
+    knots[i].across = std::clamp(w.a, 0.5, 60.0);
+    knots[i].acrossL = clampSlope(w.b), knots[i].acrossS = clampSlope(w.c);
+    knots[i].deviation = std::clamp(d.a, -30.0, 30.0);
+    knots[i].deviationL = clampSlope(d.b), knots[i].deviationS = clampSlope(d.c);
     knots[i].along = knots[i].across;
+    knots[i].alongL = knots[i].acrossL, knots[i].alongS = knots[i].acrossS;
   }
-  knots.front().along = std::clamp(median(head, knots.front().across), 0.5, 60.0);
-  knots.back().along = std::clamp(median(tail, knots.back().across), 0.5, 60.0);
+  const Line h = robustLine(head, knots.front().across, minCount), t = robustLine(tail, knots.back().across, minCount);
+  knots.front().along = std::clamp(h.a, 0.5, 60.0);
+  knots.front().alongL = clampSlope(h.b), knots.front().alongS = clampSlope(h.c);
+  knots.back().along = std::clamp(t.a, 0.5, 60.0);
+  knots.back().alongL = clampSlope(t.b), knots.back().alongS = clampSlope(t.c);
   return knots;
 }
 
@@ -205,14 +326,14 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
 
   // Which strokes / segments carry each code.
   std::map<std::string, std::vector<std::size_t>> strokesOf;  // code -> stroke indices
-  std::map<std::string, std::vector<std::pair<const StyledSegment*, const Outline*>>> segsOf;
+  std::map<std::string, std::vector<SegmentRef>> segsOf;
   std::map<std::string, std::vector<std::size_t>> strokesOfBase;  // base -> any stroke with that type
-  std::map<std::string, std::vector<std::pair<const StyledSegment*, const Outline*>>> segsOfBase;
+  std::map<std::string, std::vector<SegmentRef>> segsOfBase;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     std::set<std::string> seen, seenBase;
     for (const StyledSegment& g : strokes[i].segments) {
-      segsOf[g.style].push_back({&g, &strokes[i].outline});
-      segsOfBase[g.type].push_back({&g, &strokes[i].outline});
+      segsOf[g.style].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes});
+      segsOfBase[g.type].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes});
       if (seen.insert(g.style).second) strokesOf[g.style].push_back(i);
       if (seenBase.insert(g.type).second) strokesOfBase[g.type].push_back(i);
     }
@@ -224,6 +345,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
   for (const auto& [c, v] : strokesOf) codes.insert(c);
 
   std::map<std::string, std::vector<Knot>> knots;
+  std::map<std::string, Reference> refs;
   std::map<std::string, CodeFit> fits;
   std::map<std::string, std::vector<std::size_t>> sampleOf;
   for (const std::string& code : codes) {
@@ -240,9 +362,12 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       strk = strokesOfBase[code];
     }
     if (int(strk.size()) >= options.minStrokes) {
-      std::vector<std::pair<const StyledSegment*, const Outline*>> sample;
-      for (std::size_t k : strided(segs.size(), 4 * options.maxStrokes)) sample.push_back(segs[k]);
-      knots[code] = measure(sample, bounds);
+      std::vector<SegmentRef> sample;
+      // Slopes need a wider sample than the medians did (three unknowns).
+      for (std::size_t k : strided(segs.size(), (options.slopes ? 12 : 4) * options.maxStrokes))
+        sample.push_back(segs[k]);
+      refs[code] = options.slopes ? referenceOf(sample) : Reference{};
+      knots[code] = measure(sample, bounds, refs[code], options.slopes);
       for (std::size_t k : strided(strk.size(), options.maxStrokes)) sampleOf[code].push_back(strk[k]);
       f.source = "fitted";
     } else if (!isBase) {
@@ -258,7 +383,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
     for (const std::string& code : codes) {
       const CodeFit& f = fits[code];
       if (f.source == "fitted") {
-        out.pack.profiles[code] = toProfile(code, knots[code], bounds);
+        out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
       }
     }
     for (const std::string& code : codes) {
@@ -289,7 +414,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
     f.strokes = int(set.size());
     std::vector<Knot>& k = knots[code];
     const auto eval = [&]() {
-      out.pack.profiles[code] = toProfile(code, k, bounds);
+      out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
       return objective(set, out.pack);
     };
     double best = eval();
@@ -326,7 +451,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
         }
       }
     }
-    out.pack.profiles[code] = toProfile(code, k, bounds);
+    out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
     f.fittedIou = best;
   }
   rebuild();

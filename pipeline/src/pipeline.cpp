@@ -76,6 +76,7 @@ PipelineBuild Pipeline::create(Style style, engine::Analyzer analyzer) {
 StyledCharacter Pipeline::style(const engine::CharacterTraces& traces) {
   StyledCharacter out;
   out.id = traces.id;
+  out.trajectories = int(traces.strokes.size());
   engine::CharacterAnalysis analysis;
   std::vector<inference::SegmentStyle> styles;
   if (m_inferencer) {
@@ -119,6 +120,7 @@ brush::CharacterInput brushInput(const StyledCharacter& styled, const std::strin
   brush::CharacterInput c;
   c.meta.id = styled.id;
   c.meta.text = text;
+  c.trajectories = styled.trajectories;
   c.strokes.reserve(styled.segments.size());
   for (std::size_t k = 0; k < styled.segments.size(); ++k) {
     const StyledSegment& s = styled.segments[k];

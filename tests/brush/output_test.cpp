@@ -1,4 +1,6 @@
 #include "bifa/brush/image_io.h"
+
+#include "profile_builders.h"
 #include "bifa/brush/render.h"
 #include "bifa/brush/svg.h"
 
@@ -9,6 +11,8 @@
 
 namespace bifa::brush {
 namespace {
+
+using testing::range;
 
 std::string tmp(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("bifa-brush-" + name)).string();
@@ -52,7 +56,7 @@ TEST(Svg, OnePathPerStrokeGroupedPerCharacterWithMetadata) {
   pack.name = "t";
   StrokeProfile p;
   p.code = "A1";
-  p.ranges = {{0, 100, 0, 5, 3, 0}};
+  p.ranges = {range(0, 100, 0, 5, 3, 0)};
   pack.profiles["A1"] = p;
   CharacterInput c;
   c.meta = {"U+4E8C", "二", 400, 400};

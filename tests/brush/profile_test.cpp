@@ -1,4 +1,6 @@
 #include "bifa/brush/profile.h"
+
+#include "profile_builders.h"
 #include "bifa/brush/style_codes.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +15,8 @@ namespace {
 
 const std::string kData = std::string(BIFA_TEST_DATA) + "/brush";
 const std::string kStyles = std::string(BIFA_SOURCE_DIR) + "/styles";
+
+using testing::range;
 
 const Diagnostic* findCode(const Diagnostics& ds, std::string_view code) {
   const auto it = std::find_if(ds.begin(), ds.end(), [&](const Diagnostic& d) { return d.code == code; });
@@ -91,7 +95,7 @@ TEST(ProfileParse, PartialSuccessKeepsGoodProfiles) {
 
 TEST(ProfileSample, InterpolationModes) {
   StrokeProfile p;
-  p.ranges = {{0, 20, 0, 2, 2, 0}, {20, 80, 10, 12, 6, 90}, {80, 100, 0, 4, 4, 0}};
+  p.ranges = {range(0, 20, 0, 2, 2, 0), range(20, 80, 10, 12, 6, 90), range(80, 100, 0, 4, 4, 0)};
   // Knots at the midpoints 10, 50, 90; held to the ends.
   EXPECT_DOUBLE_EQ(p.sample(0.0).major, 2.0);
   EXPECT_DOUBLE_EQ(p.sample(0.1).major, 2.0);
@@ -108,9 +112,52 @@ TEST(ProfileSample, InterpolationModes) {
   EXPECT_DOUBLE_EQ(p.sample(1.0).major, 4.0);
 }
 
+TEST(ProfileAdapt, SlopesFollowLengthAndStrokeCount) {
+  // Table: (length, strokes) -> expected minor of value 6 with slopes
+  // byLength.minor 1.5 and byStrokes.minor -2 at references 100 px, 10 strokes.
+  const StylePackParseResult r = parseStylePack(R"({"version":1,"profiles":{"A1a":{
+      "lengthReference":100,"strokesReference":10,
+      "ranges":[{"from":0,"to":100,"major":6,"deviation":1,
+                 "byLength":{"minor":1.5,"deviation":0.5},"byStrokes":{"minor":-2}}]}}})");
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : format(r.diagnostics[0]));
+  const StrokeProfile& p = *r.pack.find("A1a");
+  EXPECT_TRUE(p.adaptive());
+  struct Case {
+    double length;
+    int strokes;
+    double minor, deviation;
+  };
+  for (const Case& c : {Case{100, 10, 6.0, 1.0}, Case{200, 10, 7.5, 1.5}, Case{50, 10, 4.5, 0.5},
+                        Case{100, 20, 4.0, 1.0}, Case{400, 5, 11.0, 2.0},
+                        Case{100000, 10, 10.5, 2.5},  // log2 clamped to +3
+                        Case{0, 0, 6.0, 1.0},         // unknown context: the plain values
+                        Case{100, 640, 0.3, 1.0}}) {  // radius raised to 0.3 px
+    const StrokeProfile a = adapted(p, c.length, c.strokes);
+    EXPECT_NEAR(a.ranges[0].minor, c.minor, 1e-12) << c.length << " " << c.strokes;
+    EXPECT_NEAR(a.ranges[0].deviation, c.deviation, 1e-12) << c.length << " " << c.strokes;
+    EXPECT_DOUBLE_EQ(a.ranges[0].major, 6.0);  // no major slope
+    EXPECT_FALSE(a.adaptive());
+  }
+  // Slopes survive the file format.
+  const StylePackParseResult again = parseStylePack(toJson(r.pack));
+  ASSERT_TRUE(again.ok());
+  EXPECT_DOUBLE_EQ(again.pack.find("A1a")->ranges[0].byStrokes.minor, -2.0);
+  EXPECT_DOUBLE_EQ(again.pack.find("A1a")->lengthReference, 100.0);
+  EXPECT_EQ(toJson(again.pack), toJson(r.pack));
+}
+
+TEST(ProfileAdapt, PlainProfilesAreUnchanged) {
+  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  for (const auto& [code, p] : yan.profiles) {
+    EXPECT_FALSE(p.adaptive()) << code;
+    EXPECT_EQ(adapted(p, 37.0, 17).ranges.size(), p.ranges.size());
+    EXPECT_DOUBLE_EQ(adapted(p, 37.0, 17).ranges[0].minor, p.ranges[0].minor);
+  }
+}
+
 TEST(ProfileValidate, ProgrammaticNaNAndHoles) {
   StrokeProfile p;
-  p.ranges = {{0, 50, 0, std::nan(""), 2, 0}, {60, 100, std::nan(""), 3, 3, 0}};
+  p.ranges = {range(0, 50, 0, std::nan(""), 2, 0), range(60, 100, std::nan(""), 3, 3, 0)};
   const Diagnostics ds = validate(p, "/x");
   EXPECT_NE(findCode(ds, "profile.bad-radius"), nullptr);
   EXPECT_NE(findCode(ds, "profile.range-hole"), nullptr);

@@ -1,4 +1,6 @@
 #include "bifa/brush/render.h"
+
+#include "profile_builders.h"
 #include "bifa/brush/stroke.h"
 #include "bifa/brush/style_codes.h"
 #include "bifa/brush/image_io.h"
@@ -16,6 +18,8 @@
 
 namespace bifa::brush {
 namespace {
+
+using testing::range;
 
 using geometry::GreyImage;
 using geometry::Point;
@@ -37,7 +41,7 @@ bool hasCode(const Diagnostics& ds, std::string_view code) {
 StrokeProfile constantProfile(double major, double minor, double angle = 0.0) {
   StrokeProfile p;
   p.code = "test";
-  p.ranges = {{0, 100, 0, major, minor, angle}};
+  p.ranges = {range(0, 100, 0, major, minor, angle)};
   return p;
 }
 
@@ -196,7 +200,7 @@ TEST(Differential, EveryPackProfileOnItsFamilyShape) {
 TEST(Differential, ExtremeEllipsesAndFastRadiusChange) {
   StrokeProfile p;
   p.code = "extreme";
-  p.ranges = {{0, 5, 0, 1, 1, 0}, {5, 10, 3, 25, 2, 80}, {10, 60, -4, 3, 14, -60}, {60, 100, 0, 20, 20, 0}};
+  p.ranges = {range(0, 5, 0, 1, 1, 0), range(5, 10, 3, 25, 2, 80), range(10, 60, -4, 3, 14, -60), range(60, 100, 0, 20, 20, 0)};
   const BrushParams b;
   for (const auto& s : testing::syntheticStrokes()) {
     const double v = geometry::iou(fast(s.trajectory, p, b), stamped(s.trajectory, p, b));
@@ -244,7 +248,7 @@ TEST(BadInput, TrajectoriesAndProfilesGiveDiagnosticsNotCrashes) {
   }
   {
     StrokeProfile holes = constantProfile(3, 3);
-    holes.ranges = {{0, 40, 0, 3, 3, 0}, {50, 100, 0, 3, 3, 0}};
+    holes.ranges = {range(0, 40, 0, 3, 3, 0), range(50, 100, 0, 3, 3, 0)};
     Diagnostics ds;
     EXPECT_TRUE(sweepOutline({{0, 0}, {100, 0}}, holes, b, id, sp, ds).empty());
     EXPECT_TRUE(hasCode(ds, "profile.range-hole"));

@@ -344,6 +344,7 @@ int runFit(const Context& ctx, const FitArgs& a) {
       for (const pipeline::StyledSegment& g : styled.segments)
         if (g.stroke == int(i)) fs.segments.push_back(g);
       fs.outline = outlines[i];
+      fs.characterStrokes = styled.trajectories;
       if (!fs.segments.empty() && !fs.outline.empty()) strokes.push_back(std::move(fs));
     }
   }

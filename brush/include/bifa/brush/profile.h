@@ -25,12 +25,13 @@ namespace bifa::brush {
 //   stemRadius       18 px    R, the largest contact radius (press 1.0)
 //   bundleLength     54 px    L (the seed's 0.9 cm : 3 cm ratio)
 //   minRadius        0.35 px  radii below this are raised to it when rendering
+
 struct BrushParams {
   double stemRadius = 18.0;
   double bundleLength = 54.0;
   double minRadius = 0.35;
   // Contact radius for a press fraction p = d / L, clamped to [0, 1].
-  double contactRadius(double press) const;
+  double contactRadius(double pressFraction) const;
 };
 
 enum class OrientationMode {
@@ -54,6 +55,15 @@ struct ProfileRange {
   double major = 8.0;      // px; ellipse semi-axis along the orientation
   double minor = 6.0;      // px; semi-axis across it
   double angle = 0.0;      // degrees; orientation of the major axis
+  // Context slopes (optional, zero by default; fitted packs): how the four
+  // values above change per doubling of the segment's length and per
+  // doubling of the character's stroke count, see adapted().
+  struct Slopes {
+    double deviation = 0.0, major = 0.0, minor = 0.0, angle = 0.0;
+    bool zero() const { return deviation == 0.0 && major == 0.0 && minor == 0.0 && angle == 0.0; }
+  };
+  Slopes byLength;   // px (degrees for angle) per doubling of length
+  Slopes byStrokes;  // px (degrees) per doubling of the stroke count
 };
 
 // Interpolated footprint parameters at one place along a stroke.
@@ -70,16 +80,34 @@ struct StrokeProfile {
   OrientationMode orientation = OrientationMode::Relative;
   Interpolation interpolation = Interpolation::Linear;
   std::vector<ProfileRange> ranges;  // contiguous, sorted, covering [0, 100]
+  // Where the context slopes are zero: a segment this long in a character
+  // with this many strokes is drawn with the plain range values.
+  double lengthReference = 100.0;  // px, > 0
+  double strokesReference = 10.0;  // strokes, > 0
+
+  // True when some range has a non-zero slope.
+  bool adaptive() const;
 
   // Parameters at fraction u (0..1) of the stroke's arc length. Precondition:
   // the profile passes validate() (no diagnostics with Error severity).
   ProfileSample sample(double u) const;
 };
 
+// The plain profile for one segment in its context (seed 000 §4.1: the
+// footprint follows how the brush is pressed; fitted packs measure how that
+// depends on the stroke's length and the character's density):
+//   value = range value + byLength * log2(length / lengthReference)
+//                       + byStrokes * log2(strokes / strokesReference)
+// with each log2 clamped to [-3, 3] (no wild extrapolation), radii raised to
+// at least 0.3 px, slopes of the result zero. length <= 0 or strokes <= 0
+// leave that term out. A profile without slopes comes back unchanged.
+StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes);
+
 // Checks the contract above: at least one range, from/to finite in [0, 100],
 // first from 0, last to 100, no overlaps ("profile.range-overlap"), no holes
 // ("profile.range-hole"), radii finite and > 0 ("profile.bad-radius"), all
-// numbers finite ("profile.not-finite"). `path` prefixes the JSON paths.
+// numbers finite ("profile.not-finite"), references > 0 and slopes within
+// +-20 ("profile.bad-slope"). `path` prefixes the JSON paths.
 Diagnostics validate(const StrokeProfile& profile, std::string_view path = "");
 
 // A style pack: one profile per style code, plus base-code defaults.

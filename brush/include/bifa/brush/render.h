@@ -8,6 +8,7 @@
 #include "bifa/brush/stroke.h"
 #include "bifa/geometry/raster.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ struct StrokeInput {
 struct CharacterInput {
   CharacterMeta meta;
   std::vector<StrokeInput> strokes;
+  // Number of trajectories the character was traced with, for profiles with
+  // context slopes (brush::adapted); strokes may be segments of fewer
+  // trajectories. 0 = strokes.size().
+  int trajectories = 0;
 };
 
 // Options for one character. Defaults: 400x400 output of the 400 frame.
@@ -67,6 +72,13 @@ geometry::Affine frameToOutput(const RenderOptions& options);
 // Cleans the size at the entry point: Error "brush.bad-size" for <= 0 (false
 // returned), Warning "brush.size-clamped" and clamp for > kMaxOutputSize.
 bool checkOutputSize(int& width, int& height, Diagnostics& diagnostics);
+
+// The profile a stroke is drawn with: its style's profile (fallbacks as in
+// renderCharacter) adapted to the stroke's length and the character's stroke
+// count (brush::adapted).
+// nullopt when the style is unknown (Error appended).
+std::optional<StrokeProfile> strokeProfile(const CharacterInput& character, std::size_t stroke, const StylePack& pack,
+                                           Diagnostics& diagnostics);
 
 // Renders every stroke into the sink. A stroke whose style is unknown falls
 // back to its base code (Warning) or is skipped (Error "profile.unknown-style");

@@ -8,8 +8,10 @@
 //   1. Measure: at each range's midpoint along every segment of the code,
 //      cast rays across the travel direction to the stroke's outline (half
 //      widths left and right -> radius across travel and deviation), and
-//      along it at both ends (overhang -> radius along travel). Medians over
-//      the segments give the first profile.
+//      along it at both ends (overhang -> radius along travel). A trimmed
+//      least-squares line per value over the segments, in log2 of the
+//      segment's length and of its character's stroke count, gives the
+//      first profile and its context slopes (medians when slopes are off).
 //   2. Refine: coordinate descent on each parameter, objective = mean IoU of
 //      each sampled stroke (all its segments, each with its code's current
 //      profile) against its outline, rendered at `fitScale` of the 400 frame.
@@ -29,6 +31,7 @@ namespace bifa::pipeline {
 struct FitStroke {
   std::vector<StyledSegment> segments;  // the segments of this stroke, writing order
   Outline outline;                      // 400 frame
+  int characterStrokes = 0;             // trajectories of its character (press law); 0 = unknown
 };
 
 // Defaults:
@@ -37,7 +40,11 @@ struct FitStroke {
 //   minStrokes     8      fewer: the code takes its base code's profile
 //   passes         3      coordinate-descent passes (steps halve each pass)
 //   fitScale       0.5    raster px per frame px while refining (a 200 px character)
+//   slopes         true   also measure each range's context slopes (per doubling
+//                         of segment length and of stroke count,
+//                         brush::ProfileRange::byLength / byStrokes)
 struct FitOptions {
+  bool slopes = true;
   std::vector<double> bounds = {0, 3, 10, 30, 50, 70, 90, 97, 100};
   int maxStrokes = 160;
   int minStrokes = 8;

@@ -42,6 +42,7 @@ struct StyledSegment {
 struct StyledCharacter {
   std::string id;                       // the traces' opaque label
   std::vector<StyledSegment> segments;  // writing order
+  int trajectories = 0;                 // the traces' stroke count (the brush's press law)
   Diagnostics diagnostics;              // analyzer + rule session diagnostics
 };
 
