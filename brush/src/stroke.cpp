@@ -316,8 +316,15 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   std::vector<Footprint> fs;
   fs.reserve(at.size());
   for (double s : at) fs.push_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
+  // With linear interpolation the radii change linearly between samples
+  // (every knot is sampled), and the hull of two footprints is then the
+  // swept area up to the curvature between them: only rotation needs
+  // splitting. Smoothstep and step profiles also split on radius changes.
+  // (Splitting on radius too put 35 % more footprints on corpus strokes.)
+  const bool linear = profile.interpolation == Interpolation::Linear;
   const auto far = [&](const Footprint& a, const Footprint& b) {
     const double rot = std::fabs(wrapAngle(b.angle - a.angle)) * std::fabs(std::max(a.major, b.major) - std::min(a.minor, b.minor));
+    if (linear) return rot > 4.0 * refine;
     return std::max({rot, std::fabs(b.major - a.major), std::fabs(b.minor - a.minor)}) > 4.0 * refine;
   };
   for (int pass = 0; pass < 4 && at.size() > 1; ++pass) {
