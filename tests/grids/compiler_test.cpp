@@ -17,6 +17,8 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 using namespace bifa::grids;
 using bifa::engine::SegmentAttributes;
@@ -48,9 +50,16 @@ Grid load(const fs::path& csv, const std::string& name) {
   return r.grid;
 }
 
+// A scratch path of this test process. ctest runs each test case as its own
+// process, two at a time: shared names let one case's batch file overwrite
+// another's while stock CLIPS was reading it (CI saw a 60 s timeout).
+fs::path scratch(const std::string& name) {
+  return fs::path(testing::TempDir()) / ("bifa-grids-" + std::to_string(getpid()) + "-" + name);
+}
+
 // Runs the stock clips binary on a batch file; returns everything it printed.
 std::string runClips(const std::string& batch, const std::string& tag) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("bifa-grids-" + tag);
+  const fs::path dir = scratch(tag);
   fs::create_directories(dir);
   const fs::path script = dir / "batch.clp";
   spit(script, batch);
@@ -146,7 +155,7 @@ TEST(StockClips, GoldenAndYanLoadWithoutErrorOrWarning) {
     SCOPED_TRACE(name);
     const CompileResult r = compileToClips(g);
     ASSERT_TRUE(r.ok());
-    const fs::path clp = fs::path(testing::TempDir()) / ("bifa-grids-" + name + ".clp");
+    const fs::path clp = scratch(name + ".clp");
     spit(clp, r.clips);
     const std::string out = runClips("(if (load \"" + clp.string() +
                                     "\") then (printout t \"LOADED TRUE\" crlf) else (printout t \"LOADED FALSE\" crlf))\n(exit)\n",
@@ -217,7 +226,7 @@ void expectAgreement(const Grid& g, const std::vector<SegmentAttributes>& segs, 
                      std::size_t minStyled) {
   const CompileResult r = compileToClips(g);
   ASSERT_TRUE(r.ok());
-  const fs::path clp = fs::path(testing::TempDir()) / ("bifa-grids-agree-" + tag + ".clp");
+  const fs::path clp = scratch("agree-" + tag + ".clp");
   spit(clp, r.clips);
   std::string batch = "(load \"" + clp.string() + "\")\n(reset)\n";
   for (std::size_t i = 0; i < segs.size(); ++i) batch += "(assert " + bifa::engine::clipsFact(int(i), segs[i]) + ")\n";
