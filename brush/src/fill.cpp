@@ -67,13 +67,11 @@ void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygo
   std::size_t next = 0;
   const float w = 1.0f / float(subRows);
 
-  const auto addSpan = [&](double xa, double xb, int& lo, int& hi) {
+  const auto addSpan = [&](double xa, double xb) {
     xa = std::max(xa, 0.0);
     xb = std::min(xb, double(W));
     if (!(xb > xa)) return;
     const int i0 = int(xa), i1 = int(xb);  // xa, xb >= 0, so truncation is floor
-    lo = std::min(lo, i0);
-    hi = std::max(hi, std::min(i1, W - 1));
     touched.push_back({i0, std::min(i1, W - 1)});
     if (i0 == i1) {
       cover[std::size_t(i0)] += w * float(xb - xa);
@@ -88,7 +86,6 @@ void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygo
   double prevSy = 0.0;
   bool first = true;
   for (int y = rowFirst; y <= rowLast; ++y) {
-    int lo = W, hi = -1;
     for (int j = 0; j < subRows; ++j) {
       const double sy = y + (j + 0.5) / subRows;
       // Advance the survivors to this row, dropping finished edges
@@ -133,10 +130,10 @@ void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygo
         const int before = wn;
         wn += c.winding;
         if (before == 0 && wn != 0) start = c.x;
-        else if (before != 0 && wn == 0) addSpan(start, c.x, lo, hi);
+        else if (before != 0 && wn == 0) addSpan(start, c.x);
       }
     }
-    if (hi < lo) continue;
+    if (touched.empty()) continue;
     std::sort(touched.begin(), touched.end(), [](const Interval& l, const Interval& r) { return l.from < r.from; });
     std::uint8_t* row = image.pixels.data() + std::size_t(y) * std::size_t(W);
     for (std::size_t t = 0; t < touched.size();) {

@@ -18,17 +18,21 @@ const StrokeProfile* profileFor(const StrokeMeta& meta, const StylePack& pack, D
   return pack.resolve(meta.style.empty() ? meta.type : meta.style, ds);
 }
 
-}  // namespace
-
-std::optional<StrokeProfile> strokeProfile(const CharacterInput& character, std::size_t stroke, const StylePack& pack,
-                                           Diagnostics& diagnostics) {
+// The profile a stroke is drawn with: its style's profile (fallbacks as
+// above), adapted to the stroke's length and the character's stroke count
+// when it has context slopes (into `scratch`; plain profiles are not copied,
+// this runs once per stroke). nullptr when the style is unknown.
+const StrokeProfile* strokeProfile(const CharacterInput& character, std::size_t stroke, const StylePack& pack,
+                                   StrokeProfile& scratch, Diagnostics& diagnostics) {
   const StrokeInput& s = character.strokes[stroke];
   const StrokeProfile* p = profileFor(s.meta, pack, diagnostics);
-  if (!p) return std::nullopt;
-  if (!p->adaptive()) return *p;
+  if (!p || !p->adaptive()) return p;
   const int n = character.trajectories > 0 ? character.trajectories : int(character.strokes.size());
-  return adapted(*p, geometry::length(s.trajectory), n);
+  scratch = adapted(*p, geometry::length(s.trajectory), n);
+  return &scratch;
 }
+
+}  // namespace
 
 geometry::Affine frameToOutput(const RenderOptions& o) {
   const double frame = o.frameSize > 0 ? o.frameSize : 400.0;
@@ -68,12 +72,13 @@ Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pa
   meta.height = o.height;
   const geometry::Affine map = frameToOutput(o);
   sink.beginCharacter(meta);
+  StrokeProfile scratch;
   for (std::size_t i = 0; i < character.strokes.size(); ++i) {
     const StrokeInput& s = character.strokes[i];
     const std::size_t mark = ds.size();
     StrokeMeta sm = s.meta;
     sm.index = int(i);
-    if (const std::optional<StrokeProfile> p = strokeProfile(character, i, pack, ds)) {
+    if (const StrokeProfile* p = strokeProfile(character, i, pack, scratch, ds)) {
       std::vector<Polyline> outline = sweepOutline(s.trajectory, *p, pack.brush, map, o.sweep, ds);
       if (!outline.empty()) sink.stroke(sm, outline);
     }
@@ -119,9 +124,10 @@ RasterResult renderRasterReference(const CharacterInput& character, const StyleP
   if (!checkOutputSize(o.width, o.height, r.diagnostics)) return r;
   r.image = geometry::GreyImage(o.width, o.height);
   const geometry::Affine map = frameToOutput(o);
+  StrokeProfile scratch;
   for (std::size_t i = 0; i < character.strokes.size(); ++i) {
     const std::size_t mark = r.diagnostics.size();
-    if (const std::optional<StrokeProfile> p = strokeProfile(character, i, pack, r.diagnostics))
+    if (const StrokeProfile* p = strokeProfile(character, i, pack, scratch, r.diagnostics))
       stampReference(r.image, character.strokes[i].trajectory, *p, pack.brush, map, o.sweep, r.diagnostics, o.ink);
     prefix(r.diagnostics, mark, strokePath(int(i)));
   }

@@ -21,17 +21,9 @@ std::string var(Attr a) {
   return out;
 }
 
-const char* clipsOp(CompareOp op) {
-  switch (op) {
-    case CompareOp::Less: return "<";
-    case CompareOp::LessEqual: return "<=";
-    case CompareOp::Greater: return ">";
-    case CompareOp::GreaterEqual: return ">=";
-    case CompareOp::Equal: return "=";
-    case CompareOp::NotEqual: return "<>";
-  }
-  return "=";
-}
+// CLIPS spells the comparisons as the condition language does
+// (grids::toString), except inequality: `<>` instead of `!=`.
+std::string clipsOp(CompareOp op) { return op == CompareOp::NotEqual ? "<>" : std::string(toString(op)); }
 
 // The slot symbols a positive term stands for. A bare code in a Touch column
 // covers its three parts (docs/condition-language.md, "Touch cells").

@@ -124,6 +124,24 @@ struct Project::Impl {
     return error(std::move(kind), std::string(what) + ": " + sqlite3_errmsg(db), path);
   }
 
+  // Runs `sql` (a DELETE with ?1 = name); `noun` names the thing for the
+  // diagnostics ("grid" -> "project.unknown-grid" when no row matched).
+  bool removeByName(const char* sql, const std::string& noun, std::string_view name, Diagnostics& diags) const {
+    Statement s(db, sql);
+    s.bind(1, name);
+    if (s.step() != SQLITE_DONE) {
+      diags.push_back(fail("remove " + noun));
+      return false;
+    }
+    if (sqlite3_changes(db) == 0) {
+      std::string code = "project.unknown-" + noun;
+      std::replace(code.begin(), code.end(), ' ', '-');
+      diags.push_back(error(std::move(code), "no " + noun + " named '" + std::string(name) + "'", path));
+      return false;
+    }
+    return true;
+  }
+
   bool exec(const char* sql, Diagnostics* diags, std::string_view what) {
     return execSql(db, path, sql, diags, what);
   }
@@ -469,18 +487,7 @@ bool Project::saveGrid(const Grid& grid, Diagnostics& diags) {
 }
 
 bool Project::removeGrid(std::string_view name, Diagnostics& diags) {
-  Impl& p = *m_impl;
-  Statement s(p.db, "DELETE FROM grids WHERE name = ?1");
-  s.bind(1, name);
-  if (s.step() != SQLITE_DONE) {
-    diags.push_back(p.fail("remove grid"));
-    return false;
-  }
-  if (sqlite3_changes(p.db) == 0) {
-    diags.push_back(error("project.unknown-grid", "no grid named '" + std::string(name) + "'", p.path));
-    return false;
-  }
-  return true;
+  return m_impl->removeByName("DELETE FROM grids WHERE name = ?1", "grid", name, diags);
 }
 
 bool Project::setCell(std::string_view grid, std::string_view rowId, std::string_view column,
@@ -595,19 +602,7 @@ bool Project::saveStylePack(const StylePack& pack, Diagnostics& diags) {
 }
 
 bool Project::removeStylePack(std::string_view name, Diagnostics& diags) {
-  Impl& p = *m_impl;
-  Statement s(p.db, "DELETE FROM style_packs WHERE name = ?1");
-  s.bind(1, name);
-  if (s.step() != SQLITE_DONE) {
-    diags.push_back(p.fail("remove style pack"));
-    return false;
-  }
-  if (sqlite3_changes(p.db) == 0) {
-    diags.push_back(error("project.unknown-style-pack", "no style pack named '" + std::string(name) + "'",
-                          p.path));
-    return false;
-  }
-  return true;
+  return m_impl->removeByName("DELETE FROM style_packs WHERE name = ?1", "style pack", name, diags);
 }
 
 // --- traced characters -----------------------------------------------------

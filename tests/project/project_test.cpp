@@ -180,6 +180,15 @@ TEST(Project, StylePacksCharactersAndBlobs) {
   EXPECT_EQ(p.stylePacks(), (std::vector<StylePack>{{"yan", "Yan Zhenqing", "2"}}));
   ASSERT_TRUE(p.removeStylePack("yan", d));
   EXPECT_EQ(p.grid("yan", d)->stylePack, "");  // ON DELETE SET NULL
+  {
+    // Removing what is not there names it and changes nothing.
+    Diagnostics gone;
+    EXPECT_FALSE(p.removeStylePack("yan", gone));
+    EXPECT_TRUE(hasCode(gone, "project.unknown-style-pack"));
+    EXPECT_FALSE(p.removeGrid("no-such-grid", gone));
+    EXPECT_TRUE(hasCode(gone, "project.unknown-grid"));
+    EXPECT_TRUE(p.grid("yan", d).has_value());
+  }
 
   const std::string traces =
       R"({"format": "bifa-traces/1", "frame": [400, 400], "characters": [{"id": "yong", "strokes": []}]})";

@@ -8,7 +8,6 @@
 #include "bifa/brush/stroke.h"
 #include "bifa/geometry/raster.h"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,14 +72,9 @@ geometry::Affine frameToOutput(const RenderOptions& options);
 // returned), Warning "brush.size-clamped" and clamp for > kMaxOutputSize.
 bool checkOutputSize(int& width, int& height, Diagnostics& diagnostics);
 
-// The profile a stroke is drawn with: its style's profile (fallbacks as in
-// renderCharacter) adapted to the stroke's length and the character's stroke
-// count (brush::adapted).
-// nullopt when the style is unknown (Error appended).
-std::optional<StrokeProfile> strokeProfile(const CharacterInput& character, std::size_t stroke, const StylePack& pack,
-                                           Diagnostics& diagnostics);
-
-// Renders every stroke into the sink. A stroke whose style is unknown falls
+// Renders every stroke into the sink, each with its style's profile adapted
+// to its length and the character's stroke count (brush::adapted; plain
+// profiles as they are). A stroke whose style is unknown falls
 // back to its base code (Warning) or is skipped (Error "profile.unknown-style");
 // Location.path is "strokes[i]". The sink sees begin/end even if all fail.
 Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pack, const RenderOptions& options,
