@@ -370,6 +370,9 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   // Tangent normals as unit vectors (support points need no sincos).
   std::vector<Point> tMinus(static_cast<std::size_t>(m)), tPlus(static_cast<std::size_t>(m));
   std::vector<char> good(static_cast<std::size_t>(m));
+  // Their tangent points: side -1 on footprints i and i+1, side +1 likewise.
+  std::vector<Point> sMinus0(static_cast<std::size_t>(m)), sMinus1(static_cast<std::size_t>(m));
+  std::vector<Point> sPlus0(static_cast<std::size_t>(m)), sPlus1(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i) {
     Point a{1.0, 0.0}, b{1.0, 0.0};
     const bool warm = i > 0 && good[std::size_t(i - 1)];
@@ -378,8 +381,12 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     if (ok) {
       // The tangent segments must run forward along the chord on both sides.
       const Point dc = es[i + 1].c - es[i].c;
-      ok = glm::dot(es[i + 1].support(a) - es[i].support(a), dc) > 0.0 &&
-           glm::dot(es[i + 1].support(b) - es[i].support(b), dc) > 0.0;
+      sMinus0[std::size_t(i)] = es[i].support(a);
+      sMinus1[std::size_t(i)] = es[i + 1].support(a);
+      sPlus0[std::size_t(i)] = es[i].support(b);
+      sPlus1[std::size_t(i)] = es[i + 1].support(b);
+      ok = glm::dot(sMinus1[std::size_t(i)] - sMinus0[std::size_t(i)], dc) > 0.0 &&
+           glm::dot(sPlus1[std::size_t(i)] - sPlus0[std::size_t(i)], dc) > 0.0;
     }
     good[std::size_t(i)] = ok;
     tMinus[std::size_t(i)] = a;
@@ -392,37 +399,102 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     }
   }
 
+  // Joins between consecutive intervals of a run of good intervals, per side,
+  // decided before the outline is built. Outer side (the normals turn with
+  // the outline's orientation): a round join on the footprint. Inner side:
+  // both hulls contain the footprint, so the union's boundary is the first
+  // tangent segment up to where it crosses the second, then the second (a
+  // miter point; the outline never overlaps itself). Where the segments do
+  // not cross, or the crossing lies before the previous join's on the same
+  // segment (sharp turns over short chords: the neighbours' hulls swallow the
+  // segment), the run is cut there into two polygons that share the
+  // footprint. (Session 2 joined inner sides through the footprint's centre,
+  // as Skia's stroker does: exact under the non-zero rule, but it doubles
+  // the boundary wherever consecutive tangent points step back, every few
+  // px on curved strokes' inner sides, and an area-accumulating fill adds
+  // coverages there: corpus strokes fell to IoU 0.96 against stamping.)
+  struct Join {
+    bool outer = true;
+    Point at{0.0, 0.0};  // miter point (inner joins)
+  };
+  std::vector<Join> joinMinus(static_cast<std::size_t>(n)), joinPlus(static_cast<std::size_t>(n));
+  std::vector<char> cut(static_cast<std::size_t>(n), 0);
+  // signedAngle(from, to) <= 0 without the atan2.
+  const auto inner = [](Point from, Point to) {
+    const double c = from.x * to.y - from.y * to.x;
+    return c < 0.0 || (c == 0.0 && glm::dot(from, to) > 0.0);
+  };
+  // Crossing of segments p0-p1 and q0-q1 at p0 + s (p1 - p0) = q0 + u (q1 - q0).
+  const auto crossing = [](Point p0, Point p1, Point q0, Point q1, double& s, double& u) {
+    const Point r = p1 - p0, q = q1 - q0, w = q0 - p0;
+    const double den = r.x * q.y - r.y * q.x;
+    if (!(std::fabs(den) > 1e-12 * (glm::dot(r, r) + glm::dot(q, q)))) return false;
+    s = (w.x * q.y - w.y * q.x) / den;
+    u = (w.x * r.y - w.y * r.x) / den;
+    return s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0;
+  };
   for (int i0 = 0; i0 < m;) {
     if (!good[std::size_t(i0)]) { ++i0; continue; }
     int i1 = i0;
     while (i1 + 1 < m && good[std::size_t(i1 + 1)]) ++i1;
+    // Kept part of the previous segment: side -1 starts at parameter
+    // startMinus (it runs from footprint k-1 to k), side +1 ends at endPlus
+    // (it runs from k to k-1, outline order).
+    double startMinus = 0.0, endPlus = 1.0;
+    for (int k = i0 + 1; k <= i1; ++k) {
+      const Point m0 = tMinus[std::size_t(k - 1)], m1 = tMinus[std::size_t(k)];
+      const Point p0 = tPlus[std::size_t(k - 1)], p1 = tPlus[std::size_t(k)];
+      Join jm, jp;
+      double nextStart = 0.0, nextEnd = 1.0;
+      // Nearly straight inner joins whose segments miss each other (parallel
+      // within rounding) keep the direct edge: when r sin|turn| is below half
+      // of both chords and below the flatness, its small reversed loop lies
+      // where the two hulls overlap and is sub-flatness.
+      const double rad = std::sqrt(std::max(es[k].a2, es[k].b2));
+      const double chord = std::min(glm::length(es[k].c - es[k - 1].c), glm::length(es[k + 1].c - es[k].c));
+      // (Unit normals: sin|turn| is the cross product, 1 past 90 degrees.)
+      const auto direct = [&](Point from, Point to) {
+        const double sn = glm::dot(from, to) >= 0.0 ? -(from.x * to.y - from.y * to.x) : 1.0;
+        return rad * sn <= std::min(0.5 * chord, flat);
+      };
+      bool ok = true;
+      if (inner(m0, m1)) {
+        const Point a0 = sMinus0[std::size_t(k - 1)], a1 = sMinus1[std::size_t(k - 1)];
+        const Point b0 = sMinus0[std::size_t(k)], b1 = sMinus1[std::size_t(k)];
+        double s = 0.0, u = 0.0;
+        if (crossing(a0, a1, b0, b1, s, u) && s >= startMinus) jm = {false, a0 + s * (a1 - a0)}, nextStart = u;
+        else ok = direct(m0, m1);
+      }
+      if (ok && inner(p1, p0)) {
+        const Point a0 = sPlus1[std::size_t(k)], a1 = sPlus0[std::size_t(k)];
+        const Point b0 = sPlus1[std::size_t(k - 1)], b1 = sPlus0[std::size_t(k - 1)];
+        double s = 0.0, u = 0.0;
+        if (crossing(a0, a1, b0, b1, s, u) && u <= endPlus) jp = {false, a0 + s * (a1 - a0)}, nextEnd = s;
+        else ok = direct(p1, p0);
+      }
+      if (ok) {
+        joinMinus[std::size_t(k)] = jm;
+        joinPlus[std::size_t(k)] = jp;
+        startMinus = nextStart;
+        endPlus = nextEnd;
+      } else {
+        cut[std::size_t(k)] = 1;
+        startMinus = 0.0;
+        endPlus = 1.0;
+      }
+    }
+    i0 = i1 + 1;
+  }
+
+  for (int i0 = 0; i0 < m;) {
+    if (!good[std::size_t(i0)]) { ++i0; continue; }
+    int i1 = i0;
+    while (i1 + 1 < m && good[std::size_t(i1 + 1)] && !cut[std::size_t(i1 + 1)]) ++i1;
     // Chain over intervals i0..i1, footprints i0..i1+1. Outline orientation:
     // forward along side -1, around the end, back along side +1, around the
-    // start; every arc turns with increasing angle (positive orientation), so
-    // with non-zero filling the overlapping loops at inner turns count twice
-    // rather than cancel (the pivot join, as Skia's stroker does).
+    // start; every arc turns with increasing angle (positive orientation).
     Polyline poly;
     poly.reserve(std::size_t(6 * (i1 - i0 + 2)));
-    const auto join = [&](int k, Point from, Point to) {
-      const double turn = signedAngle(from, to);
-      if (turn > 0.0) {
-        appendArc(poly, es[k], from, turn, flat);  // outer side: round join
-      } else {
-        // Inner side. When both neighbouring quads reach past the wedge
-        // between the two support radii (r sin|turn| below half of both
-        // chords and below the flatness, so any error is sub-flatness), the
-        // direct edge's small reversed loop lies where the quads overlap
-        // (winding 2 - 1 = 1), so it is exact and adds no edge. Otherwise
-        // pivot through the centre, so the loop counts twice instead.
-        // (Pivoting always is also correct, but on a straight stroke the
-        // noise-level turns put a pivot at every sample: ~400 long edges
-        // per stroke, and the fill was 4x slower.)
-        const double r = std::sqrt(std::max(es[k].a2, es[k].b2));
-        const double chord = std::min(glm::length(es[k].c - es[k - 1].c), glm::length(es[k + 1].c - es[k].c));
-        if (r * std::sin(std::min(-turn, 0.5 * kPi)) > std::min(0.5 * chord, flat)) poly.push_back(es[k].c);
-        if (-turn > params.innerJoinTurn) emit(ellipsePolygon(es[k], flat));
-      }
-    };
     // Start cap: from the +1 normal around the back to the -1 normal.
     {
       const Point from = tPlus[std::size_t(i0)];
@@ -473,24 +545,34 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
       wedge = false;
       poly.push_back(p);
     };
-    for (int i = i0; i <= i1; ++i) {
-      const Point t = tMinus[std::size_t(i)];
-      if (i > i0) join(i, tMinus[std::size_t(i - 1)], t);
-      push(es[i].support(t));
-      push(es[i + 1].support(t));
-    }
+    // Outer joins: round, on the footprint (direct edges: no arc); inner:
+    // the miter point.
+    const auto join = [&](int k, Point from, Point to, Point end, Point start, const Join& j) {
+      if (!j.outer) {
+        push(j.at);
+        return;
+      }
+      push(end);
+      const double turn = signedAngle(from, to);
+      if (turn > 0.0) appendArc(poly, es[k], from, turn, flat);
+      push(start);
+    };
+    push(sMinus0[std::size_t(i0)]);
+    for (int k = i0 + 1; k <= i1; ++k)
+      join(k, tMinus[std::size_t(k - 1)], tMinus[std::size_t(k)], sMinus1[std::size_t(k - 1)], sMinus0[std::size_t(k)],
+           joinMinus[std::size_t(k)]);
+    push(sMinus1[std::size_t(i1)]);
     {
       const Point from = tMinus[std::size_t(i1)];
       double sweep = signedAngle(from, tPlus[std::size_t(i1)]);
       if (sweep < 0) sweep += kTwoPi;
       appendArc(poly, es[i1 + 1], from, sweep, flat);
     }
-    for (int i = i1; i >= i0; --i) {
-      const Point t = tPlus[std::size_t(i)];
-      push(es[i + 1].support(t));
-      push(es[i].support(t));
-      if (i > i0) join(i, t, tPlus[std::size_t(i - 1)]);
-    }
+    push(sPlus1[std::size_t(i1)]);
+    for (int k = i1; k > i0; --k)
+      join(k, tPlus[std::size_t(k)], tPlus[std::size_t(k - 1)], sPlus0[std::size_t(k)], sPlus1[std::size_t(k - 1)],
+           joinPlus[std::size_t(k)]);
+    push(sPlus0[std::size_t(i0)]);
     emit(std::move(poly));
     i0 = i1 + 1;
   }

@@ -40,8 +40,6 @@ struct Footprint {
 //   flatness         0.2      output px; max chord error of ellipse arcs;
 //                             envelope points within a quarter of it of
 //                             their neighbours' chord are merged
-//   innerJoinTurn    0.5      rad; inner turns above this also get the full
-//                             footprint as an extra piece (safety at corners)
 //   maxSamples       20000    footprints per stroke at most (long strokes at
 //                             big sizes get a coarser step instead)
 //   stampStep        0.25     output px between stamps of the reference
@@ -51,7 +49,6 @@ struct SweepParams {
   double sampleStep = 3.0;
   double directionWindow = 3.0;
   double flatness = 0.1;
-  double innerJoinTurn = 0.5;
   int maxSamples = 20000;
   double stampStep = 0.25;
   int stampSamples = 5;
