@@ -3,160 +3,278 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace bifa::brush {
 namespace {
 
+// One polygon edge, top to bottom, already clipped to 0 <= x <= W and to the
+// image's rows; `dir` = +1 for an edge running down, -1 up.
 struct Edge {
-  double yTop, yBottom;  // yTop < yBottom
-  double xAtTop, slope;  // x = xAtTop + (y - yTop) * slope
-  int winding;           // +1 downward edge, -1 upward
+  double x0, y0, x1, y1;  // y0 < y1
+  double dxdy;
+  float dir;
 };
 
+// Rows per band: the accumulation buffer holds one band (16 x (W + 2) floats,
+// 26 KB at 400 px, in L1/L2); each edge is drawn band by band, its x stepped
+// incrementally from row to row.
+constexpr int kBand = 16;
+
+// Splits the edge a -> b at the image's left and right sides and appends the
+// pieces with x clamped into [0, W]: a piece left of the image becomes a
+// vertical edge on x = 0 (it still carries its winding across the row), a
+// piece right of it a vertical edge on x = W (it only touches the
+// out-of-image cell W). Rows outside [0, H) are cut off here too.
+void addEdge(std::vector<Edge>& edges, Point a, Point b, double W, double H) {
+  if (a.y == b.y) return;
+  float dir = 1.0f;
+  if (a.y > b.y) {
+    std::swap(a, b);
+    dir = -1.0f;
+  }
+  if (b.y <= 0.0 || a.y >= H) return;
+  const double dxdy = (b.x - a.x) / (b.y - a.y);
+  if (a.y < 0.0) a = {a.x + (0.0 - a.y) * dxdy, 0.0};
+  if (b.y > H) b = {a.x + (H - a.y) * dxdy, H};
+  if (a.x >= 0.0 && a.x <= W && b.x >= 0.0 && b.x <= W) {  // the usual case
+    if (b.y > a.y) edges.push_back({a.x, a.y, b.x, b.y, dxdy, dir});
+    return;
+  }
+  // Cut at x = 0 and x = W (at most two cuts, kept in y order).
+  double ys[4] = {a.y, 0.0, 0.0, b.y};
+  int n = 1;
+  for (const double xc : {0.0, W})
+    if ((a.x < xc) != (b.x < xc) && a.x != b.x) ys[n++] = std::clamp(a.y + (xc - a.x) / dxdy, a.y, b.y);
+  ys[n++] = b.y;
+  if (n == 4 && ys[1] > ys[2]) std::swap(ys[1], ys[2]);
+  for (int k = 0; k + 1 < n; ++k) {
+    const double ya = ys[k], yb = ys[k + 1];
+    if (!(yb > ya)) continue;
+    const double xa = std::clamp(k == 0 ? a.x : a.x + (ya - a.y) * dxdy, 0.0, W);
+    const double xb = std::clamp(k + 2 == n ? b.x : a.x + (yb - a.y) * dxdy, 0.0, W);
+    edges.push_back({xa, ya, xb, yb, (xb - xa) / (yb - ya), dir});
+  }
+}
+
+// Fills edges[first, last) (one group of polygons) into the image with the
+// non-zero rule: exact-area cell accumulation, as FreeType's smooth
+// rasteriser and font-rs do. Each edge adds, per pixel row it crosses, its
+// signed area and cover to the cells it passes; a running sum along the row
+// is then the exact mean winding number over each pixel, and its magnitude
+// clamped to 1 the coverage (exact wherever the group's winding number is 0
+// or +-1 within the pixel, or non-zero over all of it).
+class GroupFill {
+public:
+  GroupFill(geometry::GreyImage& image, std::uint8_t ink)
+      : m_image(image), m_W(image.width), m_H(image.height), m_stride(std::size_t(image.width) + 2),
+        m_acc(m_stride * kBand, 0.0f), m_scale(float(ink)) {}
+
+  void fill(const std::vector<Edge>& edges, std::size_t first, std::size_t last) {
+    if (first == last) return;
+    // Edges bucketed by their first band (counting sort: stable, O(n)).
+    int b0 = m_H, b1 = -1;
+    for (std::size_t i = first; i < last; ++i) {
+      b0 = std::min(b0, int(edges[i].y0) / kBand);  // y0 >= 0: truncation is floor
+      b1 = std::max(b1, std::min(m_H - 1, int(edges[i].y1)) / kBand);
+    }
+    m_start.assign(std::size_t(b1 - b0) + 2, 0);
+    for (std::size_t i = first; i < last; ++i) ++m_start[std::size_t(int(edges[i].y0) / kBand - b0) + 1];
+    for (std::size_t b = 1; b < m_start.size(); ++b) m_start[b] += m_start[b - 1];
+    m_order.resize(last - first);
+    m_next.assign(m_start.begin(), m_start.end() - 1);
+    for (std::size_t i = first; i < last; ++i)
+      m_order[std::size_t(m_next[std::size_t(int(edges[i].y0) / kBand - b0)]++)] = int(i);
+    m_active.clear();
+    for (int band = b0; band <= b1; ++band) {
+      const int top = band * kBand, bottom = std::min(m_H, top + kBand);
+      for (int k = m_start[std::size_t(band - b0)]; k < m_start[std::size_t(band - b0) + 1]; ++k)
+        m_active.push_back(m_order[std::size_t(k)]);
+      if (m_active.empty()) continue;
+      std::fill(m_lo, m_lo + kBand, m_W + 2);
+      std::fill(m_hi, m_hi + kBand, -1);
+      std::size_t keep = 0;
+      for (const int i : m_active) {
+        const Edge& e = edges[std::size_t(i)];
+        if (e.y1 > bottom) m_active[keep++] = i;
+        addEdgeRows(e, top, bottom);
+      }
+      m_active.resize(keep);
+      for (int y = top; y < bottom; ++y) sweepRow(y, top);
+    }
+  }
+
+private:
+  // The edge's rows in [top, bottom) (font-rs's accumulation, x stepped from
+  // row to row).
+  void addEdgeRows(const Edge& e, int top, int bottom) {
+    const double ys = std::max(double(top), e.y0), ye = std::min(double(bottom), e.y1);
+    double x = ys == e.y0 ? e.x0 : e.x0 + (ys - e.y0) * e.dxdy;
+    int yi = int(ys);
+    double ya = ys;
+    while (ya < ye) {
+      const double yb = std::min(double(yi + 1), ye);
+      const double xn = yb == e.y1 ? e.x1 : x + (yb - ya) * e.dxdy;
+      const float d = e.dir * float(yb - ya);
+      const double xa = std::min(x, xn), xb = std::max(x, xn);
+      float* a = m_acc.data() + std::size_t(yi - top) * m_stride;
+      const int x0i = int(xa);  // xa >= 0: truncation is floor
+      int x1i = int(xb);
+      if (double(x1i) < xb) ++x1i;  // ceil
+      int& lo = m_lo[yi - top];
+      int& hi = m_hi[yi - top];
+      lo = std::min(lo, x0i);
+      if (x1i <= x0i + 1) {
+        // Within one cell: the area right of the edge stays in it, the rest
+        // carries on to the next cell.
+        const float xmf = float(0.5 * (xa + xb) - x0i);
+        a[x0i] += d - d * xmf;
+        a[x0i + 1] += d * xmf;
+        hi = std::max(hi, x0i + 1);
+      } else {
+        const double s = 1.0 / (xb - xa);
+        const double x0f = xa - x0i;
+        const double a0 = 0.5 * s * (1.0 - x0f) * (1.0 - x0f);
+        const double x1f = xb - x1i + 1.0;
+        const double am = 0.5 * s * x1f * x1f;
+        a[x0i] += float(d * a0);
+        if (x1i == x0i + 2) {
+          a[x0i + 1] += float(d * (1.0 - a0 - am));
+        } else {
+          const double a1 = s * (1.5 - x0f);
+          a[x0i + 1] += float(d * (a1 - a0));
+          const float ds = float(d * s);
+          for (int xi = x0i + 2; xi < x1i - 1; ++xi) a[xi] += ds;
+          const double a2 = a1 + (x1i - x0i - 3) * s;
+          a[x1i - 1] += float(d * (1.0 - a2 - am));
+        }
+        a[x1i] += float(d * am);
+        hi = std::max(hi, x1i);
+      }
+      x = xn;
+      ya = yb;
+      ++yi;
+    }
+  }
+
+  void sweepRow(int y, int top) {
+    const int lo = m_lo[y - top], hi = m_hi[y - top];
+    if (hi < lo) return;
+    float* a = m_acc.data() + std::size_t(y - top) * m_stride;
+    // The running sum from lo (cells left of it are 0), coverage to grey,
+    // max() into the row, cells cleared for the next use.
+    float sum = 0.0f;
+    std::uint8_t* row = m_image.pixels.data() + std::size_t(y) * std::size_t(m_W);
+    const int last = std::min(hi, m_W - 1);
+    int x = lo;
+#if defined(__SSE2__)
+    // 16 cells at a time (SSE2 is part of x86-64): prefix sums within each
+    // group of 4 by two shifted adds plus the carry, then |sum| clamped to 1,
+    // scaled, packed to bytes and max()ed into the row; the scalar loop did
+    // about 15 instructions per cell (callgrind), this about 3.
+    const __m128 one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(m_scale), half = _mm_set1_ps(0.5f);
+    const __m128 signMask = _mm_set1_ps(-0.0f);
+    __m128 carry = _mm_setzero_ps();
+    const auto prefix = [&](float* p) {
+      __m128 v = _mm_loadu_ps(p);
+      v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
+      v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
+      v = _mm_add_ps(v, carry);
+      carry = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+      _mm_storeu_ps(p, _mm_setzero_ps());
+      const __m128 c = _mm_min_ps(one, _mm_andnot_ps(signMask, v));
+      return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(c, scale), half));
+    };
+    // Chunks may run past `last` up to the row's end: cells there hold 0
+    // and the running sum is the row's total, 0 up to rounding, so they
+    // write 0 (max() leaves the row as it is).
+    for (; x <= last && x + 16 <= m_W; x += 16) {
+      const __m128i q0 = prefix(a + x), q1 = prefix(a + x + 4), q2 = prefix(a + x + 8), q3 = prefix(a + x + 12);
+      const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(q0, q1), _mm_packs_epi32(q2, q3));
+      __m128i* out = reinterpret_cast<__m128i*>(row + x);
+      _mm_storeu_si128(out, _mm_max_epu8(_mm_loadu_si128(out), bytes));
+    }
+    sum = _mm_cvtss_f32(carry);
+#endif
+    for (; x <= last; ++x) {
+      sum += a[x];
+      a[x] = 0.0f;
+      const float c = std::min(1.0f, std::fabs(sum));
+      const auto v = std::uint8_t(int(c * m_scale + 0.5f));
+      row[x] = std::max(row[x], v);
+    }
+    x = std::max(x, last + 1);
+    for (; x <= hi; ++x) a[x] = 0.0f;
+  }
+
+  geometry::GreyImage& m_image;
+  int m_W, m_H;
+  std::size_t m_stride;
+  std::vector<float> m_acc;  // kBand rows of W + 2 cells, all 0 between rows' use
+  float m_scale;
+  int m_lo[kBand], m_hi[kBand];
+  std::vector<int> m_start, m_next, m_order, m_active;
+};
 
 }  // namespace
 
 void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, int subRows, std::uint8_t ink) {
+  (void)subRows;  // see stroke.h: coverage is exact area, there are no sample rows
   if (image.width <= 0 || image.height <= 0 || polygons.empty()) return;
-  subRows = std::clamp(subRows, 1, 16);
-  // Why not geometry::fillPolygons: it walks every edge on every sub-row
-  // (O(rows * edges)) and counts sub-samples one by one. Here an edge table
-  // sorted by top keeps only the active edges per sub-row, and each span adds
-  // its exact horizontal coverage through a difference array, so the cost is
-  // O(edges + crossings + touched pixels). Plain equivalent: fillPolygons
-  // with samples = subRows horizontally replaced by the exact span length.
+  // Why exact area, and why polygon by polygon: this replaced 5 sample rows
+  // per pixel with span walks over x-sorted active edges (4.2 M of the corpus
+  // character's 7.6 M instructions; now 2.1 M, callgrind, with 3x the
+  // pieces). Accumulated coverages add up where the boundaries of two
+  // overlapping polygons share a pixel (the brush's pieces share footprint
+  // arcs): filled as one group, the corpus strokes fell to IoU 0.95 against
+  // stamping (pipeline differential); max() over pieces filled one by one is
+  // exact there and gave min 0.9867, mean 0.9973 (the 5-row fill: 0.9877,
+  // 0.9974). Oppositely wound polygons (holes) must meet in one group, so a
+  // set with both orientations is filled as one.
+  const double W = image.width, H = image.height;
   std::vector<Edge> edges;
+  std::vector<std::size_t> ends;  // per polygon, one past its last edge
   std::size_t total = 0;
   for (const Polyline& p : polygons) total += p.size();
-  edges.reserve(total);
+  edges.reserve(total + 8);
+  ends.reserve(polygons.size());
+  bool positive = false, negative = false;
   for (const Polyline& poly : polygons) {
-    const std::size_t n = poly.size();
-    if (n < 3) continue;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point a = poly[i], b = poly[(i + 1) % n];
-      if (!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.x) && std::isfinite(b.y))) continue;
-      if (a.y == b.y) continue;
-      if (a.y < b.y) edges.push_back({a.y, b.y, a.x, (b.x - a.x) / (b.y - a.y), +1});
-      else edges.push_back({b.y, a.y, b.x, (a.x - b.x) / (a.y - b.y), -1});
+    // Non-finite points are dropped (their neighbours are joined), so every
+    // polygon stays closed and its windings balance along each row.
+    const Point* first = nullptr;
+    const Point* prev = nullptr;
+    double area = 0.0;
+    for (const Point& p : poly) {
+      if (!(std::isfinite(p.x) && std::isfinite(p.y))) continue;
+      if (prev) {
+        addEdge(edges, *prev, p, W, H);
+        area += prev->x * p.y - prev->y * p.x;
+      } else {
+        first = &p;
+      }
+      prev = &p;
     }
+    if (prev && first != prev) {
+      addEdge(edges, *prev, *first, W, H);
+      area += prev->x * first->y - prev->y * first->x;
+    }
+    positive = positive || area > 0.0;
+    negative = negative || area < 0.0;
+    ends.push_back(edges.size());
   }
   if (edges.empty()) return;
-  std::sort(edges.begin(), edges.end(), [](const Edge& l, const Edge& r) { return l.yTop < r.yTop; });
-  double yMax = -1e300;
-  for (const Edge& e : edges) yMax = std::max(yMax, e.yBottom);
-  const int W = image.width;
-  const int rowFirst = std::max(0, int(std::floor(edges.front().yTop)));
-  const int rowLast = std::min(image.height - 1, int(std::floor(yMax)));
-
-  std::vector<float> cover(std::size_t(W) + 1, 0.0f), run(std::size_t(W) + 2, 0.0f);
-  // The active edges with their x at the current sample row, kept sorted by
-  // x. From one sample row to the next the order barely changes (edges of
-  // one outline cross rarely), so an insertion sort after each step costs
-  // about one comparison per edge; re-sorting every row's crossings from
-  // scratch was a third of the character's time.
-  struct Active {
-    double x, slope, yBottom;
-    int winding;
-  };
-  std::vector<Active> active;
-  // Pixel intervals the spans of one pixel row touched: the row is written
-  // only there (a row of a character is mostly blank between its strokes).
-  struct Interval {
-    int from, to;  // inclusive
-  };
-  std::vector<Interval> touched;
-  std::size_t next = 0;
-  const float w = 1.0f / float(subRows);
-
-  const auto addSpan = [&](double xa, double xb) {
-    xa = std::max(xa, 0.0);
-    xb = std::min(xb, double(W));
-    if (!(xb > xa)) return;
-    const int i0 = int(xa), i1 = int(xb);  // xa, xb >= 0, so truncation is floor
-    touched.push_back({i0, std::min(i1, W - 1)});
-    if (i0 == i1) {
-      cover[std::size_t(i0)] += w * float(xb - xa);
-      return;
-    }
-    cover[std::size_t(i0)] += w * float(i0 + 1 - xa);
-    run[std::size_t(i0) + 1] += w;
-    run[std::size_t(i1)] -= w;
-    if (i1 < W) cover[std::size_t(i1)] += w * float(xb - i1);
-  };
-
-  double prevSy = 0.0;
-  bool first = true;
-  for (int y = rowFirst; y <= rowLast; ++y) {
-    for (int j = 0; j < subRows; ++j) {
-      const double sy = y + (j + 0.5) / subRows;
-      // Advance the survivors to this row, dropping finished edges
-      // (half-open rule yTop <= sy < yBottom, as in geometry::fillPolygons).
-      const double step = first ? 0.0 : sy - prevSy;
-      std::size_t keep = 0;
-      for (std::size_t k = 0; k < active.size(); ++k) {
-        Active a = active[k];
-        if (a.yBottom <= sy) continue;
-        a.x += a.slope * step;
-        active[keep++] = a;
-      }
-      active.resize(keep);
-      // Insertion sort of the survivors by x (stable, so equal x keep their
-      // order); nearly sorted, so about one comparison each.
-      for (std::size_t k = 1; k < active.size(); ++k) {
-        const Active a = active[k];
-        std::size_t m = k;
-        while (m > 0 && active[m - 1].x > a.x) {
-          active[m] = active[m - 1];
-          --m;
-        }
-        active[m] = a;
-      }
-      // Edges starting here go in at their place (binary search and one
-      // block move each; appending them for the insertion sort moved each
-      // across half the list element by element).
-      while (next < edges.size() && edges[next].yTop <= sy) {
-        const Edge& e = edges[next++];
-        if (e.yBottom <= sy) continue;
-        const Active a{e.xAtTop + (sy - e.yTop) * e.slope, e.slope, e.yBottom, e.winding};
-        const auto at = std::upper_bound(active.begin(), active.end(), a.x,
-                                         [](double x, const Active& r) { return x < r.x; });
-        active.insert(at, a);
-      }
-      prevSy = sy;
-      first = false;
-      if (active.size() < 2) continue;
-      int wn = 0;
-      double start = 0.0;
-      for (const Active& c : active) {
-        const int before = wn;
-        wn += c.winding;
-        if (before == 0 && wn != 0) start = c.x;
-        else if (before != 0 && wn == 0) addSpan(start, c.x);
-      }
-    }
-    if (touched.empty()) continue;
-    std::sort(touched.begin(), touched.end(), [](const Interval& l, const Interval& r) { return l.from < r.from; });
-    std::uint8_t* row = image.pixels.data() + std::size_t(y) * std::size_t(W);
-    for (std::size_t t = 0; t < touched.size();) {
-      // Merge overlapping or adjacent intervals; every span lies wholly in
-      // one merged interval, so the running sum starts at 0 in each.
-      const int from = touched[t].from;
-      int to = touched[t].to;
-      for (++t; t < touched.size() && touched[t].from <= to + 1; ++t) to = std::max(to, touched[t].to);
-      float acc = 0.0f;
-      for (int x = from; x <= to; ++x) {
-        acc += run[std::size_t(x)];
-        const float c = std::min(1.0f, acc + cover[std::size_t(x)]);
-        cover[std::size_t(x)] = 0.0f;
-        run[std::size_t(x)] = 0.0f;
-        if (c <= 0.0f) continue;
-        const auto v = std::uint8_t(c * float(ink) + 0.5f);
-        row[x] = std::max(row[x], v);
-      }
-      run[std::size_t(to) + 1] = 0.0f;
-    }
-    touched.clear();
-    run[std::size_t(W)] = 0.0f;
-    cover[std::size_t(W)] = 0.0f;
+  GroupFill group(image, ink);
+  if (positive && negative) {
+    group.fill(edges, 0, edges.size());
+    return;
+  }
+  std::size_t begin = 0;
+  for (const std::size_t end : ends) {
+    group.fill(edges, begin, end);
+    begin = end;
   }
 }
 

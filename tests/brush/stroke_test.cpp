@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <numbers>
 
 namespace bifa::brush {
 namespace {
@@ -97,6 +98,130 @@ TEST(FillNonZero, EmptyInputLeavesImageUntouched) {
   GreyImage none;
   fillNonZero(none, {{{0, 0}, {5, 0}, {5, 5}}});
   EXPECT_TRUE(none.pixels.empty());
+}
+
+// Differential: the exact-area fill against a plain point-sampled fill
+// (geometry::fillPolygonsReference, 16 x 16 samples per pixel, so it is
+// within about 1/16 of the true coverage at an edge pixel).
+struct FillDiff {
+  int worst = 0;          // largest |fast - reference| in grey levels
+  double mean = 0.0;      // mean |fast - reference| over all pixels
+  int darker = 0;         // largest fast - reference (fast darker)
+  double iou = 1.0;
+};
+
+FillDiff fillAgainstReference(const std::vector<Polyline>& polys, int size, int samples = 16) {
+  GreyImage a(size, size), b(size, size);
+  fillNonZero(a, polys);
+  geometry::fillPolygonsReference(b, polys, samples);
+  FillDiff d;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const int e = int(a.pixels[i]) - int(b.pixels[i]);
+    d.worst = std::max(d.worst, std::abs(e));
+    d.darker = std::max(d.darker, e);
+    sum += std::abs(e);
+  }
+  d.mean = sum / double(a.pixels.size());
+  d.iou = geometry::iou(a, b);
+  return d;
+}
+
+// Deterministic pseudo-random numbers in [0, 1) (no <random> distributions:
+// their output differs between standard libraries).
+struct Lcg {
+  std::uint64_t s;
+  double next() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(s >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+
+// A star-shaped polygon around c (simple), radii in [r0, r1), positive
+// orientation (angles increasing, y down) unless `reverse`.
+Polyline randomStar(Lcg& g, Point c, double r0, double r1, int n, bool reverse = false) {
+  Polyline p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * (i + 0.8 * g.next()) / n, r = r0 + (r1 - r0) * g.next();
+    p.push_back(c + r * Point{std::cos(a), std::sin(a)});
+  }
+  if (reverse) std::reverse(p.begin(), p.end());
+  return p;
+}
+
+TEST(FillNonZero, ExactAreaAgreesWithSuperSampledReferenceOnSimplePolygons) {
+  // Random simple polygons, some reaching past every side of the image; one
+  // polygon per fill, so coverage is exact up to the reference's sampling.
+  Lcg g{1};
+  for (int k = 0; k < 40; ++k) {
+    const Point c{48.0 * g.next() - 8.0 + 8.0, 48.0 * g.next()};
+    const Polyline p = randomStar(g, c, 3.0 + 10.0 * g.next(), 14.0 + 20.0 * g.next(), 5 + k % 30, k % 3 == 0);
+    const FillDiff d = fillAgainstReference({p}, 48);
+    EXPECT_LE(d.worst, 18) << "polygon " << k;
+    EXPECT_LT(d.mean, 0.6) << "polygon " << k;
+  }
+}
+
+TEST(FillNonZero, HolesSelfIntersectionsAndOverlappingPieces) {
+  Lcg g{7};
+  // A hole (oppositely wound inner polygon): filled as one non-zero group.
+  {
+    const FillDiff d = fillAgainstReference(
+        {randomStar(g, {24, 24}, 16, 20, 24), randomStar(g, {24.3, 23.6}, 6, 9, 17, true)}, 48);
+    EXPECT_LE(d.worst, 18);
+    EXPECT_LT(d.mean, 0.6);
+  }
+  // Self-intersecting polygons (random vertex order: many crossings): the
+  // non-zero interior is exact; only pixels holding crossings of edges can
+  // be darker than the union.
+  for (int k = 0; k < 10; ++k) {
+    Polyline p;
+    for (int i = 0; i < 7 + k; ++i) p.push_back({-6.0 + 60.0 * g.next(), -6.0 + 60.0 * g.next()});
+    const FillDiff d = fillAgainstReference({p}, 48);
+    EXPECT_GE(d.iou, 0.97) << "polygon " << k;
+    EXPECT_LT(d.mean, 3.0) << "polygon " << k;
+  }
+  // Overlapping pieces of one orientation, as the brush emits them (e.g.
+  // two footprints sharing an arc, or crossing strokes): combined with max,
+  // so never darker than their union (up to sampling), lighter only where
+  // two boundaries cross.
+  for (int k = 0; k < 20; ++k) {
+    std::vector<Polyline> polys;
+    for (int j = 0; j < 2 + k % 4; ++j)
+      polys.push_back(randomStar(g, {12.0 + 24.0 * g.next(), 12.0 + 24.0 * g.next()}, 4.0, 14.0, 12 + j));
+    polys.push_back(polys.front());  // an exact duplicate: boundaries coincide
+    const FillDiff d = fillAgainstReference(polys, 48);
+    EXPECT_LE(d.darker, 18) << "set " << k;
+    EXPECT_GE(d.iou, 0.98) << "set " << k;
+    EXPECT_LT(d.mean, 1.5) << "set " << k;
+  }
+}
+
+TEST(FillNonZero, BrushOutlinesAgreeWithSuperSampledReference) {
+  // Real outlines (every piece of a few synthetic strokes with the yan
+  // profiles) at 96 px, where the reference is affordable.
+  const StylePack pack = loadPack("yan");
+  RenderOptions o;
+  o.width = o.height = 96;
+  for (const testing::SyntheticStroke& s : testing::syntheticStrokes()) {
+    if (s.name != "hook" && s.name != "s-curve" && s.name != "corner-135" && s.name != "dot") continue;
+    const StrokeProfile* p = pack.find(s.base);
+    ASSERT_NE(p, nullptr);
+    Diagnostics ds;
+    const std::vector<Polyline> outline = sweepOutline(s.trajectory, *p, pack.brush, frameToOutput(o), o.sweep, ds);
+    const FillDiff d = fillAgainstReference(outline, 96, 8);
+    EXPECT_GE(d.iou, 0.98) << s.name;
+    EXPECT_LE(d.darker, 34) << s.name;  // 8 x 8 samples: 1/8 of a pixel per edge
+    EXPECT_LT(d.mean, 1.0) << s.name;
+  }
+}
+
+TEST(FillNonZero, NonFinitePointsAreDroppedAndOutputIsDeterministic) {
+  GreyImage a(32, 32), b(32, 32);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  fillNonZero(a, {{{4, 4}, {28, 5}, {nan, 3}, {27, 27}, {5, 26}}});
+  fillNonZero(b, {{{4, 4}, {28, 5}, {27, 27}, {5, 26}}});
+  EXPECT_EQ(a.pixels, b.pixels);
 }
 
 // ---- the stroke model ------------------------------------------------------

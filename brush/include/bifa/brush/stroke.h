@@ -85,11 +85,21 @@ void stampReference(geometry::GreyImage& image, const Polyline& trajectory, cons
                     const BrushParams& brush, const geometry::Affine& toOutput, const SweepParams& params,
                     Diagnostics& diagnostics, std::uint8_t ink = 255);
 
-// Fast fill for outlines: non-zero winding, `subRows` sample rows per pixel
-// and exact horizontal coverage per row, combined into `image` with max()
-// (value = coverage * ink). Same pixel convention as geometry::fillPolygons:
-// pixel (x, y) covers [x, x+1) x [y, y+1). Polygons may overlap and
-// self-intersect; points outside the image are clipped.
+// Fast fill for outlines, with exact-area anti-aliasing: a pixel's coverage
+// is the mean over the pixel of |winding number| clamped to 1, and the value
+// coverage * ink is combined into `image` with max(). Same pixel convention
+// as geometry::fillPolygons: pixel (x, y) covers [x, x+1) x [y, y+1).
+// Grouping: when all polygons have the same orientation (signed area of one
+// sign, as sweepOutline's pieces), each is filled on its own and they are
+// combined with max(), so a pixel where two pieces' boundaries cross gets
+// the larger of their coverages (not more than their union, at most the
+// lesser coverage less); otherwise (holes) all form one non-zero group.
+// Within a group the coverage is exact wherever the winding number is 0 or
+// +-1 inside the pixel, or non-zero all over it; where a group's boundaries
+// overlap themselves within a pixel it can be darker than the non-zero
+// union. Polygons may self-intersect; points outside the image are clipped;
+// non-finite points are dropped. `subRows` is ignored (there are no sample
+// rows; kept for RenderOptions::subRows).
 void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, int subRows = 5,
                  std::uint8_t ink = 255);
 
