@@ -13,15 +13,18 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// Footprints per stroke at least: keeps tiny strokes' profiles resolved.
-constexpr int kMinSamples = 17;
+// Grid footprints per stroke at least (before refinement).
+constexpr int kMinSamples = 5;
 // Trajectory vertices turning more than this (rad) are sampled exactly.
 constexpr double kCornerTurn = 0.15;
 // Envelope points closer than this fraction of the flatness to the line
 // through their neighbours are merged away.
 constexpr double kCollinear = 0.25;
-// Output px; see `refine` in sweepOutline.
-constexpr double kRefineTolerance = 0.1;
+// How far (output px, and as a fraction of the smaller minor radius) a
+// footprint between two sampled ones may stick out of their hull; see
+// `split` in sweepOutline.
+constexpr double kStickOut = 0.05;
+constexpr double kStickOutRel = 0.01;
 
 double wrapAngle(double a) {  // to (-pi, pi]
   a = std::fmod(a, kTwoPi);
@@ -257,15 +260,14 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   const ArcWalker walk(trajectory);
   const double scale = uniformScale(toOutput);
   const double flat = std::max(1e-3, params.flatness) / scale;  // in the frame
-  // Footprints are refined to 0.1 output px whatever the flatness: coarser
-  // refinement misses the tips of turning footprints (the differential
-  // tests against stamping fail at 0.2).
-  const double refine = std::min(flat, kRefineTolerance / scale);
   const double total = walk.length();
 
-  // Footprints every sampleStep output px (seed 000 §4.1: the footprint
-  // follows the profile range by range), at least 2 when the stroke has length.
+  // Footprints on a maxStep grid (seed 000 §4.1: the footprint follows the
+  // profile range by range), at least kMinSamples when the stroke has
+  // length, refined below to sampleStep where the stroke bends and further
+  // where footprints turn.
   const double step = std::max(1e-3, params.sampleStep) / scale;
+  const double coarse = std::max(step, params.maxStep / scale);
   std::vector<double> at;  // arc lengths of the footprints
   if (total > 1e-9) {
     // The trajectory's corners (turns above kCornerTurn) are kept exactly.
@@ -280,7 +282,7 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
       const double la = glm::length(a), lb = glm::length(b);
       if (la > 1e-12 && lb > 1e-12 && glm::dot(a, b) < std::cos(kCornerTurn) * la * lb) corners.push_back(cum[i]);
     }
-    const int grid = std::clamp(int(std::ceil(total / step)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
+    const int grid = std::clamp(int(std::ceil(total / coarse)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
     at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + corners.size());
     for (int i = 0; i < grid; ++i) at.push_back(total * i / (grid - 1));
     at.insert(at.end(), corners.begin(), corners.end());
@@ -309,50 +311,105 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   } else {
     at.push_back(0.0);
   }
-  // Refine where the footprint changes fast between neighbours (rotation
-  // or radius change of more than ~flatness x 4): the hull of two footprints
-  // misses the tips of the rotated ones in between, so split the interval
-  // (up to 4 times) until consecutive footprints are close.
+  // Refinement: an interval is halved while the footprint half-way along it
+  // sticks out of the hull of its two ends, which is what the outline draws
+  // for it. Two ways to stick out:
+  //  - through a tangent segment (the stroke bends, the deviation or radii
+  //    change non-linearly): tested at the two common tangents' normals on
+  //    intervals longer than sampleStep;
+  //  - with the tips of a turning footprint: bounded from the ends' angle
+  //    difference alone, on every interval (down to 1/16 of it or of
+  //    sampleStep).
+  // (Until session 4: every 3 px, halved up to 4 times wherever
+  // |dtheta| (A - B) exceeded 0.4 px, a bound linear in the turn where the
+  // bulge is quadratic, and at least 17 per stroke: 755 footprints per
+  // corpus character; now 353. Pipeline differential min 0.9867 -> 0.9866,
+  // mean 0.9973 -> 0.9968; a stick-out of 0.02 px (min 0.9872, mean 0.9972)
+  // cost 14 % more instructions.)
   std::vector<Footprint> fs;
   fs.reserve(at.size());
   for (double s : at) fs.push_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
-  // With linear interpolation the radii change linearly between samples
-  // (every knot is sampled), and the hull of two footprints is then the
-  // swept area up to the curvature between them: only rotation needs
-  // splitting. Smoothstep and step profiles also split on radius changes.
-  // (Splitting on radius too put 35 % more footprints on corpus strokes.)
-  const bool linear = profile.interpolation == Interpolation::Linear;
-  const auto far = [&](const Footprint& a, const Footprint& b) {
-    const double rot = std::fabs(wrapAngle(b.angle - a.angle)) * std::fabs(std::max(a.major, b.major) - std::min(a.minor, b.minor));
-    if (linear) return rot > 4.0 * refine;
-    return std::max({rot, std::fabs(b.major - a.major), std::fabs(b.minor - a.minor)}) > 4.0 * refine;
+  std::vector<Ellipse> es;
+  // Per interval (by its first footprint): common tangents the refinement
+  // already solved, reused below.
+  struct Known {
+    Point minus{1.0, 0.0}, plus{1.0, 0.0};
+    bool ok = false;
   };
-  for (int pass = 0; pass < 4 && at.size() > 1; ++pass) {
+  std::vector<Known> known;
+  {
+    const double tol = kStickOut / scale;
+    const double minLen = 1e-3 * step;
+    // Stick-out limit for a pair: thin footprints get a finer one (a
+    // thresholded IoU on a stroke w px wide moves by ~2e/w for an error e).
+    const auto limit = [&](const Footprint& f0, const Footprint& f1) {
+      return std::min(tol, kStickOutRel * std::min({f0.major, f0.minor, f1.major, f1.minor}));
+    };
+    // How far a footprint turned half-way between two others sticks out of
+    // their hull: its support width w(t) = sqrt(A^2 cos^2 t + B^2 sin^2 t)
+    // bulges over the chord of the ends' by w'' (dtheta / 2)^2 / 2, and
+    // w'' <= (A^2 - B^2) / B (across the minor axis, not at the tips).
+    const auto turnBulge = [](const Footprint& f0, const Footprint& f1) {
+      const double a = std::max({f0.major, f0.minor, f1.major, f1.minor});
+      const double b = std::min({f0.major, f0.minor, f1.major, f1.minor});
+      const double d = wrapAngle(f1.angle - f0.angle);
+      return (a * a - b * b) / (8.0 * std::max(b, 1e-9)) * d * d;
+    };
     std::vector<double> at2;
     std::vector<Footprint> fs2;
-    at2.reserve(at.size() * 2);
-    fs2.reserve(at.size() * 2);
-    bool split = false;
-    for (std::size_t i = 0; i + 1 < at.size(); ++i) {
-      at2.push_back(at[i]);
-      fs2.push_back(fs[i]);
-      if (at[i + 1] - at[i] > 1e-3 * step && far(fs[i], fs[i + 1])) {
-        const double mid = 0.5 * (at[i] + at[i + 1]);
-        at2.push_back(mid);
-        fs2.push_back(footprintFromWalker(walk, profile, brush, mid, params.directionWindow));
-        split = true;
+    at2.reserve(at.size() * 4);
+    fs2.reserve(at.size() * 4);
+    es.reserve(at.size() * 4);
+    known.reserve(at.size() * 4);
+    const auto add = [&](double s, const Footprint& f, const Ellipse& e) {
+      at2.push_back(s);
+      fs2.push_back(f);
+      es.push_back(e);
+      known.push_back({});
+    };
+    const auto split = [&](auto&& self, double s0, const Footprint& f0, const Ellipse& e0, double s1,
+                           const Footprint& f1, const Ellipse& e1, int depth) -> void {
+      if (depth <= 0 || !(s1 - s0 > minLen)) return;
+      const double lim = limit(f0, f1);
+      bool need = turnBulge(f0, f1) > lim;
+      if (!need && s1 - s0 <= step * (1.0 + 1e-9)) return;
+      const double sm = 0.5 * (s0 + s1);
+      const Footprint fm = footprintFromWalker(walk, profile, brush, sm, params.directionWindow);
+      const Ellipse em(fm);
+      if (!need) {
+        // Coarse interval: the middle footprint must not stick out of the
+        // hull's tangent segments (curvature, deviation, radius changes) nor
+        // turn away from both neighbours.
+        Point tm{1.0, 0.0}, tp{1.0, 0.0};
+        need = turnBulge(f0, fm) > lim || turnBulge(fm, f1) > lim || !commonTangent(e0, e1, -1, tm) ||
+               !commonTangent(e0, e1, +1, tp) || glm::dot(tm, em.c - e0.c) + em.width(tm) - e0.width(tm) > lim ||
+               glm::dot(tp, em.c - e0.c) + em.width(tp) - e0.width(tp) > lim;
+        if (!need) {
+          // Kept: its tangents are the outline's (at2.back() is s0).
+          known.back() = {tm, tp, true};
+          return;
+        }
       }
+      self(self, s0, f0, e0, sm, fm, em, depth - 1);
+      add(sm, fm, em);
+      self(self, sm, fm, em, s1, f1, e1, depth - 1);
+    };
+    std::vector<Ellipse> es0;
+    es0.reserve(at.size());
+    for (const Footprint& f : fs) es0.emplace_back(f);
+    for (std::size_t i = 0; i + 1 < at.size(); ++i) {
+      add(at[i], fs[i], es0[i]);
+      // Down to a sixteenth of the interval or of sampleStep, whichever is
+      // shorter.
+      const double len = at[i + 1] - at[i];
+      const int depth = 4 + (len > step ? int(std::ceil(std::log2(len / step))) : 0);
+      split(split, at[i], fs[i], es0[i], at[i + 1], fs[i + 1], es0[i + 1], depth);
     }
-    at2.push_back(at.back());
-    fs2.push_back(fs.back());
+    add(at.back(), fs.back(), es0.back());
     at.swap(at2);
     fs.swap(fs2);
-    if (!split) break;
   }
   const int n = int(at.size());
-  std::vector<Ellipse> es;
-  es.reserve(std::size_t(n));
-  for (const Footprint& f : fs) es.emplace_back(f);
 
   const auto emit = [&](Polyline poly) {
     if (poly.size() >= 3) pieces.push_back(toOutput.apply(poly));
@@ -374,10 +431,11 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   std::vector<Point> sMinus0(static_cast<std::size_t>(m)), sMinus1(static_cast<std::size_t>(m));
   std::vector<Point> sPlus0(static_cast<std::size_t>(m)), sPlus1(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i) {
-    Point a{1.0, 0.0}, b{1.0, 0.0};
+    Point a = known[std::size_t(i)].minus, b = known[std::size_t(i)].plus;
     const bool warm = i > 0 && good[std::size_t(i - 1)];
-    bool ok = commonTangent(es[i], es[i + 1], -1, a, warm ? &tMinus[std::size_t(i - 1)] : nullptr) &&
-              commonTangent(es[i], es[i + 1], +1, b, warm ? &tPlus[std::size_t(i - 1)] : nullptr);
+    bool ok = known[std::size_t(i)].ok ||
+              (commonTangent(es[i], es[i + 1], -1, a, warm ? &tMinus[std::size_t(i - 1)] : nullptr) &&
+               commonTangent(es[i], es[i + 1], +1, b, warm ? &tPlus[std::size_t(i - 1)] : nullptr));
     if (ok) {
       // The tangent segments must run forward along the chord on both sides.
       const Point dc = es[i + 1].c - es[i].c;

@@ -333,6 +333,43 @@ TEST(Differential, ExtremeEllipsesAndFastRadiusChange) {
   }
 }
 
+TEST(Differential, AdaptiveSamplingOnBendsThinStrokesAndSlowTurns) {
+  // The outline samples footprints up to maxStep apart and halves intervals
+  // only where the middle footprint sticks out of the hull of the ends:
+  // tight bends of thin and wide strokes, a deviation that swings, and a
+  // footprint turning slowly along a straight stroke must still agree with
+  // stamping, at 400 and 800 px.
+  const BrushParams b;
+  struct Case {
+    std::string name;
+    Polyline t;
+    StrokeProfile p;
+  };
+  std::vector<Case> cases;
+  for (const double r : {12.0, 25.0, 60.0, 150.0}) {
+    const Polyline a = testing::arc({200, 200}, r, 0.0, 4.5, 90);
+    // 4 px wide: narrower, a thresholded IoU measures pixel rounding (a
+    // 2.4 px wide arc of radius 25 gave 0.972 with 3 px sampling as well).
+    cases.push_back({"thin arc r=" + std::to_string(int(r)), a, constantProfile(4, 2, 30)});
+    cases.push_back({"wide arc r=" + std::to_string(int(r)), a, constantProfile(14, 5, 70)});
+  }
+  StrokeProfile swing;
+  swing.code = "swing";
+  swing.ranges = {range(0, 25, -3, 6, 3, 20), range(25, 50, 3, 6, 3, 20), range(50, 75, -3, 6, 3, 20),
+                  range(75, 100, 3, 6, 3, 20)};
+  cases.push_back({"deviation swing", {{60, 200}, {340, 205}}, swing});
+  StrokeProfile turn;
+  turn.code = "turn";
+  turn.orientation = OrientationMode::Absolute;
+  turn.ranges = {range(0, 50, 0, 12, 2, -60), range(50, 100, 0, 12, 2, 80)};
+  cases.push_back({"slow turn", {{40, 120}, {360, 290}}, turn});
+  for (const Case& c : cases)
+    for (const int size : {400, 800}) {
+      const double v = geometry::iou(fast(c.t, c.p, b, size), stamped(c.t, c.p, b, size));
+      EXPECT_GE(v, 0.98) << c.name << " at " << size;
+    }
+}
+
 // ---- bad input -------------------------------------------------------------
 
 TEST(BadInput, TrajectoriesAndProfilesGiveDiagnosticsNotCrashes) {

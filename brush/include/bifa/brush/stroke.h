@@ -32,10 +32,16 @@ struct Footprint {
 // Sampling parameters shared by both renderers. Defaults:
 //
 //   field            default  meaning
-//   sampleStep       3.0      output px between footprints of the outline
-//                             (plus the trajectory's corners, turns above
-//                             0.15 rad, and the profile's knots; refined
-//                             where neighbouring footprints differ)
+//   maxStep          12.0     output px between footprints of the outline
+//                             at most (plus the trajectory's corners, turns
+//                             above 0.15 rad, and the profile's knots)
+//   sampleStep       3.0      intervals longer than this are halved while
+//                             the footprint half-way along sticks out of
+//                             the hull of the two ends by more than
+//                             min(0.05 output px, 1% of the minor radius);
+//                             every interval is also halved (to 1/16 of it
+//                             or of sampleStep) while turning footprints'
+//                             tips would stick out by more than that
 //   directionWindow  3.0      frame px; travel direction at s is P(s+h)-P(s-h)
 //   flatness         0.2      output px; max chord error of ellipse arcs;
 //                             envelope points within a quarter of it of
@@ -47,6 +53,7 @@ struct Footprint {
 //                             odd, so a 50% covered pixel edge is not biased
 struct SweepParams {
   double sampleStep = 3.0;
+  double maxStep = 12.0;
   double directionWindow = 3.0;
   double flatness = 0.1;
   int maxSamples = 20000;
