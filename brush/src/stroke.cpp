@@ -458,25 +458,22 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   }
 
   // Joins between consecutive intervals of a run of good intervals, per side,
-  // decided before the outline is built. Outer side (the normals turn with
-  // the outline's orientation): a round join on the footprint. Inner side:
-  // both hulls contain the footprint, so the union's boundary is the first
-  // tangent segment up to where it crosses the second, then the second (a
-  // miter point; the outline never overlaps itself). Where the segments do
-  // not cross, or the crossing lies before the previous join's on the same
-  // segment (sharp turns over short chords: the neighbours' hulls swallow the
-  // segment), the run is cut there into two polygons that share the
-  // footprint. (Session 2 joined inner sides through the footprint's centre,
-  // as Skia's stroker does: exact under the non-zero rule, but it doubles
-  // the boundary wherever consecutive tangent points step back, every few
-  // px on curved strokes' inner sides, and an area-accumulating fill adds
-  // coverages there: corpus strokes fell to IoU 0.96 against stamping.)
+  // decided before the outline is built (see addSegment). (Session 2 joined
+  // inner sides through the footprint's centre, as Skia's stroker does:
+  // exact under the non-zero rule, but it doubles the boundary wherever
+  // consecutive tangent points step back, every few px on curved strokes'
+  // inner sides, and an area-accumulating fill adds coverages there: corpus
+  // strokes fell to IoU 0.96 against stamping.)
   struct Join {
     bool outer = true;
     Point at{0.0, 0.0};  // miter point (inner joins)
   };
+  // Per footprint k, per side: how the outline enters segment k (the
+  // tangent segment of interval k) from the previous kept segment of its
+  // side, and whether segment k is skipped on that side.
   std::vector<Join> joinMinus(static_cast<std::size_t>(n)), joinPlus(static_cast<std::size_t>(n));
   std::vector<char> cut(static_cast<std::size_t>(n), 0);
+  std::vector<char> skipMinus(static_cast<std::size_t>(n), 0), skipPlus(static_cast<std::size_t>(n), 0);
   // signedAngle(from, to) <= 0 without the atan2.
   const auto inner = [](Point from, Point to) {
     const double c = from.x * to.y - from.y * to.x;
@@ -491,54 +488,114 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     u = (w.x * r.y - w.y * r.x) / den;
     return s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0;
   };
+  // One side's chain, built forward over the segments of a piece: a stack of
+  // kept segments, each entered at parameter `start` (0 at its footprint).
+  struct Side {
+    const std::vector<Point>& p0;  // segment k runs p0[k] -> p1[k] (footprint k -> k+1)
+    const std::vector<Point>& p1;
+    const std::vector<Point>& t;  // outward unit normals
+    bool minus;                   // side -1 (the outline runs it forward)
+    std::vector<Join>& join;
+    std::vector<char>& skip;
+    std::vector<int> stack;
+    std::vector<double> start;
+  };
+  Side sm{sMinus0, sMinus1, tMinus, true, joinMinus, skipMinus, {}, std::vector<double>(std::size_t(n), 0.0)};
+  Side sp{sPlus0, sPlus1, tPlus, false, joinPlus, skipPlus, {}, std::vector<double>(std::size_t(n), 0.0)};
+  // Adds segment k (last: the piece's last segment) to a side. Outer turns
+  // (the normals turn with the outline's orientation) join round on the
+  // footprint. Inner turns: both hulls contain the footprint, so the
+  // union's boundary is the kept segment up to where it crosses the next,
+  // then the next (a miter point; the outline never overlaps itself).
+  // Where they miss each other (sharp turns over short chords: neighbouring
+  // hulls swallow a segment), a segment lying wholly on the inner side of
+  // the other's line is dropped from the chain: the new one (not the
+  // piece's last), or the kept one (not the piece's first), after which the
+  // new one is tried against the one kept before it: near a crossing the
+  // outline's inside is the union of both half-planes, so a dropped segment
+  // stays inside. Only when neither applies is the piece cut into two
+  // polygons sharing the footprint. (Session 3 cut at every miss: 40 cuts
+  // per corpus character, each two caps and a separate fill; now 16.
+  // Pieces 58 -> 35 per character, fill 1.52 M -> 1.14 M instructions,
+  // pipeline differential min 0.9866 -> 0.9865.)
+  const auto addSegment = [&](Side& sd, int k, bool last) {
+    const std::size_t kk = std::size_t(k);
+    for (;;) {
+      const int T = sd.stack.back();
+      const std::size_t tt = std::size_t(T);
+      const bool adjacent = T == k - 1;
+      const bool in = sd.minus ? inner(sd.t[tt], sd.t[kk]) : inner(sd.t[kk], sd.t[tt]);
+      if (adjacent && !in) {
+        sd.join[kk] = {true, {0.0, 0.0}};
+        sd.start[kk] = 0.0;
+        sd.stack.push_back(k);
+        return true;
+      }
+      double s = 0.0, u = 0.0;
+      if (crossing(sd.p0[tt], sd.p1[tt], sd.p0[kk], sd.p1[kk], s, u) && s >= sd.start[tt]) {
+        sd.join[kk] = {false, sd.p0[tt] + s * (sd.p1[tt] - sd.p0[tt])};
+        sd.start[kk] = u;
+        sd.stack.push_back(k);
+        return true;
+      }
+      if (adjacent) {
+        // Nearly straight inner joins whose segments miss each other
+        // (parallel within rounding) keep the direct edge: when r sin|turn|
+        // is below half of both chords and below the flatness, its small
+        // reversed loop lies where the two hulls overlap and is sub-flatness.
+        const double rad = std::sqrt(std::max(es[kk].a2, es[kk].b2));
+        const double chord = std::min(glm::length(es[kk].c - es[kk - 1].c), glm::length(es[kk + 1].c - es[kk].c));
+        const Point from = sd.minus ? sd.t[tt] : sd.t[kk], to = sd.minus ? sd.t[kk] : sd.t[tt];
+        // (Unit normals: sin|turn| is the cross product, 1 past 90 degrees.)
+        const double sn = glm::dot(from, to) >= 0.0 ? -(from.x * to.y - from.y * to.x) : 1.0;
+        if (rad * sn <= std::min(0.5 * chord, flat)) {
+          sd.join[kk] = {true, {0.0, 0.0}};
+          sd.start[kk] = 0.0;
+          sd.stack.push_back(k);
+          return true;
+        }
+      }
+      const auto behind = [&](Point x, std::size_t j) { return glm::dot(x - sd.p0[j], sd.t[j]) <= 0.0; };
+      if (!last && behind(sd.p0[kk], tt) && behind(sd.p1[kk], tt)) {
+        sd.skip[kk] = 1;
+        return true;
+      }
+      const Point rest = sd.p0[tt] + sd.start[tt] * (sd.p1[tt] - sd.p0[tt]);
+      if (sd.stack.size() > 1 && behind(rest, kk) && behind(sd.p1[tt], kk)) {
+        sd.skip[tt] = 1;
+        sd.stack.pop_back();
+        continue;
+      }
+      return false;
+    }
+  };
   for (int i0 = 0; i0 < m;) {
     if (!good[std::size_t(i0)]) { ++i0; continue; }
     int i1 = i0;
     while (i1 + 1 < m && good[std::size_t(i1 + 1)]) ++i1;
-    // Kept part of the previous segment: side -1 starts at parameter
-    // startMinus (it runs from footprint k-1 to k), side +1 ends at endPlus
-    // (it runs from k to k-1, outline order).
-    double startMinus = 0.0, endPlus = 1.0;
-    for (int k = i0 + 1; k <= i1; ++k) {
-      const Point m0 = tMinus[std::size_t(k - 1)], m1 = tMinus[std::size_t(k)];
-      const Point p0 = tPlus[std::size_t(k - 1)], p1 = tPlus[std::size_t(k)];
-      Join jm, jp;
-      double nextStart = 0.0, nextEnd = 1.0;
-      // Nearly straight inner joins whose segments miss each other (parallel
-      // within rounding) keep the direct edge: when r sin|turn| is below half
-      // of both chords and below the flatness, its small reversed loop lies
-      // where the two hulls overlap and is sub-flatness.
-      const double rad = std::sqrt(std::max(es[k].a2, es[k].b2));
-      const double chord = std::min(glm::length(es[k].c - es[k - 1].c), glm::length(es[k + 1].c - es[k].c));
-      // (Unit normals: sin|turn| is the cross product, 1 past 90 degrees.)
-      const auto direct = [&](Point from, Point to) {
-        const double sn = glm::dot(from, to) >= 0.0 ? -(from.x * to.y - from.y * to.x) : 1.0;
-        return rad * sn <= std::min(0.5 * chord, flat);
-      };
-      bool ok = true;
-      if (inner(m0, m1)) {
-        const Point a0 = sMinus0[std::size_t(k - 1)], a1 = sMinus1[std::size_t(k - 1)];
-        const Point b0 = sMinus0[std::size_t(k)], b1 = sMinus1[std::size_t(k)];
-        double s = 0.0, u = 0.0;
-        if (crossing(a0, a1, b0, b1, s, u) && s >= startMinus) jm = {false, a0 + s * (a1 - a0)}, nextStart = u;
-        else ok = direct(m0, m1);
+    // Pieces first..end; a failure at k ends the piece at the last segment
+    // both sides kept on top (its chains are rebuilt up to there).
+    int first = i0, end = i1;
+    while (first <= i1) {
+      for (Side* sd : {&sm, &sp}) {
+        sd->stack.assign(1, first);
+        sd->start[std::size_t(first)] = 0.0;
+        std::fill(sd->skip.begin() + first, sd->skip.begin() + end + 1, 0);
       }
-      if (ok && inner(p1, p0)) {
-        const Point a0 = sPlus1[std::size_t(k)], a1 = sPlus0[std::size_t(k)];
-        const Point b0 = sPlus1[std::size_t(k - 1)], b1 = sPlus0[std::size_t(k - 1)];
-        double s = 0.0, u = 0.0;
-        if (crossing(a0, a1, b0, b1, s, u) && u <= endPlus) jp = {false, a0 + s * (a1 - a0)}, nextEnd = s;
-        else ok = direct(p1, p0);
+      int lastBoth = first, failAt = -1;
+      for (int k = first + 1; k <= end; ++k) {
+        if (!addSegment(sm, k, k == end) || !addSegment(sp, k, k == end)) {
+          failAt = k;
+          break;
+        }
+        if (sm.stack.back() == k && sp.stack.back() == k) lastBoth = k;
       }
-      if (ok) {
-        joinMinus[std::size_t(k)] = jm;
-        joinPlus[std::size_t(k)] = jp;
-        startMinus = nextStart;
-        endPlus = nextEnd;
+      if (failAt < 0) {
+        if (end < i1) cut[std::size_t(end + 1)] = 1;
+        first = end + 1;
+        end = i1;
       } else {
-        cut[std::size_t(k)] = 1;
-        startMinus = 0.0;
-        endPlus = 1.0;
+        end = lastBoth;  // rebuild first..lastBoth, then cut after it
       }
     }
     i0 = i1 + 1;
@@ -617,8 +674,9 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     };
     push(sMinus0[std::size_t(i0)]);
     for (int k = i0 + 1; k <= i1; ++k)
-      join(k, tMinus[std::size_t(k - 1)], tMinus[std::size_t(k)], sMinus1[std::size_t(k - 1)], sMinus0[std::size_t(k)],
-           joinMinus[std::size_t(k)]);
+      if (!skipMinus[std::size_t(k)])
+        join(k, tMinus[std::size_t(k - 1)], tMinus[std::size_t(k)], sMinus1[std::size_t(k - 1)],
+             sMinus0[std::size_t(k)], joinMinus[std::size_t(k)]);
     push(sMinus1[std::size_t(i1)]);
     {
       const Point from = tMinus[std::size_t(i1)];
@@ -628,8 +686,9 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     }
     push(sPlus1[std::size_t(i1)]);
     for (int k = i1; k > i0; --k)
-      join(k, tPlus[std::size_t(k)], tPlus[std::size_t(k - 1)], sPlus0[std::size_t(k)], sPlus1[std::size_t(k - 1)],
-           joinPlus[std::size_t(k)]);
+      if (!skipPlus[std::size_t(k)])
+        join(k, tPlus[std::size_t(k)], tPlus[std::size_t(k - 1)], sPlus0[std::size_t(k)], sPlus1[std::size_t(k - 1)],
+             joinPlus[std::size_t(k)]);
     push(sPlus0[std::size_t(i0)]);
     emit(std::move(poly));
     i0 = i1 + 1;
