@@ -25,6 +25,8 @@ constexpr double kCollinear = 0.25;
 // `split` in sweepOutline.
 constexpr double kStickOut = 0.05;
 constexpr double kStickOutRel = 0.01;
+// Output px; see `turnShift` in sweepOutline.
+constexpr double kTurnShift = 0.4;
 
 double wrapAngle(double a) {  // to (-pi, pi]
   a = std::fmod(a, kTwoPi);
@@ -355,6 +357,16 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
       const double d = wrapAngle(f1.angle - f0.angle);
       return (a * a - b * b) / (8.0 * std::max(b, 1e-9)) * d * d;
     };
+    // How far turning moves the footprint's sides: |dtheta| (A - B). Past
+    // the chord's length the common tangents swing far from the chord
+    // normal from one interval to the next (footprints nearly nest) and the
+    // joins lose ink: a radius-8 spiral under a 16 x 5 footprint at a fixed
+    // angle fell to IoU 0.967 against stamping with the bulge bound alone
+    // (0.995 with this).
+    const auto turnShift = [](const Footprint& f0, const Footprint& f1) {
+      return std::fabs(wrapAngle(f1.angle - f0.angle)) *
+             std::fabs(std::max(f0.major, f1.major) - std::min(f0.minor, f1.minor));
+    };
     std::vector<double> at2;
     std::vector<Footprint> fs2;
     at2.reserve(at.size() * 4);
@@ -371,7 +383,7 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
                            const Footprint& f1, const Ellipse& e1, int depth) -> void {
       if (depth <= 0 || !(s1 - s0 > minLen)) return;
       const double lim = limit(f0, f1);
-      bool need = turnBulge(f0, f1) > lim;
+      bool need = turnBulge(f0, f1) > lim || turnShift(f0, f1) > std::max(kTurnShift / scale, glm::length(f1.centre - f0.centre));
       if (!need && s1 - s0 <= step * (1.0 + 1e-9)) return;
       const double sm = 0.5 * (s0 + s1);
       const Footprint fm = footprintFromWalker(walk, profile, brush, sm, params.directionWindow);

@@ -363,6 +363,18 @@ TEST(Differential, AdaptiveSamplingOnBendsThinStrokesAndSlowTurns) {
   turn.orientation = OrientationMode::Absolute;
   turn.ranges = {range(0, 50, 0, 12, 2, -60), range(50, 100, 0, 12, 2, 80)};
   cases.push_back({"slow turn", {{40, 120}, {360, 290}}, turn});
+  // Tight spirals under a footprint larger than the path's radius, turning
+  // with the travel or at fixed angles: common tangents nearly nest, inner
+  // sides drop swallowed segments.
+  for (const double r : {4.0, 8.0, 15.0})
+    for (const OrientationMode mode : {OrientationMode::Absolute, OrientationMode::Relative}) {
+      StrokeProfile p;
+      p.code = "spiral";
+      p.orientation = mode;
+      p.ranges = {range(0, 30, 0, 6, 3, 0), range(30, 70, 0, 16, 5, 60), range(70, 100, 0, 4, 2, 150)};
+      cases.push_back({"spiral r=" + std::to_string(int(r)) + (mode == OrientationMode::Absolute ? " absolute" : " relative"),
+                       testing::arc({200, 200}, r, 0.0, 5.0, 60), p});
+    }
   for (const Case& c : cases)
     for (const int size : {400, 800}) {
       const double v = geometry::iou(fast(c.t, c.p, b, size), stamped(c.t, c.p, b, size));
