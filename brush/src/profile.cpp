@@ -8,6 +8,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace bifa::brush {
 
@@ -29,11 +31,11 @@ double BrushParams::contactRadius(double pressFraction) const {
 
 bool StrokeProfile::adaptive() const {
   for (const ProfileRange& r : ranges)
-    if (!r.byLength.zero() || !r.byStrokes.zero()) return true;
+    if (!r.byLength.zero() || !r.byStrokes.zero() || !r.joinedStart.zero() || !r.joinedEnd.zero()) return true;
   return false;
 }
 
-StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes) {
+StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, EndJoin start, EndJoin end) {
   StrokeProfile out = profile;
   if (!profile.adaptive()) return out;
   // Log-linear in both: a head's overhang grows about as much from 50 to 100
@@ -43,13 +45,35 @@ StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes) 
     return std::clamp(std::log2(value / reference), -3.0, 3.0);
   };
   const double tl = term(length, profile.lengthReference), ts = term(double(strokes), profile.strokesReference);
+  // A join's sign: +1 right turn, -1 left, 0 free end or no turn. At a turn
+  // inside one trajectory (seed 000 §3.2: phase 1 cuts compound strokes at
+  // their corners) the Kai outline has its shoulder on the outside of the
+  // turn, whichever way the stroke turns there, so the deltas are fitted
+  // and stored for "outside" and mirrored here.
+  const auto sideOf = [](const EndJoin& j) {
+    if (!j.joined || !std::isfinite(j.turn)) return 0.0;
+    return j.turn > 0.0 ? 1.0 : j.turn < 0.0 ? -1.0 : 0.0;
+  };
+  const double js = sideOf(start), je = sideOf(end);
+
   for (ProfileRange& r : out.ranges) {
     r.deviation += r.byLength.deviation * tl + r.byStrokes.deviation * ts;
-    r.major = std::max(0.3, r.major + r.byLength.major * tl + r.byStrokes.major * ts);
-    r.minor = std::max(0.3, r.minor + r.byLength.minor * tl + r.byStrokes.minor * ts);
+    r.major = r.major + r.byLength.major * tl + r.byStrokes.major * ts;
+    r.minor = r.minor + r.byLength.minor * tl + r.byStrokes.minor * ts;
     r.angle += r.byLength.angle * tl + r.byStrokes.angle * ts;
+    for (auto [side, d] : {std::pair{js, &r.joinedStart}, std::pair{je, &r.joinedEnd}}) {
+      if (side == 0.0) continue;
+      r.deviation -= side * d->deviation;
+      r.major += d->major;
+      r.minor += d->minor;
+      r.angle += side * d->angle;
+    }
+    r.major = std::max(0.3, r.major);
+    r.minor = std::max(0.3, r.minor);
     r.byLength = {};
     r.byStrokes = {};
+    r.joinedStart = {};
+    r.joinedEnd = {};
   }
   return out;
 }
@@ -142,6 +166,14 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
           out.push_back(diag(Severity::Error, "profile.bad-slope",
                              std::string(key) + "." + name + " must be a finite number within [-20, 20] per doubling",
                              p + "/" + key + "/" + name));
+    for (auto [key, sl] : {std::pair{"joinedStart", &r.joinedStart}, std::pair{"joinedEnd", &r.joinedEnd}})
+      for (auto [name, v, limit] : {std::tuple{"deviation", sl->deviation, 60.0}, std::tuple{"major", sl->major, 60.0},
+                                    std::tuple{"minor", sl->minor, 60.0}, std::tuple{"angle", sl->angle, 180.0}})
+        if (!(std::isfinite(v) && std::fabs(v) <= limit))
+          out.push_back(diag(Severity::Error, "profile.bad-join",
+                             std::string(key) + "." + name + " must be a finite number within [-" +
+                                 std::to_string(int(limit)) + ", " + std::to_string(int(limit)) + "]",
+                             p + "/" + key + "/" + name));
     if (k > 0) {
       const double prevTo = profile.ranges[k - 1].to;
       if (r.from < prevTo - kEps)
@@ -217,10 +249,12 @@ public:
       add(Severity::Error, "profile.bad-type", "a range must be an object", path);
       return false;
     }
-    checkKeys(j, {"from", "to", "deviation", "major", "minor", "angle", "press", "aspect", "note", "byLength", "byStrokes"},
+    checkKeys(j, {"from", "to", "deviation", "major", "minor", "angle", "press", "aspect", "note", "byLength", "byStrokes",
+                  "joinedStart", "joinedEnd"},
               path);
     bool ok = number(j, "from", r.from, path, true);
-    for (auto [key, slopes] : {std::pair{"byLength", &r.byLength}, std::pair{"byStrokes", &r.byStrokes}}) {
+    for (auto [key, slopes] : {std::pair{"byLength", &r.byLength}, std::pair{"byStrokes", &r.byStrokes},
+                               std::pair{"joinedStart", &r.joinedStart}, std::pair{"joinedEnd", &r.joinedEnd}}) {
       const auto it = j.find(key);
       if (it == j.end()) continue;
       const std::string sp = path + "/" + key;
@@ -428,6 +462,8 @@ std::string toJson(const StylePack& pack) {
                  {"major", r.major}, {"minor", r.minor}, {"angle", r.angle}};
       if (!r.byLength.zero()) jr["byLength"] = slopes(r.byLength);
       if (!r.byStrokes.zero()) jr["byStrokes"] = slopes(r.byStrokes);
+      if (!r.joinedStart.zero()) jr["joinedStart"] = slopes(r.joinedStart);
+      if (!r.joinedEnd.zero()) jr["joinedEnd"] = slopes(r.joinedEnd);
       rs.push_back(jr);
     }
     jp["ranges"] = rs;

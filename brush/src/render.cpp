@@ -1,6 +1,7 @@
 #include "bifa/brush/render.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bifa::brush {
 namespace {
@@ -28,11 +29,23 @@ const StrokeProfile* strokeProfile(const CharacterInput& character, std::size_t 
   const StrokeProfile* p = profileFor(s.meta, pack, diagnostics);
   if (!p || !p->adaptive()) return p;
   const int n = character.trajectories > 0 ? character.trajectories : int(character.strokes.size());
-  scratch = adapted(*p, geometry::length(s.trajectory), n);
+  scratch = adapted(*p, geometry::length(s.trajectory), n, s.start, s.end);
   return &scratch;
 }
 
 }  // namespace
+
+double joinTurn(const Polyline& before, const Polyline& after, double window) {
+  const double lb = geometry::length(before), la = geometry::length(after);
+  if (!(lb > 1e-9) || !(la > 1e-9)) return 0.0;
+  // Directions over a few px either side of the join (seed 000 §3.2's
+  // corner): the resampled trace's last step alone is too noisy.
+  const Point d0 = before.back() - geometry::pointAt(before, std::max(0.0, lb - window));
+  const Point d1 = geometry::pointAt(after, std::min(la, window)) - after.front();
+  const double cross = d0.x * d1.y - d0.y * d1.x, dot = d0.x * d1.x + d0.y * d1.y;
+  if (cross == 0.0 && dot == 0.0) return 0.0;
+  return std::atan2(cross, dot);
+}
 
 geometry::Affine frameToOutput(const RenderOptions& o) {
   const double frame = o.frameSize > 0 ? o.frameSize : 400.0;

@@ -29,6 +29,10 @@ struct Knot {
   // Context slopes per doubling of length (L) and of stroke count (S),
   // brush::ProfileRange::byLength / byStrokes.
   double acrossL = 0, acrossS = 0, alongL = 0, alongS = 0, deviationL = 0, deviationS = 0;
+  // Join deltas (brush::ProfileRange::joinedStart / joinedEnd), found by
+  // the descent only (step 2): rays cast at a corner run along the other
+  // arm, so step 1 cannot measure them.
+  brush::ProfileRange::Slopes joinedStart, joinedEnd;
 };
 
 // The context of a code's segments: where its slopes are zero.
@@ -58,6 +62,8 @@ brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>&
     r.angle = round2(knots[i].angle);
     r.byLength = {round2(knots[i].deviationL), round2(knots[i].alongL), round2(knots[i].acrossL), 0.0};
     r.byStrokes = {round2(knots[i].deviationS), round2(knots[i].alongS), round2(knots[i].acrossS), 0.0};
+    for (auto [to, from] : {std::pair{&r.joinedStart, &knots[i].joinedStart}, std::pair{&r.joinedEnd, &knots[i].joinedEnd}})
+      *to = {round2(from->deviation), round2(from->major), round2(from->minor), round2(from->angle)};
     p.ranges.push_back(r);
   }
   return p;
@@ -138,7 +144,7 @@ double strokeIou(const Prepared& p, const brush::StylePack& pack) {
     if (!prof) continue;
     std::vector<Polyline> o =
         prof->adaptive() ? brush::sweepOutline(g.points, brush::adapted(*prof, geometry::length(g.points),
-                                                                        p.stroke->characterStrokes),
+                                                                        p.stroke->characterStrokes, g.start, g.end),
                                                pack.brush, p.map, sweep, ignored)
                          : brush::sweepOutline(g.points, *prof, pack.brush, p.map, sweep, ignored);
     polys.insert(polys.end(), o.begin(), o.end());
@@ -406,6 +412,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
 
   // Step 2: coordinate descent per code, the others held (seed 000 §4.1:
   // the parameters "specify the stroke shape"; here IoU judges the shape).
+  for (int round = 0; round < options.rounds; ++round)
   for (const std::string& code : codes) {
     CodeFit& f = fits[code];
     if (f.source != "fitted") continue;
@@ -413,41 +420,76 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
     for (std::size_t i : sampleOf[code]) set.push_back(prepare(strokes[i], options.fitScale));
     f.strokes = int(set.size());
     std::vector<Knot>& k = knots[code];
+    int joinedStarts = 0, joinedEnds = 0;  // segments of this code in the set with such an end
+    for (const Prepared& p : set)
+      for (const StyledSegment& g : p.stroke->segments)
+        if (g.style == code) joinedStarts += g.start.joined, joinedEnds += g.end.joined;
     const auto eval = [&]() {
       out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
       return objective(set, out.pack);
     };
     double best = eval();
-    f.measuredIou = best;
+    if (round == 0) f.measuredIou = best;
     const std::size_t n = k.size();
     for (int pass = 0; pass < options.passes; ++pass) {
       const double h = std::ldexp(1.0, -pass);
       // Parameter list: (knot, field, step, multiplicative?).
       struct Move {
         std::size_t knot;
-        int field;  // 0 across, 1 deviation, 2 along, 3 angle
+        int field;  // 0 across, 1 deviation, 2 along, 3 angle; +4: joinedStart, +8: joinedEnd
       };
       std::vector<Move> moves;
       for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 0});
       for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 1});
       for (std::size_t i : {std::size_t(0), std::size_t(1), n - 2, n - 1}) moves.push_back({i, 2});
-      for (std::size_t i : {std::size_t(0), n - 1}) moves.push_back({i, 3});
+      // Orientation at every knot (only the end knots: TEST 0.8842 ->
+      // 0.8852 with all, docs/rendering.md).
+      for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 3});
+      // Join deltas on the knots at a joined end (joinKnots of them), where
+      // the sample has enough such ends to judge them.
+      for (int side : {4, 8}) {
+        if ((side == 4 ? joinedStarts : joinedEnds) < options.minStrokes) continue;
+        for (std::size_t j = 0; j < std::size_t(options.joinKnots) && j < n; ++j)
+          for (int field = 0; field < 4; ++field) moves.push_back({side == 4 ? j : n - 1 - j, side + field});
+      }
+      const auto step = [&](const Move& m, int sign) {
+        Knot& q = k[m.knot];
+        brush::ProfileRange::Slopes& jd = m.field >= 8 ? q.joinedEnd : q.joinedStart;
+        switch (m.field) {
+          case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
+          case 1: q.deviation += sign * 1.5 * h; break;
+          case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
+          case 3: q.angle += sign * 20.0 * h; break;
+          case 4: case 8: jd.minor = std::clamp(jd.minor + sign * 0.2 * h * q.across, -60.0, 60.0); break;
+          case 5: case 9: jd.deviation = std::clamp(jd.deviation + sign * 1.5 * h, -60.0, 60.0); break;
+          case 6: case 10: jd.major = std::clamp(jd.major + sign * 0.3 * h * q.along, -60.0, 60.0); break;
+          default: jd.angle = std::clamp(jd.angle + sign * 20.0 * h, -180.0, 180.0); break;
+        }
+      };
       for (const Move& m : moves) {
         for (int sign : {+1, -1}) {
-          const Knot saved = k[m.knot];
-          Knot& q = k[m.knot];
-          switch (m.field) {
-            case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
-            case 1: q.deviation += sign * 1.5 * h; break;
-            case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
-            default: q.angle += sign * 20.0 * h; break;
+          Knot saved = k[m.knot];
+          step(m, sign);
+          double v = eval();
+          if (!(v > best + 1e-6)) {
+            k[m.knot] = saved;
+            continue;
           }
-          const double v = eval();
-          if (v > best + 1e-6) {
+          // Improving: keep stepping the same way while it pays (join deltas
+          // start at 0 and a corner's shoulder can be 15 px out; one step
+          // per pass capped them at 2.6 px).
+          best = v;
+          for (int more = 0; more < options.maxRepeats; ++more) {
+            saved = k[m.knot];
+            step(m, sign);
+            v = eval();
+            if (!(v > best + 1e-6)) {
+              k[m.knot] = saved;
+              break;
+            }
             best = v;
-            break;  // keep; the next parameter
           }
-          k[m.knot] = saved;
+          break;  // the next parameter
         }
       }
     }

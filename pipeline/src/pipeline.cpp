@@ -113,6 +113,16 @@ StyledCharacter Pipeline::style(const engine::CharacterTraces& traces) {
     }
     out.segments.push_back(std::move(s));
   }
+  // Corners inside one trajectory (compound strokes such as 横折): both
+  // sides of the cut know the turn, for profiles with join deltas.
+  for (std::size_t k = 1; k < out.segments.size(); ++k) {
+    StyledSegment& a = out.segments[k - 1];
+    StyledSegment& b = out.segments[k];
+    if (a.stroke != b.stroke) continue;
+    const double turn = brush::joinTurn(a.points, b.points);
+    a.end = {true, turn};
+    b.start = {true, turn};
+  }
   return out;
 }
 
@@ -124,7 +134,7 @@ brush::CharacterInput brushInput(const StyledCharacter& styled, const std::strin
   c.strokes.reserve(styled.segments.size());
   for (std::size_t k = 0; k < styled.segments.size(); ++k) {
     const StyledSegment& s = styled.segments[k];
-    c.strokes.push_back({s.points, {int(k), s.type, s.style, s.rule}});
+    c.strokes.push_back({s.points, {int(k), s.type, s.style, s.rule}, s.start, s.end});
   }
   return c;
 }

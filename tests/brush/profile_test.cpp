@@ -1,4 +1,5 @@
 #include "bifa/brush/profile.h"
+#include "bifa/brush/render.h"
 
 #include "profile_builders.h"
 #include "bifa/brush/style_codes.h"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace bifa::brush {
@@ -144,6 +146,66 @@ TEST(ProfileAdapt, SlopesFollowLengthAndStrokeCount) {
   EXPECT_DOUBLE_EQ(again.pack.find("A1a")->ranges[0].byStrokes.minor, -2.0);
   EXPECT_DOUBLE_EQ(again.pack.find("A1a")->lengthReference, 100.0);
   EXPECT_EQ(toJson(again.pack), toJson(r.pack));
+}
+
+TEST(ProfileAdapt, JoinDeltasFollowTheTurn) {
+  // Table: (start join, end join) -> minor, deviation, angle of one range
+  // with minor 6, deviation 1, angle 10 and deltas joinedStart {minor 2,
+  // deviation 3, angle 20}, joinedEnd {minor -1, deviation 0.5}. Deviation
+  // and angle deltas point outside the turn: minus for a right turn.
+  const StylePackParseResult r = parseStylePack(R"({"version":1,"profiles":{"A1a":{
+      "ranges":[{"from":0,"to":100,"major":6,"deviation":1,"angle":10,
+                 "joinedStart":{"minor":2,"deviation":3,"angle":20},
+                 "joinedEnd":{"minor":-1,"deviation":0.5}}]}}})");
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : format(r.diagnostics[0]));
+  const StrokeProfile& p = *r.pack.find("A1a");
+  EXPECT_TRUE(p.adaptive());
+  const EndJoin free{}, right{true, 1.2}, left{true, -0.7}, straight{true, 0.0}, notJoined{false, 1.0};
+  struct Case {
+    EndJoin start, end;
+    double minor, deviation, angle;
+  };
+  for (const Case& c : {Case{free, free, 6.0, 1.0, 10.0}, Case{right, free, 8.0, -2.0, 30.0},
+                        Case{left, free, 8.0, 4.0, -10.0}, Case{free, right, 5.0, 0.5, 10.0},
+                        Case{free, left, 5.0, 1.5, 10.0}, Case{right, left, 7.0, -1.5, 30.0},
+                        Case{straight, free, 6.0, 1.0, 10.0},  // no turn, no side: nothing
+                        Case{notJoined, free, 6.0, 1.0, 10.0}}) {
+    const StrokeProfile a = adapted(p, 100.0, 10, c.start, c.end);
+    EXPECT_NEAR(a.ranges[0].minor, c.minor, 1e-12) << c.start.turn << " " << c.end.turn;
+    EXPECT_NEAR(a.ranges[0].deviation, c.deviation, 1e-12) << c.start.turn << " " << c.end.turn;
+    EXPECT_NEAR(a.ranges[0].angle, c.angle, 1e-12) << c.start.turn << " " << c.end.turn;
+    EXPECT_DOUBLE_EQ(a.ranges[0].major, 6.0);
+    EXPECT_FALSE(a.adaptive());
+  }
+  // A delta that would take a radius below 0.3 px is raised to 0.3.
+  StrokeProfile thin = p;
+  thin.ranges[0].joinedEnd.minor = -50.0;
+  EXPECT_DOUBLE_EQ(adapted(thin, 100.0, 10, free, right).ranges[0].minor, 0.3);
+  // Deltas survive the file format.
+  const StylePackParseResult again = parseStylePack(toJson(r.pack));
+  ASSERT_TRUE(again.ok());
+  EXPECT_DOUBLE_EQ(again.pack.find("A1a")->ranges[0].joinedStart.angle, 20.0);
+  EXPECT_DOUBLE_EQ(again.pack.find("A1a")->ranges[0].joinedEnd.minor, -1.0);
+  EXPECT_EQ(toJson(again.pack), toJson(r.pack));
+}
+
+TEST(JoinTurn, SignedAngleBetweenConsecutiveSegments) {
+  // y-down page: east then south is a right (clockwise) turn, positive.
+  constexpr double kHalfPi = std::numbers::pi / 2;
+  struct Case {
+    geometry::Polyline before, after;
+    double turn;
+  };
+  for (const Case& c : {Case{{{0, 0}, {100, 0}}, {{100, 0}, {100, 100}}, kHalfPi},
+                        Case{{{0, 0}, {100, 0}}, {{100, 0}, {100, -100}}, -kHalfPi},
+                        Case{{{0, 0}, {100, 0}}, {{100, 0}, {200, 0}}, 0.0},
+                        Case{{{0, 0}, {100, 0}}, {{100, 0}, {0, 1e-9}}, std::numbers::pi},
+                        // Only the last / first 6 px count: an early wiggle does not.
+                        Case{{{0, 0}, {50, 40}, {100, 0}, {150, 0}}, {{150, 0}, {150, 80}}, kHalfPi},
+                        Case{{{5, 5}}, {{5, 5}, {9, 9}}, 0.0},  // a point has no direction
+                        Case{{{0, 0}, {10, 0}}, {}, 0.0}}) {
+    EXPECT_NEAR(joinTurn(c.before, c.after), c.turn, 1e-6) << c.before.size() << " " << c.after.size();
+  }
 }
 
 TEST(ProfileAdapt, PlainProfilesAreUnchanged) {

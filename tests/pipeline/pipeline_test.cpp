@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace bifa::pipeline::test {
 namespace {
@@ -49,6 +50,36 @@ TEST(Pipeline, StylesEverySegmentAndCarriesMetadataIntoSvg) {
   if (!s.segments[0].rule.empty()) {
     EXPECT_NE(r.svg.find("data-rule=\"" + s.segments[0].rule + "\""), std::string::npos);
   }
+}
+
+TEST(Pipeline, CompoundStrokesCarryTheirJoins) {
+  // A 横折-like trace (east, then a right turn south) is cut at its corner
+  // by phase 1; both sides of the cut know the turn (+pi/2 on the y-down
+  // page), the free ends do not, and brushInput passes them on.
+  std::optional<Pipeline> pipe = makePipeline("yan");
+  ASSERT_TRUE(pipe);
+  engine::CharacterTraces t;
+  t.id = "corner";
+  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}});
+  t.strokes.push_back({{{120, 360}, {280, 356}}, {}});
+  const StyledCharacter s = pipe->style(t);
+  ASSERT_EQ(s.segments.size(), 3u);
+  EXPECT_EQ(s.segments[0].stroke, 0);
+  EXPECT_EQ(s.segments[1].stroke, 0);
+  EXPECT_FALSE(s.segments[0].start.joined);
+  EXPECT_TRUE(s.segments[0].end.joined);
+  EXPECT_TRUE(s.segments[1].start.joined);
+  EXPECT_FALSE(s.segments[1].end.joined);
+  EXPECT_NEAR(s.segments[0].end.turn, std::numbers::pi / 2, 0.1);
+  EXPECT_DOUBLE_EQ(s.segments[1].start.turn, s.segments[0].end.turn);
+  EXPECT_FALSE(s.segments[2].start.joined);  // another trajectory
+  EXPECT_FALSE(s.segments[2].end.joined);
+  const brush::CharacterInput in = brushInput(s);
+  ASSERT_EQ(in.strokes.size(), 3u);
+  EXPECT_TRUE(in.strokes[0].end.joined);
+  EXPECT_TRUE(in.strokes[1].start.joined);
+  EXPECT_DOUBLE_EQ(in.strokes[1].start.turn, s.segments[1].start.turn);
+  EXPECT_FALSE(in.strokes[2].start.joined);
 }
 
 TEST(Pipeline, DeterministicOutput) {
@@ -135,7 +166,7 @@ TEST(PipelineBadInput, ZeroLengthAndBrokenTrajectoriesDoNotCrash) {
   EXPECT_EQ(r.image.width, 120);
   // A zero-length segment given to the brush directly: one footprint.
   StyledCharacter dot;
-  dot.segments.push_back({0, "A1", "A1", "", true, {{200, 200}, {200, 200}}});
+  dot.segments.push_back({0, "A1", "A1", "", true, {{200, 200}, {200, 200}}, {}, {}});
   const Rendered rd = renderStyled(dot, pipe->styleInfo().profiles, 100);
   EXPECT_TRUE(hasCode(rd.diagnostics, "brush.zero-length-trajectory"));
   long ink = 0;
@@ -161,7 +192,7 @@ TEST(Fit, RecoversTheWidthOfASyntheticStroke) {
   for (int k = 0; k < 10; ++k) {
     const double y = 60 + 30 * k;
     FitStroke fs;
-    fs.segments.push_back({0, "A1", "A1", "", true, {{110, y}, {290, y}}});
+    fs.segments.push_back({0, "A1", "A1", "", true, {{110, y}, {290, y}}, {}, {}});
     fs.outline = {{{100, y - 12}, {300, y - 12}, {300, y + 12}, {100, y + 12}}};
     strokes.push_back(fs);
   }

@@ -321,6 +321,7 @@ struct FitArgs {
   std::string output = "styles/kai-ref";
   int maxStrokes = pipeline::FitOptions{}.maxStrokes;
   int passes = pipeline::FitOptions{}.passes;
+  int rounds = pipeline::FitOptions{}.rounds;
 };
 
 int runFit(const Context& ctx, const FitArgs& a) {
@@ -354,6 +355,7 @@ int runFit(const Context& ctx, const FitArgs& a) {
   pipeline::FitOptions fo;
   fo.maxStrokes = a.maxStrokes;
   fo.passes = a.passes;
+  fo.rounds = a.rounds;
   const std::string name = fs::path(a.output).filename().string().empty() ? "kai-ref" : fs::path(a.output).filename().string();
   pipeline::FitResult fit = pipeline::fitProfiles(strokes, pipe->styleInfo().profiles, name, fo);
   printDiagnostics(fit.diagnostics);
@@ -499,6 +501,7 @@ void addRenderCommands(CLI::App& app, Context& ctx) {
   fit->add_option("-o,--output", fa->output, "pack folder to write (profiles.json, pack.json)")->capture_default_str();
   fit->add_option("--max-strokes", fa->maxStrokes, "strokes per code in the refinement")->capture_default_str();
   fit->add_option("--passes", fa->passes, "coordinate-descent passes")->capture_default_str();
+  fit->add_option("--rounds", fa->rounds, "refinement rounds over all codes")->capture_default_str()->check(CLI::Range(1, 10));
   fit->callback([&ctx, fa] { ctx.exitCode = runFit(ctx, *fa); });
 
   CLI::App* eval = nullptr;

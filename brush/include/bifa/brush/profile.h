@@ -64,6 +64,23 @@ struct ProfileRange {
   };
   Slopes byLength;   // px (degrees for angle) per doubling of length
   Slopes byStrokes;  // px (degrees) per doubling of the stroke count
+  // Join deltas (optional, zero by default; fitted packs): added when the
+  // segment's start (end) is a turn inside one trajectory, where it meets
+  // the previous (next) segment of the same stroke, e.g. the shoulder of a
+  // 横折. Deviation and angle follow the turn: positive deviation moves the
+  // centre towards the outside of the turn, positive angle turns the
+  // ellipse with the turn. See adapted().
+  Slopes joinedStart;  // px (degrees for angle)
+  Slopes joinedEnd;    // px (degrees for angle)
+};
+
+// How one end of a segment meets the rest of its trajectory: free (a real
+// stroke end) or joined to the neighbouring segment at a turn. turn: the
+// signed angle from the travel direction before the join to the direction
+// after it, radians, positive clockwise on the y-down page (a right turn).
+struct EndJoin {
+  bool joined = false;
+  double turn = 0.0;
 };
 
 // Interpolated footprint parameters at one place along a stroke.
@@ -85,7 +102,7 @@ struct StrokeProfile {
   double lengthReference = 100.0;  // px, > 0
   double strokesReference = 10.0;  // strokes, > 0
 
-  // True when some range has a non-zero slope.
+  // True when some range has a non-zero slope or join delta.
   bool adaptive() const;
 
   // Parameters at fraction u (0..1) of the stroke's arc length. Precondition:
@@ -98,16 +115,24 @@ struct StrokeProfile {
 // depends on the stroke's length and the character's density):
 //   value = range value + byLength * log2(length / lengthReference)
 //                       + byStrokes * log2(strokes / strokesReference)
+//               (+ joinedStart if start.joined) (+ joinedEnd if end.joined)
 // with each log2 clamped to [-3, 3] (no wild extrapolation), radii raised to
-// at least 0.3 px, slopes of the result zero. length <= 0 or strokes <= 0
-// leave that term out. A profile without slopes comes back unchanged.
-StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes);
+// at least 0.3 px, slopes and deltas of the result zero. A join delta's
+// deviation is applied with the sign that points outside the turn (minus
+// for a right turn, plus for a left one) and its angle with the turn's sign
+// (a joined end with turn 0 takes neither). length <= 0 or strokes <= 0
+// leave that term out. A profile without slopes or deltas comes back
+// unchanged.
+StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, EndJoin start = {},
+                      EndJoin end = {});
 
 // Checks the contract above: at least one range, from/to finite in [0, 100],
 // first from 0, last to 100, no overlaps ("profile.range-overlap"), no holes
 // ("profile.range-hole"), radii finite and > 0 ("profile.bad-radius"), all
 // numbers finite ("profile.not-finite"), references > 0 and slopes within
-// +-20 ("profile.bad-slope"). `path` prefixes the JSON paths.
+// +-20 ("profile.bad-slope"), join deltas finite with radii and deviation
+// within +-60 px and angle within +-180 degrees ("profile.bad-join").
+// `path` prefixes the JSON paths.
 Diagnostics validate(const StrokeProfile& profile, std::string_view path = "");
 
 // A style pack: one profile per style code, plus base-code defaults.

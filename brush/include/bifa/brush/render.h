@@ -43,7 +43,18 @@ public:
 struct StrokeInput {
   Polyline trajectory;  // 400 frame, y down, in writing order
   StrokeMeta meta;      // index is set by renderCharacter from the position
+  // Whether each end continues another segment of the same trajectory (for
+  // profiles with join deltas, see adapted()); free ends by default. See
+  // joinTurn() for the turn.
+  EndJoin start, end;
 };
+
+// The turn from the end of `before` to the start of `after` (consecutive
+// segments of one trajectory): the signed angle between their travel
+// directions over the last / first `window` px, radians in (-pi, pi],
+// positive clockwise on the y-down page. 0 when either is shorter than a
+// point.
+double joinTurn(const Polyline& before, const Polyline& after, double window = 6.0);
 
 struct CharacterInput {
   CharacterMeta meta;

@@ -15,6 +15,12 @@
 //   2. Refine: coordinate descent on each parameter, objective = mean IoU of
 //      each sampled stroke (all its segments, each with its code's current
 //      profile) against its outline, rendered at `fitScale` of the 400 frame.
+//      A step that improves is repeated while it keeps improving. The join
+//      deltas (brush::ProfileRange::joinedStart / joinedEnd) start at zero
+//      and are found here only, on the knots nearest a joined end of codes
+//      with enough joined segments in their sample. All codes are refined
+//      `rounds` times, since the segments of one compound stroke carry
+//      different codes.
 // Deterministic: samples are taken in input order with a fixed stride, no
 // randomness, no threads.
 #include "bifa/brush/profile.h"
@@ -39,6 +45,9 @@ struct FitStroke {
 //   maxStrokes     160    strokes per code in the descent (fixed stride over all)
 //   minStrokes     8      fewer: the code takes its base code's profile
 //   passes         3      coordinate-descent passes (steps halve each pass)
+//   maxRepeats     8      extra steps of one parameter while each improves
+//   joinKnots      3      knots at each joined end that get join deltas
+//   rounds         2      refinement rounds over all codes
 //   fitScale       0.5    raster px per frame px while refining (a 200 px character)
 //   slopes         true   also measure each range's context slopes (per doubling
 //                         of segment length and of stroke count,
@@ -49,6 +58,9 @@ struct FitOptions {
   int maxStrokes = 160;
   int minStrokes = 8;
   int passes = 3;
+  int maxRepeats = 8;
+  int joinKnots = 3;
+  int rounds = 2;
   double fitScale = 0.5;
 };
 

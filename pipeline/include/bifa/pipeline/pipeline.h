@@ -37,6 +37,9 @@ struct StyledSegment {
   std::string rule;            // the rule id(s) that chose it, e.g. "r12" or "r3+r7"; "" if none
   bool fallback = false;       // true: no single style concluded (no rule, conflict, or no rules at all)
   geometry::Polyline points;   // the segment's piece of the trajectory, 400 frame
+  // Joined ends: where the previous / next segment of the same trajectory
+  // meets this one at a phase-1 corner (brush::joinTurn gives the turn).
+  brush::EndJoin start, end;
 };
 
 struct StyledCharacter {
