@@ -2,9 +2,10 @@
 # Qt-free; links PUBLIC only bifa::geometry (style codes are plain strings).
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(JPEG REQUIRED)
 
 bifa_add_library(brush
   SOURCES src/profile.cpp src/stroke.cpp src/fill.cpp src/render.cpp src/svg.cpp
           src/image_io.cpp src/copybook.cpp src/layout.cpp
   PUBLIC_DEPS bifa::geometry
-  PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG Freetype::Freetype)

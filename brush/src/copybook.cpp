@@ -179,7 +179,7 @@ geometry::GreyImage fitImage(const geometry::GreyImage& src, int width, int heig
 
 Diagnostics loadScan(const std::string& path, geometry::GreyImage& image, int size) {
   geometry::GreyImage raw;
-  Diagnostics ds = readPng(path, raw);
+  Diagnostics ds = readImage(path, raw);
   if (hasErrors(ds)) return ds;
   if (size > 0) {
     int w = size, h = size;

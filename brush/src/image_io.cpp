@@ -2,9 +2,15 @@
 
 #include <png.h>
 
+#include <algorithm>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+// jpeglib.h needs FILE and size_t declared before it (<cstdio> above).
+#include <jpeglib.h>
 
 namespace bifa::brush {
 namespace {
@@ -17,7 +23,111 @@ Diagnostics fail(const std::string& code, const std::string& message, const std:
   return {d};
 }
 
+// libjpeg reports errors through error_exit, which must not return; the
+// decoder below longjmps back (libjpeg's own example, jpeg-6b example.c). No
+// C++ object is created between the setjmp and a possible longjmp in
+// decodeJpeg, and the pixels live in the caller's vector.
+struct JpegError {
+  jpeg_error_mgr mgr;
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX];
+  char warning[JMSG_LENGTH_MAX];  // the first warning (corrupt or truncated data)
+};
+
+extern "C" void jpegErrorExit(j_common_ptr cinfo) {
+  JpegError* e = reinterpret_cast<JpegError*>(cinfo->err);
+  (*cinfo->err->format_message)(cinfo, e->message);
+  std::longjmp(e->jump, 1);
+}
+
+// Libraries never print: the first warning is kept for a diagnostic
+// (level -1: corrupt data, e.g. "Premature end of JPEG file"; >= 0: trace).
+extern "C" void jpegWarning(j_common_ptr cinfo, int level) {
+  JpegError* e = reinterpret_cast<JpegError*>(cinfo->err);
+  if (level < 0 && e->warning[0] == '\0') (*cinfo->err->format_message)(cinfo, e->warning);
+}
+
+// Decodes to 8-bit grey luminance. false: `message` says why.
+// `warning`: libjpeg's first corrupt-data warning ("" if none); the image
+// is still decoded (libjpeg pads a truncated file with grey).
+bool decodeJpeg(std::FILE* file, std::vector<std::uint8_t>& pixels, int& width, int& height, std::string& message,
+                std::string& warning) {
+  jpeg_decompress_struct cinfo;
+  JpegError err;
+  cinfo.err = jpeg_std_error(&err.mgr);
+  err.mgr.error_exit = jpegErrorExit;
+  err.mgr.emit_message = jpegWarning;
+  err.message[0] = '\0';
+  err.warning[0] = '\0';
+  if (setjmp(err.jump)) {
+    message = err.message;
+    jpeg_destroy_decompress(&cinfo);
+    return false;
+  }
+  jpeg_create_decompress(&cinfo);
+  jpeg_stdio_src(&cinfo, file);
+  jpeg_read_header(&cinfo, TRUE);
+  if (cinfo.image_width == 0 || cinfo.image_height == 0 || cinfo.image_width > 65536 || cinfo.image_height > 65536) {
+    std::snprintf(err.message, sizeof err.message, "JPEG size %ux%u out of range", unsigned(cinfo.image_width),
+                  unsigned(cinfo.image_height));
+    message = err.message;
+    jpeg_destroy_decompress(&cinfo);
+    return false;
+  }
+  // libjpeg converts YCbCr and grey to luminance itself; CMYK cannot be and
+  // fails in jpeg_start_decompress with a message that says so.
+  cinfo.out_color_space = JCS_GRAYSCALE;
+  jpeg_start_decompress(&cinfo);
+  width = int(cinfo.output_width);
+  height = int(cinfo.output_height);
+  pixels.resize(std::size_t(width) * std::size_t(height));
+  while (cinfo.output_scanline < cinfo.output_height) {
+    JSAMPROW row = pixels.data() + std::size_t(cinfo.output_scanline) * std::size_t(width);
+    jpeg_read_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_decompress(&cinfo);
+  jpeg_destroy_decompress(&cinfo);
+  warning = err.warning;
+  return true;
+}
+
 }  // namespace
+
+Diagnostics readJpeg(const std::string& path, geometry::GreyImage& image) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return fail("image.io-error", "cannot open JPEG", path);
+  std::vector<std::uint8_t> pixels;
+  int w = 0, h = 0;
+  std::string message, warning;
+  const bool ok = decodeJpeg(file, pixels, w, h, message, warning);
+  std::fclose(file);
+  if (!ok) return fail("image.bad-jpeg", "cannot decode JPEG: " + message, path);
+  geometry::GreyImage out(w, h);
+  for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = std::uint8_t(255 - pixels[i]);
+  image = std::move(out);
+  if (warning.empty()) return {};
+  Diagnostics ds = fail("image.jpeg-damaged", "JPEG decoded with damage: " + warning, path);
+  ds[0].severity = Severity::Warning;
+  return ds;
+}
+
+Diagnostics readImage(const std::string& path, geometry::GreyImage& image) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail("image.io-error", "cannot open image", path);
+  unsigned char magic[8] = {};
+  in.read(reinterpret_cast<char*>(magic), sizeof magic);
+  const std::streamsize got = in.gcount();
+  in.close();
+  if (got >= 8 && std::memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0) return readPng(path, image);
+  if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) return readJpeg(path, image);
+  if (got >= 2 && magic[0] == 'P' && magic[1] == '5') return readPgm(path, image);
+  std::ostringstream bytes;
+  bytes << std::hex;
+  for (std::streamsize i = 0; i < std::min<std::streamsize>(got, 4); ++i) bytes << (i ? " " : "") << int(magic[i]);
+  return fail("image.unknown-format",
+              "not a PNG, JPEG or binary PGM image (first bytes: " + (got ? bytes.str() : std::string("none")) + ")",
+              path);
+}
 
 Diagnostics writePng(const std::string& path, const geometry::GreyImage& image) {
   if (image.width <= 0 || image.height <= 0) return fail("image.bad-size", "cannot write an empty image", path);

@@ -4,10 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 namespace bifa::brush {
 namespace {
+
+const std::string kData = std::string(BIFA_TEST_DATA) + "/brush";
 
 struct Moments {
   double count = 0, cx = 0, cy = 0;
@@ -85,6 +92,68 @@ TEST(Copybook, ScanLoadsAndFits) {
   EXPECT_EQ(img.height, 400);
   EXPECT_GT(moments(img).count, 150);
   std::filesystem::remove(path);
+}
+
+TEST(Copybook, ScansDecodeTheSameFromEveryFormat) {
+  // Table: one 64x48 bar (black 10..54 x 20..28 on white) saved as a grey
+  // PNG and as grey, RGB and progressive JPEGs (ImageMagick; JPEG is lossy,
+  // so values agree within a few levels). readImage picks the decoder from
+  // the first bytes, not from the name.
+  const std::string dir = kData + "/scans/";
+  geometry::GreyImage png;
+  ASSERT_TRUE(readPng(dir + "bar.png", png).empty());
+  ASSERT_EQ(png.width, 64);
+  ASSERT_EQ(png.height, 48);
+  EXPECT_EQ(png.at(32, 24), 255);  // ink: 255 - luminance
+  EXPECT_EQ(png.at(2, 2), 0);
+  for (const char* name : {"bar.png", "bar-grey.jpg", "bar-rgb.jpg", "bar-progressive.jpg"}) {
+    geometry::GreyImage img;
+    const Diagnostics ds = readImage(dir + name, img);
+    ASSERT_TRUE(ds.empty()) << name << ": " << format(ds[0]);
+    ASSERT_EQ(img.width, 64) << name;
+    ASSERT_EQ(img.height, 48) << name;
+    int worst = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+      worst = std::max(worst, std::abs(int(img.pixels[i]) - int(png.pixels[i])));
+    EXPECT_LE(worst, 40) << name;  // JPEG ringing at the bar's edges
+    EXPECT_GE(img.at(32, 24), 240) << name;
+    EXPECT_LE(img.at(2, 2), 8) << name;
+    geometry::GreyImage fitted;
+    ASSERT_TRUE(loadScan(dir + name, fitted, 400).empty()) << name;
+    EXPECT_EQ(fitted.width, 400);
+    EXPECT_GE(fitted.at(200, 200), 200) << name;  // the bar lands in the middle of the pane
+  }
+}
+
+// Bad-input folder for scans: each file is marked "load" (decoded, with a
+// Warning) or "fail" (image untouched) with its expected diagnostic, which
+// names the file.
+TEST(Copybook, BadScansGiveTheirExpectedDiagnostic) {
+  const std::string dir = kData + "/scans/bad/";
+  std::ifstream list(dir + "expected.txt");
+  ASSERT_TRUE(list) << "missing " << dir << "expected.txt";
+  std::string line;
+  int cases = 0;
+  while (std::getline(list, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::string file, should, code;
+    row >> file >> should >> code;
+    geometry::GreyImage img(3, 2);
+    const Diagnostics ds = readImage(dir + file, img);
+    ASSERT_FALSE(ds.empty()) << file;
+    EXPECT_EQ(ds[0].code, code) << file;
+    EXPECT_EQ(ds[0].where.file, dir + file) << file;
+    if (should == "fail") {
+      EXPECT_TRUE(hasErrors(ds)) << file;
+      EXPECT_EQ(img.width, 3) << file;  // untouched
+    } else {
+      EXPECT_FALSE(hasErrors(ds)) << file;
+      EXPECT_EQ(img.width, 64) << file;
+    }
+    ++cases;
+  }
+  EXPECT_EQ(cases, 6);
 }
 
 TEST(Copybook, Utf8Decoding) {

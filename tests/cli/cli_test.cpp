@@ -67,6 +67,22 @@ TEST(Cli, BadInputGivesAnErrorNotACrash) {
   EXPECT_NE(readAll(err).find("corpus.unknown-character"), std::string::npos);
 }
 
+TEST(Cli, SheetTakesTheCopybookFromAScan) {
+  const std::string err = ::testing::TempDir() + "/cli_scan_err.txt";
+  const std::string out = ::testing::TempDir() + "/cli_scan_sheet.png";
+  const std::string traces = kData + "/engine/bad-traces/ok-frame-800.json";
+  std::filesystem::remove(out);
+  const RunResult ok = bifa("render " + traces + " --sheet --copybook " + kData + "/brush/scans/bar-rgb.jpg -o " + out, err);
+  EXPECT_EQ(ok.exitCode, 0) << readAll(err);
+  EXPECT_TRUE(std::filesystem::exists(out));
+  const std::string bad = kData + "/brush/scans/bad/cmyk.jpg";
+  const RunResult r = bifa("render " + traces + " --sheet --copybook " + bad + " -o " + out, err);
+  EXPECT_EQ(r.exitCode, 1);
+  const std::string msg = readAll(err);
+  EXPECT_NE(msg.find("image.bad-jpeg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(bad), std::string::npos) << msg;  // names the file
+}
+
 TEST(Cli, GridRoundTripsThroughAProjectFile) {
   const std::string dir = ::testing::TempDir();
   const std::string project = dir + "/cli_test.bifa", out = dir + "/cli_test_out.csv";

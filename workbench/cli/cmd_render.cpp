@@ -157,10 +157,23 @@ struct RenderArgs {
   int size = 400;
   std::string grid;
   bool sheet = false;
+  std::string copybook;  // a scan (PNG/JPEG/PGM) or a folder of <id>.<ext> scans
   std::string output;
 };
 
+// The scan for one character's copybook pane: `spec` itself when it is a
+// file, else spec/<id>.png|.jpg|.jpeg|.pgm. "" when a folder has none.
+std::string scanFor(const std::string& spec, const std::string& id) {
+  if (!fs::is_directory(spec)) return spec;
+  for (const char* ext : {".png", ".jpg", ".jpeg", ".pgm"}) {
+    const fs::path p = fs::path(spec) / (id + ext);
+    if (fs::is_regular_file(p)) return p.string();
+  }
+  return "";
+}
+
 int runRender(const Context& ctx, const RenderArgs& a) {
+  if (!a.copybook.empty() && !a.sheet) std::cerr << "bifa: warning: --copybook is used by --sheet only; ignored\n";
   const auto guide = parseGuide(a.grid);
   if (!guide) {
     std::cerr << "bifa: error: --grid must be mi, jiu or tian (got '" << a.grid << "')\n";
@@ -207,8 +220,27 @@ int runRender(const Context& ctx, const RenderArgs& a) {
     failed = failed || hasErrors(r.diagnostics);
     GreyImage img = std::move(r.image);
     if (a.sheet) {
-      img = makeSheet(styled, traces[i], copybookFor(traces[i].id, font ? &*font : nullptr, 400), img,
-                      font ? &*font : nullptr, "result (" + pipe->styleInfo().name + ")");
+      // Seed 000 §5: the copybook is a glyph of the Kai font, or a scan of
+      // the master's page when the user has one (issue 4).
+      GreyImage copy;
+      std::string copyTitle = "copybook";
+      const std::string scan = a.copybook.empty() ? "" : scanFor(a.copybook, traces[i].id);
+      if (!scan.empty()) {
+        const Diagnostics ds = brush::loadScan(scan, copy, 400);
+        printDiagnostics(ds);
+        if (hasErrors(ds)) {
+          failed = true;
+          continue;
+        }
+        copyTitle = "copybook (" + fs::path(scan).filename().string() + ")";
+      } else {
+        if (!a.copybook.empty())
+          std::cerr << "bifa: warning: " << traces[i].id << ": no scan " << traces[i].id << ".png|.jpg|.jpeg|.pgm in "
+                    << a.copybook << "; the Kai glyph stands in\n";
+        copy = copybookFor(traces[i].id, font ? &*font : nullptr, 400);
+      }
+      img = makeSheet(styled, traces[i], copy, img, font ? &*font : nullptr, "result (" + pipe->styleInfo().name + ")",
+                      copyTitle);
     } else if (*guide != brush::Guide::None) {
       GreyImage g(size, size);
       brush::drawGuide(g, 0, 0, size, *guide, 60, 110);
@@ -481,6 +513,8 @@ void addRenderCommands(CLI::App& app, Context& ctx) {
   render->add_option("--size", ra->size, "output px per character (1..8192; larger is clamped)")->capture_default_str();
   render->add_option("--grid", ra->grid, "practice-grid guides: mi, jiu or tian");
   render->add_flag("--sheet", ra->sheet, "side-by-side sheet: copybook | result | trajectories, with style codes and rules");
+  render->add_option("--copybook", ra->copybook,
+                     "with --sheet: the copybook pane from a scan (PNG, JPEG or PGM file; or a folder of <id>.png|.jpg|.jpeg|.pgm) instead of the Kai glyph");
   render->add_option("-o,--output", ra->output, "out.png, out.svg or DIR/ (one DIR/<id>.png per character)")->required();
   render->callback([&ctx, ra] { ctx.exitCode = runRender(ctx, *ra); });
 

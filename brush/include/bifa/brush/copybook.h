@@ -63,7 +63,7 @@ private:
 // Decodes UTF-8 into code points (invalid bytes are skipped).
 std::u32string decodeUtf8(std::string_view utf8);
 
-// Loads a scan (PNG) as ink (255 - luminance). With size > 0 it is scaled to
+// Loads a scan (PNG, JPEG or PGM, see readImage) as ink (255 - luminance). With size > 0 it is scaled to
 // fit size x size (aspect kept, box filter / bilinear) and centred on white.
 Diagnostics loadScan(const std::string& path, geometry::GreyImage& image, int size = 400);
 

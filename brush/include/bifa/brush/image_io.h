@@ -1,9 +1,14 @@
 #pragma once
-// PNG files for GreyImage, through libpng. GreyImage holds ink (0 none, 255
-// full); files hold paper-white luminance, so writing stores 255 - ink and
-// reading converts any PNG (grey, RGB, palette, 16-bit, alpha over white) to
-// ink = 255 - luminance. Failures leave `image` untouched and return an Error
-// ("image.io-error", "image.bad-png").
+// Image files for GreyImage: PNG through libpng, JPEG (read only) through
+// libjpeg(-turbo), binary PGM. GreyImage holds ink (0 none, 255 full); files
+// hold paper-white luminance, so writing stores 255 - ink and reading
+// converts any PNG (grey, RGB, palette, 16-bit, alpha over white) or JPEG
+// (grey, YCbCr, RGB) to ink = 255 - luminance. Failures leave `image`
+// untouched and return an Error naming the file ("image.io-error",
+// "image.bad-png", "image.bad-jpeg", "image.bad-pgm",
+// "image.unknown-format"). Images above 65536 px a side are refused. A
+// damaged but decodable JPEG (truncated, corrupt data) is read, with a
+// Warning "image.jpeg-damaged" carrying libjpeg's message.
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/raster.h"
 
@@ -13,6 +18,11 @@ namespace bifa::brush {
 
 Diagnostics writePng(const std::string& path, const geometry::GreyImage& image);
 Diagnostics readPng(const std::string& path, geometry::GreyImage& image);
+Diagnostics readJpeg(const std::string& path, geometry::GreyImage& image);
+
+// Any of the three, told apart by the file's first bytes (not its name):
+// a copybook scan may be a PNG or a JPEG.
+Diagnostics readImage(const std::string& path, geometry::GreyImage& image);
 
 // Binary PGM (P5) of the ink image, same white-paper convention; for goldens.
 Diagnostics writePgm(const std::string& path, const geometry::GreyImage& image);
