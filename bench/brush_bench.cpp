@@ -31,7 +31,7 @@ CharacterInput twelveStrokes() {
   CharacterInput c;
   c.meta = {"bench", "", 400, 400};
   const auto add = [&](Polyline t, const char* type, const char* style) {
-    c.strokes.push_back({std::move(t), {0, type, style, ""}});
+    c.strokes.push_back({std::move(t), {0, type, style, ""}, {}, {}});
   };
   add({{190, 40}, {212, 72}}, "E1", "E1a");
   add({{90, 100}, {310, 94}}, "A1", "A1b");

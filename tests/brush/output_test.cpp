@@ -60,8 +60,8 @@ TEST(Svg, OnePathPerStrokeGroupedPerCharacterWithMetadata) {
   pack.profiles["A1"] = p;
   CharacterInput c;
   c.meta = {"U+4E8C", "二", 400, 400};
-  c.strokes.push_back({{{100, 150}, {300, 150}}, {0, "A1", "A1b", "rule-7"}});
-  c.strokes.push_back({{{80, 250}, {320, 250}}, {0, "A1", "", "a<b&\"c\""}});
+  c.strokes.push_back({{{100, 150}, {300, 150}}, {0, "A1", "A1b", "rule-7"}, {}, {}});
+  c.strokes.push_back({{{80, 250}, {320, 250}}, {0, "A1", "", "a<b&\"c\""}, {}, {}});
   SvgWriter svg(800, 400);
   renderCharacter(c, pack, RenderOptions{}, svg);
   svg.setOffset({400, 0});

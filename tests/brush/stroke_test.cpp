@@ -432,9 +432,9 @@ TEST(BadInput, TrajectoriesAndProfilesGiveDiagnosticsNotCrashes) {
 TEST(BadInput, OutputSizesAndUnknownStyles) {
   const StylePack pack = loadPack("yan");
   CharacterInput c;
-  c.strokes.push_back({{{100, 200}, {300, 200}}, {0, "A1", "A1b", "r1"}});
-  c.strokes.push_back({{{100, 100}, {300, 100}}, {0, "A1", "A1z", ""}});  // falls back to A1
-  c.strokes.push_back({{{100, 300}, {300, 300}}, {0, "Z9", "", ""}});     // unknown: skipped
+  c.strokes.push_back({{{100, 200}, {300, 200}}, {0, "A1", "A1b", "r1"}, {}, {}});
+  c.strokes.push_back({{{100, 100}, {300, 100}}, {0, "A1", "A1z", ""}, {}, {}});  // falls back to A1
+  c.strokes.push_back({{{100, 300}, {300, 300}}, {0, "Z9", "", ""}, {}, {}});  // unknown: skipped
   for (int size : {0, -5}) {
     RenderOptions o;
     o.width = o.height = size;
@@ -466,7 +466,7 @@ CharacterInput yong() {
   CharacterInput c;
   c.meta = {"U+6C38", "永", 400, 400};
   const auto add = [&](Polyline t, std::string type, std::string style) {
-    c.strokes.push_back({std::move(t), {0, std::move(type), std::move(style), "synthetic"}});
+    c.strokes.push_back({std::move(t), {0, std::move(type), std::move(style), "synthetic"}, {}, {}});
   };
   add({{185, 45}, {215, 80}}, "E1", "E1a");
   add({{140, 120}, {220, 112}}, "A1", "A1g");
