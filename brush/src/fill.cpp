@@ -220,8 +220,7 @@ private:
 
 }  // namespace
 
-void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, int subRows, std::uint8_t ink) {
-  (void)subRows;  // see stroke.h: coverage is exact area, there are no sample rows
+void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, std::uint8_t ink) {
   if (image.width <= 0 || image.height <= 0 || polygons.empty()) return;
   // Why exact area, and why polygon by polygon: this replaced 5 sample rows
   // per pixel with span walks over x-sorted active edges (4.2 M of the corpus

@@ -46,7 +46,7 @@ void drawLine(geometry::GreyImage& image, geometry::Point a, geometry::Point b, 
   const double len = glm::length(d);
   d = len > 1e-9 ? d / len : geometry::Point{1.0, 0.0};
   const geometry::Point n = geometry::Point{-d.y, d.x} * (0.5 * std::max(width, 0.1));
-  fillNonZero(image, {{a - n, b - n, b + n, a + n}}, 4, ink);
+  fillNonZero(image, {{a - n, b - n, b + n, a + n}}, ink);
 }
 
 void drawGuide(geometry::GreyImage& img, int x, int y, int size, Guide guide, std::uint8_t ink, std::uint8_t border) {
@@ -116,7 +116,7 @@ geometry::GreyImage drawTrajectories(const std::vector<geometry::Polyline>& traj
   for (const geometry::Polyline& t : trajectories) {
     if (t.empty()) continue;
     for (std::size_t i = 1; i < t.size(); ++i) drawLine(img, t[i - 1] * k, t[i] * k, width, ink);
-    fillNonZero(img, {footprintPolygon({t.front() * k, 2.0 * width, 2.0 * width, 0.0})}, 4, ink);
+    fillNonZero(img, {footprintPolygon({t.front() * k, 2.0 * width, 2.0 * width, 0.0})}, ink);
   }
   return img;
 }

@@ -101,8 +101,8 @@ Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pa
   return ds;
 }
 
-RasterCanvas::RasterCanvas(int width, int height, std::uint8_t ink, int subRows)
-    : m_image(std::max(0, width), std::max(0, height)), m_ink(ink), m_subRows(subRows) {}
+RasterCanvas::RasterCanvas(int width, int height, std::uint8_t ink)
+    : m_image(std::max(0, width), std::max(0, height)), m_ink(ink) {}
 
 void RasterCanvas::beginCharacter(const CharacterMeta& character) {
   if (character.width != m_image.width || character.height != m_image.height)
@@ -115,7 +115,7 @@ void RasterCanvas::stroke(const StrokeMeta&, const std::vector<Polyline>& outlin
 }
 
 void RasterCanvas::endCharacter() {
-  fillNonZero(m_image, m_pending, m_subRows, m_ink);
+  fillNonZero(m_image, m_pending, m_ink);
   m_pending.clear();
 }
 
@@ -123,7 +123,7 @@ RasterResult renderRaster(const CharacterInput& character, const StylePack& pack
   RasterResult r;
   RenderOptions o = options;
   if (!checkOutputSize(o.width, o.height, r.diagnostics)) return r;
-  RasterCanvas canvas(o.width, o.height, o.ink, o.subRows);
+  RasterCanvas canvas(o.width, o.height, o.ink);
   Diagnostics ds = renderCharacter(character, pack, o, canvas);
   r.diagnostics.insert(r.diagnostics.end(), ds.begin(), ds.end());
   r.image = canvas.takeImage();

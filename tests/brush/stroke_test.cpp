@@ -81,7 +81,7 @@ TEST(FillNonZero, MatchesPointInPolygonReference) {
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     GreyImage a(64, 64), b(64, 64);
-    fillNonZero(a, cases[k], 4);
+    fillNonZero(a, cases[k]);
     geometry::fillPolygonsReference(b, cases[k], 4);
     EXPECT_GE(geometry::iou(a, b), 0.97) << "case " << k;
     int worst = 0;

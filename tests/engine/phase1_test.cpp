@@ -291,7 +291,8 @@ TEST(Phase1Accuracy, TestSplitMeetsTheBar) {
     }
   }
   ASSERT_EQ(total, 14475);
-  const double accuracy = 100.0 * clean / total, perturbedAccuracy = 100.0 * perturbed / total;
+  const double accuracy = 100.0 * double(clean) / double(total),
+               perturbedAccuracy = 100.0 * double(perturbed) / double(total);
   EXPECT_GE(accuracy, 99.0);
   EXPECT_LE(accuracy - perturbedAccuracy, 1.0);
   RecordProperty("accuracy", std::to_string(accuracy));

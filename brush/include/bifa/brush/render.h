@@ -72,7 +72,6 @@ struct RenderOptions {
   double frameSize = 400.0;  // trajectory frame side; output = frame * width / frameSize
   SweepParams sweep;
   std::uint8_t ink = 255;  // ink value of full coverage (0 none .. 255 black)
-  int subRows = 5;         // fillNonZero sample rows per pixel (odd: unbiased 50% edge)
 };
 
 // Frame -> output map for the options (uniform scale by width / frameSize,
@@ -95,7 +94,7 @@ Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pa
 // union on endCharacter() (so overlapping strokes leave no AA seams).
 class RasterCanvas : public StrokeSink {
 public:
-  explicit RasterCanvas(int width = 400, int height = 400, std::uint8_t ink = 255, int subRows = 5);
+  explicit RasterCanvas(int width = 400, int height = 400, std::uint8_t ink = 255);
   void beginCharacter(const CharacterMeta& character) override;
   void stroke(const StrokeMeta& meta, const std::vector<Polyline>& outline) override;
   void endCharacter() override;
@@ -106,7 +105,6 @@ private:
   geometry::GreyImage m_image;
   std::vector<Polyline> m_pending;
   std::uint8_t m_ink;
-  int m_subRows;
 };
 
 // Records what it is given (for tests and tools).

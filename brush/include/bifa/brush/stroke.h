@@ -105,9 +105,7 @@ void stampReference(geometry::GreyImage& image, const Polyline& trajectory, cons
 // +-1 inside the pixel, or non-zero all over it; where a group's boundaries
 // overlap themselves within a pixel it can be darker than the non-zero
 // union. Polygons may self-intersect; points outside the image are clipped;
-// non-finite points are dropped. `subRows` is ignored (there are no sample
-// rows; kept for RenderOptions::subRows).
-void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, int subRows = 5,
-                 std::uint8_t ink = 255);
+// non-finite points are dropped.
+void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, std::uint8_t ink = 255);
 
 }  // namespace bifa::brush
