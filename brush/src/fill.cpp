@@ -22,6 +22,14 @@ struct Edge {
 // 26 KB at 400 px, in L1/L2); each edge is drawn band by band, its x stepped
 // incrementally from row to row.
 constexpr int kBand = 16;
+// Coverage to grey rounds half down (0.5 - 1/1024 instead of 0.5): a pixel
+// exactly half covered, plus the accumulation's float noise, becomes 127,
+// not 128, so that at the >= 128 ink threshold "ink" means more than half
+// covered. With 0.5 a trace on a pixel centre with a 2 px radius (corpus
+// 躏 stroke 15, edges on pixel centres) put both edge columns in as ink and
+// the stamping reference, whose samples on the boundary fall just outside,
+// left them out: IoU 0.975 in the full-corpus differential.
+constexpr float kRound = 0.5f - 1.0f / 1024.0f;
 
 // Splits the edge a -> b at the image's left and right sides and appends the
 // pieces with x clamped into [0, W]: a piece left of the image becomes a
@@ -174,7 +182,7 @@ private:
     // group of 4 by two shifted adds plus the carry, then |sum| clamped to 1,
     // scaled, packed to bytes and max()ed into the row; the scalar loop did
     // about 15 instructions per cell (callgrind), this about 3.
-    const __m128 one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(m_scale), half = _mm_set1_ps(0.5f);
+    const __m128 one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(m_scale), half = _mm_set1_ps(kRound);
     const __m128 signMask = _mm_set1_ps(-0.0f);
     __m128 carry = _mm_setzero_ps();
     const auto prefix = [&](float* p) {
@@ -202,7 +210,7 @@ private:
       sum += a[x];
       a[x] = 0.0f;
       const float c = std::min(1.0f, std::fabs(sum));
-      const auto v = std::uint8_t(int(c * m_scale + 0.5f));
+      const auto v = std::uint8_t(int(c * m_scale + kRound));
       row[x] = std::max(row[x], v);
     }
     x = std::max(x, last + 1);
