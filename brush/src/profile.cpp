@@ -30,14 +30,62 @@ double BrushParams::contactRadius(double pressFraction) const {
 }
 
 bool StrokeProfile::adaptive() const {
+  if (anchoredEnds > 0.0) return true;
   for (const ProfileRange& r : ranges)
     if (!r.byLength.zero() || !r.byStrokes.zero() || !r.joinedStart.zero() || !r.joinedEnd.zero()) return true;
+  return usesContext();
+}
+
+bool StrokeProfile::usesContext() const {
+  for (const ProfileRange& r : ranges)
+    for (const ProfileRange::Slopes& c : r.byContext)
+      if (!c.zero()) return true;
   return false;
 }
 
-StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, EndJoin start, EndJoin end) {
+std::array<double, kContextTerms> contextTerms(const KnotContext& c, const StrokeProfile& profile) {
+  std::array<double, kContextTerms> t{};
+  const auto room = [&](double v) {
+    return std::clamp(std::log2((std::clamp(v, 0.0, kRoomCap) + 4.0) / (profile.roomReference + 4.0)), -3.0, 3.0);
+  };
+  const auto place = [](double v) { return std::isfinite(v) ? std::clamp(v / 400.0 - 0.5, -1.0, 1.0) : 0.0; };
+  t[std::size_t(ContextTerm::RoomRight)] = room(c.roomRight);
+  t[std::size_t(ContextTerm::RoomLeft)] = room(c.roomLeft);
+  if (c.touched && std::isfinite(c.touchGap)) {
+    t[std::size_t(ContextTerm::TouchGap)] = std::clamp(c.touchGap, 0.0, kRoomCap) - profile.touchGapReference;
+    t[std::size_t(ContextTerm::Touched)] = 1.0;
+  }
+  t[std::size_t(ContextTerm::PlaceX)] = place(c.x);
+  t[std::size_t(ContextTerm::PlaceY)] = place(c.y);
+  const double n = std::hypot(c.dx, c.dy);
+  if (n > 1e-12 && std::isfinite(n)) {
+    const double ux = c.dx / n, uy = c.dy / n;
+    t[std::size_t(ContextTerm::Cos2)] = ux * ux - uy * uy;  // cos 2θ
+    t[std::size_t(ContextTerm::Sin2)] = 2.0 * ux * uy;      // sin 2θ
+  }
+  return t;
+}
+
+double anchoredPercent(double percent, double anchoredEnds, double lengthReference, double length) {
+  const double a = anchoredEnds;
+  if (!(a > 0.0) || !(length > 0.0) || !(lengthReference > 0.0) || a >= 50.0) return percent;
+  const double k = std::clamp(lengthReference / length, 0.125, 45.0 / a);
+  if (percent <= a) return percent * k;
+  if (percent >= 100.0 - a) return 100.0 - (100.0 - percent) * k;
+  return a * k + (percent - a) * (100.0 - 2.0 * a * k) / (100.0 - 2.0 * a);
+}
+
+StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, EndJoin start, EndJoin end,
+                      std::span<const KnotContext> knots) {
   StrokeProfile out = profile;
   if (!profile.adaptive()) return out;
+  if (profile.anchoredEnds > 0.0) {
+    for (ProfileRange& r : out.ranges) {
+      r.from = anchoredPercent(r.from, profile.anchoredEnds, profile.lengthReference, length);
+      r.to = anchoredPercent(r.to, profile.anchoredEnds, profile.lengthReference, length);
+    }
+    out.anchoredEnds = 0.0;
+  }
   // Log-linear in both: a head's overhang grows about as much from 50 to 100
   // px as from 100 to 200 (measured on the Kai outlines, docs/rendering.md).
   const auto term = [](double value, double reference) {
@@ -56,7 +104,21 @@ StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, 
   };
   const double js = sideOf(start), je = sideOf(end);
 
-  for (ProfileRange& r : out.ranges) {
+  const bool context = knots.size() == out.ranges.size();
+  const auto add = [](ProfileRange& r, const ProfileRange::Slopes& s, double t) {
+    r.deviation += s.deviation * t, r.major += s.major * t, r.minor += s.minor * t, r.angle += s.angle * t;
+  };
+  for (std::size_t i = 0; i < out.ranges.size(); ++i) {
+    ProfileRange& r = out.ranges[i];
+    if (context) {
+      // What the knot's neighbourhood says (brush/context.h): in a crowded
+      // Kai glyph strokes are thinner, a stroke that ends on another stops
+      // about the other's half-width short of its centre line, and width
+      // follows where the knot is and which way it travels (measured in
+      // docs/rendering.md).
+      const std::array<double, kContextTerms> t = contextTerms(knots[i], profile);
+      for (std::size_t j = 0; j < kContextTerms; ++j) add(r, r.byContext[j], t[j]);
+    }
     r.deviation += r.byLength.deviation * tl + r.byStrokes.deviation * ts;
     r.major = r.major + r.byLength.major * tl + r.byStrokes.major * ts;
     r.minor = r.minor + r.byLength.minor * tl + r.byStrokes.minor * ts;
@@ -74,6 +136,7 @@ StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, 
     r.byStrokes = {};
     r.joinedStart = {};
     r.joinedEnd = {};
+    r.byContext = {};
   }
   return out;
 }
@@ -138,6 +201,14 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
     if (!(std::isfinite(v) && v > 0.0))
       out.push_back(diag(Severity::Error, "profile.bad-slope", std::string(name) + " must be a finite number > 0",
                          std::string(path) + "/" + name));
+  for (auto [name, v] : {std::pair{"roomReference", profile.roomReference},
+                         std::pair{"touchGapReference", profile.touchGapReference}})
+    if (!(std::isfinite(v) && v > 0.0))
+      out.push_back(diag(Severity::Error, "profile.bad-slope", std::string(name) + " must be a finite number > 0",
+                         std::string(path) + "/" + name));
+  if (!(std::isfinite(profile.anchoredEnds) && profile.anchoredEnds >= 0.0 && profile.anchoredEnds < 45.0))
+    out.push_back(diag(Severity::Error, "profile.bad-anchor", "anchoredEnds must be a number in [0, 45)",
+                       std::string(path) + "/anchoredEnds"));
   for (std::size_t k = 0; k < profile.ranges.size(); ++k) {
     const ProfileRange& r = profile.ranges[k];
     const std::string p = base + "/" + std::to_string(k);
@@ -159,7 +230,10 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
       out.push_back(diag(Severity::Error, "profile.range-hole", "the first range must start at 0%", p + "/from"));
     if (k + 1 == profile.ranges.size() && std::fabs(r.to - 100.0) > kEps)
       out.push_back(diag(Severity::Error, "profile.range-hole", "the last range must end at 100%", p + "/to"));
-    for (auto [key, sl] : {std::pair{"byLength", &r.byLength}, std::pair{"byStrokes", &r.byStrokes}})
+    std::vector<std::pair<std::string, const ProfileRange::Slopes*>> slopeSets = {{"byLength", &r.byLength},
+                                                                                   {"byStrokes", &r.byStrokes}};
+    for (std::size_t j = 0; j < kContextTerms; ++j) slopeSets.push_back({std::string(kContextKeys[j]), &r.byContext[j]});
+    for (const auto& [key, sl] : slopeSets)
       for (auto [name, v] : {std::pair{"deviation", sl->deviation}, std::pair{"major", sl->major},
                              std::pair{"minor", sl->minor}, std::pair{"angle", sl->angle}})
         if (!(std::isfinite(v) && std::fabs(v) <= 20.0))
@@ -250,11 +324,15 @@ public:
       return false;
     }
     checkKeys(j, {"from", "to", "deviation", "major", "minor", "angle", "press", "aspect", "note", "byLength", "byStrokes",
-                  "joinedStart", "joinedEnd"},
+                  "joinedStart", "joinedEnd", "byRoomRight", "byRoomLeft", "byTouchGap",
+                  "whenTouched", "byPlaceX", "byPlaceY", "byCos2", "bySin2"},
               path);
     bool ok = number(j, "from", r.from, path, true);
-    for (auto [key, slopes] : {std::pair{"byLength", &r.byLength}, std::pair{"byStrokes", &r.byStrokes},
-                               std::pair{"joinedStart", &r.joinedStart}, std::pair{"joinedEnd", &r.joinedEnd}}) {
+    std::vector<std::pair<std::string, ProfileRange::Slopes*>> sets = {
+        {"byLength", &r.byLength}, {"byStrokes", &r.byStrokes}, {"joinedStart", &r.joinedStart},
+        {"joinedEnd", &r.joinedEnd}};
+    for (std::size_t k = 0; k < kContextTerms; ++k) sets.push_back({std::string(kContextKeys[k]), &r.byContext[k]});
+    for (const auto& [key, slopes] : sets) {
       const auto it = j.find(key);
       if (it == j.end()) continue;
       const std::string sp = path + "/" + key;
@@ -305,8 +383,12 @@ public:
       add(Severity::Error, "profile.bad-type", "a profile must be an object", path);
       return false;
     }
-    checkKeys(j, {"description", "orientation", "interpolation", "ranges", "lengthReference", "strokesReference"}, path);
+    checkKeys(j, {"description", "orientation", "interpolation", "ranges", "lengthReference", "strokesReference",
+                  "anchoredEnds", "roomReference", "touchGapReference"}, path);
     bool ok = number(j, "lengthReference", p.lengthReference, path, false);
+    ok = number(j, "anchoredEnds", p.anchoredEnds, path, false) && ok;
+    ok = number(j, "roomReference", p.roomReference, path, false) && ok;
+    ok = number(j, "touchGapReference", p.touchGapReference, path, false) && ok;
     ok = number(j, "strokesReference", p.strokesReference, path, false) && ok;
     if (const auto it = j.find("description"); it != j.end() && it->is_string()) p.description = it->get<std::string>();
     if (const auto it = j.find("orientation"); it != j.end()) {
@@ -448,6 +530,11 @@ std::string toJson(const StylePack& pack) {
       jp["lengthReference"] = p.lengthReference;
       jp["strokesReference"] = p.strokesReference;
     }
+    if (p.anchoredEnds > 0.0) jp["anchoredEnds"] = p.anchoredEnds;
+    if (p.usesContext()) {
+      jp["roomReference"] = p.roomReference;
+      jp["touchGapReference"] = p.touchGapReference;
+    }
     json rs = json::array();
     const auto slopes = [](const ProfileRange::Slopes& s) {
       json o = json::object();
@@ -464,6 +551,8 @@ std::string toJson(const StylePack& pack) {
       if (!r.byStrokes.zero()) jr["byStrokes"] = slopes(r.byStrokes);
       if (!r.joinedStart.zero()) jr["joinedStart"] = slopes(r.joinedStart);
       if (!r.joinedEnd.zero()) jr["joinedEnd"] = slopes(r.joinedEnd);
+      for (std::size_t k = 0; k < kContextTerms; ++k)
+        if (!r.byContext[k].zero()) jr[std::string(kContextKeys[k])] = slopes(r.byContext[k]);
       rs.push_back(jr);
     }
     jp["ranges"] = rs;

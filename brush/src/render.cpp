@@ -1,5 +1,7 @@
 #include "bifa/brush/render.h"
 
+#include "bifa/brush/context.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,7 +31,7 @@ const StrokeProfile* strokeProfile(const CharacterInput& character, std::size_t 
   const StrokeProfile* p = profileFor(s.meta, pack, diagnostics);
   if (!p || !p->adaptive()) return p;
   const int n = character.trajectories > 0 ? character.trajectories : int(character.strokes.size());
-  scratch = adapted(*p, geometry::length(s.trajectory), n, s.start, s.end);
+  scratch = adapted(*p, geometry::length(s.trajectory), n, s.start, s.end, strokeContext(character, stroke, *p));
   return &scratch;
 }
 

@@ -9,7 +9,9 @@
 // docs/stroke-profile.md and docs/stroke-profile.schema.json.
 #include "bifa/geometry/diagnostic.h"
 
+#include <array>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +47,24 @@ enum class Interpolation {
   Step,        // each range is constant over [from, to)
 };
 
+// Rays longer than this meet nothing (px); room is capped to it.
+inline constexpr double kRoomCap = 80.0;
+
+// The knot context terms, the index into ProfileRange::byContext, and their
+// keys in the file format (docs/stroke-profile.md, "Knot context"):
+//   RoomRight, RoomLeft  log2((room + 4) / (roomReference + 4)), room capped
+//                        at kRoomCap, the log clamped to [-3, 3]
+//   TouchGap             touchGap - touchGapReference where touched, else 0
+//   Touched              1 where touched, else 0
+//   PlaceX, PlaceY       the knot's position x / 400 - 0.5, y / 400 - 0.5,
+//                        clamped to [-1, 1]
+//   Cos2, Sin2           cos 2θ, sin 2θ of the travel direction θ there
+//                        (the footprint's axis on the page, either way)
+enum class ContextTerm { RoomRight, RoomLeft, TouchGap, Touched, PlaceX, PlaceY, Cos2, Sin2 };
+inline constexpr std::size_t kContextTerms = 8;
+inline constexpr std::array<std::string_view, kContextTerms> kContextKeys = {
+    "byRoomRight", "byRoomLeft", "byTouchGap", "whenTouched", "byPlaceX", "byPlaceY", "byCos2", "bySin2"};
+
 // One percentage range [from, to) of a stroke, in percent of arc length.
 struct ProfileRange {
   double from = 0.0;       // percent, 0..100
@@ -72,7 +92,30 @@ struct ProfileRange {
   // ellipse with the turn. See adapted().
   Slopes joinedStart;  // px (degrees for angle)
   Slopes joinedEnd;    // px (degrees for angle)
+  // Knot context slopes (optional, zero by default; fitted packs): one per
+  // ContextTerm below, indexed by it; the terms are measured at the range's
+  // knot from the trajectories (KnotContext, brush/context.h).
+  std::array<Slopes, kContextTerms> byContext{};
 };
+
+// The context of one knot (a range's midpoint) of a segment.
+struct KnotContext {
+  // Distance along the normal to the nearest segment of another trajectory,
+  // on the writer's right (the +deviation side) and left of travel; at most
+  // kRoomCap.
+  double roomRight = kRoomCap;
+  double roomLeft = kRoomCap;
+  // Gap between this segment and the nearest free end of another trajectory
+  // that touches its body (within kTouchGapTolerance, not at its own ends):
+  // the touch nearest along the segment if within kTouchGapReach of the
+  // knot, else the median over the segment's touches. touched = false: none.
+  bool touched = false;
+  double touchGap = 0.0;
+  // Where the knot is (400 frame) and the travel direction there (unit).
+  double x = 200.0, y = 200.0;
+  double dx = 1.0, dy = 0.0;
+};
+
 
 // How one end of a segment meets the rest of its trajectory: free (a real
 // stroke end) or joined to the neighbouring segment at a turn. turn: the
@@ -101,9 +144,21 @@ struct StrokeProfile {
   // with this many strokes is drawn with the plain range values.
   double lengthReference = 100.0;  // px, > 0
   double strokesReference = 10.0;  // strokes, > 0
+  // End-anchored ranges (optional, 0 = off; fitted packs): the ranges in
+  // the first and the last `anchoredEnds` percent keep their size in px, the
+  // size they have on a segment of lengthReference, and the ranges between
+  // stretch over the rest (a Kai head or tail is about as long on a short
+  // stroke as on a long one). See anchoredPercent(). 0 <= anchoredEnds < 45.
+  double anchoredEnds = 0.0;
+  // Where the room and touch-gap slopes are zero (px, > 0).
+  double roomReference = 24.0;
+  double touchGapReference = 10.0;
 
-  // True when some range has a non-zero slope or join delta.
+  // True when some range has a non-zero slope or delta, or ends are anchored.
   bool adaptive() const;
+  // True when some range has a non-zero room or touch slope (its knots need
+  // a KnotContext each).
+  bool usesContext() const;
 
   // Parameters at fraction u (0..1) of the stroke's arc length. Precondition:
   // the profile passes validate() (no diagnostics with Error severity).
@@ -123,8 +178,22 @@ struct StrokeProfile {
 // (a joined end with turn 0 takes neither). length <= 0 or strokes <= 0
 // leave that term out. A profile without slopes or deltas comes back
 // unchanged.
+//   + sum over the terms t of byContext[t] * contextTerms(knots[i])[t]
+// for range i; the context terms are left out unless knots has one entry
+// per range.
 StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, EndJoin start = {},
-                      EndJoin end = {});
+                      EndJoin end = {}, std::span<const KnotContext> knots = {});
+
+// The values of the context terms at a knot (see ContextTerm), with the
+// profile's references.
+std::array<double, kContextTerms> contextTerms(const KnotContext& knot, const StrokeProfile& profile);
+
+// Where the bound `percent` of an end-anchored profile falls on a segment
+// of `length` px: with A = anchoredEnds and k = lengthReference / length,
+// clamped to [1/8, 45 / A], bounds b <= A go to b * k, bounds b >= 100 - A
+// to 100 - (100 - b) * k, and those between map linearly onto
+// [A k, 100 - A k]. Identity when anchoredEnds <= 0 or length <= 0.
+double anchoredPercent(double percent, double anchoredEnds, double lengthReference, double length);
 
 // Checks the contract above: at least one range, from/to finite in [0, 100],
 // first from 0, last to 100, no overlaps ("profile.range-overlap"), no holes
