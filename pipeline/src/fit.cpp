@@ -1,10 +1,12 @@
 #include "bifa/pipeline/fit.h"
 
+#include "bifa/brush/context.h"
 #include "bifa/brush/stroke.h"
 #include "bifa/brush/style_codes.h"
 #include "bifa/geometry/transform.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -33,12 +35,17 @@ struct Knot {
   // the descent only (step 2): rays cast at a corner run along the other
   // arm, so step 1 cannot measure them.
   brush::ProfileRange::Slopes joinedStart, joinedEnd;
+  // Knot context slopes (brush::ProfileRange::byContext), found by step 3.
+  std::array<brush::ProfileRange::Slopes, brush::kContextTerms> byContext{};
 };
 
 // The context of a code's segments: where its slopes are zero.
 struct Reference {
   double length = 100.0;
   double strokes = 10.0;
+  double anchoredEnds = 0.0;  // brush::StrokeProfile::anchoredEnds
+  double room = 24.0;         // brush::StrokeProfile::roomReference, set by step 3
+  double touchGap = 10.0;     // brush::StrokeProfile::touchGapReference, set by step 3
 };
 
 brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>& knots,
@@ -46,6 +53,9 @@ brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>&
   brush::StrokeProfile p;
   p.lengthReference = ref.length;
   p.strokesReference = ref.strokes;
+  p.anchoredEnds = ref.anchoredEnds;
+  p.roomReference = ref.room;
+  p.touchGapReference = ref.touchGap;
   p.code = code;
   p.description = "fitted from TRAIN outlines (bifa fit-profiles)";
   p.orientation = brush::OrientationMode::Relative;
@@ -64,6 +74,11 @@ brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>&
     r.byStrokes = {round2(knots[i].deviationS), round2(knots[i].alongS), round2(knots[i].acrossS), 0.0};
     for (auto [to, from] : {std::pair{&r.joinedStart, &knots[i].joinedStart}, std::pair{&r.joinedEnd, &knots[i].joinedEnd}})
       *to = {round2(from->deviation), round2(from->major), round2(from->minor), round2(from->angle)};
+    const auto round3 = [](const brush::ProfileRange::Slopes& v) {
+      const auto q = [](double x) { return std::round(x * 1000.0) / 1000.0; };
+      return brush::ProfileRange::Slopes{q(v.deviation), q(v.major), q(v.minor), q(v.angle)};
+    };
+    for (std::size_t j = 0; j < brush::kContextTerms; ++j) r.byContext[j] = round3(knots[i].byContext[j]);
     p.ranges.push_back(r);
   }
   return p;
@@ -110,11 +125,41 @@ struct Prepared {
   geometry::Affine map;
   int width = 0, height = 0;
   geometry::GreyImage reference;
+  // Character objective: pixels inside another stroke's outline (neither
+  // right nor wrong in the character's union) and 1 / the character's union
+  // area in raster px; weight 0 = the stroke's own IoU.
+  geometry::GreyImage context;
+  double weight = 0.0;
+  // Per segment of the stroke: its knots' contexts (brush/context.h), for
+  // profiles with room / touch slopes; empty otherwise.
+  std::vector<std::vector<brush::KnotContext>> knots;
 };
 
-Prepared prepare(const FitStroke& s, double scale) {
+// The other trajectories' segments of a stroke's character, as
+// brush::knotContexts sees them (empty without FitStroke::characterSegments).
+std::vector<brush::Neighbour> neighboursOf(const FitStroke& s, int stroke) {
+  std::vector<brush::Neighbour> out;
+  if (!s.characterSegments) return out;
+  for (const StyledSegment& g : *s.characterSegments)
+    if (g.stroke != stroke) out.push_back({&g.points, !g.start.joined, !g.end.joined});
+  return out;
+}
+
+std::vector<brush::KnotContext> contextsOf(const FitStroke& s, const StyledSegment& g,
+                                           const brush::StrokeProfile& profile) {
+  const std::vector<brush::Neighbour> others = neighboursOf(s, g.stroke);
+  const std::vector<double> u = brush::knotFractions(profile, geometry::length(g.points));
+  return brush::knotContexts(g.points, u, others);
+}
+
+Prepared prepare(const FitStroke& s, double scale, const brush::StylePack& pack) {
   Prepared p;
   p.stroke = &s;
+  for (const StyledSegment& g : s.segments) {
+    Diagnostics ignored;
+    const brush::StrokeProfile* prof = pack.resolve(g.style, ignored);
+    p.knots.push_back(prof && prof->usesContext() ? contextsOf(s, g, *prof) : std::vector<brush::KnotContext>{});
+  }
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   const auto grow = [&](const Polyline& line) {
     for (const Point& q : line) {
@@ -131,6 +176,20 @@ Prepared prepare(const FitStroke& s, double scale) {
   std::vector<Polyline> polys;
   for (const Polyline& l : s.outline) polys.push_back(p.map.apply(l));
   brush::fillNonZero(p.reference, polys);
+  if (s.character && s.index >= 0 && std::size_t(s.index) < s.character->size()) {
+    p.context = geometry::GreyImage(p.width, p.height);
+    geometry::GreyImage all(int(std::ceil(400 * scale)), int(std::ceil(400 * scale)));
+    const geometry::Affine whole = geometry::Affine::scale(scale, scale);
+    for (std::size_t i = 0; i < s.character->size(); ++i) {
+      std::vector<Polyline> a, c;
+      for (const Polyline& l : (*s.character)[i]) a.push_back(whole.apply(l)), c.push_back(p.map.apply(l));
+      brush::fillNonZero(all, a);
+      if (int(i) != s.index) brush::fillNonZero(p.context, c);
+    }
+    std::size_t area = 0;
+    for (std::uint8_t v : all.pixels) area += v >= 128;
+    p.weight = area ? 1.0 / double(area) : 0.0;
+  }
   return p;
 }
 
@@ -139,18 +198,28 @@ double strokeIou(const Prepared& p, const brush::StylePack& pack) {
   std::vector<Polyline> polys;
   Diagnostics ignored;  // fallbacks to base codes are expected here
   const brush::SweepParams sweep;
-  for (const StyledSegment& g : p.stroke->segments) {
+  for (std::size_t j = 0; j < p.stroke->segments.size(); ++j) {
+    const StyledSegment& g = p.stroke->segments[j];
     const brush::StrokeProfile* prof = pack.resolve(g.style, ignored);
     if (!prof) continue;
     std::vector<Polyline> o =
         prof->adaptive() ? brush::sweepOutline(g.points, brush::adapted(*prof, geometry::length(g.points),
-                                                                        p.stroke->characterStrokes, g.start, g.end),
+                                                                        p.stroke->characterStrokes, g.start, g.end,
+                                                                        p.knots[j]),
                                                pack.brush, p.map, sweep, ignored)
                          : brush::sweepOutline(g.points, *prof, pack.brush, p.map, sweep, ignored);
     polys.insert(polys.end(), o.begin(), o.end());
   }
   brush::fillNonZero(image, polys);
-  return geometry::iou(image, p.reference);
+  if (p.weight == 0.0) return geometry::iou(image, p.reference);
+  // The character's 1 - IoU is its XOR pixels over its union; a stroke's
+  // share is the XOR pixels it alone decides (outside the other strokes'
+  // outlines) over that union. Scaled by 10 (a typical stroke count) so the
+  // value reads like a character IoU.
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    wrong += p.context.pixels[i] < 128 && ((image.pixels[i] >= 128) != (p.reference.pixels[i] >= 128));
+  return 1.0 - 10.0 * double(wrong) * p.weight;
 }
 
 double objective(const std::vector<Prepared>& set, const brush::StylePack& pack) {
@@ -166,6 +235,7 @@ struct SegmentRef {
   const StyledSegment* segment = nullptr;
   const Outline* outline = nullptr;
   int characterStrokes = 0;
+  const FitStroke* stroke = nullptr;
 };
 
 // Half-width across travel at fraction u of a segment (ray casts to the
@@ -271,7 +341,8 @@ std::vector<Knot> measure(const std::vector<SegmentRef>& segs, const std::vector
     const double tl = logTerm(len, ref.length), ts = logTerm(double(sref.characterStrokes), ref.strokes);
     for (std::size_t i = 0; i < n; ++i) {
       double deviation = 0.0;
-      const double w = halfWidthAt(line, len, 0.005 * (bounds[i] + bounds[i + 1]), *outline, &deviation);
+      const auto at = [&](double b) { return brush::anchoredPercent(b, ref.anchoredEnds, ref.length, len); };
+      const double w = halfWidthAt(line, len, 0.005 * (at(bounds[i]) + at(bounds[i + 1])), *outline, &deviation);
       if (!std::isfinite(w)) continue;
       across[i].push_back({w, tl, ts});
       dev[i].push_back({deviation, tl, ts});
@@ -308,6 +379,158 @@ std::vector<Knot> measure(const std::vector<SegmentRef>& segs, const std::vector
   return knots;
 }
 
+// Least squares of y on the columns of x (x[k][0] = 1) over the rows whose
+// y lies within 2.5 robust standard deviations (1.4826 MAD) of the median
+// of y: the ray casts near a stroke's tip or hook that run along the
+// outline are dropped before they can tilt the fit. Empty when fewer than
+// minCount rows remain or the system is singular; `means` gets the column
+// means of the rows used.
+std::vector<double> robustFit(const std::vector<std::vector<double>>& x, const std::vector<double>& y,
+                              std::size_t minCount, std::vector<double>* means = nullptr) {
+  if (x.size() < minCount || x.empty()) return {};
+  const std::size_t d = x[0].size();
+  const double m = median(y, 0.0);
+  std::vector<double> spread;
+  for (double v : y) spread.push_back(std::fabs(v - m));
+  const double limit = 2.5 * 1.4826 * median(spread, 0.0) + 1e-6;
+  std::vector<std::vector<double>> a(d, std::vector<double>(d + 1, 0.0));
+  std::vector<double> mu(d, 0.0);
+  std::size_t used = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (std::fabs(y[k] - m) > limit) continue;
+    ++used;
+    for (std::size_t i = 0; i < d; ++i) {
+      mu[i] += x[k][i];
+      for (std::size_t j = 0; j < d; ++j) a[i][j] += x[k][i] * x[k][j];
+      a[i][d] += x[k][i] * y[k];
+    }
+  }
+  if (used < minCount) return {};
+  // A term that is constant over the rows (no touches in this code, every
+  // segment level) says nothing: its slope is 0 and the intercept keeps it.
+  for (std::size_t i = 1; i < d; ++i) {
+    const double m1 = mu[i] / double(used), var = a[i][i] / double(used) - m1 * m1;
+    if (var > 1e-10) continue;
+    for (std::size_t j = 0; j < d; ++j) a[i][j] = a[j][i] = 0.0;
+    a[i][i] = 1.0, a[i][d] = 0.0;
+  }
+  // Gauss-Jordan with partial pivoting.
+  for (std::size_t c = 0; c < d; ++c) {
+    std::size_t piv = c;
+    for (std::size_t r = c + 1; r < d; ++r)
+      if (std::fabs(a[r][c]) > std::fabs(a[piv][c])) piv = r;
+    if (std::fabs(a[piv][c]) < 1e-9) return {};
+    std::swap(a[c], a[piv]);
+    for (std::size_t r = 0; r < d; ++r) {
+      if (r == c) continue;
+      const double f = a[r][c] / a[c][c];
+      for (std::size_t j = c; j <= d; ++j) a[r][j] -= f * a[c][j];
+    }
+  }
+  std::vector<double> coef(d);
+  for (std::size_t i = 0; i < d; ++i) {
+    coef[i] = a[i][d] / a[i][i];
+    if (!std::isfinite(coef[i])) return {};
+  }
+  if (means) {
+    for (double& v : mu) v /= double(used);
+    *means = mu;
+  }
+  return coef;
+}
+
+// Step 3: the knot context slopes. At each knot of each segment, the
+// residual of the measured half-width and offset (rays to the outline, as
+// step 1) against the fitted profile in its context is regressed on the
+// knot's context terms (brush::contextTerms) and the log length term. The
+// slopes go into the knot and their mean effect over the sample comes off
+// its value, so that the profile keeps the level the descent found and only
+// its spread follows the context (docs/rendering.md, "Knot context").
+void fitContextSlopes(const std::vector<SegmentRef>& segs, const brush::StrokeProfile& profile,
+                      std::vector<Knot>& knots, Reference& ref, std::size_t minCount) {
+  const std::size_t n = knots.size(), terms = brush::kContextTerms;
+  std::vector<std::vector<std::vector<double>>> xs(n);
+  std::vector<std::vector<double>> across(n), dev(n);
+  // The references are the sample's median room and touch gap (whole px),
+  // so that the terms are about zero on a typical knot and taking the
+  // slopes' mean effect off a value moves it little.
+  {
+    std::vector<double> rooms, gaps;
+    for (const SegmentRef& r : segs) {
+      if (!r.stroke || r.segment->points.size() < 2) continue;
+      for (const brush::KnotContext& c : contextsOf(*r.stroke, *r.segment, profile)) {
+        rooms.push_back(c.roomRight), rooms.push_back(c.roomLeft);
+        if (c.touched) gaps.push_back(c.touchGap);
+      }
+    }
+    ref.room = std::max(1.0, std::round(median(rooms, 24.0)));
+    ref.touchGap = std::max(1.0, std::round(median(gaps, 10.0)));
+  }
+  brush::StrokeProfile terms0 = profile;  // the references the terms are measured with
+  terms0.roomReference = ref.room, terms0.touchGapReference = ref.touchGap;
+  for (const SegmentRef& r : segs) {
+    const Polyline& line = r.segment->points;
+    const double len = geometry::length(line);
+    if (line.size() < 2 || len < 5.0 || !r.stroke) continue;
+    const std::vector<brush::KnotContext> ctx = contextsOf(*r.stroke, *r.segment, profile);
+    // Residuals against the profile as drawn, its current context slopes
+    // included, so that a second pass only adds what the first left.
+    const brush::StrokeProfile a =
+        brush::adapted(profile, len, r.characterStrokes, r.segment->start, r.segment->end, ctx);
+    if (a.ranges.size() != n) continue;
+    const std::vector<double> u = brush::knotFractions(profile, len);
+    for (std::size_t i = 0; i < n; ++i) {
+      double deviation = 0.0;
+      const double w = halfWidthAt(line, len, u[i], *r.outline, &deviation);
+      if (!std::isfinite(w)) continue;
+      const std::array<double, brush::kContextTerms> t = brush::contextTerms(ctx[i], terms0);
+      std::vector<double> x = {1.0};
+      x.insert(x.end(), t.begin(), t.end());
+      x.push_back(logTerm(len, profile.lengthReference));
+      x.push_back(logTerm(double(r.characterStrokes), profile.strokesReference));
+      xs[i].push_back(std::move(x));
+      across[i].push_back(w - a.ranges[i].minor);
+      dev[i].push_back(deviation - a.ranges[i].deviation);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int which = 0; which < 2; ++which) {
+      std::vector<double> mu;
+      const std::vector<double> c = robustFit(xs[i], which ? dev[i] : across[i], minCount, &mu);
+      if (c.size() < terms + 2) continue;
+      // Limits: px per unit of each term (the room's per doubling).
+      const auto limit = [](std::size_t j) {
+        const auto t = brush::ContextTerm(j);
+        return t == brush::ContextTerm::TouchGap ? 2.0 : 8.0;
+      };
+      Knot& k = knots[i];
+      double shift = 0.0;
+      for (std::size_t j = 0; j < terms; ++j) {
+        const double cj = std::clamp(c[j + 1], -limit(j), limit(j));
+        shift += cj * mu[j + 1];
+        double& slope = which ? k.byContext[j].deviation : k.byContext[j].minor;
+        slope = std::clamp(slope + cj, -limit(j), limit(j));
+      }
+      const double cl = std::clamp(c[terms + 1], -8.0, 8.0);
+      shift += cl * mu[terms + 1];
+      const double cs = c.size() > terms + 2 ? std::clamp(c[terms + 2], -8.0, 8.0) : 0.0;
+      if (c.size() > terms + 2) shift += cs * mu[terms + 2];
+      if (which == 0) {
+        k.acrossS = std::clamp(k.acrossS + cs, -8.0, 8.0);
+      } else {
+        k.deviationS = std::clamp(k.deviationS + cs, -8.0, 8.0);
+      }
+      if (which == 0) {
+        k.acrossL = std::clamp(k.acrossL + cl, -8.0, 8.0);
+        k.across = std::clamp(k.across - shift, 0.3, 60.0);
+      } else {
+        k.deviationL = std::clamp(k.deviationL + cl, -8.0, 8.0);
+        k.deviation -= shift;
+      }
+    }
+  }
+}
+
 std::vector<std::size_t> strided(std::size_t count, int limit) {
   std::vector<std::size_t> idx;
   if (limit <= 0 || count <= std::size_t(limit)) {
@@ -338,8 +561,8 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     std::set<std::string> seen, seenBase;
     for (const StyledSegment& g : strokes[i].segments) {
-      segsOf[g.style].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes});
-      segsOfBase[g.type].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes});
+      segsOf[g.style].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes, &strokes[i]});
+      segsOfBase[g.type].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes, &strokes[i]});
       if (seen.insert(g.style).second) strokesOf[g.style].push_back(i);
       if (seenBase.insert(g.type).second) strokesOfBase[g.type].push_back(i);
     }
@@ -354,6 +577,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
   std::map<std::string, Reference> refs;
   std::map<std::string, CodeFit> fits;
   std::map<std::string, std::vector<std::size_t>> sampleOf;
+  std::map<std::string, std::vector<SegmentRef>> segmentSampleOf;  // step 1's and step 3's sample
   for (const std::string& code : codes) {
     CodeFit f;
     f.code = code;
@@ -373,7 +597,10 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       for (std::size_t k : strided(segs.size(), (options.slopes ? 12 : 4) * options.maxStrokes))
         sample.push_back(segs[k]);
       refs[code] = options.slopes ? referenceOf(sample) : Reference{};
+      refs[code].anchoredEnds = options.anchoredEnds;
       knots[code] = measure(sample, bounds, refs[code], options.slopes);
+      // Step 3 regresses residuals (cheap): all of the code's segments.
+      segmentSampleOf[code] = segs;
       for (std::size_t k : strided(strk.size(), options.maxStrokes)) sampleOf[code].push_back(strk[k]);
       f.source = "fitted";
     } else if (!isBase) {
@@ -412,18 +639,31 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
 
   // Step 2: coordinate descent per code, the others held (seed 000 §4.1:
   // the parameters "specify the stroke shape"; here IoU judges the shape).
-  for (int round = 0; round < options.rounds; ++round)
+  const auto contextStep = [&]() {
+    if (!options.contextSlopes) return;
+    for (const std::string& code : codes) {
+      if (fits[code].source != "fitted") continue;
+      fitContextSlopes(segmentSampleOf[code], out.pack.profiles[code], knots[code], refs[code], 80);
+      out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
+    }
+  };
+  for (int round = 0; round < options.rounds + options.contextRounds; ++round) {
+  if (round == options.rounds) contextStep();
   for (const std::string& code : codes) {
     CodeFit& f = fits[code];
     if (f.source != "fitted") continue;
     std::vector<Prepared> set;
-    for (std::size_t i : sampleOf[code]) set.push_back(prepare(strokes[i], options.fitScale));
+    for (std::size_t i : sampleOf[code]) {
+      set.push_back(prepare(strokes[i], options.fitScale, out.pack));
+      if (!options.characterObjective) set.back().weight = 0.0;
+    }
     f.strokes = int(set.size());
     std::vector<Knot>& k = knots[code];
-    int joinedStarts = 0, joinedEnds = 0;  // segments of this code in the set with such an end
+    // Segments of this code in the set with a joined start and end.
+    int ends[3] = {0, 0, 0};  // indexed like Move::field / 4
     for (const Prepared& p : set)
       for (const StyledSegment& g : p.stroke->segments)
-        if (g.style == code) joinedStarts += g.start.joined, joinedEnds += g.end.joined;
+        if (g.style == code) ends[1] += g.start.joined, ends[2] += g.end.joined;
     const auto eval = [&]() {
       out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
       return objective(set, out.pack);
@@ -436,7 +676,9 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       // Parameter list: (knot, field, step, multiplicative?).
       struct Move {
         std::size_t knot;
-        int field;  // 0 across, 1 deviation, 2 along, 3 angle; +4: joinedStart, +8: joinedEnd
+        // field % 4: 0 across, 1 deviation, 2 along, 3 angle; field / 4: the
+        // knot itself, joinedStart, joinedEnd.
+        int field;
       };
       std::vector<Move> moves;
       for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 0});
@@ -447,22 +689,28 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 3});
       // Join deltas on the knots at a joined end (joinKnots of them), where
       // the sample has enough such ends to judge them.
-      for (int side : {4, 8}) {
-        if ((side == 4 ? joinedStarts : joinedEnds) < options.minStrokes) continue;
+      for (int group = 1; group <= 2; ++group) {
+        if (ends[group] < options.minStrokes) continue;
+        const bool atStart = group == 1;
         for (std::size_t j = 0; j < std::size_t(options.joinKnots) && j < n; ++j)
-          for (int field = 0; field < 4; ++field) moves.push_back({side == 4 ? j : n - 1 - j, side + field});
+          for (int field = 0; field < 4; ++field) moves.push_back({atStart ? j : n - 1 - j, 4 * group + field});
       }
       const auto step = [&](const Move& m, int sign) {
         Knot& q = k[m.knot];
-        brush::ProfileRange::Slopes& jd = m.field >= 8 ? q.joinedEnd : q.joinedStart;
-        switch (m.field) {
-          case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
-          case 1: q.deviation += sign * 1.5 * h; break;
-          case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
-          case 3: q.angle += sign * 20.0 * h; break;
-          case 4: case 8: jd.minor = std::clamp(jd.minor + sign * 0.2 * h * q.across, -60.0, 60.0); break;
-          case 5: case 9: jd.deviation = std::clamp(jd.deviation + sign * 1.5 * h, -60.0, 60.0); break;
-          case 6: case 10: jd.major = std::clamp(jd.major + sign * 0.3 * h * q.along, -60.0, 60.0); break;
+        if (m.field < 4) {
+          switch (m.field) {
+            case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
+            case 1: q.deviation += sign * 1.5 * h; break;
+            case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
+            default: q.angle += sign * 20.0 * h; break;
+          }
+          return;
+        }
+        brush::ProfileRange::Slopes& jd = m.field / 4 == 1 ? q.joinedStart : q.joinedEnd;
+        switch (m.field % 4) {
+          case 0: jd.minor = std::clamp(jd.minor + sign * 0.2 * h * q.across, -60.0, 60.0); break;
+          case 1: jd.deviation = std::clamp(jd.deviation + sign * 1.5 * h, -60.0, 60.0); break;
+          case 2: jd.major = std::clamp(jd.major + sign * 0.3 * h * q.along, -60.0, 60.0); break;
           default: jd.angle = std::clamp(jd.angle + sign * 20.0 * h, -180.0, 180.0); break;
         }
       };
@@ -496,6 +744,8 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
     out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
     f.fittedIou = best;
   }
+  }
+  if (options.contextRounds == 0) contextStep();
   rebuild();
 
   for (auto& [code, f] : fits) out.codes.push_back(f);

@@ -4,6 +4,7 @@
 
 #include "bifa/brush/profile.h"
 #include "bifa/pipeline/fidelity.h"
+#include "bifa/brush/context.h"
 #include "bifa/pipeline/fit.h"
 
 #include <cmath>
@@ -215,6 +216,60 @@ TEST(Fit, RecoversTheWidthOfASyntheticStroke) {
     }
   EXPECT_TRUE(sawA1);
   EXPECT_NE(a.pack.find("H1b"), nullptr);  // every code is present
+}
+
+TEST(Fit, LearnsThatCrowdedStrokesAreThinner) {
+  // Characters of two parallel bars: 30 px apart they are 12 px thick, 250
+  // px apart 24 px. Step 3 (knot context) must learn the room slopes, so
+  // that the same code is drawn thin beside a neighbour and thick alone,
+  // reading only the trajectories.
+  std::vector<FitStroke> strokes;
+  for (int k = 0; k < 100; ++k) {
+    const double gap = k % 2 ? 30.0 : 250.0, half = k % 2 ? 6.0 : 12.0;
+    auto segments = std::make_shared<std::vector<StyledSegment>>();
+    auto outlines = std::make_shared<std::vector<Outline>>();
+    for (int i = 0; i < 2; ++i) {
+      const double y = 100.0 + i * gap;
+      segments->push_back({i, "A1", "A1", "", true, {{110, y}, {290, y}}, {}, {}});
+      outlines->push_back({{{100, y - half}, {300, y - half}, {300, y + half}, {100, y + half}}});
+    }
+    for (int i = 0; i < 2; ++i) {
+      FitStroke fs;
+      fs.segments = {(*segments)[std::size_t(i)]};
+      fs.outline = (*outlines)[std::size_t(i)];
+      fs.characterStrokes = 2;
+      fs.character = outlines;
+      fs.index = i;
+      fs.characterSegments = segments;
+      strokes.push_back(fs);
+    }
+  }
+  StyleLoad yan = loadStyle("yan", stylesDir());
+  ASSERT_TRUE(yan.style);
+  FitOptions o;
+  o.passes = 1;
+  o.rounds = 1;  // then step 3 and one more round with the context (the default)
+  const auto midMinor = [](const brush::StylePack& pack, double gap) {
+    brush::CharacterInput ch;
+    for (int i = 0; i < 2; ++i) {
+      const double y = 100.0 + i * gap;
+      ch.strokes.push_back({{{110, y}, {290, y}}, {i, "A1", "A1", ""}, {}, {}});
+    }
+    const brush::StrokeProfile* p = pack.find("A1");
+    const brush::StrokeProfile a = brush::adapted(*p, 180.0, 2, {}, {}, brush::strokeContext(ch, 0, *p));
+    return a.sample(0.5).minor;
+  };
+  const FitResult with = fitProfiles(strokes, yan.style->profiles, "synthetic", o);
+  ASSERT_TRUE(with.pack.find("A1"));
+  EXPECT_TRUE(with.pack.find("A1")->usesContext());
+  EXPECT_NEAR(midMinor(with.pack, 30.0), 6.0, 1.5);
+  EXPECT_NEAR(midMinor(with.pack, 250.0), 12.0, 1.5);
+  // Without step 3 one width serves both.
+  o.contextSlopes = false;
+  o.contextRounds = 0;
+  const FitResult without = fitProfiles(strokes, yan.style->profiles, "synthetic", o);
+  EXPECT_FALSE(without.pack.find("A1")->usesContext());
+  EXPECT_DOUBLE_EQ(midMinor(without.pack, 30.0), midMinor(without.pack, 250.0));
 }
 
 }  // namespace

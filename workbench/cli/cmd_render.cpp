@@ -354,6 +354,7 @@ struct FitArgs {
   int maxStrokes = pipeline::FitOptions{}.maxStrokes;
   int passes = pipeline::FitOptions{}.passes;
   int rounds = pipeline::FitOptions{}.rounds;
+  int contextRounds = pipeline::FitOptions{}.contextRounds;
 };
 
 int runFit(const Context& ctx, const FitArgs& a) {
@@ -371,9 +372,14 @@ int runFit(const Context& ctx, const FitArgs& a) {
   std::vector<pipeline::FitStroke> strokes;
   for (const corpus::CorpusCharacter& ch : load.characters) {
     const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
-    const std::vector<pipeline::Outline> outlines = outlinesOf(ch);
+    const auto character = std::make_shared<const std::vector<pipeline::Outline>>(outlinesOf(ch));
+    const auto segments = std::make_shared<const std::vector<pipeline::StyledSegment>>(styled.segments);
+    const std::vector<pipeline::Outline>& outlines = *character;
     for (std::size_t i = 0; i < outlines.size(); ++i) {
       pipeline::FitStroke fs;
+      fs.character = character;
+      fs.index = int(i);
+      fs.characterSegments = segments;
       for (const pipeline::StyledSegment& g : styled.segments)
         if (g.stroke == int(i)) fs.segments.push_back(g);
       fs.outline = outlines[i];
@@ -388,6 +394,7 @@ int runFit(const Context& ctx, const FitArgs& a) {
   fo.maxStrokes = a.maxStrokes;
   fo.passes = a.passes;
   fo.rounds = a.rounds;
+  fo.contextRounds = a.contextRounds;
   const std::string name = fs::path(a.output).filename().string().empty() ? "kai-ref" : fs::path(a.output).filename().string();
   pipeline::FitResult fit = pipeline::fitProfiles(strokes, pipe->styleInfo().profiles, name, fo);
   printDiagnostics(fit.diagnostics);
@@ -536,6 +543,9 @@ void addRenderCommands(CLI::App& app, Context& ctx) {
   fit->add_option("--max-strokes", fa->maxStrokes, "strokes per code in the refinement")->capture_default_str();
   fit->add_option("--passes", fa->passes, "coordinate-descent passes")->capture_default_str();
   fit->add_option("--rounds", fa->rounds, "refinement rounds over all codes")->capture_default_str()->check(CLI::Range(1, 10));
+  fit->add_option("--context-rounds", fa->contextRounds, "refinement rounds after the knot context slopes")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10));
   fit->callback([&ctx, fa] { ctx.exitCode = runFit(ctx, *fa); });
 
   CLI::App* eval = nullptr;

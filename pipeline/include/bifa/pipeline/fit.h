@@ -12,15 +12,27 @@
 //      least-squares line per value over the segments, in log2 of the
 //      segment's length and of its character's stroke count, gives the
 //      first profile and its context slopes (medians when slopes are off).
-//   2. Refine: coordinate descent on each parameter, objective = mean IoU of
-//      each sampled stroke (all its segments, each with its code's current
-//      profile) against its outline, rendered at `fitScale` of the 400 frame.
+//   2. Refine: coordinate descent on each parameter, objective = the mean
+//      over the sampled strokes (all its segments, each with its code's
+//      current profile, rendered at `fitScale` of the 400 frame) of the
+//      stroke's share of its character's IoU: 1 - 10 * (pixels it gets wrong
+//      outside the other strokes' outlines) / (its character's union area),
+//      when FitStroke::character is given (characterObjective), else its own
+//      IoU against its outline.
 //      A step that improves is repeated while it keeps improving. The join
 //      deltas (brush::ProfileRange::joinedStart / joinedEnd) start at zero
 //      and are found here only, on the knots nearest a joined end of codes
 //      with enough joined segments in their sample. All codes are refined
 //      `rounds` times, since the segments of one compound stroke carry
 //      different codes.
+//   3. Knot context: at each knot of every segment of the code, the residual
+//      of the measured half-width and offset against the profile as drawn is
+//      regressed on the knot's context terms (brush::contextTerms: room on
+//      either side, touch gap, place, direction) and on the length and
+//      stroke-count terms; the slopes go into the ranges (byContext,
+//      byLength, byStrokes) and their mean effect comes off the values, so
+//      the level step 2 found is kept. Then `contextRounds` more rounds of
+//      step 2, with the context applied.
 // Deterministic: samples are taken in input order with a fixed stride, no
 // randomness, no threads.
 #include "bifa/brush/profile.h"
@@ -28,6 +40,7 @@
 #include "bifa/pipeline/fidelity.h"
 #include "bifa/pipeline/pipeline.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +51,14 @@ struct FitStroke {
   std::vector<StyledSegment> segments;  // the segments of this stroke, writing order
   Outline outline;                      // 400 frame
   int characterStrokes = 0;             // trajectories of its character (press law); 0 = unknown
+  // The reference outlines of all strokes of its character, this one at
+  // `index` (optional): with them the objective is the stroke's share of
+  // its character's IoU (see FitOptions::characterObjective).
+  std::shared_ptr<const std::vector<Outline>> character;
+  int index = -1;
+  // All styled segments of its character (optional): the neighbours that
+  // the context slopes measure (brush/context.h).
+  std::shared_ptr<const std::vector<StyledSegment>> characterSegments;
 };
 
 // Defaults:
@@ -49,6 +70,11 @@ struct FitStroke {
 //   joinKnots      3      knots at each joined end that get join deltas
 //   rounds         2      refinement rounds over all codes
 //   fitScale       0.5    raster px per frame px while refining (a 200 px character)
+//   characterObjective true  step 2 scores a stroke's share of its character's IoU
+//   anchoredEnds   10     percent at each end whose ranges keep their px size
+//                         (brush::StrokeProfile::anchoredEnds)
+//   contextSlopes  true   step 3
+//   contextRounds  1      step-2 rounds after step 3
 //   slopes         true   also measure each range's context slopes (per doubling
 //                         of segment length and of stroke count,
 //                         brush::ProfileRange::byLength / byStrokes)
@@ -62,6 +88,10 @@ struct FitOptions {
   int joinKnots = 3;
   int rounds = 2;
   double fitScale = 0.5;
+  bool characterObjective = true;
+  double anchoredEnds = 10.0;
+  bool contextSlopes = true;
+  int contextRounds = 1;
 };
 
 struct CodeFit {
