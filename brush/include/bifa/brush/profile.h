@@ -167,20 +167,22 @@ struct StrokeProfile {
 
 // The plain profile for one segment in its context (seed 000 §4.1: the
 // footprint follows how the brush is pressed; fitted packs measure how that
-// depends on the stroke's length and the character's density):
+// depends on the stroke's length, the character's density and the knot's
+// neighbourhood). For range i:
 //   value = range value + byLength * log2(length / lengthReference)
 //                       + byStrokes * log2(strokes / strokesReference)
+//                       + sum over the terms t of byContext[t] * contextTerms(knots[i])[t]
 //               (+ joinedStart if start.joined) (+ joinedEnd if end.joined)
 // with each log2 clamped to [-3, 3] (no wild extrapolation), radii raised to
-// at least 0.3 px, slopes and deltas of the result zero. A join delta's
-// deviation is applied with the sign that points outside the turn (minus
-// for a right turn, plus for a left one) and its angle with the turn's sign
-// (a joined end with turn 0 takes neither). length <= 0 or strokes <= 0
-// leave that term out. A profile without slopes or deltas comes back
+// at least 0.3 px, slopes and deltas of the result zero. The context terms
+// are left out unless knots has one entry per range (brush/context.h
+// measures them). A join delta's deviation is applied with the sign that
+// points outside the turn (minus for a right turn, plus for a left one) and
+// its angle with the turn's sign (a joined end with turn 0 takes neither).
+// length <= 0 or strokes <= 0 leave that term out. An end-anchored profile
+// has its bounds moved by anchoredPercent() for `length` (anchoredEnds of
+// the result 0). A profile without slopes, deltas or anchoring comes back
 // unchanged.
-//   + sum over the terms t of byContext[t] * contextTerms(knots[i])[t]
-// for range i; the context terms are left out unless knots has one entry
-// per range.
 StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, EndJoin start = {},
                       EndJoin end = {}, std::span<const KnotContext> knots = {});
 
