@@ -9,15 +9,6 @@ namespace {
 
 using geometry::Point;
 
-// The travel direction over +-3 px (as the fit's width measurements).
-Point directionAt(const Polyline& line, double s, double len) {
-  const Point a = geometry::pointAt(line, std::max(0.0, s - 3.0));
-  const Point b = geometry::pointAt(line, std::min(len, s + 3.0));
-  const Point d = b - a;
-  const double n = std::hypot(d.x, d.y);
-  return n > 1e-12 ? d / n : Point{1.0, 0.0};
-}
-
 // Distance along p + t * dir (t > 0) to the first edge of an open polyline.
 double rayToPolyline(Point p, Point dir, const Polyline& line) {
   double best = std::numeric_limits<double>::infinity();
@@ -33,27 +24,15 @@ double rayToPolyline(Point p, Point dir, const Polyline& line) {
   return best;
 }
 
-struct Nearest {
-  double distance = std::numeric_limits<double>::infinity();
-  double arc = 0.0;  // arc length along the polyline of the nearest point
-};
-
-Nearest nearestOn(Point p, const Polyline& line) {
-  Nearest best;
-  double arc = 0.0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Point a = line[i], e = line[i + 1] - a;
-    const double ee = e.x * e.x + e.y * e.y, n = std::sqrt(ee);
-    const double t = ee > 0 ? std::clamp(((p - a).x * e.x + (p - a).y * e.y) / ee, 0.0, 1.0) : 0.0;
-    const Point q = a + e * t;
-    const double d = std::hypot(p.x - q.x, p.y - q.y);
-    if (d < best.distance) best = {d, arc + t * n};
-    arc += n;
-  }
-  return best;
-}
-
 }  // namespace
+
+Point travelDirection(const Polyline& line, double s, double len) {
+  const Point a = geometry::pointAt(line, std::max(0.0, s - 3.0));
+  const Point b = geometry::pointAt(line, std::min(len, s + 3.0));
+  const Point d = b - a;
+  const double n = std::hypot(d.x, d.y);
+  return n > 1e-12 ? d / n : Point{1.0, 0.0};
+}
 
 std::vector<double> knotFractions(const StrokeProfile& profile, double length) {
   std::vector<double> out;
@@ -84,8 +63,8 @@ std::vector<KnotContext> knotContexts(const Polyline& trajectory, std::span<cons
     for (int side = 0; side < 2; ++side) {
       if (!(side ? n.freeEnd : n.freeStart)) continue;
       const Point e = side ? n.trajectory->back() : n.trajectory->front();
-      const Nearest q = nearestOn(e, trajectory);
-      if (q.distance <= kTouchGapTolerance && q.arc > 2.0 && q.arc < len - 2.0) touches.push_back({q.arc, q.distance});
+      const double gap = geometry::distanceToPolyline(e, trajectory), arc = geometry::projectArcLength(e, trajectory);
+      if (gap <= kTouchGapTolerance && arc > 2.0 && arc < len - 2.0) touches.push_back({arc, gap});
     }
   }
   double medianGap = 0.0;
@@ -100,7 +79,7 @@ std::vector<KnotContext> knotContexts(const Polyline& trajectory, std::span<cons
     KnotContext& c = out[k];
     const double s = std::clamp(fractions[k], 0.0, 1.0) * len;
     const Point p = geometry::pointAt(trajectory, s);
-    const Point d = directionAt(trajectory, s, len);
+    const Point d = travelDirection(trajectory, s, len);
     const Point right{-d.y, d.x};  // y down: travel +x -> +y, the +deviation side
     c.x = p.x, c.y = p.y, c.dx = d.x, c.dy = d.y;
     for (const Neighbour& n : others) {

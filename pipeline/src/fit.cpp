@@ -18,7 +18,6 @@ namespace {
 using geometry::Point;
 using geometry::Polyline;
 
-constexpr double kWindow = 3.0;       // frame px, as brush::footprintAt's travel direction
 constexpr double kMaxReach = 80.0;    // frame px; rays longer than this missed the stroke
 constexpr double kCropMargin = 30.0;  // frame px around a stroke's box when refining
 
@@ -84,14 +83,6 @@ brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>&
   return p;
 }
 
-Point directionAt(const Polyline& line, double s, double len) {
-  const Point a = geometry::pointAt(line, std::max(0.0, s - kWindow));
-  const Point b = geometry::pointAt(line, std::min(len, s + kWindow));
-  const Point d = b - a;
-  const double n = std::hypot(d.x, d.y);
-  return n > 1e-12 ? d / n : Point{1.0, 0.0};
-}
-
 // Distance along the ray p + t*dir (t > 0) to the first outline edge; +inf
 // when it meets none.
 double rayHit(Point p, Point dir, const Outline& outline) {
@@ -152,7 +143,7 @@ std::vector<brush::KnotContext> contextsOf(const FitStroke& s, const StyledSegme
   return brush::knotContexts(g.points, u, others);
 }
 
-Prepared prepare(const FitStroke& s, double scale, const brush::StylePack& pack) {
+Prepared prepare(const FitStroke& s, double scale, const brush::StylePack& pack, bool characterObjective) {
   Prepared p;
   p.stroke = &s;
   for (const StyledSegment& g : s.segments) {
@@ -176,7 +167,7 @@ Prepared prepare(const FitStroke& s, double scale, const brush::StylePack& pack)
   std::vector<Polyline> polys;
   for (const Polyline& l : s.outline) polys.push_back(p.map.apply(l));
   brush::fillNonZero(p.reference, polys);
-  if (s.character && s.index >= 0 && std::size_t(s.index) < s.character->size()) {
+  if (characterObjective && s.character && s.index >= 0 && std::size_t(s.index) < s.character->size()) {
     p.context = geometry::GreyImage(p.width, p.height);
     geometry::GreyImage all(int(std::ceil(400 * scale)), int(std::ceil(400 * scale)));
     const geometry::Affine whole = geometry::Affine::scale(scale, scale);
@@ -244,7 +235,7 @@ double halfWidthAt(const Polyline& line, double len, double u, const Outline& ou
   const double s = u * len;
   const Point p = geometry::pointAt(line, s);
   if (geometry::windingNumber(p, outline) == 0) return std::nan("");
-  const Point d = directionAt(line, s, len);
+  const Point d = brush::travelDirection(line, s, len);
   const Point nrm{-d.y, d.x};
   const double rp = rayHit(p, nrm, outline), rm = rayHit(p, -nrm, outline);
   if (!(rp < kMaxReach && rm < kMaxReach)) return std::nan("");
@@ -349,11 +340,11 @@ std::vector<Knot> measure(const std::vector<SegmentRef>& segs, const std::vector
     }
     const Point p0 = line.front(), p1 = line.back();
     if (geometry::windingNumber(p0, *outline) != 0) {
-      const double e = rayHit(p0, -directionAt(line, 0.0, len), *outline);
+      const double e = rayHit(p0, -brush::travelDirection(line, 0.0, len), *outline);
       if (e < kMaxReach) head.push_back({e, tl, ts});
     }
     if (geometry::windingNumber(p1, *outline) != 0) {
-      const double e = rayHit(p1, directionAt(line, len, len), *outline);
+      const double e = rayHit(p1, brush::travelDirection(line, len, len), *outline);
       if (e < kMaxReach) tail.push_back({e, tl, ts});
     }
   }
@@ -451,28 +442,30 @@ void fitContextSlopes(const std::vector<SegmentRef>& segs, const brush::StrokePr
   const std::size_t n = knots.size(), terms = brush::kContextTerms;
   std::vector<std::vector<std::vector<double>>> xs(n);
   std::vector<std::vector<double>> across(n), dev(n);
+  // Each segment's knot contexts, measured once.
+  std::vector<std::vector<brush::KnotContext>> contexts(segs.size());
+  for (std::size_t k = 0; k < segs.size(); ++k)
+    if (segs[k].stroke && segs[k].segment->points.size() >= 2)
+      contexts[k] = contextsOf(*segs[k].stroke, *segs[k].segment, profile);
   // The references are the sample's median room and touch gap (whole px),
   // so that the terms are about zero on a typical knot and taking the
   // slopes' mean effect off a value moves it little.
-  {
-    std::vector<double> rooms, gaps;
-    for (const SegmentRef& r : segs) {
-      if (!r.stroke || r.segment->points.size() < 2) continue;
-      for (const brush::KnotContext& c : contextsOf(*r.stroke, *r.segment, profile)) {
-        rooms.push_back(c.roomRight), rooms.push_back(c.roomLeft);
-        if (c.touched) gaps.push_back(c.touchGap);
-      }
+  std::vector<double> rooms, gaps;
+  for (const std::vector<brush::KnotContext>& cs : contexts)
+    for (const brush::KnotContext& c : cs) {
+      rooms.push_back(c.roomRight), rooms.push_back(c.roomLeft);
+      if (c.touched) gaps.push_back(c.touchGap);
     }
-    ref.room = std::max(1.0, std::round(median(rooms, 24.0)));
-    ref.touchGap = std::max(1.0, std::round(median(gaps, 10.0)));
-  }
+  ref.room = std::max(1.0, std::round(median(rooms, 24.0)));
+  ref.touchGap = std::max(1.0, std::round(median(gaps, 10.0)));
   brush::StrokeProfile terms0 = profile;  // the references the terms are measured with
   terms0.roomReference = ref.room, terms0.touchGapReference = ref.touchGap;
-  for (const SegmentRef& r : segs) {
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const SegmentRef& r = segs[k];
     const Polyline& line = r.segment->points;
     const double len = geometry::length(line);
     if (line.size() < 2 || len < 5.0 || !r.stroke) continue;
-    const std::vector<brush::KnotContext> ctx = contextsOf(*r.stroke, *r.segment, profile);
+    const std::vector<brush::KnotContext>& ctx = contexts[k];
     // Residuals against the profile as drawn, its current context slopes
     // included, so that a second pass only adds what the first left.
     const brush::StrokeProfile a =
@@ -497,7 +490,7 @@ void fitContextSlopes(const std::vector<SegmentRef>& segs, const brush::StrokePr
     for (int which = 0; which < 2; ++which) {
       std::vector<double> mu;
       const std::vector<double> c = robustFit(xs[i], which ? dev[i] : across[i], minCount, &mu);
-      if (c.size() < terms + 2) continue;
+      if (c.size() != terms + 3) continue;  // intercept, terms, length, strokes
       // Limits: px per unit of each term (the room's per doubling).
       const auto limit = [](std::size_t j) {
         const auto t = brush::ContextTerm(j);
@@ -511,20 +504,16 @@ void fitContextSlopes(const std::vector<SegmentRef>& segs, const brush::StrokePr
         double& slope = which ? k.byContext[j].deviation : k.byContext[j].minor;
         slope = std::clamp(slope + cj, -limit(j), limit(j));
       }
-      const double cl = std::clamp(c[terms + 1], -8.0, 8.0);
+      const double cl = std::clamp(c[terms + 1], -8.0, 8.0), cs = std::clamp(c[terms + 2], -8.0, 8.0);
       shift += cl * mu[terms + 1];
-      const double cs = c.size() > terms + 2 ? std::clamp(c[terms + 2], -8.0, 8.0) : 0.0;
-      if (c.size() > terms + 2) shift += cs * mu[terms + 2];
-      if (which == 0) {
-        k.acrossS = std::clamp(k.acrossS + cs, -8.0, 8.0);
-      } else {
-        k.deviationS = std::clamp(k.deviationS + cs, -8.0, 8.0);
-      }
+      shift += cs * mu[terms + 2];
       if (which == 0) {
         k.acrossL = std::clamp(k.acrossL + cl, -8.0, 8.0);
+        k.acrossS = std::clamp(k.acrossS + cs, -8.0, 8.0);
         k.across = std::clamp(k.across - shift, 0.3, 60.0);
       } else {
         k.deviationL = std::clamp(k.deviationL + cl, -8.0, 8.0);
+        k.deviationS = std::clamp(k.deviationS + cs, -8.0, 8.0);
         k.deviation -= shift;
       }
     }
@@ -577,7 +566,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
   std::map<std::string, Reference> refs;
   std::map<std::string, CodeFit> fits;
   std::map<std::string, std::vector<std::size_t>> sampleOf;
-  std::map<std::string, std::vector<SegmentRef>> segmentSampleOf;  // step 1's and step 3's sample
+  std::map<std::string, std::vector<SegmentRef>> segmentSampleOf;  // step 3's sample: all the code's segments
   for (const std::string& code : codes) {
     CodeFit f;
     f.code = code;
@@ -599,8 +588,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       refs[code] = options.slopes ? referenceOf(sample) : Reference{};
       refs[code].anchoredEnds = options.anchoredEnds;
       knots[code] = measure(sample, bounds, refs[code], options.slopes);
-      // Step 3 regresses residuals (cheap): all of the code's segments.
-      segmentSampleOf[code] = segs;
+      segmentSampleOf[code] = segs;  // step 3 regresses residuals: cheap enough for all
       for (std::size_t k : strided(strk.size(), options.maxStrokes)) sampleOf[code].push_back(strk[k]);
       f.source = "fitted";
     } else if (!isBase) {
@@ -647,16 +635,12 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
     }
   };
-  for (int round = 0; round < options.rounds + options.contextRounds; ++round) {
-  if (round == options.rounds) contextStep();
-  for (const std::string& code : codes) {
+  const auto refine = [&](const std::string& code, int round) {
     CodeFit& f = fits[code];
-    if (f.source != "fitted") continue;
+    if (f.source != "fitted") return;
     std::vector<Prepared> set;
-    for (std::size_t i : sampleOf[code]) {
-      set.push_back(prepare(strokes[i], options.fitScale, out.pack));
-      if (!options.characterObjective) set.back().weight = 0.0;
-    }
+    for (std::size_t i : sampleOf[code])
+      set.push_back(prepare(strokes[i], options.fitScale, out.pack, options.characterObjective));
     f.strokes = int(set.size());
     std::vector<Knot>& k = knots[code];
     // Segments of this code in the set with a joined start and end.
@@ -743,7 +727,10 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
     }
     out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
     f.fittedIou = best;
-  }
+  };
+  for (int round = 0; round < options.rounds + options.contextRounds; ++round) {
+    if (round == options.rounds) contextStep();
+    for (const std::string& code : codes) refine(code, round);
   }
   if (options.contextRounds == 0) contextStep();
   rebuild();

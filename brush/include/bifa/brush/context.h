@@ -33,6 +33,11 @@ struct Neighbour {
   bool freeEnd = true;
 };
 
+// The unit travel direction at arc length s of a line `length` px long:
+// P(s + 3) - P(s - 3), clamped to the line (as footprintAt's default
+// window); (1, 0) where the line has no length there.
+geometry::Point travelDirection(const Polyline& line, double s, double length);
+
 // Arc fractions (0..1) of a profile's knots on a segment of `length` px: the
 // range midpoints after end anchoring (anchoredPercent), one per range.
 std::vector<double> knotFractions(const StrokeProfile& profile, double length);
