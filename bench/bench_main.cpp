@@ -2,6 +2,7 @@
 // Groups map to benchmark name prefixes: phase1, brush, infer, validate.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -9,7 +10,9 @@
 void registerPhase1Benchmarks();  // phase1_bench.cpp
 void registerBrushBenchmarks();   // brush_bench.cpp
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   registerPhase1Benchmarks();
   registerBrushBenchmarks();
   std::vector<char*> args{argv[0]};
@@ -24,4 +27,18 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
+}
+
+}  // namespace
+
+// Nothing escapes main: a bug reports itself and exits 70 (EX_SOFTWARE).
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bifa-bench: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fputs("bifa-bench: internal error: an unknown exception\n", stderr);
+  }
+  return 70;
 }

@@ -8,4 +8,4 @@ bifa_add_library(brush
   SOURCES src/profile.cpp src/context.cpp src/stroke.cpp src/fill.cpp src/render.cpp src/svg.cpp
           src/image_io.cpp src/copybook.cpp src/layout.cpp
   PUBLIC_DEPS bifa::geometry
-  PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG Freetype::Freetype)
+  PRIVATE_DEPS bifa::json PNG::PNG JPEG::JPEG Freetype::Freetype)

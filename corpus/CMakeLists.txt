@@ -1,4 +1,4 @@
 bifa_add_library(corpus
   SOURCES src/corpus.cpp
   PUBLIC_DEPS bifa::geometry bifa::engine
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS bifa::json)

@@ -5,4 +5,4 @@
 bifa_add_library(inference
   SOURCES src/style_pack.cpp src/inferencer.cpp
   PUBLIC_DEPS bifa::engine bifa::grids
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS bifa::json)

@@ -3,4 +3,4 @@ find_package(SQLite3 REQUIRED)
 bifa_add_library(project
   SOURCES src/project.cpp
   PUBLIC_DEPS bifa::geometry
-  PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS SQLite::SQLite3 bifa::json)

@@ -23,6 +23,20 @@ Diagnostics fail(const std::string& code, const std::string& message, const std:
   return {d};
 }
 
+// The size check every reader makes from the header, before it allocates:
+// a 50-byte file can claim 65536 x 65536 px (4 GiB).
+bool sizeAllowed(std::uint64_t width, std::uint64_t height) {
+  return width >= 1 && height >= 1 && width <= std::uint64_t(kMaxImageSide) && height <= std::uint64_t(kMaxImageSide) &&
+         width * height <= std::uint64_t(kMaxImagePixels);
+}
+
+Diagnostics tooLarge(std::uint64_t width, std::uint64_t height, const std::string& path) {
+  return fail("image.too-large",
+              "image of " + std::to_string(width) + " x " + std::to_string(height) + " px; the limit is " +
+                  std::to_string(kMaxImageSide) + " px a side and " + std::to_string(kMaxImagePixels) + " px in all",
+              path);
+}
+
 // libjpeg reports errors through error_exit, which must not return; the
 // decoder below longjmps back (libjpeg's own example, jpeg-6b example.c). No
 // C++ object is created between the setjmp and a possible longjmp in
@@ -50,8 +64,10 @@ extern "C" void jpegWarning(j_common_ptr cinfo, int level) {
 // Decodes to 8-bit grey luminance. false: `message` says why.
 // `warning`: libjpeg's first corrupt-data warning ("" if none); the image
 // is still decoded (libjpeg pads a truncated file with grey).
+// `tooBig`: the header's size is above the limits (width and height then
+// hold it, and nothing was allocated).
 bool decodeJpeg(std::FILE* file, std::vector<std::uint8_t>& pixels, int& width, int& height, std::string& message,
-                std::string& warning) {
+                std::string& warning, bool& tooBig) {
   jpeg_decompress_struct cinfo;
   JpegError err;
   cinfo.err = jpeg_std_error(&err.mgr);
@@ -67,9 +83,12 @@ bool decodeJpeg(std::FILE* file, std::vector<std::uint8_t>& pixels, int& width, 
   jpeg_create_decompress(&cinfo);
   jpeg_stdio_src(&cinfo, file);
   jpeg_read_header(&cinfo, TRUE);
-  if (cinfo.image_width == 0 || cinfo.image_height == 0 || cinfo.image_width > 65536 || cinfo.image_height > 65536) {
+  if (!sizeAllowed(cinfo.image_width, cinfo.image_height)) {
     std::snprintf(err.message, sizeof err.message, "JPEG size %ux%u out of range", unsigned(cinfo.image_width),
                   unsigned(cinfo.image_height));
+    tooBig = true;
+    width = int(cinfo.image_width);
+    height = int(cinfo.image_height);
     message = err.message;
     jpeg_destroy_decompress(&cinfo);
     return false;
@@ -99,8 +118,10 @@ Diagnostics readJpeg(const std::string& path, geometry::GreyImage& image) {
   std::vector<std::uint8_t> pixels;
   int w = 0, h = 0;
   std::string message, warning;
-  const bool ok = decodeJpeg(file, pixels, w, h, message, warning);
+  bool tooBig = false;
+  const bool ok = decodeJpeg(file, pixels, w, h, message, warning, tooBig);
   std::fclose(file);
+  if (!ok && tooBig) return tooLarge(std::uint64_t(w), std::uint64_t(h), path);
   if (!ok) return fail("image.bad-jpeg", "cannot decode JPEG: " + message, path);
   geometry::GreyImage out(w, h);
   for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = std::uint8_t(255 - pixels[i]);
@@ -152,9 +173,10 @@ Diagnostics readPng(const std::string& path, geometry::GreyImage& image) {
   if (!png_image_begin_read_from_file(&png, path.c_str()))
     return fail("image.bad-png", std::string("cannot read PNG: ") + png.message, path);
   png.format = PNG_FORMAT_GRAY;  // alpha is composed over the white background below
-  if (png.width == 0 || png.height == 0 || png.width > 65536 || png.height > 65536) {
+  if (!sizeAllowed(png.width, png.height)) {
+    const std::uint64_t w = png.width, h = png.height;
     png_image_free(&png);
-    return fail("image.bad-png", "PNG size out of range", path);
+    return tooLarge(w, h, path);
   }
   std::vector<std::uint8_t> buffer(PNG_IMAGE_SIZE(png));
   png_color white{255, 255, 255};
@@ -184,8 +206,15 @@ Diagnostics readPgm(const std::string& path, geometry::GreyImage& image) {
   int w = 0, h = 0, maxv = 0;
   in >> magic >> w >> h >> maxv;
   in.get();
-  if (magic != "P5" || w <= 0 || h <= 0 || w > 65536 || h > 65536 || maxv != 255)
+  if (magic != "P5" || w <= 0 || h <= 0 || maxv != 255 || !in)
     return fail("image.bad-pgm", "not an 8-bit binary PGM", path);
+  if (!sizeAllowed(std::uint64_t(w), std::uint64_t(h))) return tooLarge(std::uint64_t(w), std::uint64_t(h), path);
+  // Allocate only what the file holds: a short file is refused before the image is made.
+  const std::streampos start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - start;
+  in.seekg(start);
+  if (left < std::streamoff(std::int64_t(w) * h)) return fail("image.bad-pgm", "PGM is truncated", path);
   geometry::GreyImage out(w, h);
   in.read(reinterpret_cast<char*>(out.pixels.data()), std::streamsize(out.pixels.size()));
   if (!in) return fail("image.bad-pgm", "PGM is truncated", path);

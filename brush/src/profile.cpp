@@ -2,7 +2,7 @@
 
 #include "bifa/brush/style_codes.h"
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -310,11 +310,12 @@ public:
       if (required) add(Severity::Error, "profile.missing-key", std::string("missing '") + key + "'", path + "/" + key);
       return !required;
     }
-    if (!it->is_number()) {
+    const auto value = bifa::json::number(*it);
+    if (!value) {
       add(Severity::Error, "profile.bad-type", std::string("'") + key + "' must be a number", path + "/" + key);
       return false;
     }
-    out = it->get<double>();
+    out = *value;
     return true;
   }
 
@@ -485,29 +486,24 @@ private:
 
 StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName) {
   StylePackParseResult result;
-  json root;
-  try {
-    root = json::parse(jsonText);
-  } catch (const json::parse_error& e) {
-    Diagnostic d = diag(Severity::Error, "profile.bad-json", e.what(), "", fileName);
-    d.where.offset = std::int64_t(e.byte);
-    result.diagnostics.push_back(d);
+  bifa::json::Parsed parsed = bifa::json::parse(jsonText, std::string(fileName));
+  if (!parsed.ok()) {
+    result.diagnostics = std::move(parsed.diagnostics);
     return result;
   }
-  PackParser(fileName, result.diagnostics).parse(root, result.pack);
+  PackParser(fileName, result.diagnostics).parse(parsed.value, result.pack);
   return result;
 }
 
 StylePackParseResult loadStylePack(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    StylePackParseResult r;
-    r.diagnostics.push_back(diag(Severity::Error, "profile.io-error", "cannot read style pack", "", path));
-    return r;
+  StylePackParseResult result;
+  bifa::json::Parsed parsed = bifa::json::readFile(path);
+  if (!parsed.ok()) {
+    result.diagnostics = std::move(parsed.diagnostics);
+    return result;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseStylePack(text.str(), path);
+  PackParser(path, result.diagnostics).parse(parsed.value, result.pack);
+  return result;
 }
 
 std::string toJson(const StylePack& pack) {

@@ -2,7 +2,7 @@
 
 #include "bifa/geometry/transform.h"
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <algorithm>
 #include <fstream>
@@ -43,8 +43,13 @@ bool loadTables(const fs::path& dataDir, StrokeTables& tables, Diagnostics& diag
     diags.push_back(error("corpus.missing-data", "cannot read cnchar-order tables; run scripts/setup", file));
     return false;
   }
-  const json doc = json::parse(*text, nullptr, false);
-  if (doc.is_discarded() || !doc.contains("orders") || !doc["orders"].is_object()) {
+  bifa::json::Parsed parsed = bifa::json::parse(*text, file.string());
+  if (!parsed.ok()) {
+    diags.insert(diags.end(), parsed.diagnostics.begin(), parsed.diagnostics.end());
+    return false;
+  }
+  const json& doc = parsed.value;
+  if (!doc.is_object() || !doc.contains("orders") || !doc["orders"].is_object()) {
     diags.push_back(error("corpus.malformed", "cnchar-order tables are not the expected JSON", file));
     return false;
   }
@@ -55,9 +60,14 @@ bool loadTables(const fs::path& dataDir, StrokeTables& tables, Diagnostics& diag
 
 bool parseCharacter(const fs::path& file, const std::string& text, const std::string& letters,
                     CorpusCharacter& out, Diagnostics& diags) {
-  const json doc = json::parse(text, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object()) {
-    diags.push_back(error("corpus.malformed", "not valid JSON", file));
+  bifa::json::Parsed parsed = bifa::json::parse(text, file.string());
+  if (!parsed.ok()) {
+    diags.insert(diags.end(), parsed.diagnostics.begin(), parsed.diagnostics.end());
+    return false;
+  }
+  const json& doc = parsed.value;
+  if (!doc.is_object()) {
+    diags.push_back(error("corpus.malformed", "not a JSON object", file));
     return false;
   }
   const auto strokes = doc.find("strokes");
@@ -74,17 +84,19 @@ bool parseCharacter(const fs::path& file, const std::string& text, const std::st
     const json& m = (*medians)[i];
     if (!(*strokes)[i].is_string() || !m.is_array()) {
       diags.push_back(error("corpus.malformed", "stroke is not a path string with a median array", file,
-                            "strokes[" + std::to_string(i) + "]"));
+                            "/strokes/" + std::to_string(i)));
       return false;
     }
     stroke.outline = (*strokes)[i].get<std::string>();
     for (const json& p : m) {
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      const auto x = p.is_array() && p.size() == 2 ? bifa::json::number(p[0]) : std::nullopt;
+      const auto y = p.is_array() && p.size() == 2 ? bifa::json::number(p[1]) : std::nullopt;
+      if (!x || !y) {
         diags.push_back(error("corpus.malformed", "median point is not [x, y]", file,
-                              "medians[" + std::to_string(i) + "]"));
+                              "/medians/" + std::to_string(i)));
         return false;
       }
-      stroke.median.push_back(toCopybook.apply(geometry::Point{p[0].get<double>(), p[1].get<double>()}));
+      stroke.median.push_back(toCopybook.apply(geometry::Point{*x, *y}));
     }
     if (typed) stroke.type = engine::strokeClassFromLetter(letters[i]);
     out.strokes.push_back(std::move(stroke));

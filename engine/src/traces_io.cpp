@@ -2,7 +2,7 @@
 
 #include "bifa/engine/clips_contract.h"
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <fstream>
 #include <sstream>
@@ -23,38 +23,24 @@ Diagnostic problem(const std::string& file, std::string code, std::string messag
   return d;
 }
 
-// Byte offset -> 1-based line and column.
-void locate(std::string_view text, std::size_t offset, Location& where) {
-  offset = std::min(offset, text.size());
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
-  }
-  where.line = line;
-  where.column = column;
-  where.offset = std::int64_t(offset);
-}
-
 bool readPoint(const json& p, geometry::Point& out) {
-  if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) return false;
-  out = {p[0].get<double>(), p[1].get<double>()};
+  if (!p.is_array() || p.size() != 2) return false;
+  const auto x = bifa::json::number(p[0]), y = bifa::json::number(p[1]);
+  if (!x || !y) return false;
+  out = {*x, *y};
   return true;
 }
 
 }  // namespace
 
-TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
+TracesLoad parseTraces(std::string_view text, const std::string& fileName, const TracesLimits& limits) {
   TracesLoad result;
-  json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    Diagnostic d = problem(fileName, "traces.json-syntax", e.what(), {});
-    // nlohmann reports the byte after the offending one (1-based).
-    locate(text, e.byte > 0 ? e.byte - 1 : 0, d.where);
-    result.diagnostics.push_back(d);
+  bifa::json::Parsed parsed = bifa::json::parse(text, fileName, {limits.maxBytes, bifa::json::Limits{}.maxDepth});
+  if (!parsed.ok()) {
+    result.diagnostics = std::move(parsed.diagnostics);
     return result;
   }
+  const json& doc = parsed.value;
   if (!doc.is_object()) {
     result.diagnostics.push_back(problem(fileName, "traces.not-object", "the top level must be a JSON object", "/"));
     return result;
@@ -80,6 +66,14 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
     result.diagnostics.push_back(problem(fileName, "traces.characters", "expected an array \"characters\"", "/characters"));
     return result;
   }
+  if (chars->size() > limits.maxCharacters) {
+    result.diagnostics.push_back(problem(fileName, "traces.too-many-characters",
+                                         std::to_string(chars->size()) + " characters; the limit is " +
+                                             std::to_string(limits.maxCharacters),
+                                         "/characters"));
+    return result;
+  }
+  std::size_t totalPoints = 0;
   for (std::size_t c = 0; c < chars->size(); ++c) {
     const json& jc = (*chars)[c];
     const std::string base = "/characters/" + std::to_string(c);
@@ -90,6 +84,13 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
     CharacterTraces ch;
     if (const auto id = jc.find("id"); id != jc.end()) ch.id = id->is_string() ? id->get<std::string>() : id->dump();
     else ch.id = std::to_string(c);
+    if (jc["strokes"].size() > limits.maxStrokes) {
+      result.diagnostics.push_back(problem(fileName, "traces.too-many-strokes",
+                                           std::to_string(jc["strokes"].size()) + " strokes; the limit is " +
+                                               std::to_string(limits.maxStrokes),
+                                           base + "/strokes"));
+      continue;
+    }
     bool ok = true;
     for (std::size_t s = 0; s < jc["strokes"].size() && ok; ++s) {
       const json& js = jc["strokes"][s];
@@ -98,6 +99,24 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
         result.diagnostics.push_back(problem(fileName, "traces.stroke", "a stroke needs an array \"points\"", path));
         ok = false;
         break;
+      }
+      const std::size_t points = js["points"].size();
+      if (points > limits.maxPoints) {
+        result.diagnostics.push_back(problem(fileName, "traces.too-many-points",
+                                             std::to_string(points) + " points; the limit is " +
+                                                 std::to_string(limits.maxPoints),
+                                             path + "/points"));
+        ok = false;
+        break;
+      }
+      totalPoints += points;
+      if (totalPoints > limits.maxTotalPoints) {
+        result.diagnostics.push_back(problem(fileName, "traces.too-many-points",
+                                             "more than " + std::to_string(limits.maxTotalPoints) +
+                                                 " points in the file, the limit",
+                                             path + "/points"));
+        result.document.characters.clear();
+        return result;
       }
       Trajectory t;
       for (std::size_t p = 0; p < js["points"].size(); ++p) {
@@ -117,7 +136,7 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
           break;
         }
         for (const json& v : *pr) {
-          if (!v.is_number()) {
+          if (!bifa::json::number(v)) {
             result.diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
             ok = false;
             break;
@@ -132,16 +151,28 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName) {
   return result;
 }
 
-TracesLoad readTraces(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    TracesLoad r;
-    r.diagnostics.push_back(problem(file.string(), "traces.read", "cannot read the file", {}));
+TracesLoad readTraces(const std::filesystem::path& file, const TracesLimits& limits) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  TracesLoad r;
+  if (ec) {
+    r.diagnostics.push_back(problem(file.string(), "json.io", "cannot read the file: " + ec.message(), {}));
     return r;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseTraces(ss.str(), file.string());
+  if (size > limits.maxBytes) {
+    r.diagnostics.push_back(problem(file.string(), "json.too-large",
+                                    "the file is " + std::to_string(size) + " bytes; the limit is " +
+                                        std::to_string(limits.maxBytes),
+                                    {}));
+    return r;
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  if (!in || !in.read(text.data(), std::streamsize(text.size()))) {
+    r.diagnostics.push_back(problem(file.string(), "json.io", "cannot read the file", {}));
+    return r;
+  }
+  return parseTraces(text, file.string(), limits);
 }
 
 std::string writeTraces(const std::vector<CharacterTraces>& characters) {
@@ -150,7 +181,7 @@ std::string writeTraces(const std::vector<CharacterTraces>& characters) {
   std::string out = "{\"format\": \"bifa-traces/1\", \"frame\": [400, 400], \"characters\": [";
   for (std::size_t c = 0; c < characters.size(); ++c) {
     out += c ? ",\n  " : "\n  ";
-    out += "{\"id\": " + json(characters[c].id).dump() + ", \"strokes\": [";
+    out += "{\"id\": " + json(characters[c].id).dump(-1, ' ', false, json::error_handler_t::replace) + ", \"strokes\": [";
     for (std::size_t s = 0; s < characters[c].strokes.size(); ++s) {
       const Trajectory& t = characters[c].strokes[s];
       out += s ? ",\n    " : "\n    ";

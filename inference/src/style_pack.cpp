@@ -5,7 +5,7 @@
 #include "bifa/grids/compiler.h"
 #include "bifa/grids/csv.h"
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <fstream>
 #include <sstream>
@@ -50,24 +50,13 @@ bool writeFile(const fs::path& file, const std::string& text, Diagnostics& diagn
   return true;
 }
 
-// 1-based line and column of byte `offset` in `text`, for JSON parse errors.
-std::pair<int, int> lineColumn(const std::string& text, std::size_t offset) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
 // The string fields pack.json defines; "format" and "grid"/"profiles" are
 // handled apart. Unknown keys are tolerated with a warning (libmypaint loads
 // brushes with unknown settings), a wrong type is fatal.
 constexpr std::string_view kTextFields[] = {"name", "description", "version", "master"};
+
+// pack.json is a handful of strings; anything near this size is not one.
+constexpr std::size_t kMaxMetadataBytes = std::size_t(1) << 20;
 
 struct Metadata {
   std::string gridFile = "grid.csv";
@@ -75,29 +64,17 @@ struct Metadata {
   bool ok = true;
 };
 
-Metadata readMetadata(const fs::path& file, StylePack& pack, Diagnostics& diagnostics) {
+Metadata readMetadata(const bifa::json::Parsed& parsed, const fs::path& file, StylePack& pack,
+                      Diagnostics& diagnostics) {
   Metadata meta;
-  std::string text;
-  if (!readFile(file, text)) {
-    diagnostics.push_back(make(Severity::Error, "pack.bad-json", "cannot read pack.json", file));
+  if (!parsed.ok()) {
+    diagnostics.insert(diagnostics.end(), parsed.diagnostics.begin(), parsed.diagnostics.end());
     meta.ok = false;
     return meta;
   }
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    Diagnostic d = make(Severity::Error, "pack.bad-json", std::string("pack.json is not JSON: ") + e.what(), file);
-    const auto [line, column] = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-    d.where.line = line;
-    d.where.column = column;
-    d.where.offset = std::int64_t(e.byte > 0 ? e.byte - 1 : 0);
-    diagnostics.push_back(std::move(d));
-    meta.ok = false;
-    return meta;
-  }
+  const json& j = parsed.value;
   const auto bad = [&](const std::string& key, const std::string& message) {
-    diagnostics.push_back(make(Severity::Error, "pack.bad-field", message, file, "/" + key));
+    diagnostics.push_back(make(Severity::Error, "pack.bad-field", message, file, "/" + bifa::json::pointerToken(key)));
     meta.ok = false;
   };
   if (!j.is_object()) {
@@ -121,7 +98,7 @@ Metadata readMetadata(const fs::path& file, StylePack& pack, Diagnostics& diagno
     }
     if (!known) {
       diagnostics.push_back(make(Severity::Warning, "pack.unknown-field", "unknown key \"" + key + "\" ignored", file,
-                                 "/" + key));
+                                 "/" + bifa::json::pointerToken(key)));
       continue;
     }
     if (key == "format") continue;
@@ -139,7 +116,100 @@ Metadata readMetadata(const fs::path& file, StylePack& pack, Diagnostics& diagno
   return meta;
 }
 
+// A string member of the bundle, required or optional.
+bool bundleText(const json& j, const char* key, std::string& out, bool required, const fs::path& file,
+                Diagnostics& diags, const std::string& at = {}) {
+  const auto it = j.find(key);
+  if (it == j.end() && !required) return true;
+  if (it == j.end() || !it->is_string()) {
+    diags.push_back(make(Severity::Error, "pack.bad-field",
+                         std::string("\"") + key + "\" must be a string" + (required ? " (required)" : ""), file,
+                         at + "/" + key));
+    return false;
+  }
+  out = it->get<std::string>();
+  return true;
+}
+
 }  // namespace
+
+PackMetadataParse parsePackMetadata(std::string_view text, const std::string& fileName) {
+  PackMetadataParse out;
+  const Metadata meta = readMetadata(bifa::json::parse(text, fileName, {kMaxMetadataBytes, bifa::json::Limits{}.maxDepth}),
+                                     fileName, out.pack, out.diagnostics);
+  out.gridFile = meta.gridFile;
+  out.profilesFile = meta.profilesFile;
+  return out;
+}
+
+BundleLoad parseBundle(std::string_view text, const std::string& fileName) {
+  BundleLoad out;
+  Diagnostics& diags = out.diagnostics;
+  bifa::json::Parsed parsed = bifa::json::parse(text, fileName);
+  if (!parsed.ok()) {
+    diags = std::move(parsed.diagnostics);
+    return out;
+  }
+  const json& j = parsed.value;
+  if (!j.is_object()) {
+    diags.push_back(make(Severity::Error, "pack.bad-field", "a bundle must hold one JSON object", fileName, "/"));
+    return out;
+  }
+  const auto format = j.find("format");
+  if (format == j.end() || !format->is_string() || format->get<std::string>() != kBundleFormat) {
+    diags.push_back(make(Severity::Error, "pack.bad-field",
+                         std::string("expected \"format\": \"") + std::string(kBundleFormat) + "\"", fileName,
+                         "/format"));
+    return out;
+  }
+  StylePack& pack = out.pack;
+  bool ok = bundleText(j, "name", pack.name, true, fileName, diags);
+  ok = bundleText(j, "description", pack.description, false, fileName, diags) && ok;
+  ok = bundleText(j, "version", pack.version, false, fileName, diags) && ok;
+  ok = bundleText(j, "master", pack.master, false, fileName, diags) && ok;
+  if (ok && pack.name.empty()) {
+    diags.push_back(make(Severity::Error, "pack.bad-field", "\"name\" must not be empty", fileName, "/name"));
+    ok = false;
+  }
+  const auto grid = j.find("grid");
+  if (grid == j.end() || !grid->is_object()) {
+    diags.push_back(make(Severity::Error, "pack.bad-field", "\"grid\" must be an object {\"file\", \"csv\"}",
+                         fileName, "/grid"));
+    return out;
+  }
+  ok = bundleText(*grid, "csv", pack.gridCsv, true, fileName, diags, "/grid") && ok;
+  if (const auto rules = j.find("rules"); rules != j.end()) {
+    if (!rules->is_object()) {
+      diags.push_back(make(Severity::Error, "pack.bad-field", "\"rules\" must be an object {\"file\", \"clips\"}",
+                           fileName, "/rules"));
+      ok = false;
+    } else {
+      ok = bundleText(*rules, "clips", out.clips, true, fileName, diags, "/rules") && ok;
+    }
+  }
+  if (const auto profiles = j.find("profiles"); profiles != j.end() && !profiles->is_null()) {
+    if (!profiles->is_object()) {
+      diags.push_back(make(Severity::Error, "pack.bad-field", "\"profiles\" must be an object or null", fileName,
+                           "/profiles"));
+      ok = false;
+    } else {
+      out.profilesJson = profiles->dump(1) + "\n";
+    }
+  }
+  for (const auto& [key, value] : j.items()) {
+    static_cast<void>(value);
+    if (key != "format" && key != "name" && key != "description" && key != "version" && key != "master" &&
+        key != "grid" && key != "rules" && key != "profiles")
+      diags.push_back(make(Severity::Warning, "pack.unknown-field", "unknown key \"" + key + "\" ignored", fileName,
+                           "/" + bifa::json::pointerToken(key)));
+  }
+  if (!ok) return out;
+  grids::CsvImport imported = grids::importCsv(pack.gridCsv, fileName + "#/grid/csv", pack.name);
+  for (Diagnostic& d : imported.diagnostics) diags.push_back(std::move(d));
+  pack.grid = std::move(imported.grid);
+  pack.grid.name = pack.name;
+  return out;
+}
 
 StylePackLoad loadStylePack(const fs::path& dir) {
   StylePackLoad out;
@@ -154,7 +224,8 @@ StylePackLoad loadStylePack(const fs::path& dir) {
   Metadata meta;
   const fs::path metaFile = dir / "pack.json";
   if (fs::exists(metaFile, ec)) {
-    meta = readMetadata(metaFile, pack, diags);
+    meta = readMetadata(bifa::json::readFile(metaFile, {kMaxMetadataBytes, bifa::json::Limits{}.maxDepth}), metaFile,
+                        pack, diags);
     if (!meta.ok) return out;
   } else {
     diags.push_back(make(Severity::Info, "pack.no-metadata", "no pack.json: the pack is named after its folder", dir));
@@ -201,18 +272,9 @@ PackExport exportBundle(const StylePack& pack) {
   out.diagnostics = std::move(compiled.diagnostics);
   json profiles = nullptr;
   if (!pack.profilesPath.empty()) {
-    std::string text;
-    if (!readFile(pack.profilesPath, text)) {
-      out.diagnostics.push_back(make(Severity::Error, "pack.bad-profiles", "cannot read the profiles file",
-                                     pack.profilesPath));
-    } else {
-      try {
-        profiles = json::parse(text);
-      } catch (const json::parse_error& e) {
-        out.diagnostics.push_back(make(Severity::Error, "pack.bad-profiles",
-                                       std::string("the profiles file is not JSON: ") + e.what(), pack.profilesPath));
-      }
-    }
+    bifa::json::Parsed parsed = bifa::json::readFile(pack.profilesPath);
+    if (!parsed.ok()) out.diagnostics.insert(out.diagnostics.end(), parsed.diagnostics.begin(), parsed.diagnostics.end());
+    else profiles = std::move(parsed.value);
   }
   if (hasErrors(out.diagnostics)) return out;
   // nlohmann::json's default object type is a std::map: keys come out sorted,

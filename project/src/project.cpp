@@ -10,7 +10,7 @@
 #include <fstream>
 #include <utility>
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 #include <sqlite3.h>
 
 namespace bifa::project {
@@ -274,8 +274,8 @@ bool looksLikeSqlite(const std::string& path, Diagnostics& diags) {
 }
 
 bool validTraces(const std::string& text) {
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  return j.is_object();
+  const bifa::json::Parsed parsed = bifa::json::parse(text);
+  return parsed.ok() && parsed.value.is_object();
 }
 
 }  // namespace

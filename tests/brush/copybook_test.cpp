@@ -71,7 +71,7 @@ TEST(Copybook, ErrorsLeaveImageUntouched) {
   EXPECT_FALSE(closed.open("/no/such/font.ttf").empty());
   EXPECT_FALSE(closed.isOpen());
   const auto fonts = defaultKaiFonts();
-  if (fonts.empty()) return;
+  ASSERT_FALSE(fonts.empty()) << "no Kai font installed (scripts/setup installs fonts-arphic-ukai)";
   Font font;
   ASSERT_TRUE(font.open(fonts[0]).empty());
   GlyphOptions zero;
@@ -140,7 +140,8 @@ TEST(Copybook, BadScansGiveTheirExpectedDiagnostic) {
     std::string file, should, code;
     row >> file >> should >> code;
     geometry::GreyImage img(3, 2);
-    const Diagnostics ds = readImage(dir + file, img);
+    Diagnostics ds;
+    EXPECT_NO_THROW(ds = readImage(dir + file, img)) << file;
     ASSERT_FALSE(ds.empty()) << file;
     EXPECT_EQ(ds[0].code, code) << file;
     EXPECT_EQ(ds[0].where.file, dir + file) << file;
@@ -153,7 +154,39 @@ TEST(Copybook, BadScansGiveTheirExpectedDiagnostic) {
     }
     ++cases;
   }
-  EXPECT_EQ(cases, 6);
+  EXPECT_EQ(cases, 10);
+}
+
+// The documented image limits (image_io.h), at the limit and one above, for
+// each reader that can be written here (PNG, PGM); JPEG is covered by the
+// huge-claim file in the bad-input folder.
+TEST(Copybook, ImageSizeLimitsAtAndAboveTheLimit) {
+  const std::string dir = ::testing::TempDir();
+  const auto roundTrip = [&](int w, int h, const std::string& ext) {
+    const std::string path = dir + "/bifa-limit-" + std::to_string(w) + "x" + std::to_string(h) + ext;
+    geometry::GreyImage img(w, h);
+    img.pixels.back() = 200;
+    const Diagnostics written = ext == ".png" ? writePng(path, img) : writePgm(path, img);
+    EXPECT_FALSE(hasErrors(written));
+    geometry::GreyImage back(1, 1);
+    const Diagnostics ds = readImage(path, back);
+    std::filesystem::remove(path);
+    if (!ds.empty()) return ds[0].code;
+    EXPECT_EQ(back.width, w);
+    EXPECT_EQ(back.height, h);
+    EXPECT_EQ(back.pixels.back(), 200);
+    return std::string("ok");
+  };
+  for (const std::string ext : {".png", ".pgm"}) {
+    SCOPED_TRACE(ext);
+    EXPECT_EQ(roundTrip(kMaxImageSide, 1, ext), "ok");
+    EXPECT_EQ(roundTrip(kMaxImageSide + 1, 1, ext), "image.too-large");
+    EXPECT_EQ(roundTrip(1, kMaxImageSide + 1, ext), "image.too-large");
+  }
+  // The pixel count: 8192 x 8192 is the limit.
+  static_assert(std::int64_t(8192) * 8192 == kMaxImagePixels);
+  EXPECT_EQ(roundTrip(8192, 8192, ".png"), "ok");
+  EXPECT_EQ(roundTrip(8192, 8193, ".png"), "image.too-large");
 }
 
 TEST(Copybook, Utf8Decoding) {

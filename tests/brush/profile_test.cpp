@@ -37,7 +37,8 @@ TEST(ProfileBadInput, EveryFileGivesItsExpectedDiagnostic) {
     std::istringstream row(line);
     std::string file, should, code, path;
     row >> file >> should >> code >> path;
-    const StylePackParseResult r = loadStylePack(kData + "/bad/" + file);
+    StylePackParseResult r;
+    EXPECT_NO_THROW(r = loadStylePack(kData + "/bad/" + file)) << file;
     const Diagnostic* d = findCode(r.diagnostics, code);
     ASSERT_NE(d, nullptr) << file << ": expected " << code;
     EXPECT_EQ(should == "fail", !r.ok()) << file;
@@ -50,7 +51,7 @@ TEST(ProfileBadInput, EveryFileGivesItsExpectedDiagnostic) {
     EXPECT_NE(d->where.file.find(file), std::string::npos) << file;
     ++n;
   }
-  EXPECT_GE(n, 15);
+  EXPECT_GE(n, 29);
 }
 
 struct ParseCase {

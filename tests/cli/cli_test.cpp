@@ -1,4 +1,4 @@
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ struct RunResult {
 };
 
 // Runs `bifa <args>` through the shell; stdout captured, stderr to a file.
-RunResult bifa(const std::string& args, const std::string& errFile = "/dev/null") {
+RunResult runBifa(const std::string& args, const std::string& errFile = "/dev/null") {
   const std::string cmd = std::string(BIFA_BIN_DIR) + "/bifa " + args + " 2>" + errFile;
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -44,9 +44,9 @@ const std::string kSource = BIFA_SOURCE_DIR;
 }  // namespace
 
 TEST(Cli, ClassifyTracesFileAsJson) {
-  const RunResult r = bifa("classify " + kData + "/engine/bad-traces/ok-frame-800.json --json");
+  const RunResult r = runBifa("classify " + kData + "/engine/bad-traces/ok-frame-800.json --json");
   ASSERT_EQ(r.exitCode, 0);
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = ::bifa::json::parse(r.out).value;
   EXPECT_EQ(j["format"], "bifa-classify/1");
   const auto& stroke = j["characters"][0]["strokes"][0];
   EXPECT_EQ(stroke["name"], "横");
@@ -58,11 +58,11 @@ TEST(Cli, ClassifyTracesFileAsJson) {
 TEST(Cli, BadInputGivesAnErrorNotACrash) {
   const std::string err = ::testing::TempDir() + "/cli_err.txt";
   for (const char* file : {"syntax-unterminated.json", "one-point.json", "far-outside.json", "wrong-format.json"}) {
-    const RunResult r = bifa("classify " + kData + "/engine/bad-traces/" + file, err);
+    const RunResult r = runBifa("classify " + kData + "/engine/bad-traces/" + file, err);
     EXPECT_EQ(r.exitCode, 1) << file;
     EXPECT_NE(readAll(err).find("error"), std::string::npos) << file;
   }
-  const RunResult unknown = bifa("classify A", err);
+  const RunResult unknown = runBifa("classify A", err);
   EXPECT_EQ(unknown.exitCode, 1);
   EXPECT_NE(readAll(err).find("corpus.unknown-character"), std::string::npos);
 }
@@ -72,11 +72,11 @@ TEST(Cli, SheetTakesTheCopybookFromAScan) {
   const std::string out = ::testing::TempDir() + "/cli_scan_sheet.png";
   const std::string traces = kData + "/engine/bad-traces/ok-frame-800.json";
   std::filesystem::remove(out);
-  const RunResult ok = bifa("render " + traces + " --sheet --copybook " + kData + "/brush/scans/bar-rgb.jpg -o " + out, err);
+  const RunResult ok = runBifa("render " + traces + " --sheet --copybook " + kData + "/brush/scans/bar-rgb.jpg -o " + out, err);
   EXPECT_EQ(ok.exitCode, 0) << readAll(err);
   EXPECT_TRUE(std::filesystem::exists(out));
   const std::string bad = kData + "/brush/scans/bad/cmyk.jpg";
-  const RunResult r = bifa("render " + traces + " --sheet --copybook " + bad + " -o " + out, err);
+  const RunResult r = runBifa("render " + traces + " --sheet --copybook " + bad + " -o " + out, err);
   EXPECT_EQ(r.exitCode, 1);
   const std::string msg = readAll(err);
   EXPECT_NE(msg.find("image.bad-jpeg"), std::string::npos) << msg;
@@ -88,13 +88,44 @@ TEST(Cli, GridRoundTripsThroughAProjectFile) {
   const std::string project = dir + "/cli_test.bifa", out = dir + "/cli_test_out.csv";
   std::filesystem::remove(project);
   const std::string grid = kSource + "/styles/yan/grid.csv";
-  ASSERT_EQ(bifa("grid import " + grid + " --project " + project + " --name yan").exitCode, 0);
-  ASSERT_EQ(bifa("grid export --project " + project + " --name yan -o " + out).exitCode, 0);
+  ASSERT_EQ(runBifa("grid import " + grid + " --project " + project + " --name yan").exitCode, 0);
+  ASSERT_EQ(runBifa("grid export --project " + project + " --name yan -o " + out).exitCode, 0);
   EXPECT_EQ(readAll(out), readAll(grid));
-  EXPECT_EQ(bifa("grid export --project " + project + " --name missing").exitCode, 1);
+  EXPECT_EQ(runBifa("grid export --project " + project + " --name missing").exitCode, 1);
   // A file that is not a project is refused and left as it was.
   const std::string notProject = dir + "/cli_not_a_project.bifa";
   { std::ofstream(notProject) << "hello"; }
-  EXPECT_EQ(bifa("grid import " + grid + " --project " + notProject).exitCode, 1);
+  EXPECT_EQ(runBifa("grid import " + grid + " --project " + notProject).exitCode, 1);
   EXPECT_EQ(readAll(notProject), "hello");
+}
+
+// Issue 18: out-of-range numbers in a traces file and in a pack's profiles
+// once aborted the CLI (exit 134). Both now name the JSON path and exit 1.
+TEST(Cli, OutOfRangeNumbersAreErrorsWithTheirJsonPath) {
+  const std::string dir = ::testing::TempDir();
+  const std::string err = dir + "/cli_range_err.txt";
+  const RunResult traces = runBifa("classify " + kData + "/engine/bad-traces/number-overflow.json", err);
+  EXPECT_EQ(traces.exitCode, 1);
+  std::string msg = readAll(err);
+  EXPECT_NE(msg.find("json.number-range"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/characters/0/strokes/0/points/0/0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("number-overflow.json:1:"), std::string::npos) << msg;
+
+  const std::filesystem::path pack = std::filesystem::path(dir) / "cli_range_pack";
+  std::filesystem::create_directories(pack);
+  std::filesystem::copy_file(kSource + "/styles/yan/grid.csv", pack / "grid.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::string profiles = readAll(kSource + "/styles/yan/profiles.json");
+  const auto at = profiles.find("\"bundleLength\":");
+  ASSERT_NE(at, std::string::npos);
+  const auto end = profiles.find_first_of(",}", at);
+  profiles.replace(at, end - at, "\"bundleLength\": 1e400");
+  { std::ofstream(pack / "profiles.json", std::ios::binary) << profiles; }
+  const std::string png = dir + "/cli_range.png";
+  const RunResult render = runBifa("render 永 --style " + pack.string() + " -o " + png, err);
+  EXPECT_EQ(render.exitCode, 1);
+  msg = readAll(err);
+  EXPECT_NE(msg.find("json.number-range"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/brush/bundleLength"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("profiles.json:"), std::string::npos) << msg;
 }

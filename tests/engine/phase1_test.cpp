@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -51,7 +52,7 @@ TEST(TracesBadInput, EveryFileInTheFolder) {
   while (std::getline(manifest, row)) {
     if (row.empty() || row[0] == '#') continue;
     const auto cells = splitOn(row, '\t');
-    ASSERT_EQ(cells.size(), 4u) << row;
+    ASSERT_TRUE(cells.size() == 4u || cells.size() == 5u) << row;
     const TracesLoad load = readTraces(kData + "/engine/bad-traces/" + cells[0]);
     EXPECT_EQ(load.document.characters.size(), std::stoul(cells[3])) << cells[0];
     Diagnostics all = load.diagnostics;
@@ -66,13 +67,20 @@ TEST(TracesBadInput, EveryFileInTheFolder) {
       EXPECT_TRUE(hasCode(all, cells[2])) << cells[0] << " lacks " << cells[2];
       if (cells[1] == "load") {
         EXPECT_FALSE(load.ok()) << cells[0];
-        for (const auto& d : load.diagnostics)
+        for (const auto& d : load.diagnostics) {
           EXPECT_TRUE(d.where.line > 0 || !d.where.path.empty()) << cells[0] << ": no location in " << format(d);
+          EXPECT_FALSE(d.where.file.empty()) << cells[0] << ": no file in " << format(d);
+        }
+      }
+      if (cells.size() == 5u) {
+        const auto it = std::find_if(all.begin(), all.end(), [&](const Diagnostic& d) { return d.code == cells[2]; });
+        ASSERT_NE(it, all.end());
+        EXPECT_EQ(it->where.path.substr(0, cells[4].size()), cells[4]) << cells[0] << ": " << format(*it);
       }
     }
     ++files;
   }
-  EXPECT_GE(files, 14);
+  EXPECT_GE(files, 20);
 }
 
 TEST(Traces, SyntaxErrorNamesLineAndColumn) {

@@ -4,7 +4,7 @@
 #include "bifa/grids/compiler.h"
 #include "bifa/inference/style_pack.h"
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <algorithm>
 
@@ -75,7 +75,8 @@ TEST(StylePack, BadInputFolder) {
     std::string should, verdict, code;
     expect >> should >> verdict >> code;
     ASSERT_EQ(should, "should") << dir;
-    const StylePackLoad load = loadStylePack(dir);
+    StylePackLoad load;
+    EXPECT_NO_THROW(load = loadStylePack(dir)) << dir;
     SCOPED_TRACE(dir.filename().string() + "\n" + dump(load.diagnostics));
     if (verdict == "load") EXPECT_TRUE(load.ok());
     else EXPECT_FALSE(load.ok());
@@ -89,7 +90,7 @@ TEST(StylePack, BadJsonHasLocation) {
   const StylePackLoad load = loadStylePack(test::dataDir() / "bad" / "bad-json");
   ASSERT_FALSE(load.diagnostics.empty());
   const auto it = std::find_if(load.diagnostics.begin(), load.diagnostics.end(),
-                               [](const Diagnostic& d) { return d.code == "pack.bad-json"; });
+                               [](const Diagnostic& d) { return d.code == "json.syntax"; });
   ASSERT_NE(it, load.diagnostics.end());
   EXPECT_GE(it->where.line, 2);
   EXPECT_NE(it->where.file.find("pack.json"), std::string::npos);
@@ -102,20 +103,100 @@ TEST(StylePack, BundleIsDeterministicAndSelfContained) {
   const PackExport b = exportBundle(load.pack);
   ASSERT_TRUE(a.ok()) << dump(a.diagnostics);
   EXPECT_EQ(a.text, b.text);
-  const nlohmann::json j = nlohmann::json::parse(a.text);
+  const nlohmann::json j = bifa::json::parse(a.text).value;
   EXPECT_EQ(j["format"], "bifa-pack/1");
   EXPECT_EQ(j["name"], "yan");
   EXPECT_EQ(j["grid"]["csv"].get<std::string>(), load.pack.gridCsv);
   EXPECT_EQ(j["rules"]["clips"].get<std::string>(), grids::compileToClips(load.pack.grid).clips);
   EXPECT_EQ(j["rules"]["file"], "yan.clp");
   EXPECT_TRUE(j["profiles"].is_object());
-  EXPECT_EQ(j["profiles"], nlohmann::json::parse(readText(load.pack.profilesPath)));
+  EXPECT_EQ(j["profiles"], bifa::json::parse(readText(load.pack.profilesPath)).value);
 
   // Another program can run the bundled rules as they are.
   engine::RuleSession session;
   const Diagnostics loaded = session.load(j["rules"]["clips"].get<std::string>(), "bundle");
   EXPECT_FALSE(hasErrors(loaded)) << dump(loaded);
   EXPECT_EQ(session.ruleCount(), int(load.pack.grid.rows.size()));
+}
+
+TEST(StylePack, BundleReadsBackWhatExportWrote) {
+  const StylePackLoad load = loadStylePack("yan", test::stylesDir());
+  ASSERT_TRUE(load.ok());
+  const PackExport a = exportBundle(load.pack);
+  ASSERT_TRUE(a.ok());
+  const BundleLoad back = parseBundle(a.text, "yan.json");
+  ASSERT_TRUE(back.ok()) << dump(back.diagnostics);
+  EXPECT_EQ(back.pack.name, "yan");
+  EXPECT_EQ(back.pack.master, load.pack.master);
+  EXPECT_EQ(back.pack.gridCsv, load.pack.gridCsv);
+  EXPECT_EQ(back.pack.grid.rows, load.pack.grid.rows);
+  EXPECT_EQ(back.clips, grids::compileToClips(load.pack.grid).clips);
+  EXPECT_EQ(bifa::json::parse(back.profilesJson).value, bifa::json::parse(readText(load.pack.profilesPath)).value);
+  // ... and exporting what was read gives the same bundle again.
+  StylePack again = back.pack;
+  const fs::path profiles = fs::temp_directory_path() / ("bifa-bundle-profiles-" + std::to_string(::getpid()) + ".json");
+  { std::ofstream(profiles, std::ios::binary) << back.profilesJson; }
+  again.profilesPath = profiles;
+  EXPECT_EQ(exportBundle(again).text, a.text);
+  fs::remove(profiles);
+}
+
+// Bundles from elsewhere: each broken one names its problem by code and JSON pointer.
+TEST(StylePack, BadBundles) {
+  const std::string grid = "INPUT,HEADX,HEADY,TAILX,TAILY,STRKN,MAXX,MAXY,NTH,LENGX,LENGY,HEAD,TAIL,BEFORE1,NEXT1,"
+                           "BEFORE2,NEXT2,STYLE\nA1,,,,,,,,,,,,,,,,,A1a\n";
+  const std::string csv = bifa::json::Value(grid).dump();
+  struct Case {
+    const char* name;
+    std::string text;
+    bool ok;
+    const char* code;
+    const char* path;
+  };
+  const std::vector<Case> cases = {
+      {"minimal", R"({"format":"bifa-pack/1","name":"x","grid":{"csv":)" + csv + "}}", true, "", ""},
+      {"unknown key", R"({"format":"bifa-pack/1","name":"x","extra":1,"grid":{"csv":)" + csv + "}}", true,
+       "pack.unknown-field", "/extra"},
+      {"not an object", "[1]", false, "pack.bad-field", "/"},
+      {"folder format", R"({"format":"bifa-style-pack/1","name":"x","grid":{"csv":)" + csv + "}}", false,
+       "pack.bad-field", "/format"},
+      {"no name", R"({"format":"bifa-pack/1","grid":{"csv":)" + csv + "}}", false, "pack.bad-field", "/name"},
+      {"empty name", R"({"format":"bifa-pack/1","name":"","grid":{"csv":)" + csv + "}}", false, "pack.bad-field",
+       "/name"},
+      {"no grid", R"({"format":"bifa-pack/1","name":"x"})", false, "pack.bad-field", "/grid"},
+      {"csv not text", R"({"format":"bifa-pack/1","name":"x","grid":{"csv":3}})", false, "pack.bad-field",
+       "/grid/csv"},
+      {"rules not object", R"j({"format":"bifa-pack/1","name":"x","rules":"(defrule)","grid":{"csv":)j" + csv + "}}",
+       false, "pack.bad-field", "/rules"},
+      {"profiles not object", R"({"format":"bifa-pack/1","name":"x","profiles":[],"grid":{"csv":)" + csv + "}}",
+       false, "pack.bad-field", "/profiles"},
+      {"bad grid", R"({"format":"bifa-pack/1","name":"x","grid":{"csv":"INPUT,STYLE\nA1,A1a\n"}})", false, "", ""},
+      {"number overflow", R"({"format":"bifa-pack/1","name":"x","profiles":{"brush":{"minRadius":1e999}}})", false,
+       "json.number-range", "/profiles/brush/minRadius"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    BundleLoad load;
+    EXPECT_NO_THROW(load = parseBundle(c.text, "b.json"));
+    EXPECT_EQ(load.ok(), c.ok) << dump(load.diagnostics);
+    if (std::string(c.code).empty()) continue;
+    const auto it = std::find_if(load.diagnostics.begin(), load.diagnostics.end(),
+                                 [&](const Diagnostic& d) { return d.code == c.code; });
+    ASSERT_NE(it, load.diagnostics.end()) << dump(load.diagnostics);
+    EXPECT_EQ(it->where.path, c.path);
+    EXPECT_EQ(it->where.file, "b.json");
+  }
+}
+
+TEST(StylePack, PackMetadataFromText) {
+  const PackMetadataParse ok = parsePackMetadata(R"({"format":"bifa-style-pack/1","name":"liu","grid":"../yan/grid.csv"})");
+  ASSERT_TRUE(ok.ok()) << dump(ok.diagnostics);
+  EXPECT_EQ(ok.pack.name, "liu");
+  EXPECT_EQ(ok.gridFile, "../yan/grid.csv");
+  EXPECT_EQ(ok.profilesFile, "profiles.json");
+  const PackMetadataParse big = parsePackMetadata("\"" + std::string(std::size_t(1) << 20, 'x') + "\"");
+  ASSERT_FALSE(big.ok());
+  EXPECT_EQ(big.diagnostics[0].code, "json.too-large");
 }
 
 TEST(StylePack, FolderExportRoundTrips) {

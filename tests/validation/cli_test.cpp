@@ -7,7 +7,7 @@
 #include "bifa/validation/validate.h"
 #include "bifa/validation/witness_drawing.h"
 
-#include <nlohmann/json.hpp>
+#include "bifa/json/reader.h"
 
 #include <gtest/gtest.h>
 
@@ -76,7 +76,7 @@ protected:
 TEST_F(Cli, ExitsNonZeroOnErrorsAndReportsThemInJson) {
   const CliRun r = runBifa("validate " + q(kCases / "bad.csv") + " --json");
   EXPECT_EQ(r.exitCode, 1);
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = bifa::json::parse(r.out).value;
   EXPECT_EQ(j["schema"], "bifa.validation/1");
   EXPECT_EQ(j["ok"], false);
   EXPECT_EQ(j["summary"]["overlapSets"], 2);  // A1a/A1b conflict, B1a/B1a same style
@@ -104,7 +104,7 @@ TEST_F(Cli, ExitsZeroOnAGoodGridAndTheShippedYanGrid) {
   EXPECT_EQ(good.exitCode, 0) << good.out;
   const CliRun yan = runBifa("validate " + q(kStyles / "yan") + " --json");
   EXPECT_EQ(yan.exitCode, 0);
-  const nlohmann::json j = nlohmann::json::parse(yan.out);
+  const nlohmann::json j = bifa::json::parse(yan.out).value;
   EXPECT_EQ(j["ok"], true);
   EXPECT_EQ(j["summary"]["errors"], 0);
   EXPECT_EQ(j["summary"]["warnings"], 0);
@@ -114,7 +114,7 @@ TEST_F(Cli, ExitsZeroOnAGoodGridAndTheShippedYanGrid) {
 TEST_F(Cli, TheAppendixTranscriptionFailsWithStableJson) {
   const CliRun r = runBifa("validate " + q(kStyles / "yan" / "grid.appendix.csv") + " --json");
   EXPECT_EQ(r.exitCode, 1);
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = bifa::json::parse(r.out).value;
   EXPECT_EQ(j["summary"]["overlapSets"], 54);
   EXPECT_EQ(j["summary"]["gapBoxes"], 77);
   expectStableOrder(j);

@@ -28,11 +28,17 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-std::optional<pipeline::Pipeline> makePipeline(const Context& ctx, const std::string& style) {
+// On failure `exitCode` is 2 when no such pack exists (a usage error) and 1
+// when the pack exists but does not load (bad input).
+std::optional<pipeline::Pipeline> makePipeline(const Context& ctx, const std::string& style, int& exitCode) {
   pipeline::StyleLoad load = pipeline::loadStyle(style, ctx.stylesDir);
-  for (const Diagnostic& d : load.diagnostics)
+  bool notFound = false;
+  for (const Diagnostic& d : load.diagnostics) {
     if (d.severity != Severity::Info) std::cerr << "bifa: " << format(d) << "\n";
+    notFound = notFound || d.code == "pack.not-found";
+  }
   if (!load.style) {
+    exitCode = notFound ? 2 : 1;
     std::cerr << "bifa: error: cannot use style '" << style << "' (packs live in " << ctx.stylesDir.string() << ")\n";
     return std::nullopt;
   }
@@ -188,8 +194,9 @@ int runRender(const Context& ctx, const RenderArgs& a) {
   printDiagnostics(sizeDs);
   std::vector<engine::CharacterTraces> traces;
   if (!loadInput(ctx, a.input, traces) && traces.empty()) return 1;
-  auto pipe = makePipeline(ctx, a.style);
-  if (!pipe) return 2;
+  int styleFailed = 0;
+  auto pipe = makePipeline(ctx, a.style, styleFailed);
+  if (!pipe) return styleFailed;
   const std::optional<brush::Font> font = openKaiFont();
   const bool toDir = endsWith(a.output, "/") || fs::is_directory(a.output);
   const bool svg = endsWith(a.output, ".svg");
@@ -306,8 +313,9 @@ int runPage(const Context& ctx, const PageArgs& a) {
   }
   std::vector<engine::CharacterTraces> traces;
   if (!loadInput(ctx, a.text, traces) && traces.empty()) return 1;
-  auto pipe = makePipeline(ctx, a.style);
-  if (!pipe) return 2;
+  int styleFailed = 0;
+  auto pipe = makePipeline(ctx, a.style, styleFailed);
+  if (!pipe) return styleFailed;
   std::vector<GreyImage> cells, copy;
   const std::optional<brush::Font> font = openKaiFont();
   for (const engine::CharacterTraces& t : traces) {
@@ -359,8 +367,9 @@ struct FitArgs {
 
 int runFit(const Context& ctx, const FitArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto pipe = makePipeline(ctx, a.rules);
-  if (!pipe) return 2;
+  int styleFailed = 0;
+  auto pipe = makePipeline(ctx, a.rules, styleFailed);
+  if (!pipe) return styleFailed;
   corpus::CorpusOptions co;
   co.split = corpus::Split::Train;  // never TEST (corpus.h: nothing shipped is fitted on TEST)
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
@@ -444,8 +453,9 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
     printDiagnostics(sizeDs);
     return 2;
   }
-  auto pipe = makePipeline(ctx, a.style);
-  if (!pipe) return 2;
+  int styleFailed = 0;
+  auto pipe = makePipeline(ctx, a.style, styleFailed);
+  if (!pipe) return styleFailed;
   corpus::CorpusOptions co;
   if (a.split == "test") co.split = corpus::Split::Test;
   if (a.split == "train") co.split = corpus::Split::Train;

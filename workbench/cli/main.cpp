@@ -1,10 +1,18 @@
 // bifa: the command-line face of the workbench. See README.md, "CLI".
 #include "commands.h"
 
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 
-int main(int argc, char** argv) {
+namespace {
+
+// sysexits.h's EX_SOFTWARE: the input was fine, Bifa was not. Bad input
+// always exits 1 with a diagnostic; this is only for a bug that escaped.
+constexpr int kInternalError = 70;
+
+int run(int argc, char** argv) {
   bifa::cli::Context ctx;
   const char* data = std::getenv("BIFA_DATA");
   ctx.dataDir = data ? data : BIFA_DEFAULT_DATA_DIR;
@@ -25,4 +33,21 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   return ctx.exitCode;
+}
+
+}  // namespace
+
+// Nothing escapes main: a bug reports itself and exits 70, never with a signal.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("bifa: internal error: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bifa: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fputs("bifa: internal error: an unknown exception\n", stderr);
+  }
+  std::fputs("bifa: please report this with the command and its input files\n", stderr);
+  return kInternalError;
 }

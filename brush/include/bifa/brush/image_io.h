@@ -6,15 +6,24 @@
 // (grey, YCbCr, RGB) to ink = 255 - luminance. Failures leave `image`
 // untouched and return an Error naming the file ("image.io-error",
 // "image.bad-png", "image.bad-jpeg", "image.bad-pgm",
-// "image.unknown-format"). Images above 65536 px a side are refused. A
-// damaged but decodable JPEG (truncated, corrupt data) is read, with a
-// Warning "image.jpeg-damaged" carrying libjpeg's message.
+// "image.unknown-format"). Images above kMaxImageSide px a side or
+// kMaxImagePixels px in all are refused from their header, before anything
+// is allocated ("image.too-large"). A damaged but decodable JPEG
+// (truncated, corrupt data) is read, with a Warning "image.jpeg-damaged"
+// carrying libjpeg's message. The readers never throw (std::bad_alloc
+// aside) and never print.
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/raster.h"
 
+#include <cstdint>
 #include <string>
 
 namespace bifa::brush {
+
+// The largest image any reader accepts: 16384 px a side (a 600 dpi scan of
+// a 69 cm sheet), and 64 Mi px in all (64 MiB of grey).
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::int64_t kMaxImagePixels = std::int64_t(1) << 26;
 
 Diagnostics writePng(const std::string& path, const geometry::GreyImage& image);
 Diagnostics readPng(const std::string& path, geometry::GreyImage& image);

@@ -24,6 +24,21 @@ struct TracesDocument {
   std::vector<CharacterTraces> characters;  // points already in the 400 frame
 };
 
+// What the reader accepts; above a limit it refuses with a diagnostic
+// (docs/formats.md lists them). The defaults are the CLI's limits.
+//   maxBytes        64 MiB      the file (json.too-large)
+//   maxCharacters   100,000     the whole document is refused (traces.too-many-characters)
+//   maxStrokes      256         per character; that character is dropped (traces.too-many-strokes)
+//   maxPoints       100,000     per stroke; that character is dropped (traces.too-many-points)
+//   maxTotalPoints  20,000,000  in the file; the whole document is refused (traces.too-many-points)
+struct TracesLimits {
+  std::size_t maxBytes = std::size_t(64) << 20;
+  std::size_t maxCharacters = 100'000;
+  std::size_t maxStrokes = 256;
+  std::size_t maxPoints = 100'000;
+  std::size_t maxTotalPoints = 20'000'000;
+};
+
 struct TracesLoad {
   TracesDocument document;  // every character that could be read
   Diagnostics diagnostics;  // line/column for JSON syntax, a JSON path for structure
@@ -32,9 +47,13 @@ struct TracesLoad {
 
 // Structural problems in one character (a stroke that is not a list of
 // points, say) drop that character with an error; the others are kept.
-// Trajectory-level problems (too few points, NaN) are left to Analyzer.
-TracesLoad parseTraces(std::string_view text, const std::string& fileName = {});
-TracesLoad readTraces(const std::filesystem::path& file);
+// Trajectory-level problems (too few points, points outside the frame) are
+// left to Analyzer. The JSON itself is read by bifa/json/reader.h, whose
+// json.* diagnostics (syntax, number-range, utf8, too-deep, ...) come back
+// unchanged. Never throws (std::bad_alloc aside) and never prints.
+[[nodiscard]] TracesLoad parseTraces(std::string_view text, const std::string& fileName = {},
+                                     const TracesLimits& limits = {});
+[[nodiscard]] TracesLoad readTraces(const std::filesystem::path& file, const TracesLimits& limits = {});
 // Writes a document in the 400 frame, points with shortest round-trip numbers.
 std::string writeTraces(const std::vector<CharacterTraces>& characters);
 

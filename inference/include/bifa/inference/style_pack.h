@@ -41,10 +41,11 @@ struct StylePackLoad {
   bool ok() const { return !hasErrors(diagnostics); }
 };
 
-// Loads the pack in folder `dir`.
+// Loads the pack in folder `dir`. Never throws (std::bad_alloc aside), never prints.
 // Fatal (Error, ok() false):
 //   pack.not-found        `dir` is not a folder
-//   pack.bad-json         pack.json is not JSON (line/column of the parse error)
+//   json.*                pack.json is not JSON, or above 1 MiB (bifa/json/reader.h:
+//                         line, column, offset and JSON pointer of the problem)
 //   pack.bad-field        pack.json is not an object, "format" is not
 //                         "bifa-style-pack/1", or a field has the wrong type
 //   pack.missing-grid     the grid file does not exist or cannot be read
@@ -59,6 +60,37 @@ StylePackLoad loadStylePack(const std::filesystem::path& dir);
 // `nameOrDir` is a pack name looked up as stylesDir/<name>, or, if it contains
 // a '/' or names an existing folder, a folder path.
 StylePackLoad loadStylePack(std::string_view nameOrDir, const std::filesystem::path& stylesDir);
+
+// pack.json alone, from its text (what loadStylePack reads first). Fills
+// the pack's name, description, version and master; the grid and profiles
+// paths as written (relative to the pack folder). Same diagnostics as
+// loadStylePack's pack.json part, plus the json.* ones of bifa/json/reader.h.
+// pack.json above 1 MiB is refused (json.too-large).
+struct PackMetadataParse {
+  StylePack pack;
+  std::string gridFile = "grid.csv";
+  std::string profilesFile = "profiles.json";
+  Diagnostics diagnostics;
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
+};
+[[nodiscard]] PackMetadataParse parsePackMetadata(std::string_view text, const std::string& fileName = {});
+
+// A "bifa-pack/1" bundle read back (the format exportBundle writes). The
+// grid is parsed from its CSV text; `clips` is the compiled rules as stored
+// (empty when the bundle has none), `profilesJson` the profiles object as
+// JSON text (empty when null or absent), for bifa::brush to parse. gridPath,
+// profilesPath and directory stay empty: a bundle is one file.
+// Errors: json.*, pack.bad-field (a missing or mistyped member; the JSON
+// pointer names it), csv.* / condition.* / grid.* of the grid. Unknown keys
+// are a Warning (pack.unknown-field).
+struct BundleLoad {
+  StylePack pack;
+  std::string clips;
+  std::string profilesJson;
+  Diagnostics diagnostics;
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
+};
+[[nodiscard]] BundleLoad parseBundle(std::string_view text, const std::string& fileName = {});
 
 struct PackExport {
   std::string text;         // the bundle; empty when !ok()
