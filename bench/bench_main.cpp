@@ -1,5 +1,5 @@
 // bifa-bench [group] [--benchmark_* flags]
-// Groups map to benchmark name prefixes: phase1, brush, infer, validate.
+// Groups map to benchmark name prefixes: phase1, brush, infer, validate, io.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -9,12 +9,14 @@
 
 void registerPhase1Benchmarks();  // phase1_bench.cpp
 void registerBrushBenchmarks();   // brush_bench.cpp
+void registerIoBenchmarks();      // io_bench.cpp
 
 namespace {
 
 int run(int argc, char** argv) {
   registerPhase1Benchmarks();
   registerBrushBenchmarks();
+  registerIoBenchmarks();
   std::vector<char*> args{argv[0]};
   std::string filter;
   for (int i = 1; i < argc; ++i) {

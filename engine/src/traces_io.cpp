@@ -73,7 +73,6 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
                                          "/characters"));
     return result;
   }
-  std::size_t totalPoints = 0;
   for (std::size_t c = 0; c < chars->size(); ++c) {
     const json& jc = (*chars)[c];
     const std::string base = "/characters/" + std::to_string(c);
@@ -108,15 +107,6 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
                                              path + "/points"));
         ok = false;
         break;
-      }
-      totalPoints += points;
-      if (totalPoints > limits.maxTotalPoints) {
-        result.diagnostics.push_back(problem(fileName, "traces.too-many-points",
-                                             "more than " + std::to_string(limits.maxTotalPoints) +
-                                                 " points in the file, the limit",
-                                             path + "/points"));
-        result.document.characters.clear();
-        return result;
       }
       Trajectory t;
       for (std::size_t p = 0; p < js["points"].size(); ++p) {

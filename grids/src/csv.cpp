@@ -78,6 +78,15 @@ bool needsQuotes(std::string_view t) {
 
 CsvTable readCsv(std::string_view text, std::string_view fileName) {
   CsvTable out;
+  if (text.size() > kMaxCsvBytes) {
+    Location where;
+    where.file = std::string(fileName);
+    out.diagnostics.push_back(make(Severity::Error, "csv.too-large",
+                                   "the grid is " + std::to_string(text.size()) + " bytes; the limit is " +
+                                       std::to_string(kMaxCsvBytes),
+                                   where));
+    return out;
+  }
   const LineIndex lines(text);
   const std::int64_t bad = firstInvalidUtf8(text);
   if (bad >= 0) {
@@ -201,6 +210,16 @@ CsvImport importCsv(std::string_view text, std::string_view fileName, std::strin
   out.diagnostics = std::move(table.diagnostics);
   if (table.records.empty()) return out;
   const LineIndex lines(text);
+  if (table.records.size() - 1 > kMaxGridRows) {
+    out.diagnostics.push_back(make(Severity::Error, "csv.too-many-rows",
+                                   std::to_string(table.records.size() - 1) + " rows; the limit is " +
+                                       std::to_string(kMaxGridRows),
+                                   lines.locate(table.records[kMaxGridRows + 1].fields.empty()
+                                                    ? 0
+                                                    : table.records[kMaxGridRows + 1].fields.front().offset,
+                                                fileName)));
+    return out;
+  }
 
   // Header: exactly the schema's column names, in order. Order is checked
   // only when every name is known and present, so one missing or misspelt

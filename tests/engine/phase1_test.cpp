@@ -83,6 +83,48 @@ TEST(TracesBadInput, EveryFileInTheFolder) {
   EXPECT_GE(files, 20);
 }
 
+// The documented limits (traces_io.h), each at the limit and one above,
+// with the CLI's default limits.
+TEST(Traces, LimitsAtTheLimitAndOneAbove) {
+  const TracesLimits limits;
+  EXPECT_EQ(limits.maxBytes, std::size_t(64) << 20);
+  const auto doc = [](std::size_t characters, std::size_t strokes, std::size_t points) {
+    std::string stroke = "{\"points\":[";
+    for (std::size_t p = 0; p < points; ++p) stroke += p ? ",[1,2]" : "[1,2]";
+    stroke += "]}";
+    std::string character = "{\"strokes\":[";
+    for (std::size_t s = 0; s < strokes; ++s) character += (s ? "," : "") + stroke;
+    character += "]}";
+    std::string text = R"({"format":"bifa-traces/1","characters":[)";
+    for (std::size_t c = 0; c < characters; ++c) text += (c ? "," : "") + character;
+    return text + "]}";
+  };
+  const auto codeOf = [](const TracesLoad& load) { return load.diagnostics.empty() ? std::string("ok") : load.diagnostics[0].code; };
+  EXPECT_EQ(codeOf(parseTraces(doc(limits.maxCharacters, 0, 0))), "ok");
+  EXPECT_EQ(parseTraces(doc(limits.maxCharacters, 0, 0)).document.characters.size(), limits.maxCharacters);
+  EXPECT_EQ(codeOf(parseTraces(doc(limits.maxCharacters + 1, 0, 0))), "traces.too-many-characters");
+  EXPECT_EQ(codeOf(parseTraces(doc(1, limits.maxStrokes, 2))), "ok");
+  EXPECT_EQ(codeOf(parseTraces(doc(1, limits.maxStrokes + 1, 2))), "traces.too-many-strokes");
+  const TracesLoad atPoints = parseTraces(doc(1, 1, limits.maxPoints));
+  EXPECT_EQ(codeOf(atPoints), "ok");
+  ASSERT_EQ(atPoints.document.characters.size(), 1u);
+  EXPECT_EQ(atPoints.document.characters[0].strokes[0].points.size(), limits.maxPoints);
+  const TracesLoad overPoints = parseTraces(doc(1, 1, limits.maxPoints + 1));
+  EXPECT_EQ(codeOf(overPoints), "traces.too-many-points");
+  EXPECT_EQ(overPoints.diagnostics[0].where.path, "/characters/0/strokes/0/points");
+  // Bytes: a valid document padded with spaces to exactly the limit, then one more.
+  std::string text = doc(1, 1, 2);
+  text.resize(limits.maxBytes, ' ');
+  EXPECT_EQ(codeOf(parseTraces(text)), "ok");
+  text.push_back(' ');
+  EXPECT_EQ(codeOf(parseTraces(text)), "json.too-large");
+  // The file reader checks the size before reading.
+  const std::string file = ::testing::TempDir() + "/bifa-traces-limit.json";
+  { std::ofstream(file, std::ios::binary) << text; }
+  EXPECT_EQ(codeOf(readTraces(file)), "json.too-large");
+  std::remove(file.c_str());
+}
+
 TEST(Traces, SyntaxErrorNamesLineAndColumn) {
   const TracesLoad load = parseTraces("{\"format\": \"bifa-traces/1\",\n  \"characters\": [}", "t.json");
   ASSERT_FALSE(load.ok());

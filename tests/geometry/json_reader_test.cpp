@@ -139,7 +139,8 @@ TEST(JsonReader, IsTheOnlyCallerOfTheParser) {
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
       const auto ext = e.path().extension();
       if (!e.is_regular_file() || (ext != ".cpp" && ext != ".h")) continue;
-      if (e.path() == self || e.path() == fs::path(__FILE__)) continue;
+      // io_bench.cpp times the library's parser as the entry point's baseline.
+      if (e.path() == self || e.path() == fs::path(__FILE__) || e.path() == root / "bench" / "io_bench.cpp") continue;
       std::ifstream in(e.path());
       std::string line;
       int n = 0;

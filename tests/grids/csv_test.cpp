@@ -208,3 +208,30 @@ TEST(YanGrid, StylesWithoutRows) {
 }
 
 }  // namespace
+
+// The documented grid limits (csv.h), at the limit and one above.
+TEST(Csv, LimitsAtTheLimitAndOneAbove) {
+  std::string rows = header();
+  const std::string row = "A1,,,,,,,,,,,,,,,,,A1a\n";
+  rows.reserve(rows.size() + row.size() * (bifa::grids::kMaxGridRows + 1));
+  for (std::size_t i = 0; i < bifa::grids::kMaxGridRows; ++i) rows += row;
+  const auto at = importCsv(rows, "big.csv");
+  EXPECT_TRUE(at.ok());
+  EXPECT_EQ(at.grid.rows.size(), bifa::grids::kMaxGridRows);
+  rows += row;
+  const auto above = importCsv(rows, "big.csv");
+  ASSERT_FALSE(above.ok());
+  EXPECT_EQ(above.diagnostics.back().code, "csv.too-many-rows");
+  EXPECT_EQ(above.diagnostics.back().where.line, int(bifa::grids::kMaxGridRows) + 2);
+  EXPECT_TRUE(above.grid.rows.empty());
+
+  std::string text(bifa::grids::kMaxCsvBytes - 1, 'a');
+  text += '\n';
+  EXPECT_TRUE(bifa::grids::readCsv(text, "t.csv").diagnostics.empty());
+  text += '\n';
+  const auto big = bifa::grids::readCsv(text, "t.csv");
+  ASSERT_EQ(big.diagnostics.size(), 1u);
+  EXPECT_EQ(big.diagnostics[0].code, "csv.too-large");
+  EXPECT_EQ(big.diagnostics[0].where.file, "t.csv");
+  EXPECT_TRUE(big.records.empty());
+}

@@ -5,3 +5,7 @@ bifa_add_test(grid_model_test SOURCES grid_model_test.cpp DEPS bifa_workbench_mo
 # The whole window, offscreen: opens the Yan pack, infers 永, saves a screenshot.
 bifa_add_test(workbench_smoke_test SOURCES workbench_smoke_test.cpp DEPS Qt6::Gui)
 add_dependencies(workbench_smoke_test bifa-workbench)
+
+# The exception-safe event loop and the grid autosave (issue 18).
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+bifa_add_test(safe_application_test SOURCES safe_application_test.cpp DEPS bifa_workbench_app Qt6::Widgets)

@@ -7,9 +7,16 @@ target_include_directories(bifa_workbench_models PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(bifa_workbench_models PUBLIC Qt6::Gui bifa::grids)
 bifa_apply_options(bifa_workbench_models)
 
+# The application shell's parts that tests drive without a window: the
+# exception-safe event loop and the grid autosave.
+qt_add_library(bifa_workbench_app STATIC safe_application.cpp safe_application.h autosave.cpp autosave.h)
+target_include_directories(bifa_workbench_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bifa_workbench_app PUBLIC Qt6::Widgets bifa::grids)
+bifa_apply_options(bifa_workbench_app)
+
 qt_add_executable(bifa-workbench
   main.cpp main_window.cpp main_window.h character_panel.cpp character_panel.h)
-target_link_libraries(bifa-workbench PRIVATE bifa_workbench_models Qt6::Widgets Qt6::Charts
+target_link_libraries(bifa-workbench PRIVATE bifa_workbench_models bifa_workbench_app Qt6::Widgets Qt6::Charts
   bifa::inference bifa::validation bifa::brush bifa::corpus)
 target_compile_definitions(bifa-workbench PRIVATE
   BIFA_DEFAULT_DATA_DIR="${BIFA_DATA_DIR}"

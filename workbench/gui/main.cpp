@@ -2,22 +2,48 @@
 //   bifa-workbench [--pack yan] [--char 永] [--screenshot out.png]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
+#include "safe_application.h"
 
-#include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
 #include <QTimer>
 
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
-int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setApplicationName("bifa-workbench");
-  QCommandLineParser parser;
+namespace {
+
+void addOptions(QCommandLineParser& parser) {
+  parser.setApplicationDescription("Bifa workbench: repertory grids, validation and the brush, side by side");
   parser.addHelpOption();
+  parser.addVersionOption();
   parser.addOption({"pack", "style pack name or folder", "pack", "yan"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
   parser.addOption({"screenshot", "save a screenshot and quit", "file"});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication::setApplicationName("bifa-workbench");
+  QCoreApplication::setApplicationVersion("0.1.0");
+  // --help and --version answer before the GUI starts, so they work
+  // without a display.
+  for (int i = 1; i < argc; ++i) {
+    const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+    if (help || !std::strcmp(argv[i], "--version") || !std::strcmp(argv[i], "-v")) {
+      QCommandLineParser parser;
+      addOptions(parser);
+      QString text = help ? parser.helpText() : QStringLiteral("bifa-workbench 0.1.0\n");
+      text.replace(QStringLiteral("<executable_name>"), QStringLiteral("bifa-workbench"));
+      std::fputs(text.toLocal8Bit().constData(), stdout);
+      return 0;
+    }
+  }
+  bifa::workbench::SafeApplication app(argc, argv);
+  QCommandLineParser parser;
+  addOptions(parser);
   parser.process(app);
 
   bifa::workbench::WorkbenchPaths paths;
@@ -29,6 +55,8 @@ int main(int argc, char** argv) {
   paths.modelPath = model ? model : BIFA_DEFAULT_MODEL;
 
   bifa::workbench::MainWindow window(paths);
+  // An escaped exception is a bug: say so, keep the grid open, autosave it.
+  app.setErrorHandler([&window](const QString& what) { window.recoverFromError(what); });
   window.resize(1500, 900);
   window.show();
   if (!window.openPack(parser.value("pack"))) return 1;

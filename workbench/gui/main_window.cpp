@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "autosave.h"
+
 #include "character_panel.h"
 #include "grid_table_model.h"
 
@@ -21,6 +23,7 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QStandardPaths>
 #include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
@@ -197,6 +200,17 @@ void MainWindow::showCharacter(const QString& text) {
   QChart* old = m_chart->chart();
   m_chart->setChart(chart);
   delete old;
+}
+
+void MainWindow::recoverFromError(const QString& what) {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
+  QString error;
+  const QString saved = writeAutosave(dir, m_model->grid(), &error);
+  const QString where = saved.isEmpty() ? tr("The autosave failed (%1); save the grid now.").arg(error)
+                                        : tr("The grid is still open and was saved to %1.").arg(saved);
+  QMessageBox::critical(this, tr("Internal error"),
+                        tr("Bifa hit an internal error: %1\n\n%2\n\nPlease report this with what you were doing.")
+                            .arg(what, where));
 }
 
 void MainWindow::saveGrid() {

@@ -41,6 +41,10 @@ class MainWindow : public QMainWindow {
   // Shows a character of the corpus in the three panes.
   void showCharacter(const QString& text);
   GridTableModel* model() const { return m_model; }
+  // After an internal error (SafeApplication): autosaves the grid, then
+  // tells the user what happened and where the grid was saved. The grid
+  // stays open as it was.
+  void recoverFromError(const QString& what);
 
  private:
   void rebuildRules();

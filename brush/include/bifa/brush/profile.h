@@ -227,15 +227,18 @@ struct StylePackParseResult {
   bool ok() const { return !hasErrors(diagnostics); }
 };
 
-// Parses a pack. Fatal: bad JSON ("profile.bad-json", with byte offset),
+// Parses a pack. Never throws (std::bad_alloc aside), never prints.
+// Fatal: text that bifa/json/reader.h refuses (json.syntax, json.number-range,
+// json.utf8, json.too-deep, ...: file, line, column, offset, JSON pointer),
 // missing or unsupported "version" ("profile.missing-version",
 // "profile.unsupported-version"). Tolerated with a Warning: unknown keys
 // ("profile.unknown-key") and codes not in Figure 4.5 ("profile.unknown-code").
 // A profile with an Error is left out of the pack; the rest still load
 // (partial success is marked by ok() == false with a non-empty pack).
-StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName = "");
-// Reads and parses a file ("profile.io-error" if it cannot be read).
-StylePackParseResult loadStylePack(const std::string& path);
+[[nodiscard]] StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName = "");
+// Reads and parses a file ("json.io" if it cannot be read, "json.too-large"
+// above 256 MiB).
+[[nodiscard]] StylePackParseResult loadStylePack(const std::string& path);
 // Serialises a pack back to the file format (radii explicit, version 1),
 // sorted by code, so that files are stable for diffs.
 std::string toJson(const StylePack& pack);

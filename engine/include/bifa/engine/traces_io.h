@@ -26,17 +26,20 @@ struct TracesDocument {
 
 // What the reader accepts; above a limit it refuses with a diagnostic
 // (docs/formats.md lists them). The defaults are the CLI's limits.
-//   maxBytes        64 MiB      the file (json.too-large)
-//   maxCharacters   100,000     the whole document is refused (traces.too-many-characters)
-//   maxStrokes      256         per character; that character is dropped (traces.too-many-strokes)
-//   maxPoints       100,000     per stroke; that character is dropped (traces.too-many-points)
-//   maxTotalPoints  20,000,000  in the file; the whole document is refused (traces.too-many-points)
+//   maxBytes       64 MiB    the file; nothing is read (json.too-large). This
+//                            also bounds the points in all (6 bytes a point at
+//                            least) and the memory: reading takes about 7x
+//                            the file at its peak (bifa-bench io), so about
+//                            450 MiB at the limit, ~40,000 corpus characters
+//   maxCharacters  100,000   the whole document is refused (traces.too-many-characters)
+//   maxStrokes     256       per character; that character is dropped (traces.too-many-strokes)
+//   maxPoints      100,000   per stroke (a 200 Hz tablet for 8 minutes); that
+//                            character is dropped (traces.too-many-points)
 struct TracesLimits {
   std::size_t maxBytes = std::size_t(64) << 20;
   std::size_t maxCharacters = 100'000;
   std::size_t maxStrokes = 256;
   std::size_t maxPoints = 100'000;
-  std::size_t maxTotalPoints = 20'000'000;
 };
 
 struct TracesLoad {

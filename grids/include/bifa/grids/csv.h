@@ -20,6 +20,13 @@
 
 namespace bifa::grids {
 
+// The largest grid accepted: 16 MiB of CSV (csv.too-large, from readCsv) and
+// 100,000 rows (csv.too-many-rows, from importCsv, located at the first row
+// over the limit); above either nothing is read. The validator handles
+// 10,000 rows in under a second (bifa-bench validate).
+inline constexpr std::size_t kMaxCsvBytes = std::size_t(16) << 20;
+inline constexpr std::size_t kMaxGridRows = 100'000;
+
 // One raw field: decoded text plus where it began in the input.
 struct CsvField {
   std::string text;
@@ -47,6 +54,7 @@ struct CsvTable {
 //   csv.quote-in-field      a '"' inside an unquoted field
 //   csv.bare-cr             CR not followed by LF outside quotes
 //   csv.empty               no records at all
+//   csv.too-large           above kMaxCsvBytes (fatal; no records)
 // Infos: csv.non-canonical (see above).
 CsvTable readCsv(std::string_view text, std::string_view fileName = {});
 
@@ -54,6 +62,7 @@ struct CsvImport {
   Grid grid;                // rows that could be read; cells that failed to parse have valid == false
   Diagnostics diagnostics;  // csv.* from readCsv, plus:
   //   csv.unknown-column / csv.missing-column / csv.column-order  (header; fatal, no rows)
+//   csv.too-many-rows      above kMaxGridRows (fatal, no rows)
   //   csv.field-count        a record with a different number of fields (row skipped)
   //   grid.unknown-style     STYLE is not a Figure 4.5 code (row kept)
   //   grid.style-input-mismatch  STYLE's code differs from a single-code INPUT (warning)
