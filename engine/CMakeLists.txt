@@ -1,6 +1,6 @@
 bifa_add_library(engine
   SOURCES src/codes.cpp src/clips_contract.cpp src/segmentation.cpp src/stroke_model.cpp
-          src/perturb.cpp src/analysis.cpp src/traces_io.cpp
+          src/perturb.cpp src/stress.cpp src/evaluation.cpp src/analysis.cpp src/traces_io.cpp
   PUBLIC_DEPS bifa::geometry
   PRIVATE_DEPS bifa::json)
 # GCC may contract a * b + c into one FMA by default in C++ (unlike ISO C

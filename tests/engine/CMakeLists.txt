@@ -3,7 +3,7 @@
 bifa_add_test(rule_session_test SOURCES rule_session_test.cpp DEPS bifa::engine)
 
 # Phase 1, the attribute set and the traces format; reads the corpus.
-bifa_add_test(phase1_test SOURCES phase1_test.cpp DEPS bifa::engine bifa::corpus)
+bifa_add_test(phase1_test SOURCES phase1_test.cpp stress_test.cpp DEPS bifa::engine bifa::corpus)
 
 # Phase 1's fast paths against plain references, bit for bit. The plain
 # loops must round like the kernels they check: no FMA contraction.

@@ -2,7 +2,9 @@
 #include "commands.h"
 #include "phase1_support.h"
 
+#include "bifa/engine/evaluation.h"
 #include "bifa/engine/perturb.h"
+#include "bifa/engine/stress.h"
 #include "bifa/engine/segmentation.h"
 #include "bifa/engine/stroke_model.h"
 
@@ -50,7 +52,72 @@ struct EvalOptions {
   long perturbSeed = -1;
   bool handRules = false;
   int showSuspects = 1000;
+  std::string stress;  // a transform of engine/stress.h, or "all"
 };
+
+const auto pct = [](long a, long b) { return b ? 100.0 * double(a) / double(b) : 0.0; };
+
+void printPerClass(const engine::Phase1Evaluation& e) {
+  for (int k = 0; k < engine::kStrokeClassCount; ++k)
+    if (e.perTotal[std::size_t(k)])
+      std::printf("  %c %-24s %6ld  %6.2f%%\n", engine::letter(engine::StrokeClass(k)),
+                  std::string(engine::name(engine::StrokeClass(k))).c_str(), e.perTotal[std::size_t(k)],
+                  pct(e.perRight[std::size_t(k)], e.perTotal[std::size_t(k)]));
+}
+
+void printConfusions(const engine::Phase1Evaluation& e, std::size_t count) {
+  const auto top = e.topConfusions();
+  for (std::size_t i = 0; i < std::min(count, top.size()); ++i) {
+    const auto& [key, examples] = top[i];
+    std::string ex;
+    for (std::size_t k = 0; k < std::min<std::size_t>(8, examples.size()); ++k) ex += examples[k];
+    std::printf("  %s -> %s  %zu  %s\n", std::string(engine::name(engine::StrokeClass(key.first))).c_str(),
+                key.second < 0 ? "(rejected)" : std::string(engine::name(engine::StrokeClass(key.second))).c_str(),
+                examples.size(), ex.c_str());
+  }
+}
+
+// --stress: each transform's accuracy on the strokes it changed, beside the
+// clean accuracy on the same strokes (the baseline, measured in the same run).
+int runStress(const engine::Analyzer& analyzer, const std::vector<engine::LabelledCharacter>& clean,
+              const EvalOptions& o) {
+  std::vector<engine::StressTransform> chosen;
+  for (const engine::StressTransform& t : engine::kStressTransforms)
+    if (o.stress == "all" || o.stress == t.name) chosen.push_back(t);
+  if (chosen.empty()) {
+    std::cerr << "bifa: error: unknown --stress '" << o.stress << "'; one of: all";
+    for (const engine::StressTransform& t : engine::kStressTransforms) std::cerr << ", " << t.name;
+    std::cerr << "\n";
+    return 2;
+  }
+  std::vector<engine::Phase1Evaluation> results;
+  std::printf("phase 1 under stress on %s (%zu characters), namer: %s\n", o.split.c_str(), clean.size(),
+              o.handRules || !analyzer.hasModel() ? "hand rules" : "learned (MLP)");
+  std::printf("  %-10s %8s %9s %9s  %s\n", "transform", "strokes", "stressed", "clean", "what it does");
+  for (const engine::StressTransform& t : chosen) {
+    std::vector<engine::LabelledCharacter> stressed, same;
+    for (std::size_t c = 0; c < clean.size(); ++c) {
+      const engine::LabelledCharacter& ch = clean[c];
+      // Seeded by the character's place in the split: the same run every time.
+      const auto s = engine::applyStress(t.name, ch.traces, ch.labels, c);
+      if (!s || std::none_of(s->changed.begin(), s->changed.end(), [](bool b) { return b; })) continue;
+      stressed.push_back({ch.text, s->traces, ch.labels, s->changed});
+      same.push_back({ch.text, ch.traces, ch.labels, s->changed});
+    }
+    const engine::Phase1Evaluation e = engine::evaluatePhase1(analyzer, stressed);
+    const engine::Phase1Evaluation base = engine::evaluatePhase1(analyzer, same);
+    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s\n", std::string(t.name).c_str(), e.total, 100 * e.accuracy(),
+                100 * base.accuracy(), std::string(t.note).c_str());
+    results.push_back(e);
+  }
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    std::printf("\n%s, per class (strokes changed, accuracy):\n", std::string(chosen[r].name).c_str());
+    printPerClass(results[r]);
+    std::printf("  top confusions:\n");
+    printConfusions(results[r], 6);
+  }
+  return 0;
+}
 
 int runEval(const Context& ctx, const EvalOptions& o) {
   if (o.split != "test" && o.split != "train") {
@@ -63,74 +130,28 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   printDiagnostics(load.diagnostics);
   if (!load.ok()) return 1;
   const engine::Analyzer analyzer = makeAnalyzer(o.handRules);
-  std::vector<engine::CharacterTraces> inputs;
+  std::vector<engine::LabelledCharacter> inputs;
   for (const corpus::CorpusCharacter& ch : load.characters) {
-    engine::CharacterTraces t = tracesOf(ch);
-    if (o.perturbSeed >= 0) t = engine::perturb(t, std::uint64_t(o.perturbSeed) * 1000003u + ch.codePoint);
-    inputs.push_back(std::move(t));
+    engine::LabelledCharacter l{ch.text, tracesOf(ch), {}, {}};
+    for (const corpus::CorpusStroke& s : ch.strokes) l.labels.push_back(*s.type);
+    if (o.perturbSeed >= 0) l.traces = engine::perturb(l.traces, std::uint64_t(o.perturbSeed) * 1000003u + ch.codePoint);
+    inputs.push_back(std::move(l));
   }
-  long total = 0, right = 0, rulesRight = 0;
-  std::array<long, engine::kStrokeClassCount> perTotal{}, perRight{};
-  std::map<std::pair<int, int>, std::vector<std::string>> confusions;
-  std::vector<std::string> suspects;  // stroke-order disagreements between the sources
-  double seconds = 0;
-  for (std::size_t c = 0; c < inputs.size(); ++c) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const engine::CharacterAnalysis a = analyzer.analyze(inputs[c]);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const corpus::CorpusCharacter& ch = load.characters[c];
-    std::vector<int> wrong;
-    for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
-      const engine::StrokeClass truth = *ch.strokes[i].type;
-      const engine::StrokeResult& r = a.strokes[i];
-      ++total;
-      ++perTotal[int(truth)];
-      if (r.valid && r.ruleName == truth) ++rulesRight;
-      if (r.valid && r.name == truth) {
-        ++right;
-        ++perRight[int(truth)];
-      } else {
-        wrong.push_back(int(i));
-        confusions[{int(truth), r.valid ? int(r.name) : -1}].push_back(ch.text);
-      }
-    }
-    // Two wrong strokes whose predictions are each other's labels: the two
-    // sources disagree on stroke order, not the classifier on shape.
-    for (std::size_t x = 0; x < wrong.size(); ++x)
-      for (std::size_t y = x + 1; y < wrong.size(); ++y) {
-        const int i = wrong[x], j = wrong[y];
-        if (a.strokes[i].name == *ch.strokes[j].type && a.strokes[j].name == *ch.strokes[i].type) {
-          suspects.push_back(ch.text);
-          x = y = wrong.size();
-        }
-      }
-  }
-  const auto pct = [](long a, long b) { return b ? 100.0 * double(a) / double(b) : 0.0; };
-  std::printf("phase 1 on %s: %zu characters, %ld strokes%s\n", o.split.c_str(), inputs.size(), total,
+  if (!o.stress.empty()) return runStress(analyzer, inputs, o);
+  const engine::Phase1Evaluation e = engine::evaluatePhase1(analyzer, inputs);
+  std::printf("phase 1 on %s: %zu characters, %ld strokes%s\n", o.split.c_str(), inputs.size(), e.total,
               o.perturbSeed >= 0 ? (", perturbed with seed " + std::to_string(o.perturbSeed)).c_str() : "");
   std::printf("namer: %s\n", o.handRules || !analyzer.hasModel() ? "hand rules" : "learned (MLP)");
-  std::printf("top-1 standard name: %.2f%% (%ld/%ld)\n", pct(right, total), right, total);
-  std::printf("hand rules alone:    %.2f%% (%ld/%ld)\n", pct(rulesRight, total), rulesRight, total);
-  std::printf("speed: %.0f strokes/s (phase 1 + attributes, one core)\n", double(total) / seconds);
+  std::printf("top-1 standard name: %.2f%% (%ld/%ld)\n", pct(e.right, e.total), e.right, e.total);
+  std::printf("hand rules alone:    %.2f%% (%ld/%ld)\n", pct(e.rulesRight, e.total), e.rulesRight, e.total);
+  std::printf("speed: %.0f strokes/s (phase 1 + attributes, one core)\n", double(e.total) / e.seconds);
   std::printf("\nper class:\n");
-  for (int k = 0; k < engine::kStrokeClassCount; ++k)
-    if (perTotal[k])
-      std::printf("  %c %-24s %6ld  %6.2f%%\n", engine::letter(engine::StrokeClass(k)),
-                  std::string(engine::name(engine::StrokeClass(k))).c_str(), perTotal[k], pct(perRight[k], perTotal[k]));
-  std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>> top(confusions.begin(), confusions.end());
-  std::stable_sort(top.begin(), top.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  printPerClass(e);
   std::printf("\ntop confusions (truth -> predicted, count, examples):\n");
-  for (std::size_t i = 0; i < std::min<std::size_t>(12, top.size()); ++i) {
-    const auto& [key, examples] = top[i];
-    std::string ex;
-    for (std::size_t e = 0; e < std::min<std::size_t>(8, examples.size()); ++e) ex += examples[e];
-    std::printf("  %s -> %s  %zu  %s\n", std::string(engine::name(engine::StrokeClass(key.first))).c_str(),
-                key.second < 0 ? "(rejected)" : std::string(engine::name(engine::StrokeClass(key.second))).c_str(),
-                examples.size(), ex.c_str());
-  }
-  std::printf("\nlikely stroke-order disagreements between the sources: %zu characters\n  ", suspects.size());
-  for (std::size_t i = 0; i < std::min<std::size_t>(std::size_t(o.showSuspects), suspects.size()); ++i)
-    std::printf("%s", suspects[i].c_str());
+  printConfusions(e, 12);
+  std::printf("\nlikely stroke-order disagreements between the sources: %zu characters\n  ", e.orderSuspects.size());
+  for (std::size_t i = 0; i < std::min<std::size_t>(std::size_t(o.showSuspects), e.orderSuspects.size()); ++i)
+    std::printf("%s", e.orderSuspects[i].c_str());
   std::printf("\n");
   return 0;
 }
@@ -202,6 +223,9 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
   phase1->add_option("--split", eo->split, "train or test")->capture_default_str();
   phase1->add_option("--perturb", eo->perturbSeed, "perturb the medians like hand traces, with this seed");
   phase1->add_flag("--hand-rules", eo->handRules, "evaluate the hand rules as the namer");
+  phase1->add_option("--stress", eo->stress,
+                     "label-preserving transform of the traces: hook-0.35, hook-0.5, hook-1.5, length, angle, "
+                     "curvature, small, component, tablet, or all");
   phase1->callback([&ctx, eo] { ctx.exitCode = runEval(ctx, *eo); });
 
   auto* train = app.add_subcommand("train", "build a learned model from TRAIN");
