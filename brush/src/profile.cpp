@@ -66,6 +66,11 @@ std::array<double, kContextTerms> contextTerms(const KnotContext& c, const Strok
   return t;
 }
 
+namespace {
+// How far apart two range ends may be and still touch, in percent of the length.
+constexpr double kRangeEps = 1e-9;
+}  // namespace
+
 double anchoredPercent(double percent, double anchoredEnds, double lengthReference, double length) {
   const double a = anchoredEnds;
   if (!(a > 0.0) || !(length > 0.0) || !(lengthReference > 0.0) || a >= 50.0) return percent;
@@ -80,8 +85,13 @@ StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, 
   StrokeProfile out = profile;
   if (!profile.adaptive()) return out;
   if (profile.anchoredEnds > 0.0) {
-    for (ProfileRange& r : out.ranges) {
-      r.from = anchoredPercent(r.from, profile.anchoredEnds, profile.lengthReference, length);
+    for (std::size_t k = 0; k < out.ranges.size(); ++k) {
+      ProfileRange& r = out.ranges[k];
+      // Ranges that validate() took as touching (within its 1e-9 %) share
+      // one warped boundary: warped apart, a gap of 1e-9 % can grow into a
+      // hole the renderer would fall through (found by profiles_fuzz).
+      if (k > 0 && std::fabs(profile.ranges[k].from - profile.ranges[k - 1].to) <= kRangeEps) r.from = out.ranges[k - 1].to;
+      else r.from = anchoredPercent(r.from, profile.anchoredEnds, profile.lengthReference, length);
       r.to = anchoredPercent(r.to, profile.anchoredEnds, profile.lengthReference, length);
     }
     out.anchoredEnds = 0.0;
@@ -195,7 +205,7 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
     out.push_back(diag(Severity::Error, "profile.no-ranges", "a profile needs at least one range", base));
     return out;
   }
-  constexpr double kEps = 1e-9;
+  constexpr double kEps = kRangeEps;
   for (auto [name, v] : {std::pair{"lengthReference", profile.lengthReference},
                          std::pair{"strokesReference", profile.strokesReference}})
     if (!(std::isfinite(v) && v > 0.0))

@@ -1,9 +1,43 @@
 #include "bifa/engine/evaluation.h"
 
+#include "random_p.h"
+
+#include "bifa/engine/perturb.h"
+#include "bifa/engine/stress.h"
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace bifa::engine {
+
+std::vector<TrainingSample> phase1TrainingEpoch(const Analyzer& features, const std::vector<LabelledCharacter>& train,
+                                                int epoch, const Phase1Augmentation& aug) {
+  std::vector<TrainingSample> out;
+  for (const LabelledCharacter& ch : train) {
+    if (ch.labels.size() != ch.traces.strokes.size()) continue;
+    CharacterTraces t = ch.traces;
+    if (epoch > 0 && aug.hookShare > 0) {
+      Rng rng(ch.key * 0x2545F4914F6CDD1Dull + std::uint64_t(epoch) * 7919u + 5);
+      for (std::size_t i = 0; i < t.strokes.size(); ++i) {
+        geometry::Polyline& p = t.strokes[i].points;
+        const auto corner = hookCorner(p, ch.labels[i]);
+        if (!corner || rng.uniform() >= aug.hookShare) continue;
+        const double f = std::exp(rng.uniform(std::log(aug.hookMin), std::log(aug.hookMax)));
+        const geometry::Point c = p[*corner];
+        for (std::size_t k = *corner + 1; k < p.size(); ++k) p[k] = c + (p[k] - c) * f;
+      }
+    }
+    // Epoch 0 is clean (it also fixes the feature scaling); later epochs
+    // perturb most characters the way hand traces differ from medians.
+    if (epoch > 0 && (ch.key + std::uint64_t(epoch)) % 4 != 0)
+      t = perturb(t, 7777u + std::uint64_t(epoch) * 1000003u + ch.key);
+    const auto f = features.features(t);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f[i]) out.push_back({*f[i], ch.labels[i]});
+  }
+  return out;
+}
 
 std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>> Phase1Evaluation::topConfusions() const {
   std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>> top(confusions.begin(), confusions.end());

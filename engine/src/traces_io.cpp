@@ -4,6 +4,7 @@
 
 #include "bifa/json/reader.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -52,13 +53,20 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
     return result;
   }
   if (const auto frame = doc.find("frame"); frame != doc.end()) {
-    if (!frame->is_array() || frame->size() != 2 || !(*frame)[0].is_number() || !(*frame)[1].is_number() ||
-        (*frame)[0].get<double>() <= 0 || (*frame)[1].get<double>() <= 0 ||
-        !std::isfinite((*frame)[0].get<double>()) || !std::isfinite((*frame)[1].get<double>())) {
-      result.diagnostics.push_back(problem(fileName, "traces.frame", "frame must be [width, height] > 0", "/frame"));
+    // A frame is a size in the source's units: a tablet's counts, a scan's
+    // pixels. Outside [kMinFrame, kMaxFrame] the scale into the 400 frame
+    // would overflow or lose every digit (a frame of 4.9e-324 scaled points to inf).
+    double w = 0, h = 0;
+    if (frame->is_array() && frame->size() == 2) {
+      w = bifa::json::number((*frame)[0]).value_or(0.0);
+      h = bifa::json::number((*frame)[1]).value_or(0.0);
+    }
+    if (!(w >= kMinFrame && h >= kMinFrame && w <= kMaxFrame && h <= kMaxFrame)) {
+      result.diagnostics.push_back(problem(fileName, "traces.frame",
+                                           "frame must be [width, height], each in [1e-3, 1e9]", "/frame"));
       return result;
     }
-    result.document.frame = {(*frame)[0].get<double>(), (*frame)[1].get<double>()};
+    result.document.frame = {w, h};
   }
   const double sx = 400.0 / result.document.frame[0], sy = 400.0 / result.document.frame[1];
   const auto chars = doc.find("characters");
@@ -117,7 +125,15 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
           ok = false;
           break;
         }
-        t.points.push_back({pt.x * sx, pt.y * sy});
+        const geometry::Point scaled{pt.x * sx, pt.y * sy};
+        if (!std::isfinite(scaled.x) || !std::isfinite(scaled.y)) {
+          result.diagnostics.push_back(problem(fileName, "traces.point",
+                                               "a point is out of range once scaled into the 400 frame",
+                                               path + "/points/" + std::to_string(p)));
+          ok = false;
+          break;
+        }
+        t.points.push_back(scaled);
       }
       if (const auto pr = js.find("pressure"); ok && pr != js.end()) {
         if (!pr->is_array()) {

@@ -288,4 +288,21 @@ TEST(StylePacks, JsonRoundTrip) {
 }
 
 }  // namespace
+// profiles_fuzz found ranges that validate() takes as touching (a 1e-9 %
+// gap) warped apart by the anchored ends into a hole; they now share one
+// warped boundary.
+TEST(ProfileAdapt, TouchingRangesStayTouchingWhenAnchored) {
+  const StylePackParseResult r = parseStylePack(
+      R"({"version":1,"profiles":{"A1a":{"anchoredEnds":44.99,"lengthReference":1e-09,)"
+      R"("ranges":[{"from":0,"to":1e-09,"major":5},{"from":2e-09,"to":100,"major":5}]}}})");
+  ASSERT_TRUE(r.ok());
+  const StrokeProfile* p = r.pack.find("A1a");
+  ASSERT_NE(p, nullptr);
+  for (double length : {0.5, 12.5, 100.0, 400.0}) {
+    const StrokeProfile a = adapted(*p, length, 10, {}, {}, {});
+    EXPECT_FALSE(hasErrors(validate(a))) << length;
+    EXPECT_EQ(a.ranges[1].from, a.ranges[0].to) << length;
+  }
+}
+
 }  // namespace bifa::brush

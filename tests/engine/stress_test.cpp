@@ -97,7 +97,7 @@ TEST(Evaluation, CountsLikeAPlainLoopOnTheTestSplit) {
   std::vector<LabelledCharacter> chars;
   long total = 0, right = 0, rules = 0;
   for (const auto& ch : load.characters) {
-    LabelledCharacter l{ch.text, corpus::tracesOf(ch), {}, {}};
+    LabelledCharacter l{ch.text, corpus::tracesOf(ch), {}, {}, ch.codePoint};
     for (const auto& s : ch.strokes) l.labels.push_back(*s.type);
     const CharacterAnalysis a = analyzer.analyze(l.traces);
     for (std::size_t i = 0; i < l.labels.size(); ++i) {

@@ -101,8 +101,8 @@ int runStress(const engine::Analyzer& analyzer, const std::vector<engine::Labell
       // Seeded by the character's place in the split: the same run every time.
       const auto s = engine::applyStress(t.name, ch.traces, ch.labels, c);
       if (!s || std::none_of(s->changed.begin(), s->changed.end(), [](bool b) { return b; })) continue;
-      stressed.push_back({ch.text, s->traces, ch.labels, s->changed});
-      same.push_back({ch.text, ch.traces, ch.labels, s->changed});
+      stressed.push_back({ch.text, s->traces, ch.labels, s->changed, ch.key});
+      same.push_back({ch.text, ch.traces, ch.labels, s->changed, ch.key});
     }
     const engine::Phase1Evaluation e = engine::evaluatePhase1(analyzer, stressed);
     const engine::Phase1Evaluation base = engine::evaluatePhase1(analyzer, same);
@@ -132,7 +132,7 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   const engine::Analyzer analyzer = makeAnalyzer(o.handRules);
   std::vector<engine::LabelledCharacter> inputs;
   for (const corpus::CorpusCharacter& ch : load.characters) {
-    engine::LabelledCharacter l{ch.text, tracesOf(ch), {}, {}};
+    engine::LabelledCharacter l{ch.text, tracesOf(ch), {}, {}, ch.codePoint};
     for (const corpus::CorpusStroke& s : ch.strokes) l.labels.push_back(*s.type);
     if (o.perturbSeed >= 0) l.traces = engine::perturb(l.traces, std::uint64_t(o.perturbSeed) * 1000003u + ch.codePoint);
     inputs.push_back(std::move(l));
@@ -156,7 +156,7 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   return 0;
 }
 
-int runTrain(const Context& ctx, const std::string& output, int epochs, int hidden) {
+int runTrain(const Context& ctx, const std::string& output, int epochs, int hidden, double hookShare) {
   corpus::CorpusOptions co;
   co.split = corpus::Split::Train;  // never TEST
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
@@ -166,17 +166,16 @@ int runTrain(const Context& ctx, const std::string& output, int epochs, int hidd
   engine::TrainingOptions options;
   options.epochs = epochs;
   options.hidden = hidden;
+  std::vector<engine::LabelledCharacter> train;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    engine::LabelledCharacter l{ch.text, tracesOf(ch), {}, {}, ch.codePoint};
+    for (const corpus::CorpusStroke& s : ch.strokes) l.labels.push_back(*s.type);
+    train.push_back(std::move(l));
+  }
+  engine::Phase1Augmentation augmentation;
+  augmentation.hookShare = hookShare;
   const auto sampler = [&](int epoch, std::vector<engine::TrainingSample>& out) {
-    for (const corpus::CorpusCharacter& ch : load.characters) {
-      engine::CharacterTraces t = tracesOf(ch);
-      // Epoch 0 is clean (it also fixes the feature scaling); later epochs
-      // perturb most characters the way hand traces differ from medians.
-      if (epoch > 0 && (ch.codePoint + std::uint32_t(epoch)) % 4 != 0)
-        t = engine::perturb(t, 7777u + std::uint64_t(epoch) * 1000003u + ch.codePoint);
-      const auto f = features.features(t);
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (f[i]) out.push_back({*f[i], *ch.strokes[i].type});
-    }
+    out = engine::phase1TrainingEpoch(features, train, epoch, augmentation);
     std::fprintf(stderr, "bifa: epoch %d/%d: %zu samples\n", epoch + 1, epochs, out.size());
   };
   const engine::StrokeModel model = engine::StrokeModel::train(sampler, options);
@@ -237,7 +236,12 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
   tp1->add_option("--epochs", *epochs, "training epochs")->capture_default_str();
   auto hidden = std::make_shared<int>(engine::TrainingOptions{}.hidden);
   tp1->add_option("--hidden", *hidden, "hidden units")->capture_default_str();
-  tp1->callback([&ctx, outPath, epochs, hidden] { ctx.exitCode = runTrain(ctx, *outPath, *epochs, *hidden); });
+  auto hookShare = std::make_shared<double>(engine::Phase1Augmentation{}.hookShare);
+  tp1->add_option("--hook-share", *hookShare, "share of hooked strokes whose hook is rescaled per epoch (0: off)")
+      ->capture_default_str();
+  tp1->callback([&ctx, outPath, epochs, hidden, hookShare] {
+    ctx.exitCode = runTrain(ctx, *outPath, *epochs, *hidden, *hookShare);
+  });
 }
 
 }  // namespace bifa::cli

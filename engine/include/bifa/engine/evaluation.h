@@ -4,9 +4,11 @@
 // disagree on stroke order. One home for the metrics, so the CLI, the tests
 // and the workbench count the same way.
 #include "bifa/engine/analysis.h"
+#include "bifa/engine/stroke_model.h"
 #include "bifa/engine/stroke_names.h"
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -21,6 +23,7 @@ struct LabelledCharacter {
   // Strokes to count (empty = all): a stress transform counts the strokes it
   // changed (stress.h).
   std::vector<bool> counted;
+  std::uint64_t key = 0;  // a stable number per character (its code point): seeds its augmentation
 };
 
 struct Phase1Evaluation {
@@ -43,6 +46,24 @@ struct Phase1Evaluation {
   // The confusions, most frequent first (ties in key order).
   [[nodiscard]] std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>> topConfusions() const;
 };
+
+// How `bifa train phase1` augments TRAIN (docs/phase1.md). Epoch 0 is
+// clean; in later epochs, 3 characters in 4 are perturbed like hand traces
+// (perturb.h), and before that a share of the hooked strokes get their hook
+// scaled about its corner (stress.h, hookCorner) by a factor drawn
+// log-uniformly from [hookMin, hookMax]: people trace hooks shorter than the
+// corpus's medians, and the name must not hang on a hook's length.
+struct Phase1Augmentation {
+  double hookShare = 0.5;  // 0 turns hook scaling off
+  double hookMin = 0.3;
+  double hookMax = 1.6;
+};
+
+// The training samples of one epoch: every labelled stroke that the
+// analyzer accepts, in order, augmented as above. Deterministic.
+[[nodiscard]] std::vector<TrainingSample> phase1TrainingEpoch(const Analyzer& features,
+                                                              const std::vector<LabelledCharacter>& train, int epoch,
+                                                              const Phase1Augmentation& augmentation = {});
 
 // Runs the analyzer on every character and counts. Characters whose label
 // count differs from their stroke count are skipped.

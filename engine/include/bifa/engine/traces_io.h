@@ -35,6 +35,10 @@ struct TracesDocument {
 //   maxStrokes     256       per character; that character is dropped (traces.too-many-strokes)
 //   maxPoints      100,000   per stroke (a 200 Hz tablet for 8 minutes); that
 //                            character is dropped (traces.too-many-points)
+// The frame's sides, in the file's units: a tablet's counts or a scan's pixels.
+inline constexpr double kMinFrame = 1e-3;
+inline constexpr double kMaxFrame = 1e9;
+
 struct TracesLimits {
   std::size_t maxBytes = std::size_t(64) << 20;
   std::size_t maxCharacters = 100'000;
