@@ -67,7 +67,9 @@ struct CorpusOptions {
 };
 
 // Loads every character that cnchar-order lists and hanzi-writer-data has.
-CorpusLoad loadCorpus(const std::filesystem::path& dataDir, const CorpusOptions& options = {});
+// Never throws (std::bad_alloc aside), never prints: a damaged data file is
+// a diagnostic (the json.* codes of bifa/json/reader.h, corpus.malformed).
+[[nodiscard]] CorpusLoad loadCorpus(const std::filesystem::path& dataDir, const CorpusOptions& options = {});
 
 struct CharacterLoad {
   std::optional<CorpusCharacter> character;

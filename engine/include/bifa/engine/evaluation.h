@@ -54,7 +54,7 @@ struct Phase1Evaluation {
 // log-uniformly from [hookMin, hookMax]: people trace hooks shorter than the
 // corpus's medians, and the name must not hang on a hook's length.
 struct Phase1Augmentation {
-  double hookShare = 0.5;  // 0 turns hook scaling off
+  double hookShare = 0.75;  // 0 turns hook scaling off (and rebuilds the model before issue 12)
   double hookMin = 0.3;
   double hookMax = 1.6;
 };

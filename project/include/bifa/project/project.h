@@ -83,6 +83,8 @@ enum class OpenMode : std::uint8_t {
   ReadOnly,      // existing file, never written; one that needs migrating is refused
 };
 
+// No member throws (std::bad_alloc aside) or prints: SQLite's errors and
+// damaged files come back as diagnostics.
 class Project {
  public:
   // Opens (and if needed creates or migrates) the project at `path`;
