@@ -51,7 +51,8 @@ void SvgWriter::beginCharacter(const CharacterMeta& c) {
 void SvgWriter::stroke(const StrokeMeta& m, const std::vector<Polyline>& outline) {
   if (!m_open) beginCharacter({});
   m_body += "    <path class=\"stroke\" data-stroke=\"" + std::to_string(m.index) + "\" data-type=\"" + xmlEscape(m.type) +
-            "\" data-style=\"" + xmlEscape(m.style) + "\" data-rule=\"" + xmlEscape(m.rule) + "\" d=\"";
+            "\" data-style=\"" + xmlEscape(m.style) + "\" data-rule=\"" + xmlEscape(m.rule) + "\"" +
+            (m.statedName ? " data-named-by=\"stated\"" : "") + " d=\"";
   bool first = true;
   for (const Polyline& poly : outline) {
     if (poly.size() < 3) continue;

@@ -19,6 +19,19 @@
 namespace bifa::engine {
 namespace {
 
+// The three most probable names, best first; ties go to the lower class
+// index, as StrokeModel::classify's max_element does.
+void topNames(const std::array<float, kStrokeClassCount>& p, std::array<NameAlternative, 3>& out) {
+  std::array<bool, kStrokeClassCount> taken{};
+  for (NameAlternative& alt : out) {
+    int best = -1;
+    for (int k = 0; k < kStrokeClassCount; ++k)
+      if (!taken[std::size_t(k)] && (best < 0 || p[std::size_t(k)] > p[std::size_t(best)])) best = k;
+    taken[std::size_t(best)] = true;
+    alt = {StrokeClass(best), p[std::size_t(best)]};
+  }
+}
+
 using geometry::Point;
 using geometry::Polyline;
 
@@ -306,13 +319,22 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
     const bool learned = m_model && m_options.namer == AnalyzerOptions::Namer::Learned;
     if (learned) {
       context.index = i;
-      float confidence = 0;
-      r.name = m_model->classify(p.features(std::size_t(i)), &confidence);
-      r.confidence = confidence;
+      const std::array<float, kStrokeClassCount> probabilities = m_model->predict(p.features(std::size_t(i)));
+      topNames(probabilities, r.alternatives);
+      r.name = r.alternatives[0].name;
+      r.confidence = r.alternatives[0].probability;
+      r.namedBy = NamedBy::Learned;
       r.ruleName = m_options.ruleNames ? nameByRules(g) : r.name;
     } else {
       r.name = r.ruleName = nameByRules(g);
       r.confidence = 1.0;
+      r.namedBy = NamedBy::HandRules;
+    }
+    // An expert's stated name wins over both namers (traces "name").
+    if (const auto& stated = traces.strokes[std::size_t(i)].statedName) {
+      r.name = *stated;
+      r.confidence = 1.0;
+      r.namedBy = NamedBy::Stated;
     }
     const SegmentRange range = segmentRange(r.name);
     assert(range.max - 1 <= detail::kMaxCorners);

@@ -150,6 +150,17 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
           t.pressure.push_back(v.get<double>());
         }
       }
+      if (const auto nm = js.find("name"); ok && nm != js.end() && !nm->is_null()) {
+        const auto stated = nm->is_string() ? strokeClassFromName(nm->get<std::string>()) : std::nullopt;
+        if (!stated) {
+          result.diagnostics.push_back(problem(fileName, "traces.name",
+                                               "name must be a standard stroke name such as \"横折钩\" (docs/phase1.md)",
+                                               path + "/name"));
+          ok = false;
+          break;
+        }
+        t.statedName = stated;
+      }
       ch.strokes.push_back(std::move(t));
     }
     if (ok) result.document.characters.push_back(std::move(ch));
@@ -202,6 +213,7 @@ std::string writeTraces(const std::vector<CharacterTraces>& characters) {
         for (std::size_t p = 0; p < t.pressure.size(); ++p) out += (p ? ", " : "") + shortestNumber(t.pressure[p]);
         out += "]";
       }
+      if (t.statedName) out += ", \"name\": " + json(std::string(name(*t.statedName))).dump();
       out += "}";
     }
     out += "]}";

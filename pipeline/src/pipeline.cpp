@@ -94,6 +94,7 @@ StyledCharacter Pipeline::style(const engine::CharacterTraces& traces) {
     const engine::Segment& seg = analysis.segments[k];
     StyledSegment s;
     s.stroke = seg.stroke;
+    s.statedName = analysis.strokes[std::size_t(seg.stroke)].namedBy == engine::NamedBy::Stated;
     s.type = std::string(engine::name(seg.code));
     s.points = seg.points;
     s.style = s.type;
@@ -134,7 +135,7 @@ brush::CharacterInput brushInput(const StyledCharacter& styled, const std::strin
   c.strokes.reserve(styled.segments.size());
   for (std::size_t k = 0; k < styled.segments.size(); ++k) {
     const StyledSegment& s = styled.segments[k];
-    c.strokes.push_back({s.points, {int(k), s.type, s.style, s.rule}, s.start, s.end});
+    c.strokes.push_back({s.points, {int(k), s.type, s.style, s.rule, s.statedName}, s.start, s.end});
   }
   return c;
 }

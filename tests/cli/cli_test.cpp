@@ -129,3 +129,29 @@ TEST(Cli, OutOfRangeNumbersAreErrorsWithTheirJsonPath) {
   EXPECT_NE(msg.find("/brush/bundleLength"), std::string::npos) << msg;
   EXPECT_NE(msg.find("profiles.json:"), std::string::npos) << msg;
 }
+
+// Issue 12: a stroke's name stated in the traces is what phase 2 and the
+// brush use, and every output says so.
+TEST(Cli, StatedNamesAreUsedAndMarked) {
+  const std::string dir = ::testing::TempDir();
+  const std::string traces = dir + "/cli_stated.json", svg = dir + "/cli_stated.svg";
+  {
+    std::ofstream(traces) << R"({"format":"bifa-traces/1","characters":[{"id":"x","strokes":[)"
+                          << R"({"points":[[100,200],[300,196]],"name":"提"},{"points":[[200,60],[201,200],[202,340]]}]}]})";
+  }
+  const RunResult json = runBifa("classify " + traces + " --json");
+  ASSERT_EQ(json.exitCode, 0);
+  const auto j = ::bifa::json::parse(json.out).value;
+  const auto& strokes = j["characters"][0]["strokes"];
+  EXPECT_EQ(strokes[0]["name"], "提");
+  EXPECT_EQ(strokes[0]["named_by"], "stated");
+  EXPECT_EQ(strokes[0]["segments"][0]["code"], "F1");
+  EXPECT_EQ(strokes[0]["alternatives"][0]["name"], "横");
+  EXPECT_EQ(strokes[1]["named_by"], "learned");
+  EXPECT_EQ(strokes[1]["alternatives"].size(), 3u);
+  ASSERT_EQ(runBifa("render " + traces + " --style yan -o " + svg).exitCode, 0);
+  const std::string text = readAll(svg);
+  const auto first = text.find("data-named-by=\"stated\"");
+  EXPECT_NE(first, std::string::npos);
+  EXPECT_EQ(text.find("data-named-by", first + 1), std::string::npos) << "only the stated stroke";
+}

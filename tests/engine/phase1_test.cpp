@@ -39,7 +39,7 @@ bool hasCode(const Diagnostics& d, const std::string& code) {
   return false;
 }
 
-Trajectory line(std::initializer_list<Point> pts) { return Trajectory{Polyline(pts), {}}; }
+Trajectory line(std::initializer_list<Point> pts) { return Trajectory{Polyline(pts), {}, {}}; }
 
 }  // namespace
 
@@ -123,6 +123,45 @@ TEST(Traces, LimitsAtTheLimitAndOneAbove) {
   { std::ofstream(file, std::ios::binary) << text; }
   EXPECT_EQ(codeOf(readTraces(file)), "json.too-large");
   std::remove(file.c_str());
+}
+
+// Issue 12: an expert states a stroke's name; phase 1 takes it, says so,
+// and still reports the learned namer's top 3.
+TEST(Traces, StatedNamesAreReadKeptAndHonoured) {
+  const TracesLoad load = parseTraces(R"({"format":"bifa-traces/1","characters":[{"id":"x","strokes":[
+      {"points":[[100,200],[300,196]],"name":"提"},
+      {"points":[[200,60],[201,200],[202,340]]}]}]})");
+  ASSERT_TRUE(load.ok());
+  ASSERT_EQ(load.document.characters.size(), 1u);
+  const CharacterTraces& c = load.document.characters[0];
+  EXPECT_EQ(c.strokes[0].statedName, StrokeClass::Ti);
+  EXPECT_FALSE(c.strokes[1].statedName);
+  // Written back and read again, the name is kept.
+  const TracesLoad again = parseTraces(writeTraces({c}));
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again.document.characters[0].strokes[0].statedName, StrokeClass::Ti);
+  EXPECT_FALSE(again.document.characters[0].strokes[1].statedName);
+
+  auto model = test::shippedModel();
+  ASSERT_TRUE(model);
+  const CharacterAnalysis a = Analyzer(model).analyze(c);
+  ASSERT_EQ(a.strokes.size(), 2u);
+  EXPECT_EQ(a.strokes[0].name, StrokeClass::Ti);
+  EXPECT_EQ(a.strokes[0].namedBy, NamedBy::Stated);
+  EXPECT_EQ(a.strokes[0].confidence, 1.0);
+  EXPECT_EQ(a.segments[std::size_t(a.strokes[0].firstSegment)].code, SegmentCode::F1) << "a 提's code";
+  EXPECT_EQ(a.strokes[0].alternatives[0].name, StrokeClass::Heng) << "the learned namer still says 横";
+  EXPECT_EQ(a.strokes[1].namedBy, NamedBy::Learned);
+  EXPECT_EQ(a.strokes[1].name, a.strokes[1].alternatives[0].name);
+  EXPECT_EQ(float(a.strokes[1].confidence), a.strokes[1].alternatives[0].probability);
+  for (const StrokeResult& r : a.strokes) {
+    EXPECT_GE(r.alternatives[0].probability, r.alternatives[1].probability);
+    EXPECT_GE(r.alternatives[1].probability, r.alternatives[2].probability);
+    EXPECT_NE(r.alternatives[0].name, r.alternatives[1].name);
+  }
+  const CharacterAnalysis h = Analyzer().analyze(c);
+  EXPECT_EQ(h.strokes[0].namedBy, NamedBy::Stated);
+  EXPECT_EQ(h.strokes[1].namedBy, NamedBy::HandRules);
 }
 
 TEST(Traces, SyntaxErrorNamesLineAndColumn) {

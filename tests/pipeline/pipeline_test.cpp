@@ -17,9 +17,9 @@ namespace {
 engine::CharacterTraces sampleTraces() {
   engine::CharacterTraces t;
   t.id = "sample";
-  t.strokes.push_back({{{100, 120}, {200, 118}, {300, 116}}, {}});  // a horizontal
-  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}});   // a vertical
-  t.strokes.push_back({{{180, 220}, {140, 280}, {90, 330}}, {}});   // a left-falling
+  t.strokes.push_back({{{100, 120}, {200, 118}, {300, 116}}, {}, {}});  // a horizontal
+  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}});   // a vertical
+  t.strokes.push_back({{{180, 220}, {140, 280}, {90, 330}}, {}, {}});   // a left-falling
   return t;
 }
 
@@ -61,8 +61,8 @@ TEST(Pipeline, CompoundStrokesCarryTheirJoins) {
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t;
   t.id = "corner";
-  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}});
-  t.strokes.push_back({{{120, 360}, {280, 356}}, {}});
+  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}, {}});
+  t.strokes.push_back({{{120, 360}, {280, 356}}, {}, {}});
   const StyledCharacter s = pipe->style(t);
   ASSERT_EQ(s.segments.size(), 3u);
   EXPECT_EQ(s.segments[0].stroke, 0);
@@ -156,11 +156,11 @@ TEST(PipelineBadInput, ZeroLengthAndBrokenTrajectoriesDoNotCrash) {
   auto pipe = makePipeline("yan");
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t = sampleTraces();
-  t.strokes.push_back({{{150, 150}, {150, 150}, {150, 150}}, {}});  // zero length
-  t.strokes.push_back({{{150, 150}}, {}});                          // one point
-  t.strokes.push_back({{}, {}});                                    // empty
+  t.strokes.push_back({{{150, 150}, {150, 150}, {150, 150}}, {}, {}});  // zero length
+  t.strokes.push_back({{{150, 150}}, {}, {}});                          // one point
+  t.strokes.push_back({{}, {}, {}});                                    // empty
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  t.strokes.push_back({{{nan, 10}, {20, 20}}, {}});  // NaN
+  t.strokes.push_back({{{nan, 10}, {20, 20}}, {}, {}});  // NaN
   const StyledCharacter s = pipe->style(t);
   EXPECT_FALSE(s.diagnostics.empty());
   const Rendered r = renderStyled(s, pipe->styleInfo().profiles, 120);

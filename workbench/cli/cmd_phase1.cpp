@@ -28,8 +28,9 @@ void printTable(const engine::CharacterAnalysis& a) {
     }
     std::string codes;
     for (int k = 0; k < r.segmentCount; ++k) codes += std::string(k ? " " : "") + std::string(engine::name(a.segments[r.firstSegment + k].code));
-    std::printf("  %2zu  %-22s p=%.3f  rules: %-22s segments: %s\n", i + 1, std::string(engine::name(r.name)).c_str(),
-                r.confidence, std::string(engine::name(r.ruleName)).c_str(), codes.c_str());
+    std::printf("  %2zu  %-22s p=%.3f  rules: %-22s segments: %s%s\n", i + 1, std::string(engine::name(r.name)).c_str(),
+                r.confidence, std::string(engine::name(r.ruleName)).c_str(), codes.c_str(),
+                r.namedBy == engine::NamedBy::Stated ? "  (name stated in the traces)" : "");
   }
   std::printf("  %-3s %-3s", "seg", "str");
   for (const engine::AttributeSpec& s : engine::kAttributeSchema) std::printf(" %7s", std::string(s.name).c_str());

@@ -79,6 +79,16 @@ nlohmann::json analysisJson(const engine::CharacterAnalysis& a) {
       s["name"] = std::string(engine::name(r.name));
       s["confidence"] = std::round(r.confidence * 1000) / 1000;
       s["rule_name"] = std::string(engine::name(r.ruleName));
+      s["named_by"] = r.namedBy == engine::NamedBy::Stated      ? "stated"
+                      : r.namedBy == engine::NamedBy::HandRules ? "hand-rules"
+                                                                : "learned";
+      // The learned namer's top 3 (absent when it did not run).
+      if (r.alternatives[0].probability > 0) {
+        s["alternatives"] = nlohmann::json::array();
+        for (const engine::NameAlternative& alt : r.alternatives)
+          s["alternatives"].push_back({{"name", std::string(engine::name(alt.name))},
+                                       {"p", std::round(double(alt.probability) * 1000) / 1000}});
+      }
       s["segments"] = nlohmann::json::array();
       for (int k = 0; k < r.segmentCount; ++k) s["segments"].push_back(segmentJson(a.segments[r.firstSegment + k]));
     }

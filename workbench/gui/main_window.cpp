@@ -165,7 +165,7 @@ void MainWindow::showCharacter(const QString& text) {
   }
   engine::CharacterTraces traces;
   traces.id = load.character->text;
-  for (const corpus::CorpusStroke& s : load.character->strokes) traces.strokes.push_back({s.median, {}});
+  for (const corpus::CorpusStroke& s : load.character->strokes) traces.strokes.push_back({s.median, {}, {}});
   geometry::GreyImage glyph;
   if (m_font.isOpen()) m_font.renderGlyph(load.character->codePoint, glyph);
   const std::vector<inference::SegmentStyle> styles = m_panel->show(glyph, traces, *m_inferencer, m_profiles);

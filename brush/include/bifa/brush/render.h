@@ -21,6 +21,7 @@ struct StrokeMeta {
   std::string type;   // segment code, e.g. "A1" (phase 1)
   std::string style;  // style code, e.g. "A1b" (phase 2); "" = base profile of `type`
   std::string rule;   // the rule that chose the style; "" if none
+  bool statedName = false;  // the trajectory's name was stated in the traces, not found by phase 1
 };
 
 struct CharacterMeta {

@@ -11,6 +11,7 @@
 #include "bifa/geometry/polyline.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +23,10 @@ namespace bifa::engine {
 struct Trajectory {
   geometry::Polyline points;
   std::vector<double> pressure;  // optional; empty or one per point
+  // The standard name an expert stated for this stroke (traces "name"):
+  // phase 1 takes it instead of naming the stroke itself, and so do phase 2
+  // and the brush, which read phase 1's names.
+  std::optional<StrokeClass> statedName;
 };
 
 // A character's trajectories in writing order. `id` is an opaque label.
@@ -40,10 +45,23 @@ struct Segment {
   SegmentAttributes attributes;
 };
 
+// Which namer gave StrokeResult::name.
+enum class NamedBy : std::uint8_t { Learned, HandRules, Stated };
+
+struct NameAlternative {
+  StrokeClass name = StrokeClass::Heng;
+  float probability = 0;
+};
+
 struct StrokeResult {
   StrokeClass name = StrokeClass::Heng;
   StrokeClass ruleName = StrokeClass::Heng;  // the hand rules' answer, when AnalyzerOptions::ruleNames
-  double confidence = 0;   // classifier's probability for `name`, 0..1
+  double confidence = 0;   // the namer's probability for `name`, 0..1 (1 for hand rules and stated names)
+  NamedBy namedBy = NamedBy::Learned;
+  // The learned namer's three most probable names, best first (its own
+  // answer first, even when the name was stated); all empty-probability when
+  // the learned namer did not run.
+  std::array<NameAlternative, 3> alternatives{};
   int firstSegment = 0;    // index into CharacterAnalysis::segments
   int segmentCount = 0;
   bool valid = true;       // false: trajectory rejected (see diagnostics)

@@ -40,6 +40,7 @@ struct StyledSegment {
   // Joined ends: where the previous / next segment of the same trajectory
   // meets this one at a phase-1 corner (brush::joinTurn gives the turn).
   brush::EndJoin start, end;
+  bool statedName = false;  // its trajectory's name was stated in the traces (engine::NamedBy::Stated)
 };
 
 struct StyledCharacter {
