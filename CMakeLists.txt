@@ -12,6 +12,17 @@ option(BIFA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(BIFA_BUILD_GUI "Build the Qt workbench (needs Qt6)" ON)
 option(BIFA_BUILD_TESTS "Build the tests" ON)
 option(BIFA_BUILD_BENCH "Build bifa-bench (needs Google Benchmark)" ON)
+# libFuzzer targets (docs/fuzzing.md, scripts/fuzz): clang only; instruments
+# every Bifa target with -fsanitize=fuzzer-no-link,address,undefined.
+option(BIFA_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(BIFA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BIFA_FUZZ needs clang (CC=clang CXX=clang++)")
+  endif()
+  set(BIFA_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+  add_custom_target(bifa-fuzzers)
+endif()
 
 # Where scripts/setup unpacks the npm data (never committed).
 set(BIFA_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Corpus data folder")
@@ -38,6 +49,12 @@ add_subdirectory(brush)
 add_subdirectory(corpus)
 add_subdirectory(pipeline)
 add_subdirectory(workbench)
+# One folder of libFuzzer targets per reader's module (bifa_add_fuzzer).
+if(BIFA_FUZZ)
+  foreach(module grids engine brush inference project)
+    add_subdirectory(${module}/fuzz)
+  endforeach()
+endif()
 if(BIFA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

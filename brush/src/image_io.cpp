@@ -167,10 +167,35 @@ Diagnostics writePng(const std::string& path, const geometry::GreyImage& image) 
 }
 
 Diagnostics readPng(const std::string& path, geometry::GreyImage& image) {
+  // Read the file whole and walk its chunks before libpng sees it: libpng
+  // allocates a chunk's claimed length before reading it, so a 41-byte file
+  // claiming a 2 GiB text chunk cost 2 GiB (found by image_fuzz).
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return fail("image.io-error", "cannot open PNG", path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    bytes = ss.str();
+  }
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) != 0)
+    return fail("image.bad-png", "not a PNG file (bad signature)", path);
+  for (std::size_t at = 8; at < bytes.size();) {
+    if (bytes.size() - at < 12) return fail("image.bad-png", "a chunk is cut short at byte " + std::to_string(at), path);
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+    const std::uint64_t length = (std::uint64_t(b[0]) << 24) | (std::uint64_t(b[1]) << 16) | (std::uint64_t(b[2]) << 8) | b[3];
+    if (length > bytes.size() - at - 12)
+      return fail("image.bad-png",
+                  "the chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) +
+                      " bytes, more than the file holds",
+                  path);
+    if (std::memcmp(b + 4, "IEND", 4) == 0) break;
+    at += 12 + std::size_t(length);
+  }
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str()))
+  if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
     return fail("image.bad-png", std::string("cannot read PNG: ") + png.message, path);
   png.format = PNG_FORMAT_GRAY;  // alpha is composed over the white background below
   if (!sizeAllowed(png.width, png.height)) {

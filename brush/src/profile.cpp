@@ -94,6 +94,10 @@ StrokeProfile adapted(const StrokeProfile& profile, double length, int strokes, 
       else r.from = anchoredPercent(r.from, profile.anchoredEnds, profile.lengthReference, length);
       r.to = anchoredPercent(r.to, profile.anchoredEnds, profile.lengthReference, length);
     }
+    // Likewise the outer ends: within the tolerance of 0 % or 100 % they are
+    // those ends, which the warp keeps exactly.
+    if (std::fabs(profile.ranges.front().from) <= kRangeEps) out.ranges.front().from = 0.0;
+    if (std::fabs(profile.ranges.back().to - 100.0) <= kRangeEps) out.ranges.back().to = 100.0;
     out.anchoredEnds = 0.0;
   }
   // Log-linear in both: a head's overhang grows about as much from 50 to 100
@@ -310,7 +314,7 @@ public:
   void checkKeys(const json& obj, std::initializer_list<std::string_view> allowed, const std::string& path) {
     for (auto it = obj.begin(); it != obj.end(); ++it)
       if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end())
-        add(Severity::Warning, "profile.unknown-key", "unknown key '" + it.key() + "' ignored", path + "/" + it.key());
+        add(Severity::Warning, "profile.unknown-key", "unknown key '" + it.key() + "' ignored", path + "/" + bifa::json::pointerToken(it.key()));
   }
 
   // Reads an optional number; a wrong type is an Error.
@@ -478,7 +482,7 @@ public:
       return;
     }
     for (auto it = ps->begin(); it != ps->end(); ++it) {
-      const std::string path = "/profiles/" + it.key();
+      const std::string path = "/profiles/" + bifa::json::pointerToken(it.key());
       if (!isKnownCode(it.key()))
         add(Severity::Warning, "profile.unknown-code", "'" + it.key() + "' is not a style code of seed Figure 4.5", path);
       StrokeProfile p;

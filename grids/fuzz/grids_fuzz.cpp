@@ -1,10 +1,11 @@
-// libFuzzer target: condition parser and CSV reader (issue 3, "fuzz it").
-// Build: cmake -DBIFA_FUZZ=ON with clang; run: scripts/fuzz-grids.
-#include "fuzz_entry.h"
+// libFuzzer target grids_fuzz (docs/fuzzing.md; run: scripts/fuzz grids_fuzz).
+// The work and the invariants are in grids_fuzz_entry.h, which the replay
+// test shares.
+#include "grids_fuzz_entry.h"
 
 #include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (!bifa::grids::fuzzOne(data, size)) std::abort();  // an invariant broke: keep the input
+  if (!bifa::fuzz::grids_fuzz::fuzzOne(data, size)) std::abort();  // an invariant broke: keep the input
   return 0;
 }
