@@ -7,7 +7,9 @@
 // Contract: parse() and readFile() never throw (std::bad_alloc aside) and
 // never print. Whatever is wrong with the input comes back as diagnostics,
 // each with the file, the 1-based line and column (column in code points),
-// the 0-based byte offset and the JSON pointer of the value being read:
+// the 0-based byte offset and the JSON pointer of the value being read
+// (json.io, json.too-large and json.utf8 are found before parsing and have
+// no pointer; the first two have no place in the text either):
 //
 //   json.io             the file cannot be read
 //   json.too-large      the text is longer than Limits::maxBytes

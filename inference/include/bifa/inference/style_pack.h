@@ -81,7 +81,9 @@ struct PackMetadataParse {
 // JSON text (empty when null or absent), for bifa::brush to parse. gridPath,
 // profilesPath and directory stay empty: a bundle is one file.
 // Errors: json.*, pack.bad-field (a missing or mistyped member; the JSON
-// pointer names it), csv.* / condition.* / grid.* of the grid. Unknown keys
+// pointer names it), csv.* / condition.* / grid.* of the grid, whose file is
+// "<fileName>#/grid/csv" and whose line, column and offset are in the
+// decoded CSV text, not in the bundle. Unknown keys
 // are a Warning (pack.unknown-field).
 struct BundleLoad {
   StylePack pack;
