@@ -53,7 +53,8 @@ TEST(TracesBadInput, EveryFileInTheFolder) {
     if (row.empty() || row[0] == '#') continue;
     const auto cells = splitOn(row, '\t');
     ASSERT_TRUE(cells.size() == 4u || cells.size() == 5u) << row;
-    const TracesLoad load = readTraces(kData + "/engine/bad-traces/" + cells[0]);
+    TracesLoad load;
+    EXPECT_NO_THROW(load = readTraces(kData + "/engine/bad-traces/" + cells[0])) << cells[0];
     EXPECT_EQ(load.document.characters.size(), std::stoul(cells[3])) << cells[0];
     Diagnostics all = load.diagnostics;
     for (const CharacterTraces& c : load.document.characters) {

@@ -120,7 +120,8 @@ TEST(Csv, BadInputFolder) {
   for (const ManifestEntry& e : entries) {
     SCOPED_TRACE(e.file);
     listed.insert(e.file);
-    const auto r = importCsv(slurp(kData / "bad" / e.file), e.file);
+    bifa::grids::CsvImport r;
+    EXPECT_NO_THROW(r = importCsv(slurp(kData / "bad" / e.file), e.file));
     const bifa::Diagnostic* hit = nullptr;
     if (e.expect == "should-fail") {
       ASSERT_FALSE(r.ok());
