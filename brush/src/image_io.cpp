@@ -1,5 +1,7 @@
 #include "bifa/brush/image_io.h"
 
+#include "bifa/geometry/file_io.h"
+
 #include <png.h>
 
 #include <algorithm>
@@ -161,8 +163,17 @@ Diagnostics writePng(const std::string& path, const geometry::GreyImage& image) 
   png.width = png_uint_32(image.width);
   png.height = png_uint_32(image.height);
   png.format = PNG_FORMAT_GRAY;
-  if (!png_image_write_to_file(&png, path.c_str(), 0, luminance.data(), image.width, nullptr))
-    return fail("image.io-error", std::string("cannot write PNG: ") + png.message, path);
+  // Encoded in memory, then written atomically like every output
+  // (geometry/file_io.h): a failed write never leaves half a PNG.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_get_memory_size(png, size, 0, luminance.data(), image.width, nullptr))
+    return fail("image.io-error", std::string("cannot encode PNG: ") + png.message, path);
+  std::string bytes(size, '\0');
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, luminance.data(), image.width, nullptr))
+    return fail("image.io-error", std::string("cannot encode PNG: ") + png.message, path);
+  bytes.resize(size);
+  const Diagnostics written = geometry::writeFileAtomic(path, bytes);
+  if (!written.empty()) return fail("image.io-error", written.front().message, path);
   return {};
 }
 
@@ -217,10 +228,10 @@ Diagnostics readPng(const std::string& path, geometry::GreyImage& image) {
 }
 
 Diagnostics writePgm(const std::string& path, const geometry::GreyImage& image) {
-  std::ofstream out(path, std::ios::binary);
-  out << "P5\n" << image.width << ' ' << image.height << "\n255\n";
-  for (std::uint8_t v : image.pixels) out.put(char(255 - v));
-  if (!out) return fail("image.io-error", "cannot write PGM", path);
+  std::string bytes = "P5\n" + std::to_string(image.width) + ' ' + std::to_string(image.height) + "\n255\n";
+  for (std::uint8_t v : image.pixels) bytes += char(255 - v);
+  const Diagnostics written = geometry::writeFileAtomic(path, bytes);
+  if (!written.empty()) return fail("image.io-error", written.front().message, path);
   return {};
 }
 

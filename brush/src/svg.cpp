@@ -1,5 +1,7 @@
 #include "bifa/brush/svg.h"
 
+#include "bifa/geometry/file_io.h"
+
 #include <cstdio>
 #include <fstream>
 
@@ -92,12 +94,10 @@ std::string SvgWriter::document() const {
 
 Diagnostics SvgWriter::write(const std::string& path) const {
   Diagnostics ds;
-  std::ofstream out(path, std::ios::binary);
-  out << document();
-  if (!out) {
+  for (const Diagnostic& w : geometry::writeFileAtomic(path, document())) {
     Diagnostic d;
     d.code = "image.io-error";
-    d.message = "cannot write SVG";
+    d.message = w.message;
     d.where.file = path;
     ds.push_back(d);
   }

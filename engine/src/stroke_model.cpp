@@ -1,5 +1,8 @@
 #include "bifa/engine/stroke_model.h"
 
+#include "bifa/engine/analysis.h"
+#include "bifa/geometry/file_io.h"
+
 #include "arc_p.h"
 #include "phase1_p.h"
 #include "random_p.h"
@@ -328,17 +331,16 @@ StrokeModel StrokeModel::train(const Sampler& sampler, const TrainingOptions& op
 }
 
 bool StrokeModel::save(const std::filesystem::path& file, Diagnostics& diagnostics) const {
-  std::ofstream out(file);
-  if (!out) {
-    diagnostics.push_back({Severity::Error, "model.write", "cannot write the model file", {file.string(), -1, -1, -1, {}}});
-    return false;
-  }
+  std::ostringstream out;
   out << "bifa-phase1-mlp/1\n" << kFeatureCount << ' ' << m_hidden << ' ' << kStrokeClassCount << '\n';
   out.precision(9);
   for (const std::vector<float>* v : {&m_mean, &m_scale, &m_w1, &m_b1, &m_w2, &m_b2}) {
     for (std::size_t i = 0; i < v->size(); ++i) out << (*v)[i] << (i + 1 == v->size() ? '\n' : ' ');
   }
-  return bool(out);
+  const Diagnostics written = geometry::writeFileAtomic(file, out.str());
+  for (const Diagnostic& w : written)
+    diagnostics.push_back({Severity::Error, "model.write", w.message, {file.string(), -1, -1, -1, {}}});
+  return written.empty();
 }
 
 std::optional<StrokeModel> StrokeModel::load(const std::filesystem::path& file, Diagnostics& diagnostics) {
@@ -369,6 +371,18 @@ std::optional<StrokeModel> StrokeModel::load(const std::filesystem::path& file, 
   }
   m.buildTransposed();
   return m;
+}
+
+Analyzer loadAnalyzer(const std::filesystem::path& file, Diagnostics& diagnostics, const AnalyzerOptions& options) {
+  std::optional<StrokeModel> model = StrokeModel::load(file, diagnostics);
+  if (model) return Analyzer(std::make_shared<const StrokeModel>(std::move(*model)), options);
+  Diagnostic d;
+  d.severity = Severity::Warning;
+  d.code = "phase1.model-fallback";
+  d.message = "no learned namer; naming strokes with the hand rules";
+  d.where.file = file.string();
+  diagnostics.push_back(std::move(d));
+  return Analyzer(nullptr, options);
 }
 
 }  // namespace bifa::engine

@@ -2,6 +2,8 @@
 // seed 000 §6: a new master is new stroke profiles plus new inference rules).
 #include "bifa/inference/style_pack.h"
 
+#include "bifa/geometry/file_io.h"
+
 #include "bifa/grids/compiler.h"
 #include "bifa/grids/csv.h"
 
@@ -40,14 +42,10 @@ bool readFile(const fs::path& file, std::string& out) {
 }
 
 bool writeFile(const fs::path& file, const std::string& text, Diagnostics& diagnostics) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) {
-    diagnostics.push_back(make(Severity::Error, "pack.write-failed", "cannot write the file", file));
-    return false;
-  }
-  return true;
+  const Diagnostics written = geometry::writeFileAtomic(file, text);
+  for (const Diagnostic& d : written)
+    diagnostics.push_back(make(Severity::Error, "pack.write-failed", d.message, file));
+  return written.empty();
 }
 
 // The string fields pack.json defines; "format" and "grid"/"profiles" are
@@ -291,6 +289,18 @@ PackExport exportBundle(const StylePack& pack) {
   return out;
 }
 
+std::string packMetadataJson(const StylePack& pack, const std::string& gridFile, const std::string& profilesFile) {
+  nlohmann::ordered_json meta;
+  meta["format"] = kPackFormat;
+  meta["name"] = pack.name;
+  meta["description"] = pack.description;
+  meta["version"] = pack.version;
+  meta["master"] = pack.master;
+  meta["grid"] = gridFile;
+  if (!profilesFile.empty()) meta["profiles"] = profilesFile;
+  return meta.dump(1) + "\n";
+}
+
 Diagnostics exportFolder(const StylePack& pack, const fs::path& dir) {
   Diagnostics diags;
   grids::CompileResult compiled = grids::compileToClips(pack.grid);
@@ -302,10 +312,8 @@ Diagnostics exportFolder(const StylePack& pack, const fs::path& dir) {
     diags.push_back(make(Severity::Error, "pack.write-failed", "cannot create the folder: " + ec.message(), dir));
     return diags;
   }
-  json meta = {{"format", kPackFormat}, {"name", pack.name},     {"description", pack.description},
-               {"version", pack.version}, {"master", pack.master}, {"grid", "grid.csv"}};
-  if (!pack.profilesPath.empty()) meta["profiles"] = "profiles.json";
-  if (!writeFile(dir / "pack.json", meta.dump(1) + "\n", diags)) return diags;
+  const std::string meta = packMetadataJson(pack, "grid.csv", pack.profilesPath.empty() ? "" : "profiles.json");
+  if (!writeFile(dir / "pack.json", meta, diags)) return diags;
   if (!writeFile(dir / "grid.csv", pack.gridCsv, diags)) return diags;
   if (!writeFile(dir / (pack.name + ".clp"), compiled.clips, diags)) return diags;
   if (!pack.profilesPath.empty()) {

@@ -220,3 +220,30 @@ TEST(StylePack, FolderExportRoundTrips) {
 
 }  // namespace
 }  // namespace bifa::inference
+
+namespace bifa::inference {
+namespace {
+
+// packMetadataJson is the writer parsePackMetadata reads: a round trip keeps
+// every field, and the key order is the documented one.
+TEST(StylePack, MetadataWriterRoundTrips) {
+  StylePack p;
+  p.name = "liu-test";
+  p.description = "a \"quoted\" description, with 中文";
+  p.version = "2.1.0";
+  p.master = "Liu Gongquan";
+  const std::string text = packMetadataJson(p, "../yan/grid.csv", "profiles.json");
+  EXPECT_EQ(text.rfind("{\n \"format\": \"bifa-style-pack/1\",\n \"name\": \"liu-test\",", 0), 0u) << text;
+  const PackMetadataParse back = parsePackMetadata(text, "pack.json");
+  ASSERT_TRUE(back.ok()) << dump(back.diagnostics);
+  EXPECT_EQ(back.pack.name, p.name);
+  EXPECT_EQ(back.pack.description, p.description);
+  EXPECT_EQ(back.pack.version, p.version);
+  EXPECT_EQ(back.pack.master, p.master);
+  EXPECT_EQ(back.gridFile, "../yan/grid.csv");
+  EXPECT_EQ(back.profilesFile, "profiles.json");
+  EXPECT_EQ(packMetadataJson(p, "grid.csv", "").find("profiles"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bifa::inference

@@ -7,6 +7,7 @@
 #include "bifa/brush/image_io.h"
 #include "bifa/brush/layout.h"
 #include "bifa/brush/render.h"
+#include "bifa/geometry/file_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -254,10 +255,8 @@ WitnessDrawingResult drawWitnesses(const ValidationReport& report, const Witness
     html += "</td></tr>\n<tr><td><img src=\"" + std::string(name) + "\" alt=\"" + htmlEscape(f.code) + "\"></td></tr>\n";
   }
   html += "</table>\n";
-  std::ofstream index(options.directory / "index.html", std::ios::binary);
-  index << html;
-  if (!index) {
-    out.diagnostics.push_back({Severity::Error, "witness.io-error", "cannot write " + (options.directory / "index.html").string(), {}});
+  for (const Diagnostic& w : geometry::writeFileAtomic(options.directory / "index.html", html)) {
+    out.diagnostics.push_back({Severity::Error, "witness.io-error", w.message, w.where});
     return out;
   }
   out.index = "index.html";

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,5 +111,13 @@ class Analyzer {
   std::shared_ptr<const StrokeModel> m_model;
   AnalyzerOptions m_options;
 };
+
+// An analyzer that names strokes with the model in `file`. When the model
+// cannot be loaded, the load's diagnostics and a Warning
+// "phase1.model-fallback" are appended, and the analyzer uses the hand rules
+// (still with `options`): a front-end keeps working, and says why it is less
+// accurate.
+[[nodiscard]] Analyzer loadAnalyzer(const std::filesystem::path& file, Diagnostics& diagnostics,
+                                    const AnalyzerOptions& options = {});
 
 }  // namespace bifa::engine

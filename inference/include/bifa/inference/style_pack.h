@@ -107,10 +107,17 @@ struct PackExport {
 //    "profiles": <profiles.json's object, or null>}
 PackExport exportBundle(const StylePack& pack);
 
+// pack.json's text for `pack` (the inverse of parsePackMetadata): "format",
+// "name", "description", "version", "master", "grid" = gridFile and, when
+// profilesFile is not empty, "profiles", in that order, one key a line.
+// Both files are relative to the pack folder.
+[[nodiscard]] std::string packMetadataJson(const StylePack& pack, const std::string& gridFile,
+                                           const std::string& profilesFile);
+
 // Writes the pack as a folder: pack.json (grid "grid.csv"), grid.csv,
 // <name>.clp and profiles.json (if the pack has one). Creates `dir` if
-// needed; existing files of those names are replaced. On error some files may
-// already be written (the diagnostics name them).
+// needed; existing files of those names are replaced, each atomically. On
+// error some files may already be written (the diagnostics name them).
 Diagnostics exportFolder(const StylePack& pack, const std::filesystem::path& dir);
 
 }  // namespace bifa::inference

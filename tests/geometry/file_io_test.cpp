@@ -1,0 +1,56 @@
+// writeFileAtomic: the one writer every output goes through.
+#include "bifa/geometry/file_io.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("bifa-file-io-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+}  // namespace
+
+TEST(FileIo, WritesAndReplacesWholeFiles) {
+  const fs::path p = scratch("a.txt");
+  ASSERT_TRUE(bifa::geometry::writeFileAtomic(p, "first\n").empty());
+  EXPECT_EQ(slurp(p), "first\n");
+  const std::string binary("x\0y\r\n", 5);
+  ASSERT_TRUE(bifa::geometry::writeFileAtomic(p, binary).empty());
+  EXPECT_EQ(slurp(p), binary);
+  EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
+}
+
+TEST(FileIo, AFailedWriteNamesTheFileAndKeepsTheOldOne) {
+  const fs::path p = scratch("kept.txt");
+  ASSERT_TRUE(bifa::geometry::writeFileAtomic(p, "keep me").empty());
+  // A folder where the file should go: the rename fails, the old file stays.
+  const fs::path dir = scratch("is-a-folder");
+  fs::create_directories(dir / "child");
+  const bifa::Diagnostics ds = bifa::geometry::writeFileAtomic(dir, "lost");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].code, "io.write");
+  EXPECT_EQ(ds[0].where.file, dir.string());
+  EXPECT_TRUE(fs::is_directory(dir / "child"));
+  EXPECT_FALSE(fs::exists(dir.string() + ".tmp"));
+  // A folder that does not exist.
+  const bifa::Diagnostics missing = bifa::geometry::writeFileAtomic(scratch("no") / "such" / "x.txt", "y");
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_NE(missing[0].message.find("such"), std::string::npos);
+  EXPECT_EQ(slurp(p), "keep me");
+}
