@@ -1,8 +1,7 @@
 bifa_add_library(engine
   SOURCES src/codes.cpp src/clips_contract.cpp src/segmentation.cpp src/stroke_model.cpp
-          src/perturb.cpp src/stress.cpp src/evaluation.cpp src/analysis.cpp src/traces_io.cpp
-  PUBLIC_DEPS bifa::geometry
-  PRIVATE_DEPS bifa::json)
+          src/perturb.cpp src/stress.cpp src/evaluation.cpp src/analysis.cpp src/analysis_json.cpp src/traces_io.cpp
+  PUBLIC_DEPS bifa::geometry bifa::json)
 # GCC may contract a * b + c into one FMA by default in C++ (unlike ISO C
 # mode) wherever the target has FMA, as in the MLP's AVX-512 build (it did,
 # for a 16-lane kernel): one rounding instead of two changes the shipped

@@ -119,6 +119,15 @@ engine::CharacterTraces tracesOf(const CorpusCharacter& character) {
   return t;
 }
 
+std::optional<engine::LabelledCharacter> labelled(const CorpusCharacter& character) {
+  engine::LabelledCharacter l{character.text, tracesOf(character), {}, {}, character.codePoint};
+  for (const CorpusStroke& s : character.strokes) {
+    if (!s.type) return std::nullopt;
+    l.labels.push_back(*s.type);
+  }
+  return l;
+}
+
 std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size, Diagnostics* diagnostics) {
   auto parsed = geometry::parsePath(stroke.outline);
   if (diagnostics) diagnostics->insert(diagnostics->end(), parsed.diagnostics.begin(), parsed.diagnostics.end());

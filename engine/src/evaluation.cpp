@@ -31,7 +31,7 @@ std::vector<TrainingSample> phase1TrainingEpoch(const Analyzer& features, const 
     // Epoch 0 is clean (it also fixes the feature scaling); later epochs
     // perturb most characters the way hand traces differ from medians.
     if (epoch > 0 && (ch.key + std::uint64_t(epoch)) % 4 != 0)
-      t = perturb(t, 7777u + std::uint64_t(epoch) * 1000003u + ch.key);
+      t = perturb(t, 7777u + perturbSeed(std::uint64_t(epoch), ch.key));
     const auto f = features.features(t);
     for (std::size_t i = 0; i < f.size(); ++i)
       if (f[i]) out.push_back({*f[i], ch.labels[i]});
@@ -78,6 +78,34 @@ Phase1Evaluation evaluatePhase1(const Analyzer& analyzer, const std::vector<Labe
       }
   }
   return e;
+}
+
+std::optional<StressEvaluation> evaluateUnderStress(const Analyzer& analyzer, const std::vector<LabelledCharacter>& clean,
+                                                    std::string_view transform) {
+  if (std::none_of(std::begin(kStressTransforms), std::end(kStressTransforms),
+                   [&](const StressTransform& t) { return t.name == transform; }))
+    return std::nullopt;
+  std::vector<LabelledCharacter> stressed, same;
+  for (std::size_t c = 0; c < clean.size(); ++c) {
+    const LabelledCharacter& ch = clean[c];
+    const auto s = applyStress(transform, ch.traces, ch.labels, c);
+    if (!s || std::none_of(s->changed.begin(), s->changed.end(), [](bool b) { return b; })) continue;
+    stressed.push_back({ch.text, s->traces, ch.labels, s->changed, ch.key});
+    same.push_back({ch.text, ch.traces, ch.labels, s->changed, ch.key});
+  }
+  return StressEvaluation{evaluatePhase1(analyzer, stressed), evaluatePhase1(analyzer, same)};
+}
+
+StrokeModel trainPhase1(const std::vector<LabelledCharacter>& train, const TrainingOptions& options,
+                        const Phase1Augmentation& augmentation,
+                        const std::function<void(int epoch, std::size_t samples)>& onEpoch) {
+  const Analyzer features;  // feature extraction only: the features do not depend on the namer
+  return StrokeModel::train(
+      [&](int epoch, std::vector<TrainingSample>& out) {
+        out = phase1TrainingEpoch(features, train, epoch, augmentation);
+        if (onEpoch) onEpoch(epoch, out.size());
+      },
+      options);
 }
 
 }  // namespace bifa::engine

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 namespace bifa::grids {
 
@@ -345,6 +346,32 @@ std::string exportCsv(const Grid& grid) {
     out += '\n';
   }
   return out;
+}
+
+CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName) {
+  CsvImport out;
+  Location where;
+  where.file = path.string();
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || !std::filesystem::is_regular_file(path, ec)) {
+    out.diagnostics.push_back(make(Severity::Error, "csv.io", "cannot read the file" + (ec ? ": " + ec.message() : ""), where));
+    return out;
+  }
+  if (size > kMaxCsvBytes) {
+    out.diagnostics.push_back(make(Severity::Error, "csv.too-large",
+                                   "the grid is " + std::to_string(size) + " bytes; the limit is " +
+                                       std::to_string(kMaxCsvBytes),
+                                   where));
+    return out;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string text(std::size_t(size), '\0');
+  if (!in || !in.read(text.data(), std::streamsize(size))) {
+    out.diagnostics.push_back(make(Severity::Error, "csv.io", "cannot read the file", where));
+    return out;
+  }
+  return importCsv(text, where.file, gridName);
 }
 
 }  // namespace bifa::grids

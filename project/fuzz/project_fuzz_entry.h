@@ -22,6 +22,7 @@
 #include "bifa/engine/traces_io.h"
 #include "bifa/grids/csv.h"
 #include "bifa/grids/grid.h"
+#include "bifa/project/grid_rows.h"
 #include "bifa/project/project.h"
 
 #include <cstddef>
@@ -52,24 +53,6 @@ inline const Scratch& scratch() {
   return s;
 }
 
-// A stored grid's CSV text, as the CLI rebuilds it (workbench/cli/cmd_grid.cpp,
-// projectGridCsv): the canonical columns, each row's cells by column name.
-inline std::string gridCsv(const project::Grid& g) {
-  std::string csv;
-  for (int c = 0; c < grids::kColumnCount; ++c) csv += (c ? "," : "") + std::string(grids::columnName(c));
-  csv += '\n';
-  for (const project::GridRow& r : g.rows) {
-    for (int c = 0; c < grids::kColumnCount; ++c) {
-      std::string text;
-      for (const project::Cell& cell : r.cells)
-        if (cell.column == grids::columnName(c)) text = cell.condition;
-      csv += (c ? "," : "") + grids::csvField(text);
-    }
-    csv += '\n';
-  }
-  return csv;
-}
-
 inline bool documentedOpenError(const std::string& code) {
   for (const char* c : {"project.not-sqlite", "project.corrupt", "project.not-bifa", "project.newer-version",
                         "project.old-version", "project.io"})
@@ -87,9 +70,8 @@ inline bool readAll(const project::Project& p, const std::string& path) {
     const std::optional<project::Grid> g = p.grid(name, gd);
     if (!checkDiagnostics(gd, std::size_t(-1) / 2, path)) return false;
     if (!g) continue;
-    const std::string csv = gridCsv(*g);
-    const grids::CsvImport r = grids::importCsv(csv, path + ":" + name, g->name);
-    if (!checkDiagnostics(r.diagnostics, csv.size())) return false;
+    const grids::CsvImport r = project::toGrid(*g, path + ":" + name);
+    if (!checkDiagnostics(r.diagnostics, project::gridCsv(*g).size())) return false;
   }
   static_cast<void>(p.stylePacks());
   for (const std::string& label : p.characterLabels()) {

@@ -78,7 +78,7 @@ std::vector<FeatureVector> corpusFeatures(const Analyzer& analyzer, int every) {
   std::vector<FeatureVector> out;
   for (std::size_t c = 0; c < load.characters.size(); c += std::size_t(every)) {
     const CharacterTraces t = corpus::tracesOf(load.characters[c]);
-    for (const CharacterTraces& u : {t, perturb(t, 1000003u + load.characters[c].codePoint)})
+    for (const CharacterTraces& u : {t, perturb(t, perturbSeed(1, load.characters[c].codePoint))})
       for (const auto& f : analyzer.features(u))
         if (f) out.push_back(*f);
   }
@@ -135,7 +135,7 @@ std::vector<CharacterTraces> corpusTraces(int every) {
   std::vector<CharacterTraces> out;
   for (std::size_t c = 0; c < load.characters.size(); c += std::size_t(every)) {
     out.push_back(corpus::tracesOf(load.characters[c]));
-    out.push_back(perturb(out.back(), 1000003u + load.characters[c].codePoint));
+    out.push_back(perturb(out.back(), perturbSeed(1, load.characters[c].codePoint)));
   }
   return out;
 }

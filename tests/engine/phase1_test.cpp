@@ -373,7 +373,7 @@ TEST(Phase1Accuracy, TestSplitMeetsTheBar) {
   for (const auto& ch : load.characters) {
     const CharacterTraces t = corpus::tracesOf(ch);
     const CharacterAnalysis a = analyzer.analyze(t);
-    const CharacterAnalysis p = analyzer.analyze(perturb(t, 1 * 1000003u + ch.codePoint));
+    const CharacterAnalysis p = analyzer.analyze(perturb(t, perturbSeed(1, ch.codePoint)));
     for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
       ++total;
       clean += a.strokes[i].name == *ch.strokes[i].type;

@@ -97,8 +97,9 @@ TEST(Evaluation, CountsLikeAPlainLoopOnTheTestSplit) {
   std::vector<LabelledCharacter> chars;
   long total = 0, right = 0, rules = 0;
   for (const auto& ch : load.characters) {
-    LabelledCharacter l{ch.text, corpus::tracesOf(ch), {}, {}, ch.codePoint};
-    for (const auto& s : ch.strokes) l.labels.push_back(*s.type);
+    std::optional<LabelledCharacter> labelled = corpus::labelled(ch);
+    ASSERT_TRUE(labelled) << ch.text;
+    LabelledCharacter& l = *labelled;
     const CharacterAnalysis a = analyzer.analyze(l.traces);
     for (std::size_t i = 0; i < l.labels.size(); ++i) {
       ++total;

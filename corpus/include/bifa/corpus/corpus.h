@@ -11,6 +11,7 @@
 // splitting and scoring only. Classification, inference and rendering take
 // trajectories, never a CorpusCharacter.
 #include "bifa/engine/analysis.h"
+#include "bifa/engine/evaluation.h"
 #include "bifa/engine/stroke_names.h"
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/path.h"
@@ -48,6 +49,11 @@ struct CorpusCharacter {
 // The id is the character's text, a display label only: nothing downstream
 // reads it (the honesty rule above).
 engine::CharacterTraces tracesOf(const CorpusCharacter& character);
+
+// The character as phase 1's labelled input: its traces, cnchar's name of
+// every stroke as the truth, and its code point as the key that seeds
+// augmentation and perturbation. nullopt when a stroke has no known name.
+[[nodiscard]] std::optional<engine::LabelledCharacter> labelled(const CorpusCharacter& character);
 
 // The outline of one stroke as closed polygons in a size x size copybook frame.
 std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size = 400.0,

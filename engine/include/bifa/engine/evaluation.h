@@ -9,8 +9,11 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,5 +71,25 @@ struct Phase1Augmentation {
 // Runs the analyzer on every character and counts. Characters whose label
 // count differs from their stroke count are skipped.
 [[nodiscard]] Phase1Evaluation evaluatePhase1(const Analyzer& analyzer, const std::vector<LabelledCharacter>& characters);
+
+// One stress transform (stress.h) measured against its baseline in the same
+// run: `stressed` counts only the strokes the transform changed, and `clean`
+// the same strokes untransformed. Character c of `clean` is transformed with
+// seed c, so a run repeats exactly. Characters the transform leaves alone
+// are not counted. nullopt for an unknown transform name.
+struct StressEvaluation {
+  Phase1Evaluation stressed, clean;
+};
+[[nodiscard]] std::optional<StressEvaluation> evaluateUnderStress(const Analyzer& analyzer,
+                                                                  const std::vector<LabelledCharacter>& clean,
+                                                                  std::string_view transform);
+
+// The shipped model's recipe: trains on `train` with phase1TrainingEpoch's
+// augmentation. `onEpoch(epoch, samples)` is told each epoch's sample count
+// (progress for a front-end; may be empty). Deterministic, so `bifa train
+// phase1` with the defaults rebuilds engine/models/phase1_mlp.txt.
+[[nodiscard]] StrokeModel trainPhase1(const std::vector<LabelledCharacter>& train, const TrainingOptions& options,
+                                      const Phase1Augmentation& augmentation = {},
+                                      const std::function<void(int epoch, std::size_t samples)>& onEpoch = {});
 
 }  // namespace bifa::engine

@@ -20,4 +20,12 @@ struct PerturbOptions {
 
 CharacterTraces perturb(const CharacterTraces& traces, std::uint64_t seed, const PerturbOptions& options = {});
 
+// The seed of one character in a perturbed run: `bifa eval phase1 --perturb
+// RUN` gives the character with key `key` (its code point in the corpus) the
+// seed perturbSeed(RUN, key). The tests and training use the same formula,
+// so a run named in a report can be repeated exactly.
+[[nodiscard]] constexpr std::uint64_t perturbSeed(std::uint64_t run, std::uint64_t key) {
+  return run * 1000003u + key;
+}
+
 }  // namespace bifa::engine

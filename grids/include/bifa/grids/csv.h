@@ -14,6 +14,7 @@
 #include "bifa/grids/grid.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,6 +75,11 @@ struct CsvImport {
 // Parses a grid. `gridName` names the grid; if empty, the stem of `fileName`,
 // or "grid". Never throws.
 CsvImport importCsv(std::string_view text, std::string_view fileName = {}, std::string_view gridName = {});
+
+// importCsv of a file: the file's size is checked before it is read (Error
+// csv.too-large above kMaxCsvBytes), and a file that cannot be read is Error
+// "csv.io". `gridName` defaults to the file's stem.
+[[nodiscard]] CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName = {});
 
 // Canonical CSV of a grid (see above). Deterministic.
 std::string exportCsv(const Grid& grid);
