@@ -191,4 +191,24 @@ Diagnostics loadScan(const std::string& path, geometry::GreyImage& image, int si
   return ds;
 }
 
+std::optional<Font> openDefaultKaiFont() {
+  for (const std::string& path : defaultKaiFonts()) {
+    Font f;
+    if (f.open(path).empty()) return f;
+  }
+  return std::nullopt;
+}
+
+geometry::GreyImage copybookGlyph(std::string_view label, const Font* font, int size) {
+  geometry::GreyImage img(size, size);
+  const std::u32string cps = decodeUtf8(label);
+  if (font && cps.size() == 1) {
+    GlyphOptions go;
+    go.size = size;
+    // A glyph the font lacks leaves the pane blank, as documented.
+    (void)font->renderGlyph(cps[0], img, go);
+  }
+  return img;
+}
+
 }  // namespace bifa::brush

@@ -147,4 +147,34 @@ geometry::GreyImage composeSheet(const Sheet& s, const Font* font, Diagnostics& 
   return sheet;
 }
 
+geometry::GreyImage stackVertically(const std::vector<geometry::GreyImage>& images, int gap) {
+  int w = 0, h = 0;
+  for (const geometry::GreyImage& i : images) w = std::max(w, i.width), h += i.height + (h ? gap : 0);
+  geometry::GreyImage out(w, h);
+  int y = 0;
+  for (const geometry::GreyImage& i : images) {
+    for (int r = 0; r < i.height; ++r)
+      std::copy_n(i.pixels.begin() + std::ptrdiff_t(r) * i.width, i.width,
+                  out.pixels.begin() + std::ptrdiff_t(y + r) * w);
+    y += i.height + gap;
+  }
+  return out;
+}
+
+geometry::GreyImage sideBySide(const geometry::GreyImage& a, const geometry::GreyImage& b, int gap) {
+  geometry::GreyImage out(a.width + gap + b.width, std::max(a.height, b.height));
+  for (int r = 0; r < a.height; ++r)
+    std::copy_n(a.pixels.begin() + std::ptrdiff_t(r) * a.width, a.width,
+                out.pixels.begin() + std::ptrdiff_t(r) * out.width);
+  for (int r = 0; r < b.height; ++r)
+    std::copy_n(b.pixels.begin() + std::ptrdiff_t(r) * b.width, b.width,
+                out.pixels.begin() + std::ptrdiff_t(r) * out.width + a.width + gap);
+  return out;
+}
+
+void overlayGuide(geometry::GreyImage& image, Guide guide, std::uint8_t ink, std::uint8_t borderInk) {
+  if (guide == Guide::None || image.width <= 0) return;
+  drawGuide(image, 0, 0, image.width, guide, ink, borderInk);
+}
+
 }  // namespace bifa::brush

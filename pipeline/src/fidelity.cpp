@@ -65,4 +65,28 @@ Summary summarize(std::vector<double> values) {
   return s;
 }
 
+void FidelityTally::add(const CharacterScore& score, const std::vector<std::string>& strokeTypes) {
+  characterIou.push_back(score.iou);
+  for (std::size_t i = 0; i < score.strokeIou.size(); ++i)
+    strokeIouByType[i < strokeTypes.size() ? strokeTypes[i] : "?"].push_back(score.strokeIou[i]);
+}
+
+std::vector<std::pair<std::string, Summary>> FidelityTally::perType() const {
+  std::vector<std::pair<std::string, Summary>> rows;
+  for (const auto& [type, values] : strokeIouByType) rows.push_back({type, summarize(values)});
+  std::sort(rows.begin(), rows.end(), [](const auto& l, const auto& r) {
+    return l.second.count != r.second.count ? l.second.count > r.second.count : l.first < r.first;
+  });
+  return rows;
+}
+
+std::vector<std::size_t> FidelityTally::worst(int n) const {
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t i = 0; i < characterIou.size(); ++i) ranked.push_back({characterIou[i], i});
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < ranked.size() && int(k) < n; ++k) out.push_back(ranked[k].second);
+  return out;
+}
+
 }  // namespace bifa::pipeline

@@ -191,4 +191,21 @@ std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int 
   return labels;
 }
 
+geometry::GreyImage characterSheet(const StyledCharacter& styled, const engine::CharacterTraces& traces,
+                                   const geometry::GreyImage& copybook, const geometry::GreyImage& result,
+                                   const brush::Font* font, const std::string& resultTitle,
+                                   const std::string& copybookTitle, Diagnostics& diagnostics) {
+  std::vector<geometry::Polyline> lines;
+  for (const engine::Trajectory& t : traces.strokes) lines.push_back(t.points);
+  brush::Sheet sheet;
+  sheet.paneSize = 400;
+  sheet.copybook = copybook;
+  sheet.result = result;
+  sheet.trajectories = brush::drawTrajectories(lines, 400);
+  sheet.labels = segmentLabels(styled, 400);
+  sheet.titles[0] = copybookTitle;
+  sheet.titles[1] = resultTitle;
+  return brush::composeSheet(sheet, font, diagnostics);
+}
+
 }  // namespace bifa::pipeline

@@ -1,9 +1,12 @@
 // bifa grid import|export|show and bifa compile (issue 3, "CLI").
 // Commands print; bifa::grids never does.
 #include "commands.h"
+#include "support.h"
 
 #include "bifa/grids/compiler.h"
 #include "bifa/grids/csv.h"
+#include "bifa/geometry/file_io.h"
+#include "bifa/project/grid_rows.h"
 #include "bifa/project/project.h"
 
 #include <fstream>
@@ -22,70 +25,6 @@ struct GridOptions {
   bool quiet = false;
 };
 
-// grids::Grid <-> the project file's plain rows of cell texts. The grid
-// keeps every cell's text verbatim, so the round trip loses nothing.
-project::Grid toProjectGrid(const grids::Grid& g) {
-  project::Grid out;
-  out.name = g.name;
-  for (int c = 0; c < grids::kColumnCount; ++c) out.columns.emplace_back(grids::columnName(c));
-  for (const grids::Row& r : g.rows) {
-    project::GridRow row;
-    row.id = r.id;
-    for (int c = 0; c < engine::kAttributeCount; ++c)
-      if (!r.cells[c].text.empty()) row.cells.push_back({std::string(grids::columnName(c)), r.cells[c].text});
-    if (!r.style.empty()) row.cells.push_back({std::string(grids::kStyleColumnName), r.style});
-    out.rows.push_back(std::move(row));
-  }
-  return out;
-}
-
-// Rebuilds the CSV text of a project grid, then imports it, so that a
-// stored grid gets exactly the diagnostics a file would.
-std::string projectGridCsv(const project::Grid& g) {
-  std::string csv;
-  for (int c = 0; c < grids::kColumnCount; ++c) csv += (c ? "," : "") + std::string(grids::columnName(c));
-  csv += '\n';
-  for (const project::GridRow& r : g.rows) {
-    for (int c = 0; c < grids::kColumnCount; ++c) {
-      std::string text;
-      for (const project::Cell& cell : r.cells)
-        if (cell.column == grids::columnName(c)) text = cell.condition;
-      csv += (c ? "," : "") + grids::csvField(text);
-    }
-    csv += '\n';
-  }
-  return csv;
-}
-
-bool readFile(const std::string& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
-  return true;
-}
-
-// Writes via a temporary file and a rename, so a failed write never leaves
-// half a file where a good one was.
-bool writeFile(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out << text;
-    if (!out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
-}
-
-void printDiagnostics(const Diagnostics& diagnostics, bool quiet) {
-  for (const Diagnostic& d : diagnostics)
-    if (!quiet || d.severity != Severity::Info) std::cerr << format(d) << '\n';
-}
-
 int countOf(const Diagnostics& diagnostics, Severity s) {
   int n = 0;
   for (const Diagnostic& d : diagnostics) n += d.severity == s ? 1 : 0;
@@ -95,14 +34,12 @@ int countOf(const Diagnostics& diagnostics, Severity s) {
 // Loads and parses a grid CSV; prints diagnostics. Returns false (and sets
 // the exit code) on a missing file or on errors.
 bool loadGrid(const GridOptions& o, grids::CsvImport& imported, Context& ctx) {
-  std::string text;
-  if (!readFile(o.input, text)) {
-    std::cerr << o.input << ": error: cannot read the file\n";
+  imported = grids::importCsvFile(o.input, o.name);
+  printDiagnostics(imported.diagnostics, o.quiet);
+  if (!imported.diagnostics.empty() && imported.diagnostics.front().code == "csv.io") {
     ctx.exitCode = 2;
     return false;
   }
-  imported = grids::importCsv(text, o.input, o.name);
-  printDiagnostics(imported.diagnostics, o.quiet);
   if (!imported.ok()) {
     std::cerr << o.input << ": " << countOf(imported.diagnostics, Severity::Error) << " error(s), "
               << countOf(imported.diagnostics, Severity::Warning) << " warning(s)\n";
@@ -115,9 +52,10 @@ bool loadGrid(const GridOptions& o, grids::CsvImport& imported, Context& ctx) {
 void emit(const GridOptions& o, const std::string& text, Context& ctx) {
   if (o.output.empty() || o.output == "-") {
     std::cout << text;
-  } else if (!writeFile(o.output, text)) {
-    std::cerr << o.output << ": error: cannot write the file\n";
-    ctx.exitCode = 2;
+  } else {
+    const Diagnostics ds = geometry::writeFileAtomic(o.output, text);
+    printDiagnostics(ds);
+    if (!ds.empty()) ctx.exitCode = 2;
   }
 }
 
@@ -200,8 +138,8 @@ void addGridCommands(CLI::App& app, Context& ctx) {
     if (!opts->project.empty()) {
       Diagnostics d;
       auto p = project::Project::open(opts->project, d);
-      if (!p || !p->saveGrid(toProjectGrid(r.grid), d)) {
-        printDiagnostics(d, false);
+      if (!p || !p->saveGrid(project::fromGrid(r.grid), d)) {
+        printDiagnostics(d);
         ctx.exitCode = 1;
         return;
       }
@@ -222,12 +160,12 @@ void addGridCommands(CLI::App& app, Context& ctx) {
       std::optional<project::Grid> g;
       if (p) g = p->grid(opts->name, d);
       if (!g) {
-        printDiagnostics(d, false);
+        printDiagnostics(d);
         if (d.empty()) std::cerr << "bifa: error: " << opts->project << " has no grid '" << opts->name << "'\n";
         ctx.exitCode = 1;
         return;
       }
-      const grids::CsvImport r = grids::importCsv(projectGridCsv(*g), opts->project + ":" + opts->name, g->name);
+      const grids::CsvImport r = project::toGrid(*g, opts->project + ":" + opts->name);
       printDiagnostics(r.diagnostics, opts->quiet);
       if (!r.ok()) { ctx.exitCode = 1; return; }
       emit(*opts, grids::exportCsv(r.grid), ctx);

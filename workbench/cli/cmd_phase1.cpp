@@ -1,6 +1,8 @@
 // bifa classify | eval phase1 | train phase1
 #include "commands.h"
-#include "phase1_support.h"
+#include "support.h"
+
+#include "bifa/engine/analysis_json.h"
 
 #include "bifa/engine/evaluation.h"
 #include "bifa/engine/perturb.h"
@@ -96,20 +98,10 @@ int runStress(const engine::Analyzer& analyzer, const std::vector<engine::Labell
               o.handRules || !analyzer.hasModel() ? "hand rules" : "learned (MLP)");
   std::printf("  %-10s %8s %9s %9s  %s\n", "transform", "strokes", "stressed", "clean", "what it does");
   for (const engine::StressTransform& t : chosen) {
-    std::vector<engine::LabelledCharacter> stressed, same;
-    for (std::size_t c = 0; c < clean.size(); ++c) {
-      const engine::LabelledCharacter& ch = clean[c];
-      // Seeded by the character's place in the split: the same run every time.
-      const auto s = engine::applyStress(t.name, ch.traces, ch.labels, c);
-      if (!s || std::none_of(s->changed.begin(), s->changed.end(), [](bool b) { return b; })) continue;
-      stressed.push_back({ch.text, s->traces, ch.labels, s->changed, ch.key});
-      same.push_back({ch.text, ch.traces, ch.labels, s->changed, ch.key});
-    }
-    const engine::Phase1Evaluation e = engine::evaluatePhase1(analyzer, stressed);
-    const engine::Phase1Evaluation base = engine::evaluatePhase1(analyzer, same);
-    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s\n", std::string(t.name).c_str(), e.total, 100 * e.accuracy(),
-                100 * base.accuracy(), std::string(t.note).c_str());
-    results.push_back(e);
+    const engine::StressEvaluation e = *engine::evaluateUnderStress(analyzer, clean, t.name);
+    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s\n", std::string(t.name).c_str(), e.stressed.total,
+                100 * e.stressed.accuracy(), 100 * e.clean.accuracy(), std::string(t.note).c_str());
+    results.push_back(e.stressed);
   }
   for (std::size_t r = 0; r < results.size(); ++r) {
     std::printf("\n%s, per class (strokes changed, accuracy):\n", std::string(chosen[r].name).c_str());
@@ -133,10 +125,10 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   const engine::Analyzer analyzer = makeAnalyzer(o.handRules);
   std::vector<engine::LabelledCharacter> inputs;
   for (const corpus::CorpusCharacter& ch : load.characters) {
-    engine::LabelledCharacter l{ch.text, tracesOf(ch), {}, {}, ch.codePoint};
-    for (const corpus::CorpusStroke& s : ch.strokes) l.labels.push_back(*s.type);
-    if (o.perturbSeed >= 0) l.traces = engine::perturb(l.traces, std::uint64_t(o.perturbSeed) * 1000003u + ch.codePoint);
-    inputs.push_back(std::move(l));
+    std::optional<engine::LabelledCharacter> l = corpus::labelled(ch);
+    if (!l) continue;
+    if (o.perturbSeed >= 0) l->traces = engine::perturb(l->traces, engine::perturbSeed(std::uint64_t(o.perturbSeed), l->key));
+    inputs.push_back(std::move(*l));
   }
   if (!o.stress.empty()) return runStress(analyzer, inputs, o);
   const engine::Phase1Evaluation e = engine::evaluatePhase1(analyzer, inputs);
@@ -163,23 +155,17 @@ int runTrain(const Context& ctx, const std::string& output, int epochs, int hidd
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
   printDiagnostics(load.diagnostics);
   if (!load.ok()) return 1;
-  const engine::Analyzer features;  // feature extraction only
   engine::TrainingOptions options;
   options.epochs = epochs;
   options.hidden = hidden;
   std::vector<engine::LabelledCharacter> train;
-  for (const corpus::CorpusCharacter& ch : load.characters) {
-    engine::LabelledCharacter l{ch.text, tracesOf(ch), {}, {}, ch.codePoint};
-    for (const corpus::CorpusStroke& s : ch.strokes) l.labels.push_back(*s.type);
-    train.push_back(std::move(l));
-  }
+  for (const corpus::CorpusCharacter& ch : load.characters)
+    if (std::optional<engine::LabelledCharacter> l = corpus::labelled(ch)) train.push_back(std::move(*l));
   engine::Phase1Augmentation augmentation;
   augmentation.hookShare = hookShare;
-  const auto sampler = [&](int epoch, std::vector<engine::TrainingSample>& out) {
-    out = engine::phase1TrainingEpoch(features, train, epoch, augmentation);
-    std::fprintf(stderr, "bifa: epoch %d/%d: %zu samples\n", epoch + 1, epochs, out.size());
-  };
-  const engine::StrokeModel model = engine::StrokeModel::train(sampler, options);
+  const engine::StrokeModel model = engine::trainPhase1(train, options, augmentation, [&](int epoch, std::size_t n) {
+    std::fprintf(stderr, "bifa: epoch %d/%d: %zu samples\n", epoch + 1, epochs, n);
+  });
   Diagnostics diags;
   if (!model.save(output, diags)) {
     printDiagnostics(diags);
@@ -209,7 +195,7 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
     for (const engine::CharacterTraces& t : traces) {
       const engine::CharacterAnalysis a = analyzer.analyze(t);
       errors = errors || hasErrors(a.diagnostics);
-      if (*json) out["characters"].push_back(analysisJson(a));
+      if (*json) out["characters"].push_back(engine::analysisJson(a));
       else printTable(a);
     }
     if (*json) std::cout << out.dump(1) << "\n";

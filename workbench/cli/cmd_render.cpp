@@ -1,7 +1,7 @@
 // bifa render | page | fit-profiles | eval fidelity: the brush end of the
 // pipeline (seed 000 §4.1, §5; issue 4). See docs/rendering.md.
 #include "commands.h"
-#include "phase1_support.h"
+#include "support.h"
 
 #include "bifa/brush/copybook.h"
 #include "bifa/brush/image_io.h"
@@ -32,11 +32,9 @@ bool endsWith(const std::string& s, const std::string& tail) {
 // when the pack exists but does not load (bad input).
 std::optional<pipeline::Pipeline> makePipeline(const Context& ctx, const std::string& style, int& exitCode) {
   pipeline::StyleLoad load = pipeline::loadStyle(style, ctx.stylesDir);
-  bool notFound = false;
-  for (const Diagnostic& d : load.diagnostics) {
-    if (d.severity != Severity::Info) std::cerr << "bifa: " << format(d) << "\n";
-    notFound = notFound || d.code == "pack.not-found";
-  }
+  printDiagnostics(load.diagnostics, true);
+  const bool notFound = std::any_of(load.diagnostics.begin(), load.diagnostics.end(),
+                                    [](const Diagnostic& d) { return d.code == "pack.not-found"; });
   if (!load.style) {
     exitCode = notFound ? 2 : 1;
     std::cerr << "bifa: error: cannot use style '" << style << "' (packs live in " << ctx.stylesDir.string() << ")\n";
@@ -47,11 +45,7 @@ std::optional<pipeline::Pipeline> makePipeline(const Context& ctx, const std::st
   return std::move(build.pipeline);
 }
 
-// Prints warnings once per code (a page would repeat the same fallback).
-void printRenderDiagnostics(const Diagnostics& ds, const std::string& id) {
-  for (const Diagnostic& d : ds)
-    if (d.severity != Severity::Info) std::cerr << "bifa: " << id << ": " << format(d) << "\n";
-}
+void printRenderDiagnostics(const Diagnostics& ds, const std::string& id) { printDiagnostics(ds, true, id); }
 
 std::optional<brush::Guide> parseGuide(const std::string& g) {
   if (g.empty() || g == "none") return brush::Guide::None;
@@ -61,72 +55,12 @@ std::optional<brush::Guide> parseGuide(const std::string& g) {
   return std::nullopt;
 }
 
-std::optional<brush::Font> openKaiFont() {
-  for (const std::string& path : brush::defaultKaiFonts()) {
-    brush::Font f;
-    if (f.open(path).empty()) return f;
-  }
-  return std::nullopt;
-}
-
-// The copybook pane: the Kai glyph of a label that is one character (a
-// display aid only; rendering never sees it). Blank otherwise.
-GreyImage copybookFor(const std::string& label, const brush::Font* font, int size) {
-  GreyImage img(size, size);
-  const std::u32string cps = brush::decodeUtf8(label);
-  if (font && cps.size() == 1) {
-    brush::GlyphOptions go;
-    go.size = size;
-    (void)font->renderGlyph(cps[0], img, go);
-  }
-  return img;
-}
-
-std::vector<geometry::Polyline> trajectoriesOf(const engine::CharacterTraces& t) {
-  std::vector<geometry::Polyline> out;
-  for (const engine::Trajectory& s : t.strokes) out.push_back(s.points);
-  return out;
-}
-
 GreyImage makeSheet(const pipeline::StyledCharacter& styled, const engine::CharacterTraces& traces,
                     const GreyImage& copybook, const GreyImage& result, const brush::Font* font,
                     const std::string& resultTitle, const std::string& copybookTitle = "copybook") {
-  brush::Sheet sheet;
-  sheet.paneSize = 400;
-  sheet.copybook = copybook;
-  sheet.result = result;
-  sheet.trajectories = brush::drawTrajectories(trajectoriesOf(traces), 400);
-  sheet.labels = pipeline::segmentLabels(styled, 400);
-  sheet.titles[0] = copybookTitle;
-  sheet.titles[1] = resultTitle;
   Diagnostics ds;
-  GreyImage out = brush::composeSheet(sheet, font, ds);
+  GreyImage out = pipeline::characterSheet(styled, traces, copybook, result, font, resultTitle, copybookTitle, ds);
   printDiagnostics(ds);
-  return out;
-}
-
-// Stacks images vertically on white (ink 0), left-aligned.
-GreyImage stack(const std::vector<GreyImage>& images, int gap = 16) {
-  int w = 0, h = 0;
-  for (const GreyImage& i : images) w = std::max(w, i.width), h += i.height + (h ? gap : 0);
-  GreyImage out(w, h);
-  int y = 0;
-  for (const GreyImage& i : images) {
-    for (int r = 0; r < i.height; ++r)
-      std::copy_n(i.pixels.begin() + std::ptrdiff_t(r) * i.width, i.width,
-                  out.pixels.begin() + std::ptrdiff_t(y + r) * w);
-    y += i.height + gap;
-  }
-  return out;
-}
-
-GreyImage besideEachOther(const GreyImage& a, const GreyImage& b, int gap = 40) {
-  GreyImage out(a.width + gap + b.width, std::max(a.height, b.height));
-  for (int r = 0; r < a.height; ++r)
-    std::copy_n(a.pixels.begin() + std::ptrdiff_t(r) * a.width, a.width, out.pixels.begin() + std::ptrdiff_t(r) * out.width);
-  for (int r = 0; r < b.height; ++r)
-    std::copy_n(b.pixels.begin() + std::ptrdiff_t(r) * b.width, b.width,
-                out.pixels.begin() + std::ptrdiff_t(r) * out.width + a.width + gap);
   return out;
 }
 
@@ -135,17 +69,6 @@ bool writeImage(const std::string& path, const GreyImage& image) {
   printDiagnostics(ds);
   if (hasErrors(ds)) return false;
   std::cerr << "bifa: wrote " << path << " (" << image.width << "x" << image.height << ")\n";
-  return true;
-}
-
-bool writeText(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  if (!f) {
-    std::cerr << "bifa: error: cannot write " << path << "\n";
-    return false;
-  }
-  std::cerr << "bifa: wrote " << path << "\n";
   return true;
 }
 
@@ -197,7 +120,7 @@ int runRender(const Context& ctx, const RenderArgs& a) {
   int styleFailed = 0;
   auto pipe = makePipeline(ctx, a.style, styleFailed);
   if (!pipe) return styleFailed;
-  const std::optional<brush::Font> font = openKaiFont();
+  const std::optional<brush::Font> font = brush::openDefaultKaiFont();
   const bool toDir = endsWith(a.output, "/") || fs::is_directory(a.output);
   const bool svg = endsWith(a.output, ".svg");
   if (toDir) fs::create_directories(a.output);
@@ -244,14 +167,12 @@ int runRender(const Context& ctx, const RenderArgs& a) {
         if (!a.copybook.empty())
           std::cerr << "bifa: warning: " << traces[i].id << ": no scan " << traces[i].id << ".png|.jpg|.jpeg|.pgm in "
                     << a.copybook << "; the Kai glyph stands in\n";
-        copy = copybookFor(traces[i].id, font ? &*font : nullptr, 400);
+        copy = brush::copybookGlyph(traces[i].id, font ? &*font : nullptr, 400);
       }
       img = makeSheet(styled, traces[i], copy, img, font ? &*font : nullptr, "result (" + pipe->styleInfo().name + ")",
                       copyTitle);
-    } else if (*guide != brush::Guide::None) {
-      GreyImage g(size, size);
-      brush::drawGuide(g, 0, 0, size, *guide, 60, 110);
-      for (std::size_t p = 0; p < img.pixels.size(); ++p) img.pixels[p] = std::max(img.pixels[p], g.pixels[p]);
+    } else {
+      brush::overlayGuide(img, *guide);
     }
     if (toDir) {
       failed = !writeImage((fs::path(a.output) / (safeName(traces[i].id, i) + ".png")).string(), img) || failed;
@@ -270,7 +191,7 @@ int runRender(const Context& ctx, const RenderArgs& a) {
   if (images.empty()) return 1;
   GreyImage out;
   if (images.size() == 1) out = std::move(images.front());
-  else if (a.sheet) out = stack(images);
+  else if (a.sheet) out = brush::stackVertically(images);
   else {
     brush::PageLayout layout;
     layout.cellSize = size;
@@ -317,14 +238,14 @@ int runPage(const Context& ctx, const PageArgs& a) {
   auto pipe = makePipeline(ctx, a.style, styleFailed);
   if (!pipe) return styleFailed;
   std::vector<GreyImage> cells, copy;
-  const std::optional<brush::Font> font = openKaiFont();
+  const std::optional<brush::Font> font = brush::openDefaultKaiFont();
   for (const engine::CharacterTraces& t : traces) {
     const pipeline::StyledCharacter styled = pipe->style(t);
     printRenderDiagnostics(styled.diagnostics, t.id);
     pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo().profiles, cell, false);
     printRenderDiagnostics(r.diagnostics, t.id);
     cells.push_back(std::move(r.image));
-    if (a.copybook) copy.push_back(copybookFor(t.id, font ? &*font : nullptr, cell));
+    if (a.copybook) copy.push_back(brush::copybookGlyph(t.id, font ? &*font : nullptr, cell));
   }
   brush::PageLayout layout;
   layout.cellSize = cell;
@@ -336,7 +257,7 @@ int runPage(const Context& ctx, const PageArgs& a) {
   if (a.copybook) {
     // Seed Figure 5.5: the original page on the left, the result on the right.
     GreyImage original = brush::composePage(copy, layout, ds);
-    page = besideEachOther(original, page);
+    page = brush::sideBySide(original, page);
   }
   printDiagnostics(ds);
   if (hasErrors(ds)) return 1;
@@ -380,21 +301,8 @@ int runFit(const Context& ctx, const FitArgs& a) {
   }
   std::vector<pipeline::FitStroke> strokes;
   for (const corpus::CorpusCharacter& ch : load.characters) {
-    const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
-    const auto character = std::make_shared<const std::vector<pipeline::Outline>>(outlinesOf(ch));
-    const auto segments = std::make_shared<const std::vector<pipeline::StyledSegment>>(styled.segments);
-    const std::vector<pipeline::Outline>& outlines = *character;
-    for (std::size_t i = 0; i < outlines.size(); ++i) {
-      pipeline::FitStroke fs;
-      fs.character = character;
-      fs.index = int(i);
-      fs.characterSegments = segments;
-      for (const pipeline::StyledSegment& g : styled.segments)
-        if (g.stroke == int(i)) fs.segments.push_back(g);
-      fs.outline = outlines[i];
-      fs.characterStrokes = styled.trajectories;
-      if (!fs.segments.empty() && !fs.outline.empty()) strokes.push_back(std::move(fs));
-    }
+    std::vector<pipeline::FitStroke> more = pipeline::fitStrokes(pipe->style(tracesOf(ch)), outlinesOf(ch));
+    std::move(more.begin(), more.end(), std::back_inserter(strokes));
   }
   const auto t1 = std::chrono::steady_clock::now();
   std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes through phases 1-2 with '%s' (%.1f s)\n",
@@ -417,20 +325,17 @@ int runFit(const Context& ctx, const FitArgs& a) {
 
   fs::create_directories(a.output);
   const fs::path out(a.output);
-  if (!writeText((out / "profiles.json").string(), brush::toJson(fit.pack))) return 1;
+  if (!writeOutput(out / "profiles.json", brush::toJson(fit.pack))) return 1;
   // pack.json: the grid stays the rules pack's (docs/style-pack.md, "grid"
   // relative to the pack folder), so kai-ref is "Yan's rules, fitted brush".
+  inference::StylePack meta;
+  meta.name = name;
+  meta.description = "Kai reference pack: profiles fitted by `bifa fit-profiles --style-rules " + a.rules +
+                     "` to the AR PL Kai outlines of the TRAIN strokes (hanzi-writer-data); rules from " + a.rules + ".";
+  meta.version = "1.0.0";
+  meta.master = "AR PL Kai (reference outlines)";
   const fs::path grid = fs::relative(fs::absolute(pipe->styleInfo().rules.gridPath), fs::absolute(out));
-  nlohmann::ordered_json pj;
-  pj["format"] = "bifa-style-pack/1";
-  pj["name"] = name;
-  pj["description"] = "Kai reference pack: profiles fitted by `bifa fit-profiles --style-rules " + a.rules +
-                      "` to the AR PL Kai outlines of the TRAIN strokes (hanzi-writer-data); rules from " + a.rules + ".";
-  pj["version"] = "1.0.0";
-  pj["master"] = "AR PL Kai (reference outlines)";
-  pj["grid"] = grid.generic_string();
-  pj["profiles"] = "profiles.json";
-  return writeText((out / "pack.json").string(), pj.dump(1) + "\n") ? 0 : 1;
+  return writeOutput(out / "pack.json", inference::packMetadataJson(meta, grid.generic_string(), "profiles.json")) ? 0 : 1;
 }
 
 struct FidelityArgs {
@@ -466,21 +371,16 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
     return 1;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<double> ious;
-  std::map<std::string, std::vector<double>> byType;
-  std::vector<std::pair<double, std::size_t>> ranked;
-  for (std::size_t c = 0; c < load.characters.size(); ++c) {
-    const corpus::CorpusCharacter& ch = load.characters[c];
-    const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
-    const pipeline::CharacterScore s =
-        pipeline::scoreCharacter(styled, pipe->styleInfo().profiles, outlinesOf(ch), size, a.perType);
-    ious.push_back(s.iou);
-    ranked.push_back({s.iou, c});
-    for (std::size_t i = 0; i < s.strokeIou.size(); ++i)
-      byType[ch.strokes[i].type ? std::string(engine::name(*ch.strokes[i].type)) : "?"].push_back(s.strokeIou[i]);
+  pipeline::FidelityTally tally;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    std::vector<std::string> types;
+    for (const corpus::CorpusStroke& s : ch.strokes) types.push_back(s.type ? std::string(engine::name(*s.type)) : "?");
+    tally.add(pipeline::scoreCharacter(pipe->style(tracesOf(ch)), pipe->styleInfo().profiles, outlinesOf(ch), size,
+                                       a.perType),
+              types);
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const pipeline::Summary sum = pipeline::summarize(ious);
+  const pipeline::Summary sum = tally.summary();
   std::printf("fidelity of '%s' on %s: %zu characters at %dx%d (IoU of ink >= 128 vs the union of reference outlines)\n",
               pipe->styleInfo().name.c_str(), a.split.c_str(), sum.count, size, size);
   std::printf("  mean %.4f  median %.4f  min %.4f   (%.1f s, %.0f chars/s incl. phases 1-2)\n", sum.mean, sum.median,
@@ -488,28 +388,23 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
   if (a.perType) {
     std::printf("  per stroke type (stroke alone vs its outline):\n  %-22s %6s %7s %7s\n", "type", "count", "mean",
                 "median");
-    std::vector<std::pair<std::string, pipeline::Summary>> rows;
-    for (auto& [t, v] : byType) rows.push_back({t, pipeline::summarize(v)});
-    std::sort(rows.begin(), rows.end(), [](const auto& l, const auto& r) {
-      return l.second.count != r.second.count ? l.second.count > r.second.count : l.first < r.first;
-    });
-    for (const auto& [t, s] : rows) std::printf("  %-22s %6zu %7.4f %7.4f\n", t.c_str(), s.count, s.mean, s.median);
+    for (const auto& [t, s] : tally.perType()) std::printf("  %-22s %6zu %7.4f %7.4f\n", t.c_str(), s.count, s.mean, s.median);
   }
-  std::sort(ranked.begin(), ranked.end());
-  const int worst = std::min<int>(a.worst, int(ranked.size()));
+  const std::vector<std::size_t> worstOnes = tally.worst(a.worst);
+  const int worst = int(worstOnes.size());
   std::printf("  worst %d:", worst);
-  for (int k = 0; k < worst; ++k) std::printf(" %s %.3f", load.characters[ranked[k].second].text.c_str(), ranked[k].first);
+  for (std::size_t k : worstOnes) std::printf(" %s %.3f", load.characters[k].text.c_str(), tally.characterIou[k]);
   std::printf("\n");
   if (!a.worstDir.empty() && worst > 0) {
     fs::create_directories(a.worstDir);
-    const std::optional<brush::Font> font = openKaiFont();
+    const std::optional<brush::Font> font = brush::openDefaultKaiFont();
     for (int k = 0; k < worst; ++k) {
-      const corpus::CorpusCharacter& ch = load.characters[ranked[k].second];
+      const corpus::CorpusCharacter& ch = load.characters[worstOnes[std::size_t(k)]];
       const engine::CharacterTraces t = tracesOf(ch);
       const pipeline::StyledCharacter styled = pipe->style(t);
       const pipeline::CharacterScore s = pipeline::scoreCharacter(styled, pipe->styleInfo().profiles, outlinesOf(ch), 400);
       char title[96];
-      std::snprintf(title, sizeof title, "result (%s) IoU %.3f", pipe->styleInfo().name.c_str(), ranked[k].first);
+      std::snprintf(title, sizeof title, "result (%s) IoU %.3f", pipe->styleInfo().name.c_str(), tally.characterIou[worstOnes[std::size_t(k)]]);
       const GreyImage sheet = makeSheet(styled, t, s.reference, s.rendered, font ? &*font : nullptr, title,
                                         "reference outlines");
       char file[64];

@@ -4,13 +4,12 @@
 // Issue 5: exits 1 when the report has errors, so it can gate CI.
 // JSON schema: docs/validation.md.
 #include "commands.h"
-#include "phase1_support.h"
+#include "support.h"
 
 #include "bifa/grids/csv.h"
+#include "bifa/validation/report_json.h"
 #include "bifa/validation/validate.h"
 #include "bifa/validation/witness_drawing.h"
-
-#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <iostream>
@@ -33,50 +32,13 @@ struct ValidateOptions {
   std::string profiles;
 };
 
-nlohmann::json setJson(const validation::CellSet& s) {
-  nlohmann::json j;
-  j["any"] = s.any;
-  if (!s.any) {
-    j["intervals"] = nlohmann::json::array();
-    for (const auto& iv : s.intervals)
-      j["intervals"].push_back({{"lo", iv.lo}, {"hi", iv.hi}, {"loOpen", iv.loOpen}, {"hiOpen", iv.hiOpen}});
-    j["bits"] = s.bits;
-  }
-  return j;
-}
-
-nlohmann::json segmentAttrJson(const engine::SegmentAttributes& s) {
-  nlohmann::json j;
-  for (const engine::AttributeSpec& a : engine::kAttributeSchema) {
-    if (a.type == engine::AttrType::Integer) j[std::string(a.name)] = int(s.number(a.id));
-    else if (a.type == engine::AttrType::Real) j[std::string(a.name)] = s.number(a.id);
-    else j[std::string(a.name)] = s.symbol(a.id);
-  }
-  return j;
-}
-
-nlohmann::json rowJson(const grids::Row& r) {
-  nlohmann::json j;
-  for (int c = 0; c < engine::kAttributeCount; ++c) j[std::string(engine::spec(engine::Attr(c)).name)] = r.cells[std::size_t(c)].text;
-  j["STYLE"] = r.style;
-  return j;
-}
-
 int run(const Context& ctx, const ValidateOptions& o) {
   std::filesystem::path path = o.path;
   if (std::filesystem::is_directory(path)) path /= "grid.csv";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::cerr << "bifa: error: cannot read " << path.string() << "\n";
-    return 2;
-  }
-  std::stringstream buf;
-  buf << in.rdbuf();
   std::string gridName = path.stem().string();
   if (gridName == "grid") gridName = path.parent_path().filename().string();
-  const grids::CsvImport imp = grids::importCsv(buf.str(), path.string(), gridName);
-  for (const Diagnostic& d : imp.diagnostics)
-    if (d.severity != Severity::Info) std::cerr << format(d) << "\n";
+  const grids::CsvImport imp = grids::importCsvFile(path, gridName);
+  printDiagnostics(imp.diagnostics, true);
   if (imp.grid.rows.empty()) return 2;
 
   const validation::ValidationOptions vo;
@@ -90,9 +52,8 @@ int run(const Context& ctx, const ValidateOptions& o) {
     const engine::Analyzer analyzer = makeAnalyzer();
     std::vector<validation::LabeledVector> vectors;
     for (const corpus::CorpusCharacter& ch : load.characters) {
-      const engine::CharacterAnalysis a = analyzer.analyze(tracesOf(ch));
-      for (std::size_t k = 0; k < a.segments.size(); ++k)
-        vectors.push_back({a.segments[k].attributes, ch.text + "#" + std::to_string(k + 1)});
+      const std::vector<validation::LabeledVector> v = validation::labeledSegments(analyzer.analyze(tracesOf(ch)), ch.text);
+      vectors.insert(vectors.end(), v.begin(), v.end());
     }
     corpusSegments = vectors.size();
     validation::rankByCorpus(report, vectors);
@@ -103,52 +64,9 @@ int run(const Context& ctx, const ValidateOptions& o) {
   if (o.fixProposals || o.applyFixes) fixes = validation::proposeFixes(imp.grid, report, vo);
 
   if (o.json) {
-    nlohmann::json j;
-    j["schema"] = "bifa.validation/1";
-    j["grid"] = report.gridName;
-    j["ok"] = report.ok();
-    j["truncated"] = report.truncated;
-    j["summary"] = {{"groups", report.groups},
-                    {"errors", report.count(Severity::Error)},
-                    {"warnings", report.count(Severity::Warning)},
-                    {"infos", report.count(Severity::Info)},
-                    {"overlapSets", report.count(validation::FindingKind::Overlap)},
-                    {"gapBoxes", report.count(validation::FindingKind::Gap)}};
-    if (o.corpus) j["corpus"] = {{"segments", corpusSegments}, {"epsilon", o.epsilon}};
-    j["findings"] = nlohmann::json::array();
-    for (const validation::Finding& f : report.findings) {
-      nlohmann::json x;
-      x["severity"] = severityName(f.severity);
-      x["code"] = f.code;
-      x["kind"] = std::string(validation::toString(f.kind));
-      x["group"] = std::string(engine::name(f.group));
-      x["rules"] = f.ruleIds;
-      x["rows"] = f.rows;
-      x["styles"] = f.styles;
-      x["region"] = f.regionText;
-      x["message"] = f.message;
-      if (f.witness) x["witness"] = segmentAttrJson(*f.witness);
-      if (report.ranked) x["corpus"] = {{"count", f.corpus.count}, {"examples", f.corpus.examples}};
-      nlohmann::json box = nlohmann::json::array();
-      for (const auto& s : f.region.columns) box.push_back(setJson(s));
-      x["box"] = box;
-      j["findings"].push_back(std::move(x));
-    }
-    if (o.corpus) {
-      j["sensitive"] = nlohmann::json::array();
-      for (const auto& s : sensitive)
-        j["sensitive"].push_back({{"label", s.label}, {"attribute", std::string(engine::spec(s.attribute).name)},
-                                  {"delta", s.delta}, {"before", s.before}, {"after", s.after}});
-    }
-    if (o.fixProposals) {
-      j["fixes"] = nlohmann::json::array();
-      for (const auto& p : fixes) {
-        nlohmann::json rows = nlohmann::json::array();
-        for (const auto& r : p.rows) rows.push_back(rowJson(r));
-        j["fixes"].push_back({{"finding", p.finding}, {"description", p.description}, {"replaceRow", p.replaceRow}, {"rows", rows}});
-      }
-    }
-    std::cout << j.dump(2) << "\n";
+    const validation::CorpusCheck check{corpusSegments, o.epsilon, sensitive};
+    std::cout << validation::toJson(report, o.corpus ? &check : nullptr, o.fixProposals ? &fixes : nullptr).dump(2)
+              << "\n";
   } else {
     std::cout << validation::formatReport(report);
     if (o.corpus) {
@@ -178,7 +96,7 @@ int run(const Context& ctx, const ValidateOptions& o) {
         std::filesystem::exists(std::filesystem::path(o.path) / "profiles.json"))
       wo.profiles = (std::filesystem::path(o.path) / "profiles.json").string();
     const validation::WitnessDrawingResult drawn = validation::drawWitnesses(report, wo);
-    for (const Diagnostic& d : drawn.diagnostics) std::cerr << format(d) << "\n";
+    printDiagnostics(drawn.diagnostics);
     if (!drawn.ok()) return 2;
     std::cerr << "bifa: drew " << drawn.drawings.size() << " witnesses into " << o.drawDir << " (" << drawn.index << ")\n";
   }
@@ -187,15 +105,10 @@ int run(const Context& ctx, const ValidateOptions& o) {
     const std::string csv = grids::exportCsv(fixed);
     if (o.output.empty()) std::cout << csv;
     else {
-      std::ofstream out(o.output, std::ios::binary);
-      out << csv;
-      if (!out) {
-        std::cerr << "bifa: error: cannot write " << o.output << "\n";
-        return 2;
-      }
+      if (!writeOutput(o.output, csv)) return 2;
       const auto after = validation::validateGrid(fixed, vo);
-      std::cerr << "bifa: wrote " << o.output << " (" << fixed.rows.size() << " rows; " << after.count(Severity::Error)
-                << " errors left)\n";
+      std::cerr << "bifa: the fixed grid has " << fixed.rows.size() << " rows; " << after.count(Severity::Error)
+                << " errors left\n";
     }
   }
   return report.ok() ? 0 : 1;

@@ -1,14 +1,12 @@
 #pragma once
-// Helpers the CLI's commands share: loading the phase-1 model, turning
-// corpus characters or traces files into CharacterTraces, JSON of analyses.
+// What the CLI's commands share: where the shipped model is, reading the
+// input argument (characters or a traces file), printing diagnostics and
+// writing output files. Everything else a command does is a library call.
 #include "commands.h"
 
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/analysis.h"
 
-#include <nlohmann/json.hpp>
-
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,9 +14,9 @@ namespace bifa::cli {
 
 // The shipped model: BIFA_MODEL or <source>/engine/models/phase1_mlp.txt.
 std::filesystem::path defaultModelPath();
-// An analyzer with the shipped model; prints a diagnostic and falls back to
-// the hand rules when the model is missing.
-engine::Analyzer makeAnalyzer(bool handRules = false);
+// An analyzer with the shipped model (engine::loadAnalyzer); prints why when
+// it falls back to the hand rules. `handRules` asks for the hand rules.
+engine::Analyzer makeAnalyzer(bool handRules = false, const engine::AnalyzerOptions& options = {});
 
 // A corpus character's medians as traces. The id is a display label only.
 using corpus::tracesOf;
@@ -27,8 +25,12 @@ using corpus::tracesOf;
 // corpus. Prints diagnostics to stderr; returns false on errors.
 bool loadInput(const Context& ctx, const std::string& spec, std::vector<engine::CharacterTraces>& out);
 
-nlohmann::json segmentJson(const engine::Segment& segment);
-nlohmann::json analysisJson(const engine::CharacterAnalysis& analysis);
-void printDiagnostics(const Diagnostics& diagnostics);
+// "bifa: [<label>: ]<diagnostic>" per line on stderr; `quiet` leaves out
+// the Info ones. `label` names the character a diagnostic is about.
+void printDiagnostics(const Diagnostics& diagnostics, bool quiet = false, const std::string& label = {});
+
+// Writes a whole output file atomically (geometry::writeFileAtomic), prints
+// "bifa: wrote PATH" or the error. Returns false on failure.
+bool writeOutput(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace bifa::cli

@@ -6,6 +6,7 @@
 #include "bifa/geometry/raster.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,14 @@ private:
 
 // Decodes UTF-8 into code points (invalid bytes are skipped).
 std::u32string decodeUtf8(std::string_view utf8);
+
+// The first of defaultKaiFonts() that opens; nullopt when none does.
+[[nodiscard]] std::optional<Font> openDefaultKaiFont();
+
+// The copybook pane for a label: the Kai glyph when `label` is one
+// character and the font has it, else a blank size x size image. A display
+// aid beside the result only: rendering never sees it (the honesty rule).
+[[nodiscard]] geometry::GreyImage copybookGlyph(std::string_view label, const Font* font, int size);
 
 // Loads a scan (PNG, JPEG or PGM, see readImage) as ink (255 - luminance). With size > 0 it is scaled to
 // fit size x size (aspect kept, box filter / bilinear) and centred on white.

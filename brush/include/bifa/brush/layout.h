@@ -50,6 +50,16 @@ int perLineFor(int cellCount, int lines);
 geometry::GreyImage composePage(const std::vector<geometry::GreyImage>& cells, const PageLayout& layout,
                                 Diagnostics& diagnostics);
 
+// Images one above the other, left-aligned, `gap` px apart, on white (ink 0).
+[[nodiscard]] geometry::GreyImage stackVertically(const std::vector<geometry::GreyImage>& images, int gap = 16);
+// `left` and `right` side by side, top-aligned, `gap` px apart, on white
+// (seed Figure 5.5: the original page beside the result).
+[[nodiscard]] geometry::GreyImage sideBySide(const geometry::GreyImage& left, const geometry::GreyImage& right,
+                                             int gap = 40);
+// Draws `guide` over a whole square image with max(), as a page cell does
+// (PageLayout's default inks). Non-square images get it over their width.
+void overlayGuide(geometry::GreyImage& image, Guide guide, std::uint8_t ink = 60, std::uint8_t borderInk = 110);
+
 // Draws a guide into the square [x, x+size) x [y, y+size).
 void drawGuide(geometry::GreyImage& image, int x, int y, int size, Guide guide, std::uint8_t ink,
                std::uint8_t borderInk);

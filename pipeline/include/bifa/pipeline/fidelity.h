@@ -10,6 +10,9 @@
 #include "bifa/geometry/raster.h"
 #include "bifa/pipeline/pipeline.h"
 
+#include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace bifa::pipeline {
@@ -40,5 +43,22 @@ struct Summary {
   double min = 0.0;
 };
 Summary summarize(std::vector<double> values);
+
+// Fidelity over many characters (`bifa eval fidelity`): every character's
+// IoU, and every stroke's IoU under its type's name.
+struct FidelityTally {
+  std::vector<double> characterIou;                          // in the order added
+  std::map<std::string, std::vector<double>> strokeIouByType;  // type name -> its strokes' IoU
+
+  // One scored character; `strokeTypes` names the type of each stroke of
+  // score.strokeIou (extra scores without a name count under "?").
+  void add(const CharacterScore& score, const std::vector<std::string>& strokeTypes);
+  [[nodiscard]] Summary summary() const { return summarize(characterIou); }
+  // Per type, the types with most strokes first (ties by name).
+  [[nodiscard]] std::vector<std::pair<std::string, Summary>> perType() const;
+  // The `n` worst characters as indices in the order added, lowest IoU
+  // first (ties: the earlier first).
+  [[nodiscard]] std::vector<std::size_t> worst(int n) const;
+};
 
 }  // namespace bifa::pipeline

@@ -114,4 +114,10 @@ struct FitResult {
 FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
                       const std::string& name, const FitOptions& options = {});
 
+// The fit's input from one styled TRAIN character: one FitStroke per stroke
+// that has segments and an outline, with its character's outlines and
+// segments shared for the character objective and the context slopes.
+// `outlines`: one per trajectory, in order (reference outlines, 400 frame).
+[[nodiscard]] std::vector<FitStroke> fitStrokes(const StyledCharacter& styled, std::vector<Outline> outlines);
+
 }  // namespace bifa::pipeline

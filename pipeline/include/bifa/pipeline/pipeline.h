@@ -121,4 +121,13 @@ Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& pro
 // "A1b r12" at its midpoint, in px of a `size` pane.
 std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size);
 
+// Seed Figure 5.1's sheet for one styled character: `copybook` | `result` |
+// its trajectories, with each segment's style code and rule on the result
+// and trajectory panes, all at 400 px a pane. `font` may be null (no text).
+// Diagnostics: brush::composeSheet's.
+[[nodiscard]] geometry::GreyImage characterSheet(const StyledCharacter& styled, const engine::CharacterTraces& traces,
+                                                 const geometry::GreyImage& copybook, const geometry::GreyImage& result,
+                                                 const brush::Font* font, const std::string& resultTitle,
+                                                 const std::string& copybookTitle, Diagnostics& diagnostics);
+
 }  // namespace bifa::pipeline
