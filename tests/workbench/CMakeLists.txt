@@ -9,3 +9,7 @@ add_dependencies(workbench_smoke_test bifa-workbench)
 # The exception-safe event loop and the grid autosave (issue 18).
 find_package(Qt6 REQUIRED COMPONENTS Widgets)
 bifa_add_test(safe_application_test SOURCES safe_application_test.cpp DEPS bifa_workbench_app Qt6::Widgets)
+
+# The workbench's result pane and `bifa render` give the same pixels (issue 13).
+bifa_add_test(same_pixels_test SOURCES same_pixels_test.cpp DEPS bifa::brush)
+add_dependencies(same_pixels_test bifa-workbench bifa)

@@ -17,7 +17,7 @@ bifa_apply_options(bifa_workbench_app)
 qt_add_executable(bifa-workbench
   main.cpp main_window.cpp main_window.h character_panel.cpp character_panel.h)
 target_link_libraries(bifa-workbench PRIVATE bifa_workbench_models bifa_workbench_app Qt6::Widgets Qt6::Charts
-  bifa::inference bifa::validation bifa::brush bifa::corpus)
+  bifa::pipeline bifa::inference bifa::validation bifa::brush bifa::corpus)
 target_compile_definitions(bifa-workbench PRIVATE
   BIFA_DEFAULT_DATA_DIR="${BIFA_DATA_DIR}"
   BIFA_DEFAULT_STYLES_DIR="${PROJECT_SOURCE_DIR}/styles"

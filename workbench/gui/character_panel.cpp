@@ -1,7 +1,6 @@
 #include "character_panel.h"
 
 #include "bifa/brush/layout.h"
-#include "bifa/brush/render.h"
 
 #include <QGridLayout>
 #include <QImage>
@@ -47,43 +46,33 @@ CharacterPanel::CharacterPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(m_legend, 2, 0, 1, 3);
 }
 
-std::vector<inference::SegmentStyle> CharacterPanel::show(const geometry::GreyImage& copybook,
-                                                          const engine::CharacterTraces& traces,
-                                                          inference::Inferencer& inferencer,
-                                                          const brush::StylePack& profiles) {
-  const inference::CharacterInference result = inferencer.infer(traces);
-  brush::CharacterInput input;
-  input.meta.id = traces.id;
+pipeline::StyledCharacter CharacterPanel::show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
+                                               pipeline::Pipeline& pipeline) {
+  pipeline::StyledCharacter styled = pipeline.style(traces);
+  const pipeline::Rendered rendered =
+      pipeline::renderStyled(styled, pipeline.styleInfo().profiles, 400, /*withSvg=*/false);
   QStringList legend;
-  for (std::size_t k = 0; k < result.analysis.segments.size(); ++k) {
-    const engine::Segment& seg = result.analysis.segments[k];
-    const inference::SegmentStyle& st = result.segments[k];
-    brush::StrokeInput s;
-    s.trajectory = seg.points;
-    s.meta.type = std::string(engine::name(seg.code));
-    s.meta.style = st.style.value_or("");
-    s.meta.rule = st.rules.empty() ? "" : st.rules.front();
-    input.strokes.push_back(s);
-    legend << QStringLiteral("%1. stroke %2  %3 → %4  %5")
+  for (std::size_t k = 0; k < styled.segments.size(); ++k) {
+    const pipeline::StyledSegment& seg = styled.segments[k];
+    legend << QStringLiteral("%1. stroke %2  %3 → %4  %5%6")
                   .arg(k + 1)
                   .arg(seg.stroke + 1)
-                  .arg(QString::fromStdString(s.meta.type))
-                  .arg(st.style ? QString::fromStdString(*st.style) : tr("(no style)"))
-                  .arg(QString::fromStdString(st.rules.empty() ? std::string() : "rules " + [&] {
-                         std::string r;
-                         for (const auto& id : st.rules) r += (r.empty() ? "" : " ") + id;
-                         return r;
-                       }()));
+                  .arg(QString::fromStdString(seg.type))
+                  .arg(seg.fallback ? tr("(no style: %1 drawn)").arg(QString::fromStdString(seg.style))
+                                    : QString::fromStdString(seg.style))
+                  .arg(seg.rule.empty() ? QString() : tr("rules %1").arg(QString::fromStdString(seg.rule)))
+                  .arg(seg.statedName ? tr("  (named by hand)") : QString());
   }
-  for (const Diagnostic& d : result.diagnostics) legend << QString::fromStdString(format(d));
-  const brush::RasterResult raster = brush::renderRaster(input, profiles);
+  for (const Diagnostic& d : styled.diagnostics) legend << QString::fromStdString(format(d));
+  for (const Diagnostic& d : rendered.diagnostics) legend << QString::fromStdString(format(d));
   std::vector<geometry::Polyline> lines;
   for (const engine::Trajectory& t : traces.strokes) lines.push_back(t.points);
+  m_resultImage = rendered.image;
   m_copybook->setPixmap(copybook.width > 0 ? QPixmap::fromImage(toQImage(copybook)) : QPixmap());
-  m_result->setPixmap(QPixmap::fromImage(toQImage(raster.image)));
+  m_result->setPixmap(QPixmap::fromImage(toQImage(m_resultImage)));
   m_trajectories->setPixmap(QPixmap::fromImage(toQImage(brush::drawTrajectories(lines, 400))));
   m_legend->setPlainText(legend.join('\n'));
-  return result.segments;
+  return styled;
 }
 
 }  // namespace bifa::workbench

@@ -2,9 +2,7 @@
 // The three panes of seed 000 Figure 5.1 for one character: the copybook
 // glyph, the synthesised result, and the traced trajectories, with each
 // segment's style code and fired rule listed under them.
-#include "bifa/brush/copybook.h"
-#include "bifa/brush/profile.h"
-#include "bifa/inference/inferencer.h"
+#include "bifa/pipeline/pipeline.h"
 
 #include <QWidget>
 
@@ -20,12 +18,17 @@ class CharacterPanel : public QWidget {
   explicit CharacterPanel(QWidget* parent = nullptr);
 
   // Shows one character. `copybook` may be empty (no glyph); `traces` are in
-  // the 400 frame; the inferencer and profiles decide the result. Returns
-  // the styles per segment for the caller's charts.
-  std::vector<inference::SegmentStyle> show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
-                                            inference::Inferencer& inferencer, const brush::StylePack& profiles);
+  // the 400 frame. The result is the pipeline's, drawn as `bifa render`
+  // draws it (pipeline::Pipeline::style, then pipeline::renderStyled at
+  // 400 px): the same pixels. Returns the styled character for the
+  // caller's charts.
+  pipeline::StyledCharacter show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
+                                 pipeline::Pipeline& pipeline);
+  // The result pane's image as last shown (400 x 400 ink); empty before.
+  const geometry::GreyImage& resultImage() const { return m_resultImage; }
 
  private:
+  geometry::GreyImage m_resultImage;
   QLabel* m_copybook;
   QLabel* m_result;
   QLabel* m_trajectories;

@@ -1,8 +1,10 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
-//   bifa-workbench [--pack yan] [--char 永] [--screenshot out.png]
+//   bifa-workbench [--pack yan] [--char 永] [--screenshot out.png] [--result-png result.png]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
 #include "safe_application.h"
+
+#include "bifa/brush/image_io.h"
 
 #include <QCommandLineParser>
 #include <QScreen>
@@ -21,6 +23,7 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"pack", "style pack name or folder", "pack", "yan"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
   parser.addOption({"screenshot", "save a screenshot and quit", "file"});
+  parser.addOption({"result-png", "save the result pane's image (400 x 400, as bifa render draws it) and quit", "file"});
 }
 
 }  // namespace
@@ -61,6 +64,11 @@ int main(int argc, char** argv) {
   window.show();
   if (!window.openPack(parser.value("pack"))) return 1;
   window.showCharacter(parser.value("char"));
+  if (parser.isSet("result-png")) {
+    const bifa::Diagnostics ds = bifa::brush::writePng(parser.value("result-png").toStdString(), window.resultImage());
+    for (const bifa::Diagnostic& d : ds) std::fprintf(stderr, "bifa-workbench: %s\n", bifa::format(d).c_str());
+    if (!parser.isSet("screenshot")) return bifa::hasErrors(ds) ? 1 : 0;
+  }
   if (parser.isSet("screenshot")) {
     const QString file = parser.value("screenshot");
     QTimer::singleShot(300, &window, [&window, file] {

@@ -95,8 +95,7 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
     m_phase1 = std::make_shared<const engine::StrokeModel>(std::move(*model));
-  for (const std::string& f : brush::defaultKaiFonts())
-    if (!hasErrors(m_font.open(f))) break;
+  if (std::optional<brush::Font> font = brush::openDefaultKaiFont()) m_font = std::move(*font);
   for (const Diagnostic& d : diags) m_findings->addItem(QString::fromStdString(format(d)));
 }
 
@@ -124,11 +123,15 @@ bool MainWindow::openPack(const QString& nameOrDir) {
 
 void MainWindow::rebuildRules() {
   if (!m_pack) return;
-  inference::StylePack pack = *m_pack;
-  pack.grid = m_model->grid();
-  inference::InferencerBuild build = inference::Inferencer::create(pack, engine::Analyzer(m_phase1));
-  m_inferencer = std::move(build.inferencer);
-  if (!m_inferencer) statusBar()->showMessage(tr("the grid does not compile; see the findings"));
+  pipeline::Style style;
+  style.name = m_pack->name;
+  style.rules = *m_pack;
+  style.rules.grid = m_model->grid();
+  style.profiles = m_profiles;
+  pipeline::PipelineBuild build = pipeline::Pipeline::create(std::move(style), engine::Analyzer(m_phase1));
+  m_pipeline = std::move(build.pipeline);
+  if (!m_pipeline || !m_pipeline->hasRules())
+    statusBar()->showMessage(tr("the grid does not compile; see the findings"));
   else statusBar()->showMessage(tr("%1 rules compiled").arg(m_model->rowCount()));
 }
 
@@ -157,22 +160,19 @@ void MainWindow::validate() {
 }
 
 void MainWindow::showCharacter(const QString& text) {
-  if (!m_inferencer || text.isEmpty()) return;
+  if (!m_pipeline || text.isEmpty()) return;
   const corpus::CharacterLoad load = corpus::loadCharacter(m_paths.dataDir, text.left(text.size() > 1 && text[0].isHighSurrogate() ? 2 : 1).toStdString());
   if (!load.character) {
     statusBar()->showMessage(QString::fromStdString(load.diagnostics.empty() ? "" : format(load.diagnostics[0])));
     return;
   }
-  engine::CharacterTraces traces;
-  traces.id = load.character->text;
-  for (const corpus::CorpusStroke& s : load.character->strokes) traces.strokes.push_back({s.median, {}, {}});
-  geometry::GreyImage glyph;
-  if (m_font.isOpen()) m_font.renderGlyph(load.character->codePoint, glyph);
-  const std::vector<inference::SegmentStyle> styles = m_panel->show(glyph, traces, *m_inferencer, m_profiles);
+  const engine::CharacterTraces traces = corpus::tracesOf(*load.character);
+  const geometry::GreyImage glyph = brush::copybookGlyph(traces.id, m_font.isOpen() ? &m_font : nullptr, 400);
+  const pipeline::StyledCharacter styled = m_panel->show(glyph, traces, *m_pipeline);
 
   // How many segments each style took (and how many got none).
   std::map<std::string, int> counts;
-  for (const inference::SegmentStyle& s : styles) ++counts[s.style.value_or("none")];
+  for (const pipeline::StyledSegment& s : styled.segments) ++counts[s.fallback ? "none" : s.style];
   auto* set = new QBarSet(tr("segments"));
   QStringList categories;
   int most = 1;
@@ -201,6 +201,8 @@ void MainWindow::showCharacter(const QString& text) {
   m_chart->setChart(chart);
   delete old;
 }
+
+const geometry::GreyImage& MainWindow::resultImage() const { return m_panel->resultImage(); }
 
 void MainWindow::recoverFromError(const QString& what) {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");

@@ -4,8 +4,8 @@
 // 000 Figure 5.1 for a character, with a chart of the styles it received.
 #include "bifa/brush/copybook.h"
 #include "bifa/brush/profile.h"
-#include "bifa/inference/inferencer.h"
 #include "bifa/inference/style_pack.h"
+#include "bifa/pipeline/pipeline.h"
 
 #include <QMainWindow>
 
@@ -41,6 +41,8 @@ class MainWindow : public QMainWindow {
   // Shows a character of the corpus in the three panes.
   void showCharacter(const QString& text);
   GridTableModel* model() const { return m_model; }
+  // The result pane's image of the character last shown (400 x 400 ink).
+  const geometry::GreyImage& resultImage() const;
   // After an internal error (SafeApplication): autosaves the grid, then
   // tells the user what happened and where the grid was saved. The grid
   // stays open as it was.
@@ -59,7 +61,7 @@ class MainWindow : public QMainWindow {
   QLineEdit* m_character;
   QChartView* m_chart;
   std::optional<inference::StylePack> m_pack;
-  std::optional<inference::Inferencer> m_inferencer;
+  std::optional<pipeline::Pipeline> m_pipeline;  // the pack with the grid as edited
   brush::StylePack m_profiles;
   brush::Font m_font;
   std::shared_ptr<const engine::StrokeModel> m_phase1;
