@@ -20,16 +20,24 @@ The output is deterministic (sorted keys, fixed rounding).
 import json
 import math
 import os
+import re
 import sys
 
-# Figure 4.5, in order, plus the base codes (defaults for unstyled segments).
-STYLE_CODES = (["A1" + c for c in "abcdefghijk"] + ["B1" + c for c in "abcdefghij"] + ["B2a"] +
-               ["C1" + c for c in "abcdefg"] + ["C2a", "C2b", "C3a", "C3b"] +
-               ["D1" + c for c in "abcdefghij"] +
-               ["E1a", "E1b", "E1c", "E2a", "E3a", "E4a", "F1a", "F2a", "F3a", "F4a", "F5a", "F5b",
-                "G1a", "H1a", "H1b"])
-BASE_CODES = ["A1", "B1", "B2", "C1", "C2", "C3", "D1", "E1", "E2", "E3", "E4",
-              "F1", "F2", "F3", "F4", "F5", "G1", "H1"]
+# Figure 4.5, in order, plus the base codes (defaults for unstyled segments),
+# read from the one table: geometry/include/bifa/codes/style_codes.h.
+def _read_code_table(name):
+    header = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "geometry", "include", "bifa",
+                          "codes", "style_codes.h")
+    with open(header, encoding="utf-8") as f:
+        text = f.read()
+    body = re.search(name + r"\s*=\s*\{(.*?)\};", text, re.S)
+    if not body:
+        sys.exit("make_style_packs.py: no " + name + " in " + header)
+    return re.findall(r'"([A-H][1-5][a-k]?)"', body.group(1))
+
+
+STYLE_CODES = _read_code_table("kStyleCodes")
+BASE_CODES = _read_code_table("kBaseCodes")
 
 
 def k(p, t, angle=45.0, aspect=0.6, dev=0.0):

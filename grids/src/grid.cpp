@@ -1,5 +1,9 @@
 #include "bifa/grids/grid.h"
 
+#include "bifa/codes/style_codes.h"
+
+#include <algorithm>
+
 namespace bifa::grids {
 
 std::string_view columnName(int column) {
@@ -8,20 +12,10 @@ std::string_view columnName(int column) {
 }
 
 bool isStyleCode(std::string_view text) {
-  if (text.size() != 3) return false;
-  const auto code = engine::parseSegmentCode(text.substr(0, 2));
-  if (!code) return false;
-  for (const StyleFamily& f : kStyleFamilies)
-    if (f.code == *code) return text[2] >= 'a' && text[2] <= f.last;
-  return false;
+  return std::find(codes::kStyleCodes.begin(), codes::kStyleCodes.end(), text) != codes::kStyleCodes.end();
 }
 
-std::vector<std::string> allStyleCodes() {
-  std::vector<std::string> out;
-  for (const StyleFamily& f : kStyleFamilies)
-    for (char c = 'a'; c <= f.last; ++c) out.push_back(std::string(engine::name(f.code)) + c);
-  return out;
-}
+std::vector<std::string> allStyleCodes() { return {codes::kStyleCodes.begin(), codes::kStyleCodes.end()}; }
 
 Cell makeCell(std::string text, engine::Attr a, const CellPosition& at, Diagnostics& diagnostics) {
   ConditionParse parsed = parseCondition(text, a, at);

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -306,3 +309,30 @@ TEST(ProfileAdapt, TouchingRangesStayTouchingWhenAnchored) {
 }
 
 }  // namespace bifa::brush
+
+// brush/tools/make_style_packs.py reads Figure 4.5 from the one table
+// (bifa/codes/style_codes.h), and regenerates the shipped yan and liu
+// profiles byte for byte: the generator, the table and the packs agree.
+TEST(StylePacks, TheGeneratorReproducesTheShippedProfilesFromTheOneTable) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("bifa-make-packs-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = "python3 " + std::string(BIFA_SOURCE_DIR) + "/brush/tools/make_style_packs.py " +
+                          out.string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  for (const char* pack : {"yan", "liu"}) {
+    const std::string made = slurp(out / "styles" / pack / "profiles.json");
+    ASSERT_FALSE(made.empty()) << pack;
+    EXPECT_EQ(made, slurp(fs::path(BIFA_SOURCE_DIR) / "styles" / pack / "profiles.json")) << pack;
+    // Every code of the table has a profile in what the generator wrote.
+    const bifa::brush::StylePackParseResult r = bifa::brush::parseStylePack(made, pack);
+    for (std::string_view c : bifa::codes::kStyleCodes) EXPECT_NE(r.pack.find(c), nullptr) << pack << " " << c;
+  }
+  fs::remove_all(out);
+}

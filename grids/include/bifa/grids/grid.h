@@ -19,21 +19,8 @@ inline constexpr std::string_view kStyleColumnName = "STYLE";
 // Precondition: 0 <= column < kColumnCount.
 std::string_view columnName(int column);
 
-// The style codes of seed Figure 4.5: a segment code plus a letter, e.g. A1a.
-// Per code, the last letter in use (A1: a..k, B1: a..j, C2: a..b, ...);
-// codes absent from the table have no style.
-struct StyleFamily {
-  engine::SegmentCode code;
-  char last;  // variants 'a' .. last
-};
-inline constexpr std::array<StyleFamily, 18> kStyleFamilies = {{
-    {engine::SegmentCode::A1, 'k'}, {engine::SegmentCode::B1, 'j'}, {engine::SegmentCode::B2, 'a'},
-    {engine::SegmentCode::C1, 'g'}, {engine::SegmentCode::C2, 'b'}, {engine::SegmentCode::C3, 'b'},
-    {engine::SegmentCode::D1, 'j'}, {engine::SegmentCode::E1, 'c'}, {engine::SegmentCode::E2, 'a'},
-    {engine::SegmentCode::E3, 'a'}, {engine::SegmentCode::E4, 'a'}, {engine::SegmentCode::F1, 'a'},
-    {engine::SegmentCode::F2, 'a'}, {engine::SegmentCode::F3, 'a'}, {engine::SegmentCode::F4, 'a'},
-    {engine::SegmentCode::F5, 'b'}, {engine::SegmentCode::G1, 'a'}, {engine::SegmentCode::H1, 'b'},
-}};
+// The style codes of seed Figure 4.5 (a segment code plus a letter, e.g.
+// A1a) come from the one table, bifa/codes/style_codes.h.
 // True for "A1a" ... "H1b" exactly as listed in Figure 4.5 (case-sensitive).
 bool isStyleCode(std::string_view text);
 // All style codes of Figure 4.5 in table order (A1a, A1b, ..., H1b).
