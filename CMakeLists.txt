@@ -38,14 +38,16 @@ if(BIFA_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# Layers, bottom to top; each links only to the layers below it.
+# Layers, bottom to top; each links only to the layers above it in this list
+# (docs/architecture.md draws the graph). brush sits on geometry alone, so
+# validation (witness drawings) and pipeline can both use it.
 add_subdirectory(geometry)
 add_subdirectory(engine)
+add_subdirectory(brush)
 add_subdirectory(grids)
 add_subdirectory(validation)
 add_subdirectory(inference)
 add_subdirectory(project)
-add_subdirectory(brush)
 add_subdirectory(corpus)
 add_subdirectory(pipeline)
 add_subdirectory(workbench)

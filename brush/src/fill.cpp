@@ -230,16 +230,15 @@ private:
 
 void fillNonZero(geometry::GreyImage& image, const std::vector<Polyline>& polygons, std::uint8_t ink) {
   if (image.width <= 0 || image.height <= 0 || polygons.empty()) return;
-  // Why exact area, and why polygon by polygon: this replaced 5 sample rows
-  // per pixel with span walks over x-sorted active edges (4.2 M of the corpus
-  // character's 7.6 M instructions; now 2.1 M, callgrind, with 3x the
-  // pieces). Accumulated coverages add up where the boundaries of two
-  // overlapping polygons share a pixel (the brush's pieces share footprint
-  // arcs): filled as one group, the corpus strokes fell to IoU 0.95 against
-  // stamping (pipeline differential); max() over pieces filled one by one is
-  // exact there and gave min 0.9867, mean 0.9973 (the 5-row fill: 0.9877,
-  // 0.9974). Oppositely wound polygons (holes) must meet in one group, so a
-  // set with both orientations is filled as one.
+  // Why exact area, and why polygon by polygon: exact coverage from span
+  // walks over x-sorted active edges costs about half the instructions of
+  // sampling rows per pixel, at the same agreement with stamping.
+  // Accumulated coverages add up where the boundaries of two overlapping
+  // polygons share a pixel (the brush's pieces share footprint arcs): filled
+  // as one group, the corpus strokes fall to IoU 0.95 against stamping
+  // (pipeline differential); max() over pieces filled one by one is exact
+  // there. Oppositely wound polygons (holes) must meet in one group, so a set
+  // with both orientations is filled as one.
   const double W = image.width, H = image.height;
   std::vector<Edge> edges;
   std::vector<std::size_t> ends;  // per polygon, one past its last edge

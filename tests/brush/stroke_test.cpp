@@ -293,6 +293,9 @@ void differential(const StylePack& pack, DiffStats& st, int size = 400) {
 TEST(Differential, OutlineAgreesWithStampingOnSyntheticStrokes) {
   DiffStats st;
   for (const char* name : {"yan", "liu"}) differential(loadPack(name), st);
+  // Each synthetic stroke under its base code and up to 3 style codes, in
+  // both packs: a test that compared nothing would pass vacuously.
+  ASSERT_GE(std::size_t(st.n), 2 * 2 * testing::syntheticStrokes().size());
   std::cout << "[differential] strokes=" << st.n << " IoU min=" << st.min << " mean=" << st.sum / st.n
             << " worst=" << st.worst << "\n";
   RecordProperty("iou_min", std::to_string(st.min));
@@ -318,6 +321,7 @@ TEST(Differential, EveryPackProfileOnItsFamilyShape) {
       ++st.n;
     }
   }
+  EXPECT_EQ(std::size_t(st.n), loadPack("yan").profiles.size() + loadPack("liu").profiles.size());
   std::cout << "[differential-all-profiles] strokes=" << st.n << " IoU min=" << st.min << " mean=" << st.sum / st.n
             << " worst=" << st.worst << "\n";
 }

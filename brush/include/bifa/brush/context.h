@@ -4,8 +4,9 @@
 // identity): the free room beside it and the gaps left by other strokes'
 // ends that touch it. Fitted packs weigh these with a range's context
 // slopes (ProfileRange::byRoomRight, byRoomLeft, byTouchGap, whenTouched;
-// see adapted()). Seed 000 §3.3 describes strokes by their relations
-// (HEAD / TAIL touches); docs/rendering.md gives the measurements.
+// see adapted()). Seed 000 §4.3.2.1 describes strokes by their relations
+// (the HEAD / TAIL touches of the attribute set); docs/rendering.md says
+// how the fit uses these, and README's figures table what they bring.
 //
 // Frame: the 400 frame, y down, as profile.h.
 #include "bifa/brush/profile.h"

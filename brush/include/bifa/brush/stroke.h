@@ -43,7 +43,7 @@ struct Footprint {
 //                             or of sampleStep) while turning footprints'
 //                             tips would stick out by more than that
 //   directionWindow  3.0      frame px; travel direction at s is P(s+h)-P(s-h)
-//   flatness         0.2      output px; max chord error of ellipse arcs;
+//   flatness         0.1      output px; max chord error of ellipse arcs;
 //                             envelope points within a quarter of it of
 //                             their neighbours' chord are merged
 //   maxSamples       20000    footprints per stroke at most (long strokes at

@@ -1,7 +1,9 @@
 #pragma once
 // The attribute set of seed 000 §4.3.2.1 and its Appendix, declared once.
-// Everything else (grid columns, the CLIPS deftemplate, JSON keys, the
-// validator's domains) derives from kAttributeSchema.
+// Grid columns, the CLIPS deftemplate and JSON keys derive from
+// kAttributeSchema; the validator keeps its own table of the 15 condition
+// columns (validation/src/grid_table_p.h), which a new attribute must join
+// (docs/architecture.md, "How to add an attribute").
 //
 // Units: pixels of the 400x400 copybook frame (y down, origin top-left).
 // Counting: the seed traced compound strokes as separate simple strokes

@@ -90,7 +90,7 @@ struct ConditionParse {
 // Diagnostics: where.line = grid row, where.column = grid column, where.offset =
 // 0-based byte offset of the offending token inside `text`, where.path =
 // "<rowId>.<COLUMN>[<offset>]". Messages of syntax errors read
-// "expected <token>, found <token>". Codes (all errors):
+// "expected <token>, found <token>". Codes (errors, unless marked):
 //   condition.syntax            wrong token (message names the expected token)
 //   condition.unknown-attribute `=FOO`
 //   condition.attribute-type    `=HEAD` in a numeric column (operand not numeric)
