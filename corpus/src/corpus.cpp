@@ -119,7 +119,7 @@ engine::CharacterTraces tracesOf(const CorpusCharacter& character) {
   return t;
 }
 
-std::optional<engine::LabelledCharacter> labelled(const CorpusCharacter& character) {
+std::optional<engine::LabelledCharacter> labelledCharacter(const CorpusCharacter& character) {
   engine::LabelledCharacter l{character.text, tracesOf(character), {}, {}, character.codePoint};
   for (const CorpusStroke& s : character.strokes) {
     if (!s.type) return std::nullopt;

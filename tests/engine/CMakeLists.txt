@@ -4,7 +4,8 @@ bifa_add_test(rule_session_test SOURCES rule_session_test.cpp DEPS bifa::engine)
 
 # Phase 1, the attribute set and the traces format; reads the corpus.
 # traces_fuzz_replay_test.cpp replays traces_fuzz's inputs (engine/fuzz, docs/fuzzing.md).
-bifa_add_test(phase1_test SOURCES phase1_test.cpp stress_test.cpp traces_fuzz_replay_test.cpp DEPS bifa::engine bifa::corpus bifa::json)
+bifa_add_test(phase1_test SOURCES phase1_test.cpp stress_test.cpp traces_fuzz_replay_test.cpp library_homes_test.cpp
+  DEPS bifa::engine bifa::corpus bifa::json)
 target_include_directories(phase1_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/fuzz ${PROJECT_SOURCE_DIR}/geometry/fuzz)
 
 # Phase 1's fast paths against plain references, bit for bit. The plain

@@ -97,7 +97,7 @@ TEST(Evaluation, CountsLikeAPlainLoopOnTheTestSplit) {
   std::vector<LabelledCharacter> chars;
   long total = 0, right = 0, rules = 0;
   for (const auto& ch : load.characters) {
-    std::optional<LabelledCharacter> labelled = corpus::labelled(ch);
+    std::optional<LabelledCharacter> labelled = corpus::labelledCharacter(ch);
     ASSERT_TRUE(labelled) << ch.text;
     LabelledCharacter& l = *labelled;
     const CharacterAnalysis a = analyzer.analyze(l.traces);

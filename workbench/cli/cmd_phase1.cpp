@@ -125,7 +125,7 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   const engine::Analyzer analyzer = makeAnalyzer(o.handRules);
   std::vector<engine::LabelledCharacter> inputs;
   for (const corpus::CorpusCharacter& ch : load.characters) {
-    std::optional<engine::LabelledCharacter> l = corpus::labelled(ch);
+    std::optional<engine::LabelledCharacter> l = corpus::labelledCharacter(ch);
     if (!l) continue;
     if (o.perturbSeed >= 0) l->traces = engine::perturb(l->traces, engine::perturbSeed(std::uint64_t(o.perturbSeed), l->key));
     inputs.push_back(std::move(*l));
@@ -160,7 +160,7 @@ int runTrain(const Context& ctx, const std::string& output, int epochs, int hidd
   options.hidden = hidden;
   std::vector<engine::LabelledCharacter> train;
   for (const corpus::CorpusCharacter& ch : load.characters)
-    if (std::optional<engine::LabelledCharacter> l = corpus::labelled(ch)) train.push_back(std::move(*l));
+    if (std::optional<engine::LabelledCharacter> l = corpus::labelledCharacter(ch)) train.push_back(std::move(*l));
   engine::Phase1Augmentation augmentation;
   augmentation.hookShare = hookShare;
   const engine::StrokeModel model = engine::trainPhase1(train, options, augmentation, [&](int epoch, std::size_t n) {

@@ -53,7 +53,7 @@ engine::CharacterTraces tracesOf(const CorpusCharacter& character);
 // The character as phase 1's labelled input: its traces, cnchar's name of
 // every stroke as the truth, and its code point as the key that seeds
 // augmentation and perturbation. nullopt when a stroke has no known name.
-[[nodiscard]] std::optional<engine::LabelledCharacter> labelled(const CorpusCharacter& character);
+[[nodiscard]] std::optional<engine::LabelledCharacter> labelledCharacter(const CorpusCharacter& character);
 
 // The outline of one stroke as closed polygons in a size x size copybook frame.
 std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size = 400.0,

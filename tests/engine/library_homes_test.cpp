@@ -1,0 +1,135 @@
+// The engine's shared pieces that front-ends call instead of keeping copies:
+// analysis JSON, loadAnalyzer, trainPhase1, evaluateUnderStress, and
+// corpus::labelledCharacter.
+#include "bifa/corpus/corpus.h"
+#include "bifa/engine/analysis_json.h"
+#include "bifa/engine/evaluation.h"
+#include "bifa/engine/perturb.h"
+#include "bifa/engine/stroke_model.h"
+
+#include "shipped_model.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace bifa::engine {
+namespace {
+
+CharacterTraces twoStrokes() {
+  CharacterTraces t;
+  t.id = "t";
+  t.strokes.push_back({{{100, 120}, {200, 121}, {300, 122.337}}, {}, {}});
+  t.strokes.push_back({{{200, 50}, {201, 200}, {202, 350}}, {}, {}});
+  t.strokes.push_back({{{1e6, 0}, {2e6, 0}}, {}, {}});  // far outside: rejected
+  return t;
+}
+
+TEST(AnalysisJson, ShapeOfStrokesSegmentsAndRejections) {
+  const Analyzer analyzer(test::shippedModel());
+  const CharacterAnalysis a = analyzer.analyze(twoStrokes());
+  const nlohmann::json j = analysisJson(a);
+  EXPECT_EQ(j["id"], "t");
+  ASSERT_EQ(j["strokes"].size(), 3u);
+  EXPECT_EQ(j["strokes"][0]["name"], std::string(name(a.strokes[0].name)));
+  EXPECT_EQ(j["strokes"][0]["named_by"], "learned");
+  EXPECT_EQ(j["strokes"][0]["alternatives"].size(), 3u);
+  EXPECT_TRUE(j["strokes"][2]["name"].is_null());
+  EXPECT_TRUE(j["strokes"][2]["segments"].empty());
+  ASSERT_FALSE(j["diagnostics"].empty());
+  EXPECT_EQ(j["diagnostics"][0]["severity"], "error");
+  const nlohmann::json& seg = j["strokes"][0]["segments"][0];
+  EXPECT_EQ(seg["code"], std::string(name(a.segments[0].code)));
+  for (const AttributeSpec& s : kAttributeSchema) EXPECT_TRUE(seg.contains(std::string(s.name))) << s.name;
+}
+
+TEST(AnalysisJson, RealsExactOrToHundredths) {
+  SegmentAttributes s;
+  s.headX = 12.3456;
+  s.strkn = 3;
+  const nlohmann::json exact = attributesJson(s, RealPrecision::Exact);
+  const nlohmann::json shown = attributesJson(s, RealPrecision::Hundredths);
+  EXPECT_EQ(exact["HEADX"].get<double>(), 12.3456);
+  EXPECT_EQ(shown["HEADX"].get<double>(), 12.35);
+  EXPECT_EQ(exact["STRKN"], 3);
+  EXPECT_TRUE(exact["STRKN"].is_number_integer());
+  EXPECT_EQ(exact["HEAD"], "NULL");
+  EXPECT_STREQ(namedByName(NamedBy::Stated), "stated");
+  EXPECT_STREQ(namedByName(NamedBy::HandRules), "hand-rules");
+}
+
+TEST(LoadAnalyzer, TheShippedModelOrTheHandRulesWithAWarning) {
+  Diagnostics ok;
+  EXPECT_TRUE(loadAnalyzer(test::shippedModelPath(), ok).hasModel());
+  EXPECT_FALSE(hasErrors(ok));
+  Diagnostics missing;
+  AnalyzerOptions o;
+  o.touchTolerance = 5;
+  const Analyzer a = loadAnalyzer("/no/such/model.txt", missing, o);
+  EXPECT_FALSE(a.hasModel());
+  EXPECT_EQ(a.options().touchTolerance, 5);
+  ASSERT_FALSE(missing.empty());
+  EXPECT_EQ(missing.back().code, "phase1.model-fallback");
+  EXPECT_EQ(missing.back().severity, Severity::Warning);
+  EXPECT_EQ(a.analyze(twoStrokes()).strokes[0].namedBy, NamedBy::HandRules);
+}
+
+// trainPhase1 is the shipped model's recipe: the same as StrokeModel::train
+// over phase1TrainingEpoch (a small differential: 40 characters, 2 epochs).
+TEST(TrainPhase1, IsStrokeModelTrainOverTheAugmentedEpochs) {
+  corpus::CorpusOptions co;
+  co.split = corpus::Split::Train;
+  const corpus::CorpusLoad load = corpus::loadCorpus(BIFA_DATA_DIR, co);
+  ASSERT_TRUE(load.ok());
+  std::vector<LabelledCharacter> train;
+  for (std::size_t i = 0; i < load.characters.size() && train.size() < 40; i += 97)
+    if (auto l = corpus::labelledCharacter(load.characters[i])) train.push_back(std::move(*l));
+  ASSERT_EQ(train.size(), 40u);
+  TrainingOptions options;
+  options.epochs = 2;
+  options.hidden = 8;
+  std::vector<std::size_t> seen;
+  const StrokeModel a = trainPhase1(train, options, {}, [&](int, std::size_t n) { seen.push_back(n); });
+  const Analyzer features;
+  const StrokeModel b = StrokeModel::train(
+      [&](int epoch, std::vector<TrainingSample>& out) { out = phase1TrainingEpoch(features, train, epoch); }, options);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_GT(seen[0], 100u);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const auto text = [&](const StrokeModel& m, const char* name) {
+    const std::filesystem::path p = dir / (std::string(name) + std::to_string(::getpid()) + ".txt");
+    Diagnostics ds;
+    EXPECT_TRUE(m.save(p, ds));
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    std::filesystem::remove(p);
+    return s.str();
+  };
+  EXPECT_EQ(text(a, "bifa-train-a-"), text(b, "bifa-train-b-"));
+}
+
+TEST(EvaluateUnderStress, UnknownNamesAndTheBaselineOnTheSameStrokes) {
+  const Analyzer analyzer(test::shippedModel());
+  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "永");
+  ASSERT_TRUE(ch.character);
+  const std::optional<LabelledCharacter> l = corpus::labelledCharacter(*ch.character);
+  ASSERT_TRUE(l);
+  EXPECT_EQ(l->key, std::uint64_t(U'永'));
+  EXPECT_EQ(l->labels.size(), ch.character->strokes.size());
+  EXPECT_FALSE(evaluateUnderStress(analyzer, {*l}, "no-such-transform"));
+  const std::optional<StressEvaluation> e = evaluateUnderStress(analyzer, {*l}, "length");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->stressed.total, e->clean.total);  // the same strokes, counted twice
+  EXPECT_GT(e->clean.total, 0);
+  corpus::CorpusCharacter untyped = *ch.character;
+  untyped.strokes[0].type.reset();
+  EXPECT_FALSE(corpus::labelledCharacter(untyped));
+  EXPECT_EQ(perturbSeed(1, 7), 1000003u + 7u);
+}
+
+}  // namespace
+}  // namespace bifa::engine
