@@ -1,6 +1,7 @@
 #include "bifa/brush/stroke.h"
 
 #include "arc_walker_p.h"
+#include "sweep_stages_p.h"
 
 #include <glm/geometric.hpp>
 
@@ -10,6 +11,9 @@
 
 namespace bifa::brush {
 namespace {
+
+using detail::dirOf;
+using detail::Ellipse;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -22,10 +26,10 @@ constexpr double kCornerTurn = 0.15;
 constexpr double kCollinear = 0.25;
 // How far (output px, and as a fraction of the smaller minor radius) a
 // footprint between two sampled ones may stick out of their hull; see
-// `split` in sweepOutline.
+// Refinement::split.
 constexpr double kStickOut = 0.05;
 constexpr double kStickOutRel = 0.01;
-// Output px; see `turnShift` in sweepOutline.
+// Output px; see turnShift.
 constexpr double kTurnShift = 0.4;
 
 double wrapAngle(double a) {  // to (-pi, pi]
@@ -35,43 +39,8 @@ double wrapAngle(double a) {  // to (-pi, pi]
   return a;
 }
 
-Point dirOf(double a) { return {std::cos(a), std::sin(a)}; }
-
 // Angle from unit vector a to unit vector b, in (-pi, pi].
 double signedAngle(Point a, Point b) { return std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b)); }
-
-// Geometry of one ellipse needed by the envelope: support width and support
-// point for a unit normal at angle theta.
-//   w(theta) = sqrt(A^2 cos^2(theta - phi) + B^2 sin^2(theta - phi))
-//   p(theta) = c + (A^2 cos(theta-phi) u + B^2 sin(theta-phi) v) / w
-struct Ellipse {
-  Point c;
-  double a2, b2, phi;
-  Point u, v;
-  explicit Ellipse(const Footprint& f)
-      : c(f.centre), a2(f.major * f.major), b2(f.minor * f.minor), phi(f.angle), u(dirOf(f.angle)),
-        v(-u.y, u.x) {}
-  // The same three functions for a unit normal n given directly: one sincos
-  // per Newton step instead of six (measured: outline time 1.46 -> see
-  // bench/brush_bench.cpp).
-  double width(Point n) const {
-    const double cu = glm::dot(n, u), cv = glm::dot(n, v);
-    return std::sqrt(a2 * cu * cu + b2 * cv * cv);
-  }
-  double widthDerivative(Point n) const {  // d w / d theta, n = (cos theta, sin theta)
-    const Point np{-n.y, n.x};
-    const double cu = glm::dot(n, u), cv = glm::dot(n, v);
-    return (a2 * cu * glm::dot(np, u) + b2 * cv * glm::dot(np, v)) / std::sqrt(a2 * cu * cu + b2 * cv * cv);
-  }
-  Point support(Point n) const {
-    const double cu = glm::dot(n, u), cv = glm::dot(n, v);
-    const double w = std::sqrt(a2 * cu * cu + b2 * cv * cv);
-    return c + (a2 * cu * u + b2 * cv * v) / w;
-  }
-  Point support(double theta) const { return support(dirOf(theta)); }
-  // Largest radius of curvature (A^2/B): sets the angular step for arcs.
-  double maxCurvatureRadius() const { return std::max(a2 / std::sqrt(b2), b2 / std::sqrt(a2)); }
-};
 
 double arcStep(const Ellipse& e, double flatness) {
   // Chord error of an arc of radius rho over angle d is rho * d^2 / 8.
@@ -220,7 +189,501 @@ bool checkProfile(const StrokeProfile& profile, Diagnostics& diagnostics) {
   return ok;
 }
 
+// Stage 2's bounds for a pair of footprints. How far a footprint turned half-way between two others sticks out of
+// their hull: its support width w(t) = sqrt(A^2 cos^2 t + B^2 sin^2 t)
+// bulges over the chord of the ends' by w'' (dtheta / 2)^2 / 2, and
+// w'' <= (A^2 - B^2) / B (across the minor axis, not at the tips).
+double turnBulge(const Footprint& f0, const Footprint& f1) {
+  const double a = std::max({f0.major, f0.minor, f1.major, f1.minor});
+  const double b = std::min({f0.major, f0.minor, f1.major, f1.minor});
+  const double d = wrapAngle(f1.angle - f0.angle);
+  return (a * a - b * b) / (8.0 * std::max(b, 1e-9)) * d * d;
+}
+
+// How far turning moves the footprint's sides: |dtheta| (A - B). Past
+// the chord's length the common tangents swing far from the chord
+// normal from one interval to the next (footprints nearly nest) and the
+// joins lose ink: a radius-8 spiral under a 16 x 5 footprint at a fixed
+// angle fell to IoU 0.967 against stamping with the bulge bound alone
+// (0.995 with this).
+double turnShift(const Footprint& f0, const Footprint& f1) {
+  return std::fabs(wrapAngle(f1.angle - f0.angle)) *
+         std::fabs(std::max(f0.major, f1.major) - std::min(f0.minor, f1.minor));
+}
+
+// Stage 2's recursion, with what it reads and the samples it appends to.
+struct Refinement {
+  const ArcWalker& walk;
+  const StrokeProfile& profile;
+  const BrushParams& brush;
+  const SweepParams& params;
+  double scale;
+  double step;    // sampleStep in the frame
+  double tol;     // kStickOut in the frame
+  double minLen;  // intervals this short are never halved
+  detail::RefinedSamples& out;
+
+  void add(const Ellipse& e) {
+    out.ellipses.push_back(e);
+    out.known.push_back({});
+  }
+
+  // Stick-out limit for a pair: thin footprints get a finer one (a
+  // thresholded IoU on a stroke w px wide moves by ~2e/w for an error e).
+  double limit(const Footprint& f0, const Footprint& f1) const {
+    return std::min(tol, kStickOutRel * std::min({f0.major, f0.minor, f1.major, f1.minor}));
+  }
+
+  // Halves [s0, s1] while it needs it, appending the footprints strictly
+  // between s0 and s1 in order (s0's is the last appended).
+  void split(double s0, const Footprint& f0, const Ellipse& e0, double s1, const Footprint& f1, const Ellipse& e1,
+             int depth) {
+    if (depth <= 0 || !(s1 - s0 > minLen)) return;
+    const double lim = limit(f0, f1);
+    bool need = turnBulge(f0, f1) > lim || turnShift(f0, f1) > std::max(kTurnShift / scale, glm::length(f1.centre - f0.centre));
+    if (!need && s1 - s0 <= step * (1.0 + 1e-9)) return;
+    const double sm = 0.5 * (s0 + s1);
+    const Footprint fm = footprintFromWalker(walk, profile, brush, sm, params.directionWindow);
+    const Ellipse em(fm);
+    if (!need) {
+      // Coarse interval: the middle footprint must not stick out of the
+      // hull's tangent segments (curvature, deviation, radius changes) nor
+      // turn away from both neighbours.
+      Point tm{1.0, 0.0}, tp{1.0, 0.0};
+      need = turnBulge(f0, fm) > lim || turnBulge(fm, f1) > lim || !commonTangent(e0, e1, -1, tm) ||
+             !commonTangent(e0, e1, +1, tp) || glm::dot(tm, em.c - e0.c) + em.width(tm) - e0.width(tm) > lim ||
+             glm::dot(tp, em.c - e0.c) + em.width(tp) - e0.width(tp) > lim;
+      if (!need) {
+        // Kept: its tangents are the outline's (the last appended is s0's).
+        out.known.back() = {tm, tp, true};
+        return;
+      }
+    }
+    split(s0, f0, e0, sm, fm, em, depth - 1);
+    add(em);
+    split(sm, fm, em, s1, f1, e1, depth - 1);
+  }
+};
+
+// Stage 4's geometry.
+
+// signedAngle(from, to) <= 0 without the atan2.
+bool inner(Point from, Point to) {
+  const double c = from.x * to.y - from.y * to.x;
+  return c < 0.0 || (c == 0.0 && glm::dot(from, to) > 0.0);
+}
+
+// Crossing of segments p0-p1 and q0-q1 at p0 + s (p1 - p0) = q0 + u (q1 - q0).
+bool crossing(Point p0, Point p1, Point q0, Point q1, double& s, double& u) {
+  const Point r = p1 - p0, q = q1 - q0, w = q0 - p0;
+  const double den = r.x * q.y - r.y * q.x;
+  if (!(std::fabs(den) > 1e-12 * (glm::dot(r, r) + glm::dot(q, q)))) return false;
+  s = (w.x * q.y - w.y * q.x) / den;
+  u = (w.x * r.y - w.y * r.x) / den;
+  return s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0;
+}
+
+// One side's chain, built forward over the segments of a piece: a stack of
+// kept segments, each entered at parameter `start` (0 at its footprint).
+struct Side {
+  const std::vector<Point>& p0;  // segment k runs p0[k] -> p1[k] (footprint k -> k+1)
+  const std::vector<Point>& p1;
+  const std::vector<Point>& t;  // outward unit normals
+  bool minus;                   // side -1 (the outline runs it forward)
+  std::vector<detail::Join>& join;
+  std::vector<char>& skip;
+  std::vector<int> stack;
+  std::vector<double> start;
+};
+
+// Adds segment k (last: the piece's last segment) to a side. Outer turns
+// (the normals turn with the outline's orientation) join round on the
+// footprint. Inner turns: both hulls contain the footprint, so the
+// union's boundary is the kept segment up to where it crosses the next,
+// then the next (a miter point; the outline never overlaps itself).
+// Where they miss each other (sharp turns over short chords: neighbouring
+// hulls swallow a segment), a segment lying wholly on the inner side of
+// the other's line is dropped from the chain: the new one (not the
+// piece's last), or the kept one (not the piece's first), after which the
+// new one is tried against the one kept before it: near a crossing the
+// outline's inside is the union of both half-planes, so a dropped segment
+// stays inside. Only when neither applies is the piece cut into two
+// polygons sharing the footprint (returns false). (Session 3 cut at every
+// miss: 40 cuts per corpus character, each two caps and a separate fill;
+// now 16. Pieces 58 -> 35 per character, fill 1.52 M -> 1.14 M
+// instructions, pipeline differential min 0.9866 -> 0.9865.)
+bool addSegment(Side& sd, int k, bool last, const std::vector<Ellipse>& es, double flat) {
+  const std::size_t kk = std::size_t(k);
+  for (;;) {
+    const int T = sd.stack.back();
+    const std::size_t tt = std::size_t(T);
+    const bool adjacent = T == k - 1;
+    const bool in = sd.minus ? inner(sd.t[tt], sd.t[kk]) : inner(sd.t[kk], sd.t[tt]);
+    if (adjacent && !in) {
+      sd.join[kk] = {true, {0.0, 0.0}};
+      sd.start[kk] = 0.0;
+      sd.stack.push_back(k);
+      return true;
+    }
+    double s = 0.0, u = 0.0;
+    if (crossing(sd.p0[tt], sd.p1[tt], sd.p0[kk], sd.p1[kk], s, u) && s >= sd.start[tt]) {
+      sd.join[kk] = {false, sd.p0[tt] + s * (sd.p1[tt] - sd.p0[tt])};
+      sd.start[kk] = u;
+      sd.stack.push_back(k);
+      return true;
+    }
+    if (adjacent) {
+      // Nearly straight inner joins whose segments miss each other
+      // (parallel within rounding) keep the direct edge: when r sin|turn|
+      // is below half of both chords and below the flatness, its small
+      // reversed loop lies where the two hulls overlap and is sub-flatness.
+      const double rad = std::sqrt(std::max(es[kk].a2, es[kk].b2));
+      const double chord = std::min(glm::length(es[kk].c - es[kk - 1].c), glm::length(es[kk + 1].c - es[kk].c));
+      const Point from = sd.minus ? sd.t[tt] : sd.t[kk], to = sd.minus ? sd.t[kk] : sd.t[tt];
+      // (Unit normals: sin|turn| is the cross product, 1 past 90 degrees.)
+      const double sn = glm::dot(from, to) >= 0.0 ? -(from.x * to.y - from.y * to.x) : 1.0;
+      if (rad * sn <= std::min(0.5 * chord, flat)) {
+        sd.join[kk] = {true, {0.0, 0.0}};
+        sd.start[kk] = 0.0;
+        sd.stack.push_back(k);
+        return true;
+      }
+    }
+    const auto behind = [&](Point x, std::size_t j) { return glm::dot(x - sd.p0[j], sd.t[j]) <= 0.0; };
+    if (!last && behind(sd.p0[kk], tt) && behind(sd.p1[kk], tt)) {
+      sd.skip[kk] = 1;
+      return true;
+    }
+    const Point rest = sd.p0[tt] + sd.start[tt] * (sd.p1[tt] - sd.p0[tt]);
+    if (sd.stack.size() > 1 && behind(rest, kk) && behind(sd.p1[tt], kk)) {
+      sd.skip[tt] = 1;
+      sd.stack.pop_back();
+      continue;
+    }
+    return false;
+  }
+}
+
+// Stage 5: one envelope polygon, point by point. Consecutive tangent points
+// on one footprint nearly coincide on smooth stretches; dropping those
+// closer than the flatness halves the edges. On straight stretches the
+// tangent points are collinear: points are merged away while every dropped
+// one stays within kCollinear x flatness of the chord from the last kept
+// point (sleeve fitting, after Zhao and Saalfeld: the chord's direction
+// must stay inside the intersection of the dropped points' tolerance
+// wedges). A long bar's side becomes a few edges, and the fill's work
+// follows the edge count.
+class EnvelopeBuilder {
+public:
+  EnvelopeBuilder(const std::vector<Ellipse>& es, double flat, std::size_t reserve)
+      : m_es(es), m_flat(flat), m_dupe2(0.25 * flat * flat), m_tol(kCollinear * flat) {
+    m_poly.reserve(reserve);
+  }
+
+  // Appends p unmerged (the start cap's first point).
+  void pushExact(Point p) { m_poly.push_back(p); }
+  // The arc on footprint k from normal `from`, turning by sweep > 0
+  // (appendArc: no merging).
+  void arc(int k, Point from, double sweep) { appendArc(m_poly, m_es[std::size_t(k)], from, sweep, m_flat); }
+
+  // Appends p, or merges it (see the class comment).
+  void push(Point p) {
+    if (!m_poly.empty() && glm::dot(p - m_poly.back(), p - m_poly.back()) <= m_dupe2) return;
+    if (m_poly.size() >= 2 && m_anchor + 1 == m_poly.size() - 1) {
+      const Point a = m_poly[m_anchor], b = m_poly.back();
+      const Point ab = b - a, ap = p - a;
+      const double db = glm::length(ab), dp = glm::length(ap);
+      if (db > m_tol && dp > db && glm::dot(ab, ap) > 0.0) {
+        // b's wedge: directions from a passing within tol of b.
+        const Point u = ab / db;
+        const double sn = m_tol / db, cs = std::sqrt(1.0 - sn * sn);
+        Point nlo{cs * u.x + sn * u.y, -sn * u.x + cs * u.y}, nhi{cs * u.x - sn * u.y, sn * u.x + cs * u.y};
+        if (m_wedge) {
+          if (cross(nlo, m_lo) > 0.0) nlo = m_lo;
+          if (cross(m_hi, nhi) > 0.0) nhi = m_hi;
+        }
+        const Point v = ap / dp;
+        if (cross(nlo, nhi) >= 0.0 && cross(nlo, v) >= 0.0 && cross(v, nhi) >= 0.0) {
+          m_poly.back() = p;  // drop b
+          m_lo = nlo, m_hi = nhi, m_wedge = true;
+          return;
+        }
+      }
+    }
+    // Keep: the previous last point becomes the chord's start.
+    if (!m_poly.empty()) m_anchor = m_poly.size() - 1;
+    m_wedge = false;
+    m_poly.push_back(p);
+  }
+
+  // The join on footprint k from the segment ending at `end` (normal
+  // `from`) to the one starting at `start` (normal `to`). Outer joins:
+  // round, on the footprint (direct edges: no arc); inner: the miter point.
+  void join(int k, Point from, Point to, Point end, Point start, const detail::Join& j) {
+    if (!j.outer) {
+      push(j.at);
+      return;
+    }
+    push(end);
+    const double turn = signedAngle(from, to);
+    if (turn > 0.0) arc(k, from, turn);
+    push(start);
+  }
+
+  Polyline take() { return std::move(m_poly); }
+
+private:
+  static double cross(Point u, Point v) { return u.x * v.y - u.y * v.x; }
+
+  const std::vector<Ellipse>& m_es;
+  double m_flat;
+  double m_dupe2;
+  double m_tol;
+  Polyline m_poly;
+  std::size_t m_anchor = 0;  // index of the last kept point the chord starts at
+  bool m_wedge = false;      // false: no dropped point constrains the chord yet
+  Point m_lo{0.0, 0.0}, m_hi{0.0, 0.0};
+};
+
+// The envelope polygon of the piece over intervals i0..i1 (footprints
+// i0..i1+1), all good and joined as `joins` says.
+Polyline envelopePolygon(int i0, int i1, const std::vector<Ellipse>& es, const detail::Tangents& t,
+                         const detail::JoinPlan& joins, double flat) {
+  const auto at = [](int i) { return std::size_t(i); };
+  EnvelopeBuilder b(es, flat, std::size_t(6 * (i1 - i0 + 2)));
+  // Start cap: from the +1 normal around the back to the -1 normal.
+  {
+    const Point from = t.plus[at(i0)];
+    double sweep = signedAngle(from, t.minus[at(i0)]);
+    if (sweep < 0) sweep += kTwoPi;
+    b.pushExact(es[at(i0)].support(from));
+    b.arc(i0, from, sweep);
+  }
+  b.push(t.minus0[at(i0)]);
+  for (int k = i0 + 1; k <= i1; ++k)
+    if (!joins.skipMinus[at(k)])
+      b.join(k, t.minus[at(k - 1)], t.minus[at(k)], t.minus1[at(k - 1)], t.minus0[at(k)], joins.minus[at(k)]);
+  b.push(t.minus1[at(i1)]);
+  // End cap: from the -1 normal around the front to the +1 normal.
+  {
+    const Point from = t.minus[at(i1)];
+    double sweep = signedAngle(from, t.plus[at(i1)]);
+    if (sweep < 0) sweep += kTwoPi;
+    b.arc(i1 + 1, from, sweep);
+  }
+  b.push(t.plus1[at(i1)]);
+  for (int k = i1; k > i0; --k)
+    if (!joins.skipPlus[at(k)])
+      b.join(k, t.plus[at(k)], t.plus[at(k - 1)], t.plus0[at(k)], t.plus1[at(k - 1)], joins.plus[at(k)]);
+  b.push(t.plus0[at(i0)]);
+  return b.take();
+}
+
 }  // namespace
+
+namespace detail {
+
+// Stage 1 (seed 000 §4.1: the footprint follows the profile range by range).
+std::vector<double> sampleArcLengths(const Polyline& trajectory, const ArcWalker& walk, const StrokeProfile& profile,
+                                     const SweepParams& params, double scale) {
+  const double total = walk.length();
+  std::vector<double> at;  // arc lengths of the footprints
+  if (!(total > 1e-9)) {
+    at.push_back(0.0);
+    return at;
+  }
+  const double step = std::max(1e-3, params.sampleStep) / scale;
+  const double coarse = std::max(step, params.maxStep / scale);
+  // The trajectory's corners (turns above kCornerTurn) are kept exactly.
+  // Other vertices are not: traces come densely resampled (phase 1 uses
+  // 2 px), and between footprints a few px apart the polyline leaves the
+  // chord by its sagitta, far below the flatness; sampling every vertex
+  // made the outline 3x slower for nothing.
+  const std::vector<double>& cum = walk.cumulative();
+  std::vector<double> corners;
+  for (std::size_t i = 1; i + 1 < trajectory.size(); ++i) {
+    const Point a = trajectory[i] - trajectory[i - 1], b = trajectory[i + 1] - trajectory[i];
+    const double la = glm::length(a), lb = glm::length(b);
+    if (la > 1e-12 && lb > 1e-12 && glm::dot(a, b) < std::cos(kCornerTurn) * la * lb) corners.push_back(cum[i]);
+  }
+  const int grid = std::clamp(int(std::ceil(total / coarse)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
+  at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + corners.size());
+  for (int i = 0; i < grid; ++i) at.push_back(total * i / (grid - 1));
+  at.insert(at.end(), corners.begin(), corners.end());
+  // Where the trace zig-zags (corners closer than two steps), the 1 px
+  // grid between them: there the coarse grid disagreed with the stamping
+  // reference (IoU 0.97 on the dense-jitter test stroke).
+  const double fine = 1.0 / scale;
+  for (std::size_t i = 1; i < corners.size(); ++i)
+    if (corners[i] - corners[i - 1] < 2.0 * step)
+      for (double t = corners[i - 1] + fine; t < corners[i]; t += fine) at.push_back(t);
+  // Also sample at every profile knot (range midpoints; both range ends
+  // for Step), so that short strokes keep their profile's extremes
+  // (docs/stroke-profile.md "Interpolation").
+  for (const ProfileRange& r : profile.ranges) {
+    if (profile.interpolation == Interpolation::Step) {
+      at.push_back(total * r.from / 100.0);
+      at.push_back(std::max(0.0, total * r.to / 100.0 - 1e-6 * total));
+    } else {
+      at.push_back(total * 0.005 * (r.from + r.to));
+    }
+  }
+  std::sort(at.begin(), at.end());
+  const double minGap = 1e-4 * step;
+  at.erase(std::unique(at.begin(), at.end(), [&](double a, double b) { return b - a < minGap; }), at.end());
+  at.back() = total;
+  return at;
+}
+
+// Stage 2. An interval is halved while the footprint half-way along it
+// sticks out of the hull of its two ends, which is what the outline draws
+// for it (seed 001 §7.1: the swept shape's boundary is made of footprint
+// points; between samples the hull stands in for it). Two ways to stick
+// out:
+//  - through a tangent segment (the stroke bends, the deviation or radii
+//    change non-linearly): tested at the two common tangents' normals on
+//    intervals longer than sampleStep;
+//  - with the tips of a turning footprint (seed 000 §4.1: the ellipse
+//    turns with the travel direction): bounded from the ends' angle
+//    difference alone, on every interval (down to 1/16 of it or of
+//    sampleStep).
+// (Until session 4: every 3 px, halved up to 4 times wherever
+// |dtheta| (A - B) exceeded 0.4 px, a bound linear in the turn where the
+// bulge is quadratic, and at least 17 per stroke: 755 footprints per
+// corpus character; now 353. Pipeline differential min 0.9867 -> 0.9866,
+// mean 0.9973 -> 0.9968; a stick-out of 0.02 px (min 0.9872, mean 0.9972)
+// cost 14 % more instructions.)
+RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile, const BrushParams& brush,
+                             const SweepParams& params, double scale, const std::vector<double>& at) {
+  std::vector<Footprint> fs;
+  fs.reserve(at.size());
+  for (double s : at) fs.push_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
+  RefinedSamples out;
+  out.ellipses.reserve(at.size() * 4);
+  out.known.reserve(at.size() * 4);
+  const double step = std::max(1e-3, params.sampleStep) / scale;
+  Refinement r{walk, profile, brush, params, scale, step, kStickOut / scale, 1e-3 * step, out};
+  std::vector<Ellipse> es0;
+  es0.reserve(at.size());
+  for (const Footprint& f : fs) es0.emplace_back(f);
+  for (std::size_t i = 0; i + 1 < at.size(); ++i) {
+    r.add(es0[i]);
+    // Down to a sixteenth of the interval or of sampleStep, whichever is
+    // shorter.
+    const double len = at[i + 1] - at[i];
+    const int depth = 4 + (len > step ? int(std::ceil(std::log2(len / step))) : 0);
+    r.split(at[i], fs[i], es0[i], at[i + 1], fs[i + 1], es0[i + 1], depth);
+  }
+  r.add(es0.back());
+  return out;
+}
+
+// Stage 3 (seed 001 §7.1, slope theorem: per interval, the lines touching
+// both footprints). An interval without both common tangents ("bad": one
+// footprint nests in the next, or the chord vanished) is drawn as the
+// convex hull of its two footprints, which is always correct; runs of good
+// intervals become one envelope polygon (stages 4 and 5).
+Tangents solveTangents(const std::vector<Ellipse>& es, const std::vector<KnownTangents>& known, double flat,
+                       PieceSink& pieces) {
+  const std::size_t m = es.size() - 1;
+  Tangents t;
+  // Tangent normals as unit vectors (support points need no sincos).
+  t.minus.resize(m), t.plus.resize(m), t.good.resize(m);
+  // Their tangent points: side -1 on footprints i and i+1, side +1 likewise.
+  t.minus0.resize(m), t.minus1.resize(m), t.plus0.resize(m), t.plus1.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    Point a = known[i].minus, b = known[i].plus;
+    const bool warm = i > 0 && t.good[i - 1];
+    bool ok = known[i].ok || (commonTangent(es[i], es[i + 1], -1, a, warm ? &t.minus[i - 1] : nullptr) &&
+                              commonTangent(es[i], es[i + 1], +1, b, warm ? &t.plus[i - 1] : nullptr));
+    if (ok) {
+      // The tangent segments must run forward along the chord on both sides.
+      const Point dc = es[i + 1].c - es[i].c;
+      t.minus0[i] = es[i].support(a);
+      t.minus1[i] = es[i + 1].support(a);
+      t.plus0[i] = es[i].support(b);
+      t.plus1[i] = es[i + 1].support(b);
+      ok = glm::dot(t.minus1[i] - t.minus0[i], dc) > 0.0 && glm::dot(t.plus1[i] - t.plus0[i], dc) > 0.0;
+    }
+    t.good[i] = ok;
+    t.minus[i] = a;
+    t.plus[i] = b;
+    if (!ok) {
+      Polyline pts = ellipsePolygon(es[i], flat);
+      const Polyline q = ellipsePolygon(es[i + 1], flat);
+      pts.insert(pts.end(), q.begin(), q.end());
+      pieces.emit(convexHull(std::move(pts)));
+    }
+  }
+  return t;
+}
+
+// Stage 4. Joins between consecutive intervals of a run of good intervals,
+// per side, decided before the outline is built (see addSegment). (Session
+// 2 joined inner sides through the footprint's centre, as Skia's stroker
+// does: exact under the non-zero rule, but it doubles the boundary wherever
+// consecutive tangent points step back, every few px on curved strokes'
+// inner sides, and an area-accumulating fill adds coverages there: corpus
+// strokes fell to IoU 0.96 against stamping.)
+JoinPlan planJoins(const std::vector<Ellipse>& es, const Tangents& t, double flat) {
+  const std::size_t n = es.size();
+  const int m = int(n) - 1;
+  JoinPlan plan;
+  plan.minus.resize(n), plan.plus.resize(n);
+  plan.cut.assign(n, 0);
+  plan.skipMinus.assign(n, 0), plan.skipPlus.assign(n, 0);
+  Side sm{t.minus0, t.minus1, t.minus, true, plan.minus, plan.skipMinus, {}, std::vector<double>(n, 0.0)};
+  Side sp{t.plus0, t.plus1, t.plus, false, plan.plus, plan.skipPlus, {}, std::vector<double>(n, 0.0)};
+  for (int i0 = 0; i0 < m;) {
+    if (!t.good[std::size_t(i0)]) { ++i0; continue; }
+    int i1 = i0;
+    while (i1 + 1 < m && t.good[std::size_t(i1 + 1)]) ++i1;
+    // Pieces first..end; a failure at k ends the piece at the last segment
+    // both sides kept on top (its chains are rebuilt up to there).
+    int first = i0, end = i1;
+    while (first <= i1) {
+      for (Side* sd : {&sm, &sp}) {
+        sd->stack.assign(1, first);
+        sd->start[std::size_t(first)] = 0.0;
+        std::fill(sd->skip.begin() + first, sd->skip.begin() + end + 1, 0);
+      }
+      int lastBoth = first, failAt = -1;
+      for (int k = first + 1; k <= end; ++k) {
+        if (!addSegment(sm, k, k == end, es, flat) || !addSegment(sp, k, k == end, es, flat)) {
+          failAt = k;
+          break;
+        }
+        if (sm.stack.back() == k && sp.stack.back() == k) lastBoth = k;
+      }
+      if (failAt < 0) {
+        if (end < i1) plan.cut[std::size_t(end + 1)] = 1;
+        first = end + 1;
+        end = i1;
+      } else {
+        end = lastBoth;  // rebuild first..lastBoth, then cut after it
+      }
+    }
+    i0 = i1 + 1;
+  }
+  return plan;
+}
+
+// Stage 5. Chains over the pieces' intervals; every arc turns with
+// increasing angle (positive orientation), as the fill's grouping expects
+// (stroke.h, fillNonZero).
+void emitEnvelopes(const std::vector<Ellipse>& es, const Tangents& t, const JoinPlan& joins, double flat,
+                   PieceSink& pieces) {
+  const int m = int(es.size()) - 1;
+  for (int i0 = 0; i0 < m;) {
+    if (!t.good[std::size_t(i0)]) { ++i0; continue; }
+    int i1 = i0;
+    while (i1 + 1 < m && t.good[std::size_t(i1 + 1)] && !joins.cut[std::size_t(i1 + 1)]) ++i1;
+    pieces.emit(envelopePolygon(i0, i1, es, t, joins, flat));
+    i0 = i1 + 1;
+  }
+}
+
+}  // namespace detail
 
 Footprint footprintAt(const Polyline& trajectory, const StrokeProfile& profile, const BrushParams& brush, double s,
                       double directionWindow) {
@@ -254,6 +717,7 @@ bool checkTrajectory(const Polyline& trajectory, Diagnostics& diagnostics, std::
   return true;
 }
 
+// The five stages are declared, with their contracts, in sweep_stages_p.h.
 std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfile& profile, const BrushParams& brush,
                                    const geometry::Affine& toOutput, const SweepParams& params,
                                    Diagnostics& diagnostics) {
@@ -262,449 +726,21 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
   const ArcWalker walk(trajectory);
   const double scale = uniformScale(toOutput);
   const double flat = std::max(1e-3, params.flatness) / scale;  // in the frame
-  const double total = walk.length();
+  detail::PieceSink sink(toOutput, pieces);
 
-  // Footprints on a maxStep grid (seed 000 §4.1: the footprint follows the
-  // profile range by range), at least kMinSamples when the stroke has
-  // length, refined below to sampleStep where the stroke bends and further
-  // where footprints turn.
-  const double step = std::max(1e-3, params.sampleStep) / scale;
-  const double coarse = std::max(step, params.maxStep / scale);
-  std::vector<double> at;  // arc lengths of the footprints
-  if (total > 1e-9) {
-    // The trajectory's corners (turns above kCornerTurn) are kept exactly.
-    // Other vertices are not: traces come densely resampled (phase 1 uses
-    // 2 px), and between footprints a few px apart the polyline leaves the
-    // chord by its sagitta, far below the flatness; sampling every vertex
-    // made the outline 3x slower for nothing.
-    const std::vector<double>& cum = walk.cumulative();
-    std::vector<double> corners;
-    for (std::size_t i = 1; i + 1 < trajectory.size(); ++i) {
-      const Point a = trajectory[i] - trajectory[i - 1], b = trajectory[i + 1] - trajectory[i];
-      const double la = glm::length(a), lb = glm::length(b);
-      if (la > 1e-12 && lb > 1e-12 && glm::dot(a, b) < std::cos(kCornerTurn) * la * lb) corners.push_back(cum[i]);
-    }
-    const int grid = std::clamp(int(std::ceil(total / coarse)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
-    at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + corners.size());
-    for (int i = 0; i < grid; ++i) at.push_back(total * i / (grid - 1));
-    at.insert(at.end(), corners.begin(), corners.end());
-    // Where the trace zig-zags (corners closer than two steps), the 1 px
-    // grid between them: there the coarse grid disagreed with the stamping
-    // reference (IoU 0.97 on the dense-jitter test stroke).
-    const double fine = 1.0 / scale;
-    for (std::size_t i = 1; i < corners.size(); ++i)
-      if (corners[i] - corners[i - 1] < 2.0 * step)
-        for (double t = corners[i - 1] + fine; t < corners[i]; t += fine) at.push_back(t);
-    // Also sample at every profile knot (range midpoints; both range ends
-    // for Step), so that short strokes keep their profile's extremes
-    // (docs/stroke-profile.md "Interpolation").
-    for (const ProfileRange& r : profile.ranges) {
-      if (profile.interpolation == Interpolation::Step) {
-        at.push_back(total * r.from / 100.0);
-        at.push_back(std::max(0.0, total * r.to / 100.0 - 1e-6 * total));
-      } else {
-        at.push_back(total * 0.005 * (r.from + r.to));
-      }
-    }
-    std::sort(at.begin(), at.end());
-    const double minGap = 1e-4 * step;
-    at.erase(std::unique(at.begin(), at.end(), [&](double a, double b) { return b - a < minGap; }), at.end());
-    at.back() = total;
-  } else {
-    at.push_back(0.0);
-  }
-  // Refinement: an interval is halved while the footprint half-way along it
-  // sticks out of the hull of its two ends, which is what the outline draws
-  // for it. Two ways to stick out:
-  //  - through a tangent segment (the stroke bends, the deviation or radii
-  //    change non-linearly): tested at the two common tangents' normals on
-  //    intervals longer than sampleStep;
-  //  - with the tips of a turning footprint: bounded from the ends' angle
-  //    difference alone, on every interval (down to 1/16 of it or of
-  //    sampleStep).
-  // (Until session 4: every 3 px, halved up to 4 times wherever
-  // |dtheta| (A - B) exceeded 0.4 px, a bound linear in the turn where the
-  // bulge is quadratic, and at least 17 per stroke: 755 footprints per
-  // corpus character; now 353. Pipeline differential min 0.9867 -> 0.9866,
-  // mean 0.9973 -> 0.9968; a stick-out of 0.02 px (min 0.9872, mean 0.9972)
-  // cost 14 % more instructions.)
-  std::vector<Footprint> fs;
-  fs.reserve(at.size());
-  for (double s : at) fs.push_back(footprintFromWalker(walk, profile, brush, s, params.directionWindow));
-  std::vector<Ellipse> es;
-  // Per interval (by its first footprint): common tangents the refinement
-  // already solved, reused below.
-  struct Known {
-    Point minus{1.0, 0.0}, plus{1.0, 0.0};
-    bool ok = false;
-  };
-  std::vector<Known> known;
-  {
-    const double tol = kStickOut / scale;
-    const double minLen = 1e-3 * step;
-    // Stick-out limit for a pair: thin footprints get a finer one (a
-    // thresholded IoU on a stroke w px wide moves by ~2e/w for an error e).
-    const auto limit = [&](const Footprint& f0, const Footprint& f1) {
-      return std::min(tol, kStickOutRel * std::min({f0.major, f0.minor, f1.major, f1.minor}));
-    };
-    // How far a footprint turned half-way between two others sticks out of
-    // their hull: its support width w(t) = sqrt(A^2 cos^2 t + B^2 sin^2 t)
-    // bulges over the chord of the ends' by w'' (dtheta / 2)^2 / 2, and
-    // w'' <= (A^2 - B^2) / B (across the minor axis, not at the tips).
-    const auto turnBulge = [](const Footprint& f0, const Footprint& f1) {
-      const double a = std::max({f0.major, f0.minor, f1.major, f1.minor});
-      const double b = std::min({f0.major, f0.minor, f1.major, f1.minor});
-      const double d = wrapAngle(f1.angle - f0.angle);
-      return (a * a - b * b) / (8.0 * std::max(b, 1e-9)) * d * d;
-    };
-    // How far turning moves the footprint's sides: |dtheta| (A - B). Past
-    // the chord's length the common tangents swing far from the chord
-    // normal from one interval to the next (footprints nearly nest) and the
-    // joins lose ink: a radius-8 spiral under a 16 x 5 footprint at a fixed
-    // angle fell to IoU 0.967 against stamping with the bulge bound alone
-    // (0.995 with this).
-    const auto turnShift = [](const Footprint& f0, const Footprint& f1) {
-      return std::fabs(wrapAngle(f1.angle - f0.angle)) *
-             std::fabs(std::max(f0.major, f1.major) - std::min(f0.minor, f1.minor));
-    };
-    std::vector<double> at2;
-    std::vector<Footprint> fs2;
-    at2.reserve(at.size() * 4);
-    fs2.reserve(at.size() * 4);
-    es.reserve(at.size() * 4);
-    known.reserve(at.size() * 4);
-    const auto add = [&](double s, const Footprint& f, const Ellipse& e) {
-      at2.push_back(s);
-      fs2.push_back(f);
-      es.push_back(e);
-      known.push_back({});
-    };
-    const auto split = [&](auto&& self, double s0, const Footprint& f0, const Ellipse& e0, double s1,
-                           const Footprint& f1, const Ellipse& e1, int depth) -> void {
-      if (depth <= 0 || !(s1 - s0 > minLen)) return;
-      const double lim = limit(f0, f1);
-      bool need = turnBulge(f0, f1) > lim || turnShift(f0, f1) > std::max(kTurnShift / scale, glm::length(f1.centre - f0.centre));
-      if (!need && s1 - s0 <= step * (1.0 + 1e-9)) return;
-      const double sm = 0.5 * (s0 + s1);
-      const Footprint fm = footprintFromWalker(walk, profile, brush, sm, params.directionWindow);
-      const Ellipse em(fm);
-      if (!need) {
-        // Coarse interval: the middle footprint must not stick out of the
-        // hull's tangent segments (curvature, deviation, radius changes) nor
-        // turn away from both neighbours.
-        Point tm{1.0, 0.0}, tp{1.0, 0.0};
-        need = turnBulge(f0, fm) > lim || turnBulge(fm, f1) > lim || !commonTangent(e0, e1, -1, tm) ||
-               !commonTangent(e0, e1, +1, tp) || glm::dot(tm, em.c - e0.c) + em.width(tm) - e0.width(tm) > lim ||
-               glm::dot(tp, em.c - e0.c) + em.width(tp) - e0.width(tp) > lim;
-        if (!need) {
-          // Kept: its tangents are the outline's (at2.back() is s0).
-          known.back() = {tm, tp, true};
-          return;
-        }
-      }
-      self(self, s0, f0, e0, sm, fm, em, depth - 1);
-      add(sm, fm, em);
-      self(self, sm, fm, em, s1, f1, e1, depth - 1);
-    };
-    std::vector<Ellipse> es0;
-    es0.reserve(at.size());
-    for (const Footprint& f : fs) es0.emplace_back(f);
-    for (std::size_t i = 0; i + 1 < at.size(); ++i) {
-      add(at[i], fs[i], es0[i]);
-      // Down to a sixteenth of the interval or of sampleStep, whichever is
-      // shorter.
-      const double len = at[i + 1] - at[i];
-      const int depth = 4 + (len > step ? int(std::ceil(std::log2(len / step))) : 0);
-      split(split, at[i], fs[i], es0[i], at[i + 1], fs[i + 1], es0[i + 1], depth);
-    }
-    add(at.back(), fs.back(), es0.back());
-    at.swap(at2);
-    fs.swap(fs2);
-  }
-  const int n = int(at.size());
-
-  const auto emit = [&](Polyline poly) {
-    if (poly.size() >= 3) pieces.push_back(toOutput.apply(poly));
-  };
-  if (n == 1) {
-    emit(ellipsePolygon(es[0], flat));
+  // Footprints on a maxStep grid, refined to sampleStep where the stroke
+  // bends and further where footprints turn.
+  const std::vector<double> at = detail::sampleArcLengths(trajectory, walk, profile, params, scale);
+  const detail::RefinedSamples refined = detail::refineSamples(walk, profile, brush, params, scale, at);
+  const std::vector<Ellipse>& es = refined.ellipses;
+  if (es.size() == 1) {
+    sink.emit(ellipsePolygon(es[0], flat));
     return pieces;
   }
-
-  // Per interval: the two common tangents (side -1 and +1). An interval
-  // without both ("bad": one footprint nests in the next, or the chord
-  // vanished) is drawn as the convex hull of its two footprints, which is
-  // always correct; runs of good intervals become one envelope polygon.
-  const int m = n - 1;
-  // Tangent normals as unit vectors (support points need no sincos).
-  std::vector<Point> tMinus(static_cast<std::size_t>(m)), tPlus(static_cast<std::size_t>(m));
-  std::vector<char> good(static_cast<std::size_t>(m));
-  // Their tangent points: side -1 on footprints i and i+1, side +1 likewise.
-  std::vector<Point> sMinus0(static_cast<std::size_t>(m)), sMinus1(static_cast<std::size_t>(m));
-  std::vector<Point> sPlus0(static_cast<std::size_t>(m)), sPlus1(static_cast<std::size_t>(m));
-  for (int i = 0; i < m; ++i) {
-    Point a = known[std::size_t(i)].minus, b = known[std::size_t(i)].plus;
-    const bool warm = i > 0 && good[std::size_t(i - 1)];
-    bool ok = known[std::size_t(i)].ok ||
-              (commonTangent(es[i], es[i + 1], -1, a, warm ? &tMinus[std::size_t(i - 1)] : nullptr) &&
-               commonTangent(es[i], es[i + 1], +1, b, warm ? &tPlus[std::size_t(i - 1)] : nullptr));
-    if (ok) {
-      // The tangent segments must run forward along the chord on both sides.
-      const Point dc = es[i + 1].c - es[i].c;
-      sMinus0[std::size_t(i)] = es[i].support(a);
-      sMinus1[std::size_t(i)] = es[i + 1].support(a);
-      sPlus0[std::size_t(i)] = es[i].support(b);
-      sPlus1[std::size_t(i)] = es[i + 1].support(b);
-      ok = glm::dot(sMinus1[std::size_t(i)] - sMinus0[std::size_t(i)], dc) > 0.0 &&
-           glm::dot(sPlus1[std::size_t(i)] - sPlus0[std::size_t(i)], dc) > 0.0;
-    }
-    good[std::size_t(i)] = ok;
-    tMinus[std::size_t(i)] = a;
-    tPlus[std::size_t(i)] = b;
-    if (!ok) {
-      Polyline pts = ellipsePolygon(es[i], flat);
-      const Polyline q = ellipsePolygon(es[i + 1], flat);
-      pts.insert(pts.end(), q.begin(), q.end());
-      emit(convexHull(std::move(pts)));
-    }
-  }
-
-  // Joins between consecutive intervals of a run of good intervals, per side,
-  // decided before the outline is built (see addSegment). (Session 2 joined
-  // inner sides through the footprint's centre, as Skia's stroker does:
-  // exact under the non-zero rule, but it doubles the boundary wherever
-  // consecutive tangent points step back, every few px on curved strokes'
-  // inner sides, and an area-accumulating fill adds coverages there: corpus
-  // strokes fell to IoU 0.96 against stamping.)
-  struct Join {
-    bool outer = true;
-    Point at{0.0, 0.0};  // miter point (inner joins)
-  };
-  // Per footprint k, per side: how the outline enters segment k (the
-  // tangent segment of interval k) from the previous kept segment of its
-  // side, and whether segment k is skipped on that side.
-  std::vector<Join> joinMinus(static_cast<std::size_t>(n)), joinPlus(static_cast<std::size_t>(n));
-  std::vector<char> cut(static_cast<std::size_t>(n), 0);
-  std::vector<char> skipMinus(static_cast<std::size_t>(n), 0), skipPlus(static_cast<std::size_t>(n), 0);
-  // signedAngle(from, to) <= 0 without the atan2.
-  const auto inner = [](Point from, Point to) {
-    const double c = from.x * to.y - from.y * to.x;
-    return c < 0.0 || (c == 0.0 && glm::dot(from, to) > 0.0);
-  };
-  // Crossing of segments p0-p1 and q0-q1 at p0 + s (p1 - p0) = q0 + u (q1 - q0).
-  const auto crossing = [](Point p0, Point p1, Point q0, Point q1, double& s, double& u) {
-    const Point r = p1 - p0, q = q1 - q0, w = q0 - p0;
-    const double den = r.x * q.y - r.y * q.x;
-    if (!(std::fabs(den) > 1e-12 * (glm::dot(r, r) + glm::dot(q, q)))) return false;
-    s = (w.x * q.y - w.y * q.x) / den;
-    u = (w.x * r.y - w.y * r.x) / den;
-    return s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0;
-  };
-  // One side's chain, built forward over the segments of a piece: a stack of
-  // kept segments, each entered at parameter `start` (0 at its footprint).
-  struct Side {
-    const std::vector<Point>& p0;  // segment k runs p0[k] -> p1[k] (footprint k -> k+1)
-    const std::vector<Point>& p1;
-    const std::vector<Point>& t;  // outward unit normals
-    bool minus;                   // side -1 (the outline runs it forward)
-    std::vector<Join>& join;
-    std::vector<char>& skip;
-    std::vector<int> stack;
-    std::vector<double> start;
-  };
-  Side sm{sMinus0, sMinus1, tMinus, true, joinMinus, skipMinus, {}, std::vector<double>(std::size_t(n), 0.0)};
-  Side sp{sPlus0, sPlus1, tPlus, false, joinPlus, skipPlus, {}, std::vector<double>(std::size_t(n), 0.0)};
-  // Adds segment k (last: the piece's last segment) to a side. Outer turns
-  // (the normals turn with the outline's orientation) join round on the
-  // footprint. Inner turns: both hulls contain the footprint, so the
-  // union's boundary is the kept segment up to where it crosses the next,
-  // then the next (a miter point; the outline never overlaps itself).
-  // Where they miss each other (sharp turns over short chords: neighbouring
-  // hulls swallow a segment), a segment lying wholly on the inner side of
-  // the other's line is dropped from the chain: the new one (not the
-  // piece's last), or the kept one (not the piece's first), after which the
-  // new one is tried against the one kept before it: near a crossing the
-  // outline's inside is the union of both half-planes, so a dropped segment
-  // stays inside. Only when neither applies is the piece cut into two
-  // polygons sharing the footprint. (Session 3 cut at every miss: 40 cuts
-  // per corpus character, each two caps and a separate fill; now 16.
-  // Pieces 58 -> 35 per character, fill 1.52 M -> 1.14 M instructions,
-  // pipeline differential min 0.9866 -> 0.9865.)
-  const auto addSegment = [&](Side& sd, int k, bool last) {
-    const std::size_t kk = std::size_t(k);
-    for (;;) {
-      const int T = sd.stack.back();
-      const std::size_t tt = std::size_t(T);
-      const bool adjacent = T == k - 1;
-      const bool in = sd.minus ? inner(sd.t[tt], sd.t[kk]) : inner(sd.t[kk], sd.t[tt]);
-      if (adjacent && !in) {
-        sd.join[kk] = {true, {0.0, 0.0}};
-        sd.start[kk] = 0.0;
-        sd.stack.push_back(k);
-        return true;
-      }
-      double s = 0.0, u = 0.0;
-      if (crossing(sd.p0[tt], sd.p1[tt], sd.p0[kk], sd.p1[kk], s, u) && s >= sd.start[tt]) {
-        sd.join[kk] = {false, sd.p0[tt] + s * (sd.p1[tt] - sd.p0[tt])};
-        sd.start[kk] = u;
-        sd.stack.push_back(k);
-        return true;
-      }
-      if (adjacent) {
-        // Nearly straight inner joins whose segments miss each other
-        // (parallel within rounding) keep the direct edge: when r sin|turn|
-        // is below half of both chords and below the flatness, its small
-        // reversed loop lies where the two hulls overlap and is sub-flatness.
-        const double rad = std::sqrt(std::max(es[kk].a2, es[kk].b2));
-        const double chord = std::min(glm::length(es[kk].c - es[kk - 1].c), glm::length(es[kk + 1].c - es[kk].c));
-        const Point from = sd.minus ? sd.t[tt] : sd.t[kk], to = sd.minus ? sd.t[kk] : sd.t[tt];
-        // (Unit normals: sin|turn| is the cross product, 1 past 90 degrees.)
-        const double sn = glm::dot(from, to) >= 0.0 ? -(from.x * to.y - from.y * to.x) : 1.0;
-        if (rad * sn <= std::min(0.5 * chord, flat)) {
-          sd.join[kk] = {true, {0.0, 0.0}};
-          sd.start[kk] = 0.0;
-          sd.stack.push_back(k);
-          return true;
-        }
-      }
-      const auto behind = [&](Point x, std::size_t j) { return glm::dot(x - sd.p0[j], sd.t[j]) <= 0.0; };
-      if (!last && behind(sd.p0[kk], tt) && behind(sd.p1[kk], tt)) {
-        sd.skip[kk] = 1;
-        return true;
-      }
-      const Point rest = sd.p0[tt] + sd.start[tt] * (sd.p1[tt] - sd.p0[tt]);
-      if (sd.stack.size() > 1 && behind(rest, kk) && behind(sd.p1[tt], kk)) {
-        sd.skip[tt] = 1;
-        sd.stack.pop_back();
-        continue;
-      }
-      return false;
-    }
-  };
-  for (int i0 = 0; i0 < m;) {
-    if (!good[std::size_t(i0)]) { ++i0; continue; }
-    int i1 = i0;
-    while (i1 + 1 < m && good[std::size_t(i1 + 1)]) ++i1;
-    // Pieces first..end; a failure at k ends the piece at the last segment
-    // both sides kept on top (its chains are rebuilt up to there).
-    int first = i0, end = i1;
-    while (first <= i1) {
-      for (Side* sd : {&sm, &sp}) {
-        sd->stack.assign(1, first);
-        sd->start[std::size_t(first)] = 0.0;
-        std::fill(sd->skip.begin() + first, sd->skip.begin() + end + 1, 0);
-      }
-      int lastBoth = first, failAt = -1;
-      for (int k = first + 1; k <= end; ++k) {
-        if (!addSegment(sm, k, k == end) || !addSegment(sp, k, k == end)) {
-          failAt = k;
-          break;
-        }
-        if (sm.stack.back() == k && sp.stack.back() == k) lastBoth = k;
-      }
-      if (failAt < 0) {
-        if (end < i1) cut[std::size_t(end + 1)] = 1;
-        first = end + 1;
-        end = i1;
-      } else {
-        end = lastBoth;  // rebuild first..lastBoth, then cut after it
-      }
-    }
-    i0 = i1 + 1;
-  }
-
-  for (int i0 = 0; i0 < m;) {
-    if (!good[std::size_t(i0)]) { ++i0; continue; }
-    int i1 = i0;
-    while (i1 + 1 < m && good[std::size_t(i1 + 1)] && !cut[std::size_t(i1 + 1)]) ++i1;
-    // Chain over intervals i0..i1, footprints i0..i1+1. Outline orientation:
-    // forward along side -1, around the end, back along side +1, around the
-    // start; every arc turns with increasing angle (positive orientation).
-    Polyline poly;
-    poly.reserve(std::size_t(6 * (i1 - i0 + 2)));
-    // Start cap: from the +1 normal around the back to the -1 normal.
-    {
-      const Point from = tPlus[std::size_t(i0)];
-      double sweep = signedAngle(from, tMinus[std::size_t(i0)]);
-      if (sweep < 0) sweep += kTwoPi;
-      poly.push_back(es[i0].support(from));
-      appendArc(poly, es[i0], from, sweep, flat);
-    }
-    // Consecutive tangent points on one footprint nearly coincide on smooth
-    // stretches; dropping those closer than the flatness halves the edges.
-    // On straight stretches the tangent points are collinear: points are
-    // merged away while every dropped one stays within kCollinear x flatness
-    // of the chord from the last kept point (sleeve fitting, after Zhao and
-    // Saalfeld: the chord's direction must stay inside the intersection of
-    // the dropped points' tolerance wedges). A long bar's side becomes a few
-    // edges, and the fill's work follows the edge count.
-    const double dupe2 = 0.25 * flat * flat;
-    const double tol = kCollinear * flat;
-    std::size_t anchor = 0;  // index of the last kept point the chord starts at
-    bool wedge = false;      // false: no dropped point constrains the chord yet
-    Point lo{0.0, 0.0}, hi{0.0, 0.0};
-    const auto cross = [](Point u, Point v) { return u.x * v.y - u.y * v.x; };
-    const auto push = [&](Point p) {
-      if (!poly.empty() && glm::dot(p - poly.back(), p - poly.back()) <= dupe2) return;
-      if (poly.size() >= 2 && anchor + 1 == poly.size() - 1) {
-        const Point a = poly[anchor], b = poly.back();
-        const Point ab = b - a, ap = p - a;
-        const double db = glm::length(ab), dp = glm::length(ap);
-        if (db > tol && dp > db && glm::dot(ab, ap) > 0.0) {
-          // b's wedge: directions from a passing within tol of b.
-          const Point u = ab / db;
-          const double sn = tol / db, cs = std::sqrt(1.0 - sn * sn);
-          Point nlo{cs * u.x + sn * u.y, -sn * u.x + cs * u.y}, nhi{cs * u.x - sn * u.y, sn * u.x + cs * u.y};
-          if (wedge) {
-            if (cross(nlo, lo) > 0.0) nlo = lo;
-            if (cross(hi, nhi) > 0.0) nhi = hi;
-          }
-          const Point v = ap / dp;
-          if (cross(nlo, nhi) >= 0.0 && cross(nlo, v) >= 0.0 && cross(v, nhi) >= 0.0) {
-            poly.back() = p;  // drop b
-            lo = nlo, hi = nhi, wedge = true;
-            return;
-          }
-        }
-      }
-      // Keep: the previous last point becomes the chord's start.
-      if (!poly.empty()) anchor = poly.size() - 1;
-      wedge = false;
-      poly.push_back(p);
-    };
-    // Outer joins: round, on the footprint (direct edges: no arc); inner:
-    // the miter point.
-    const auto join = [&](int k, Point from, Point to, Point end, Point start, const Join& j) {
-      if (!j.outer) {
-        push(j.at);
-        return;
-      }
-      push(end);
-      const double turn = signedAngle(from, to);
-      if (turn > 0.0) appendArc(poly, es[k], from, turn, flat);
-      push(start);
-    };
-    push(sMinus0[std::size_t(i0)]);
-    for (int k = i0 + 1; k <= i1; ++k)
-      if (!skipMinus[std::size_t(k)])
-        join(k, tMinus[std::size_t(k - 1)], tMinus[std::size_t(k)], sMinus1[std::size_t(k - 1)],
-             sMinus0[std::size_t(k)], joinMinus[std::size_t(k)]);
-    push(sMinus1[std::size_t(i1)]);
-    {
-      const Point from = tMinus[std::size_t(i1)];
-      double sweep = signedAngle(from, tPlus[std::size_t(i1)]);
-      if (sweep < 0) sweep += kTwoPi;
-      appendArc(poly, es[i1 + 1], from, sweep, flat);
-    }
-    push(sPlus1[std::size_t(i1)]);
-    for (int k = i1; k > i0; --k)
-      if (!skipPlus[std::size_t(k)])
-        join(k, tPlus[std::size_t(k)], tPlus[std::size_t(k - 1)], sPlus0[std::size_t(k)], sPlus1[std::size_t(k - 1)],
-             joinPlus[std::size_t(k)]);
-    push(sPlus0[std::size_t(i0)]);
-    emit(std::move(poly));
-    i0 = i1 + 1;
-  }
+  // Bad intervals' hulls first, then the envelopes of the good runs.
+  const detail::Tangents tangents = detail::solveTangents(es, refined.known, flat, sink);
+  const detail::JoinPlan joins = detail::planJoins(es, tangents, flat);
+  detail::emitEnvelopes(es, tangents, joins, flat, sink);
   return pieces;
 }
 
