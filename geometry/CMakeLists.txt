@@ -1,5 +1,5 @@
 bifa_add_library(geometry
-  SOURCES src/diagnostic.cpp src/polyline.cpp src/transform.cpp src/path.cpp src/raster.cpp
+  SOURCES src/diagnostic.cpp src/polyline.cpp src/transform.cpp src/path.cpp src/raster.cpp src/ray.cpp
   PUBLIC_DEPS glm::glm)
 
 # bifa::json: the one JSON entry point (bifa/json/reader.h). A library of its

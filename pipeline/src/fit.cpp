@@ -3,6 +3,7 @@
 #include "bifa/brush/context.h"
 #include "bifa/brush/stroke.h"
 #include "bifa/brush/style_codes.h"
+#include "bifa/geometry/ray.h"
 #include "bifa/geometry/transform.h"
 
 #include <algorithm>
@@ -17,6 +18,7 @@ namespace {
 
 using geometry::Point;
 using geometry::Polyline;
+using geometry::rayHit;
 
 constexpr double kMaxReach = 80.0;    // frame px; rays longer than this missed the stroke
 constexpr double kCropMargin = 30.0;  // frame px around a stroke's box when refining
@@ -81,26 +83,6 @@ brush::StrokeProfile toProfile(const std::string& code, const std::vector<Knot>&
     p.ranges.push_back(r);
   }
   return p;
-}
-
-// Distance along the ray p + t*dir (t > 0) to the first outline edge; +inf
-// when it meets none.
-double rayHit(Point p, Point dir, const Outline& outline) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Polyline& poly : outline) {
-    const std::size_t n = poly.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point a = poly[i], b = poly[(i + 1) % n];
-      const Point e = b - a;
-      const double den = dir.x * e.y - dir.y * e.x;
-      if (std::abs(den) < 1e-12) continue;
-      const Point w = a - p;
-      const double t = (w.x * e.y - w.y * e.x) / den;
-      const double u = (w.x * dir.y - w.y * dir.x) / den;
-      if (t > 0 && u >= 0 && u < 1) best = std::min(best, t);
-    }
-  }
-  return best;
 }
 
 double median(std::vector<double> v, double fallback) {
