@@ -516,6 +516,16 @@ std::vector<std::size_t> strided(std::size_t count, int limit) {
 
 }  // namespace
 
+const char* sourceName(ProfileSource source) {
+  switch (source) {
+    case ProfileSource::Fitted: return "fitted";
+    case ProfileSource::Base: return "base";
+    case ProfileSource::Template: return "template";
+    case ProfileSource::None: break;
+  }
+  return "none";
+}
+
 FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
                       const std::string& name, const FitOptions& options) {
   FitResult out;
@@ -572,11 +582,11 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
       knots[code] = measure(sample, bounds, refs[code], options.slopes);
       segmentSampleOf[code] = segs;  // step 3 regresses residuals: cheap enough for all
       for (std::size_t k : strided(strk.size(), options.maxStrokes)) sampleOf[code].push_back(strk[k]);
-      f.source = "fitted";
+      f.source = ProfileSource::Fitted;
     } else if (!isBase) {
-      f.source = "base";
+      f.source = ProfileSource::Base;
     } else {
-      f.source = "template";
+      f.source = ProfileSource::Template;
     }
     fits[code] = f;
   }
@@ -585,24 +595,24 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
     out.pack.profiles.clear();
     for (const std::string& code : codes) {
       const CodeFit& f = fits[code];
-      if (f.source == "fitted") {
+      if (f.source == ProfileSource::Fitted) {
         out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
       }
     }
     for (const std::string& code : codes) {
-      if (fits[code].source == "fitted") continue;
+      if (fits[code].source == ProfileSource::Fitted) continue;
       const std::string base(brush::baseCode(code));
       const brush::StrokeProfile* src = nullptr;
-      if (fits[code].source == "base" && out.pack.profiles.count(base)) src = &out.pack.profiles[base];
+      if (fits[code].source == ProfileSource::Base && out.pack.profiles.count(base)) src = &out.pack.profiles[base];
       if (!src) src = templatePack.find(code) ? templatePack.find(code) : templatePack.find(base);
       if (!src) {
-        fits[code].source = "none";
+        fits[code].source = ProfileSource::None;
         continue;
       }
       brush::StrokeProfile p = *src;
       p.code = code;
       out.pack.profiles[code] = p;
-      if (fits[code].source == "base" && !out.pack.profiles.count(base)) fits[code].source = "template";
+      if (fits[code].source == ProfileSource::Base && !out.pack.profiles.count(base)) fits[code].source = ProfileSource::Template;
     }
   };
   rebuild();
@@ -612,14 +622,14 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StyleP
   const auto contextStep = [&]() {
     if (!options.contextSlopes) return;
     for (const std::string& code : codes) {
-      if (fits[code].source != "fitted") continue;
+      if (fits[code].source != ProfileSource::Fitted) continue;
       fitContextSlopes(segmentSampleOf[code], out.pack.profiles[code], knots[code], refs[code], 80);
       out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
     }
   };
   const auto refine = [&](const std::string& code, int round) {
     CodeFit& f = fits[code];
-    if (f.source != "fitted") return;
+    if (f.source != ProfileSource::Fitted) return;
     std::vector<Prepared> set;
     for (std::size_t i : sampleOf[code])
       set.push_back(prepare(strokes[i], options.fitScale, out.pack, options.characterObjective));

@@ -211,11 +211,22 @@ TEST(Fit, RecoversTheWidthOfASyntheticStroke) {
   for (const CodeFit& c : a.codes)
     if (c.code == "A1") {
       sawA1 = true;
-      EXPECT_EQ(c.source, "fitted");
+      EXPECT_EQ(c.source, ProfileSource::Fitted);
+      EXPECT_STREQ(sourceName(c.source), "fitted");
       EXPECT_GT(c.fittedIou, 0.9);
     }
   EXPECT_TRUE(sawA1);
   EXPECT_NE(a.pack.find("H1b"), nullptr);  // every code is present
+}
+
+TEST(Fit, SourceNames) {
+  // What bifa fit-profiles prints in its "source" column.
+  const std::pair<ProfileSource, const char*> cases[] = {{ProfileSource::Fitted, "fitted"},
+                                                         {ProfileSource::Base, "base"},
+                                                         {ProfileSource::Template, "template"},
+                                                         {ProfileSource::None, "none"}};
+  for (const auto& [source, name] : cases) EXPECT_STREQ(sourceName(source), name);
+  EXPECT_EQ(CodeFit{}.source, ProfileSource::None);
 }
 
 TEST(Fit, LearnsThatCrowdedStrokesAreThinner) {

@@ -412,7 +412,7 @@ int runFit(const Context& ctx, const FitArgs& a) {
   std::printf("%-5s %8s %7s %9s %9s  %s\n", "code", "segments", "strokes", "measured", "fitted", "source");
   for (const pipeline::CodeFit& c : fit.codes)
     std::printf("%-5s %8d %7d %9.4f %9.4f  %s\n", c.code.c_str(), c.segments, c.strokes, c.measuredIou, c.fittedIou,
-                c.source.c_str());
+                pipeline::sourceName(c.source));
   std::fprintf(stderr, "bifa: fitted in %.1f s\n", std::chrono::duration<double>(t2 - t1).count());
 
   fs::create_directories(a.output);

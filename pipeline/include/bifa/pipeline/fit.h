@@ -94,13 +94,24 @@ struct FitOptions {
   int contextRounds = 1;
 };
 
+// Where a code's profile in FitResult::pack comes from.
+enum class ProfileSource {
+  Fitted,    // fitted from its TRAIN samples (steps 1-3)
+  Base,      // too few samples: copied from its base code's fitted profile
+  Template,  // copied from the template pack (its own code's profile, else its base code's)
+  None,      // in neither: the code has no profile in the pack
+};
+
+// "fitted", "base", "template", "none" (what bifa fit-profiles prints).
+const char* sourceName(ProfileSource source);
+
 struct CodeFit {
   std::string code;
   int segments = 0;       // TRAIN segments styled with it
   int strokes = 0;        // strokes used in the descent
   double measuredIou = 0;  // objective after step 1
   double fittedIou = 0;    // after step 2
-  std::string source;     // "fitted", "base" (too few samples: copied from its base code), "template"
+  ProfileSource source = ProfileSource::None;
 };
 
 struct FitResult {
