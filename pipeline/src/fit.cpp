@@ -514,6 +514,235 @@ std::vector<std::size_t> strided(std::size_t count, int limit) {
   return idx;
 }
 
+// Which strokes and segments carry each code, and each base code's type.
+struct CodeIndex {
+  std::map<std::string, std::vector<std::size_t>> strokesOf;  // code -> stroke indices
+  std::map<std::string, std::vector<SegmentRef>> segsOf;
+  std::map<std::string, std::vector<std::size_t>> strokesOfBase;  // base -> any stroke with that type
+  std::map<std::string, std::vector<SegmentRef>> segsOfBase;
+};
+
+CodeIndex indexCodes(const std::vector<FitStroke>& strokes) {
+  CodeIndex byCode;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    std::set<std::string> seen, seenBase;
+    for (const StyledSegment& g : strokes[i].segments) {
+      byCode.segsOf[g.style].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes, &strokes[i]});
+      byCode.segsOfBase[g.type].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes, &strokes[i]});
+      if (seen.insert(g.style).second) byCode.strokesOf[g.style].push_back(i);
+      if (seenBase.insert(g.type).second) byCode.strokesOfBase[g.type].push_back(i);
+    }
+  }
+  return byCode;
+}
+
+// A fit in progress: the inputs, and per code its knots, their reference
+// context, its record and its samples; `out.pack` holds the profiles they
+// make (rebuildPack).
+struct FitState {
+  const std::vector<FitStroke>& strokes;
+  const brush::StylePack& templatePack;
+  const FitOptions& options;
+  FitResult& out;
+  std::set<std::string> codes;  // Figure 4.5's codes, the base codes and every code in the input
+  std::map<std::string, std::vector<Knot>> knots;
+  std::map<std::string, Reference> refs;
+  std::map<std::string, CodeFit> fits;
+  std::map<std::string, std::vector<std::size_t>> sampleOf;       // step 2's sample: stroke indices
+  std::map<std::string, std::vector<SegmentRef>> segmentSampleOf;  // step 3's sample: all the code's segments
+};
+
+// Step 1 for every code with enough strokes (FitOptions::minStrokes); the
+// others are marked to take their base code's profile or the template's.
+void measureCodes(FitState& st, CodeIndex& byCode) {
+  const FitOptions& options = st.options;
+  for (const std::string& code : st.codes) {
+    CodeFit f;
+    f.code = code;
+    const bool isBase = code.size() == 2;
+    auto segs = byCode.segsOf[code];
+    auto strk = byCode.strokesOf[code];
+    f.segments = int(segs.size());
+    if (isBase && int(strk.size()) < options.minStrokes) {
+      // A base code is the default of segments the rules left unstyled; with
+      // too few of those, all segments of the type stand in.
+      segs = byCode.segsOfBase[code];
+      strk = byCode.strokesOfBase[code];
+    }
+    if (int(strk.size()) >= options.minStrokes) {
+      std::vector<SegmentRef> sample;
+      // Slopes need a wider sample than the medians did (three unknowns).
+      for (std::size_t k : strided(segs.size(), (options.slopes ? 12 : 4) * options.maxStrokes))
+        sample.push_back(segs[k]);
+      st.refs[code] = options.slopes ? referenceOf(sample) : Reference{};
+      st.refs[code].anchoredEnds = options.anchoredEnds;
+      st.knots[code] = measure(sample, options.bounds, st.refs[code], options.slopes);
+      st.segmentSampleOf[code] = segs;  // step 3 regresses residuals: cheap enough for all
+      for (std::size_t k : strided(strk.size(), options.maxStrokes)) st.sampleOf[code].push_back(strk[k]);
+      f.source = ProfileSource::Fitted;
+    } else if (!isBase) {
+      f.source = ProfileSource::Base;
+    } else {
+      f.source = ProfileSource::Template;
+    }
+    st.fits[code] = f;
+  }
+}
+
+// Rebuilds the pack from the knots: fitted codes' profiles first, then the
+// others copied from their base code's fitted profile or from the template
+// pack (their source corrected where that is what they got, None when
+// neither has one).
+void rebuildPack(FitState& st) {
+  FitResult& out = st.out;
+  out.pack.profiles.clear();
+  for (const std::string& code : st.codes) {
+    const CodeFit& f = st.fits[code];
+    if (f.source == ProfileSource::Fitted) {
+      out.pack.profiles[code] = toProfile(code, st.knots[code], st.options.bounds, st.refs[code]);
+    }
+  }
+  for (const std::string& code : st.codes) {
+    CodeFit& f = st.fits[code];
+    if (f.source == ProfileSource::Fitted) continue;
+    const std::string base(brush::baseCode(code));
+    const brush::StrokeProfile* src = nullptr;
+    if (f.source == ProfileSource::Base && out.pack.profiles.count(base)) src = &out.pack.profiles[base];
+    if (!src) src = st.templatePack.find(code) ? st.templatePack.find(code) : st.templatePack.find(base);
+    if (!src) {
+      f.source = ProfileSource::None;
+      continue;
+    }
+    brush::StrokeProfile p = *src;
+    p.code = code;
+    out.pack.profiles[code] = p;
+    if (f.source == ProfileSource::Base && !out.pack.profiles.count(base)) f.source = ProfileSource::Template;
+  }
+}
+
+// Step 3 for every fitted code (when FitOptions::contextSlopes).
+void contextStep(FitState& st) {
+  if (!st.options.contextSlopes) return;
+  for (const std::string& code : st.codes) {
+    if (st.fits[code].source != ProfileSource::Fitted) continue;
+    fitContextSlopes(st.segmentSampleOf[code], st.out.pack.profiles[code], st.knots[code], st.refs[code], 80);
+    st.out.pack.profiles[code] = toProfile(code, st.knots[code], st.options.bounds, st.refs[code]);
+  }
+}
+
+// One parameter of step 2's descent.
+struct Move {
+  std::size_t knot;
+  // field % 4: 0 across, 1 deviation, 2 along, 3 angle; field / 4: the
+  // knot itself, joinedStart, joinedEnd.
+  int field;
+};
+
+// The parameters of one pass over n knots, in the order they are tried.
+// joinedEnds[1] and [2]: the sample's segments with a joined start and a
+// joined end (indexed like Move::field / 4).
+std::vector<Move> descentMoves(std::size_t n, const std::array<int, 3>& joinedEnds, const FitOptions& options) {
+  std::vector<Move> moves;
+  for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 0});
+  for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 1});
+  for (std::size_t i : {std::size_t(0), std::size_t(1), n - 2, n - 1}) moves.push_back({i, 2});
+  // Orientation at every knot (only the end knots: TEST 0.8842 ->
+  // 0.8852 with all, docs/rendering.md).
+  for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 3});
+  // Join deltas on the knots at a joined end (joinKnots of them), where
+  // the sample has enough such ends to judge them.
+  for (int group = 1; group <= 2; ++group) {
+    if (joinedEnds[std::size_t(group)] < options.minStrokes) continue;
+    const bool atStart = group == 1;
+    for (std::size_t j = 0; j < std::size_t(options.joinKnots) && j < n; ++j)
+      for (int field = 0; field < 4; ++field) moves.push_back({atStart ? j : n - 1 - j, 4 * group + field});
+  }
+  return moves;
+}
+
+// One step of parameter m of knot q in direction sign (+1 or -1), h the
+// pass's step scale (1, 1/2, 1/4, ...): radii by 20 % (across) and 30 %
+// (along), deviation by 1.5 px, angle by 20 degrees, each times h; join
+// deltas by the same amounts (radii relative to the knot's), clamped.
+void stepMove(Knot& q, const Move& m, int sign, double h) {
+  if (m.field < 4) {
+    switch (m.field) {
+      case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
+      case 1: q.deviation += sign * 1.5 * h; break;
+      case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
+      default: q.angle += sign * 20.0 * h; break;
+    }
+    return;
+  }
+  brush::ProfileRange::Slopes& jd = m.field / 4 == 1 ? q.joinedStart : q.joinedEnd;
+  switch (m.field % 4) {
+    case 0: jd.minor = std::clamp(jd.minor + sign * 0.2 * h * q.across, -60.0, 60.0); break;
+    case 1: jd.deviation = std::clamp(jd.deviation + sign * 1.5 * h, -60.0, 60.0); break;
+    case 2: jd.major = std::clamp(jd.major + sign * 0.3 * h * q.along, -60.0, 60.0); break;
+    default: jd.angle = std::clamp(jd.angle + sign * 20.0 * h, -180.0, 180.0); break;
+  }
+}
+
+// Step 2 for one code in round `round` (seed 000 §4.1: the parameters
+// "specify the stroke shape"; here IoU judges the shape): coordinate
+// descent on its knots, the other codes' profiles held. Sets the code's
+// profile in the pack and its CodeFit's strokes, fittedIou and, in round
+// 0, measuredIou. Does nothing for codes that are not fitted.
+void refineCode(FitState& st, const std::string& code, int round) {
+  CodeFit& f = st.fits[code];
+  if (f.source != ProfileSource::Fitted) return;
+  const FitOptions& options = st.options;
+  brush::StylePack& pack = st.out.pack;
+  std::vector<Prepared> set;
+  for (std::size_t i : st.sampleOf[code])
+    set.push_back(prepare(st.strokes[i], options.fitScale, pack, options.characterObjective));
+  f.strokes = int(set.size());
+  std::vector<Knot>& k = st.knots[code];
+  const Reference& ref = st.refs[code];
+  // Segments of this code in the set with a joined start and end.
+  std::array<int, 3> ends = {0, 0, 0};  // indexed like Move::field / 4
+  for (const Prepared& p : set)
+    for (const StyledSegment& g : p.stroke->segments)
+      if (g.style == code) ends[1] += g.start.joined, ends[2] += g.end.joined;
+  const auto eval = [&]() {
+    pack.profiles[code] = toProfile(code, k, options.bounds, ref);
+    return objective(set, pack);
+  };
+  double best = eval();
+  if (round == 0) f.measuredIou = best;
+  for (int pass = 0; pass < options.passes; ++pass) {
+    const double h = std::ldexp(1.0, -pass);
+    for (const Move& m : descentMoves(k.size(), ends, options)) {
+      for (int sign : {+1, -1}) {
+        Knot saved = k[m.knot];
+        stepMove(k[m.knot], m, sign, h);
+        double v = eval();
+        if (!(v > best + 1e-6)) {
+          k[m.knot] = saved;
+          continue;
+        }
+        // Improving: keep stepping the same way while it pays (join deltas
+        // start at 0 and a corner's shoulder can be 15 px out; one step
+        // per pass capped them at 2.6 px).
+        best = v;
+        for (int more = 0; more < options.maxRepeats; ++more) {
+          saved = k[m.knot];
+          stepMove(k[m.knot], m, sign, h);
+          v = eval();
+          if (!(v > best + 1e-6)) {
+            k[m.knot] = saved;
+            break;
+          }
+          best = v;
+        }
+        break;  // the next parameter
+      }
+    }
+  }
+  pack.profiles[code] = toProfile(code, k, options.bounds, ref);
+  f.fittedIou = best;
+}
+
 }  // namespace
 
 const char* sourceName(ProfileSource source) {
@@ -526,208 +755,30 @@ const char* sourceName(ProfileSource source) {
   return "none";
 }
 
+// The steps are those of fit.h; each is a function above.
 FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
                       const std::string& name, const FitOptions& options) {
   FitResult out;
-  const std::vector<double>& bounds = options.bounds;
   out.pack.name = name;
   out.pack.description = "Kai reference pack fitted by bifa fit-profiles from TRAIN reference outlines";
   out.pack.brush = templatePack.brush;
 
-  // Which strokes / segments carry each code.
-  std::map<std::string, std::vector<std::size_t>> strokesOf;  // code -> stroke indices
-  std::map<std::string, std::vector<SegmentRef>> segsOf;
-  std::map<std::string, std::vector<std::size_t>> strokesOfBase;  // base -> any stroke with that type
-  std::map<std::string, std::vector<SegmentRef>> segsOfBase;
-  for (std::size_t i = 0; i < strokes.size(); ++i) {
-    std::set<std::string> seen, seenBase;
-    for (const StyledSegment& g : strokes[i].segments) {
-      segsOf[g.style].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes, &strokes[i]});
-      segsOfBase[g.type].push_back({&g, &strokes[i].outline, strokes[i].characterStrokes, &strokes[i]});
-      if (seen.insert(g.style).second) strokesOf[g.style].push_back(i);
-      if (seenBase.insert(g.type).second) strokesOfBase[g.type].push_back(i);
-    }
-  }
+  CodeIndex byCode = indexCodes(strokes);
+  FitState st{strokes, templatePack, options, out, {}, {}, {}, {}, {}, {}};
+  for (std::string_view c : brush::kBaseCodes) st.codes.insert(std::string(c));
+  for (std::string_view c : brush::kStyleCodes) st.codes.insert(std::string(c));
+  for (const auto& [c, v] : byCode.strokesOf) st.codes.insert(c);
 
-  std::set<std::string> codes;
-  for (std::string_view c : brush::kBaseCodes) codes.insert(std::string(c));
-  for (std::string_view c : brush::kStyleCodes) codes.insert(std::string(c));
-  for (const auto& [c, v] : strokesOf) codes.insert(c);
-
-  std::map<std::string, std::vector<Knot>> knots;
-  std::map<std::string, Reference> refs;
-  std::map<std::string, CodeFit> fits;
-  std::map<std::string, std::vector<std::size_t>> sampleOf;
-  std::map<std::string, std::vector<SegmentRef>> segmentSampleOf;  // step 3's sample: all the code's segments
-  for (const std::string& code : codes) {
-    CodeFit f;
-    f.code = code;
-    const bool isBase = code.size() == 2;
-    auto segs = segsOf[code];
-    auto strk = strokesOf[code];
-    f.segments = int(segs.size());
-    if (isBase && int(strk.size()) < options.minStrokes) {
-      // A base code is the default of segments the rules left unstyled; with
-      // too few of those, all segments of the type stand in.
-      segs = segsOfBase[code];
-      strk = strokesOfBase[code];
-    }
-    if (int(strk.size()) >= options.minStrokes) {
-      std::vector<SegmentRef> sample;
-      // Slopes need a wider sample than the medians did (three unknowns).
-      for (std::size_t k : strided(segs.size(), (options.slopes ? 12 : 4) * options.maxStrokes))
-        sample.push_back(segs[k]);
-      refs[code] = options.slopes ? referenceOf(sample) : Reference{};
-      refs[code].anchoredEnds = options.anchoredEnds;
-      knots[code] = measure(sample, bounds, refs[code], options.slopes);
-      segmentSampleOf[code] = segs;  // step 3 regresses residuals: cheap enough for all
-      for (std::size_t k : strided(strk.size(), options.maxStrokes)) sampleOf[code].push_back(strk[k]);
-      f.source = ProfileSource::Fitted;
-    } else if (!isBase) {
-      f.source = ProfileSource::Base;
-    } else {
-      f.source = ProfileSource::Template;
-    }
-    fits[code] = f;
-  }
-
-  const auto rebuild = [&]() {
-    out.pack.profiles.clear();
-    for (const std::string& code : codes) {
-      const CodeFit& f = fits[code];
-      if (f.source == ProfileSource::Fitted) {
-        out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
-      }
-    }
-    for (const std::string& code : codes) {
-      if (fits[code].source == ProfileSource::Fitted) continue;
-      const std::string base(brush::baseCode(code));
-      const brush::StrokeProfile* src = nullptr;
-      if (fits[code].source == ProfileSource::Base && out.pack.profiles.count(base)) src = &out.pack.profiles[base];
-      if (!src) src = templatePack.find(code) ? templatePack.find(code) : templatePack.find(base);
-      if (!src) {
-        fits[code].source = ProfileSource::None;
-        continue;
-      }
-      brush::StrokeProfile p = *src;
-      p.code = code;
-      out.pack.profiles[code] = p;
-      if (fits[code].source == ProfileSource::Base && !out.pack.profiles.count(base)) fits[code].source = ProfileSource::Template;
-    }
-  };
-  rebuild();
-
-  // Step 2: coordinate descent per code, the others held (seed 000 §4.1:
-  // the parameters "specify the stroke shape"; here IoU judges the shape).
-  const auto contextStep = [&]() {
-    if (!options.contextSlopes) return;
-    for (const std::string& code : codes) {
-      if (fits[code].source != ProfileSource::Fitted) continue;
-      fitContextSlopes(segmentSampleOf[code], out.pack.profiles[code], knots[code], refs[code], 80);
-      out.pack.profiles[code] = toProfile(code, knots[code], bounds, refs[code]);
-    }
-  };
-  const auto refine = [&](const std::string& code, int round) {
-    CodeFit& f = fits[code];
-    if (f.source != ProfileSource::Fitted) return;
-    std::vector<Prepared> set;
-    for (std::size_t i : sampleOf[code])
-      set.push_back(prepare(strokes[i], options.fitScale, out.pack, options.characterObjective));
-    f.strokes = int(set.size());
-    std::vector<Knot>& k = knots[code];
-    // Segments of this code in the set with a joined start and end.
-    int ends[3] = {0, 0, 0};  // indexed like Move::field / 4
-    for (const Prepared& p : set)
-      for (const StyledSegment& g : p.stroke->segments)
-        if (g.style == code) ends[1] += g.start.joined, ends[2] += g.end.joined;
-    const auto eval = [&]() {
-      out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
-      return objective(set, out.pack);
-    };
-    double best = eval();
-    if (round == 0) f.measuredIou = best;
-    const std::size_t n = k.size();
-    for (int pass = 0; pass < options.passes; ++pass) {
-      const double h = std::ldexp(1.0, -pass);
-      // Parameter list: (knot, field, step, multiplicative?).
-      struct Move {
-        std::size_t knot;
-        // field % 4: 0 across, 1 deviation, 2 along, 3 angle; field / 4: the
-        // knot itself, joinedStart, joinedEnd.
-        int field;
-      };
-      std::vector<Move> moves;
-      for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 0});
-      for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 1});
-      for (std::size_t i : {std::size_t(0), std::size_t(1), n - 2, n - 1}) moves.push_back({i, 2});
-      // Orientation at every knot (only the end knots: TEST 0.8842 ->
-      // 0.8852 with all, docs/rendering.md).
-      for (std::size_t i = 0; i < n; ++i) moves.push_back({i, 3});
-      // Join deltas on the knots at a joined end (joinKnots of them), where
-      // the sample has enough such ends to judge them.
-      for (int group = 1; group <= 2; ++group) {
-        if (ends[group] < options.minStrokes) continue;
-        const bool atStart = group == 1;
-        for (std::size_t j = 0; j < std::size_t(options.joinKnots) && j < n; ++j)
-          for (int field = 0; field < 4; ++field) moves.push_back({atStart ? j : n - 1 - j, 4 * group + field});
-      }
-      const auto step = [&](const Move& m, int sign) {
-        Knot& q = k[m.knot];
-        if (m.field < 4) {
-          switch (m.field) {
-            case 0: q.across = std::clamp(q.across * (1.0 + sign * 0.2 * h), 0.3, 60.0); break;
-            case 1: q.deviation += sign * 1.5 * h; break;
-            case 2: q.along = std::clamp(q.along * (1.0 + sign * 0.3 * h), 0.3, 60.0); break;
-            default: q.angle += sign * 20.0 * h; break;
-          }
-          return;
-        }
-        brush::ProfileRange::Slopes& jd = m.field / 4 == 1 ? q.joinedStart : q.joinedEnd;
-        switch (m.field % 4) {
-          case 0: jd.minor = std::clamp(jd.minor + sign * 0.2 * h * q.across, -60.0, 60.0); break;
-          case 1: jd.deviation = std::clamp(jd.deviation + sign * 1.5 * h, -60.0, 60.0); break;
-          case 2: jd.major = std::clamp(jd.major + sign * 0.3 * h * q.along, -60.0, 60.0); break;
-          default: jd.angle = std::clamp(jd.angle + sign * 20.0 * h, -180.0, 180.0); break;
-        }
-      };
-      for (const Move& m : moves) {
-        for (int sign : {+1, -1}) {
-          Knot saved = k[m.knot];
-          step(m, sign);
-          double v = eval();
-          if (!(v > best + 1e-6)) {
-            k[m.knot] = saved;
-            continue;
-          }
-          // Improving: keep stepping the same way while it pays (join deltas
-          // start at 0 and a corner's shoulder can be 15 px out; one step
-          // per pass capped them at 2.6 px).
-          best = v;
-          for (int more = 0; more < options.maxRepeats; ++more) {
-            saved = k[m.knot];
-            step(m, sign);
-            v = eval();
-            if (!(v > best + 1e-6)) {
-              k[m.knot] = saved;
-              break;
-            }
-            best = v;
-          }
-          break;  // the next parameter
-        }
-      }
-    }
-    out.pack.profiles[code] = toProfile(code, k, bounds, refs[code]);
-    f.fittedIou = best;
-  };
+  measureCodes(st, byCode);
+  rebuildPack(st);
   for (int round = 0; round < options.rounds + options.contextRounds; ++round) {
-    if (round == options.rounds) contextStep();
-    for (const std::string& code : codes) refine(code, round);
+    if (round == options.rounds) contextStep(st);
+    for (const std::string& code : st.codes) refineCode(st, code, round);
   }
-  if (options.contextRounds == 0) contextStep();
-  rebuild();
+  if (options.contextRounds == 0) contextStep(st);
+  rebuildPack(st);
 
-  for (auto& [code, f] : fits) out.codes.push_back(f);
+  for (auto& [code, f] : st.fits) out.codes.push_back(f);
   for (const auto& [code, p] : out.pack.profiles) {
     Diagnostics d = brush::validate(p, "/profiles/" + code);
     out.diagnostics.insert(out.diagnostics.end(), d.begin(), d.end());
