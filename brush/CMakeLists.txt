@@ -5,7 +5,7 @@ find_package(Freetype REQUIRED)
 find_package(JPEG REQUIRED)
 
 bifa_add_library(brush
-  SOURCES src/profile.cpp src/context.cpp src/stroke.cpp src/fill.cpp src/render.cpp src/svg.cpp
+  SOURCES src/profile.cpp src/profile_json.cpp src/context.cpp src/stroke.cpp src/fill.cpp src/render.cpp src/svg.cpp
           src/image_io.cpp src/copybook.cpp src/layout.cpp
   PUBLIC_DEPS bifa::geometry
   PRIVATE_DEPS bifa::json PNG::PNG JPEG::JPEG Freetype::Freetype)
