@@ -126,6 +126,148 @@ Polyline witnessTrajectory(const engine::SegmentAttributes& w, bool useTail) {
   return line;
 }
 
+namespace {
+
+// Loads the pack that draws the stroke panes; false (its errors appended as
+// "witness.bad-profiles") when it does not load.
+bool loadPack(const std::string& path, brush::StylePack& pack, Diagnostics& diagnostics) {
+  brush::StylePackParseResult parsed = brush::loadStylePack(path);
+  for (Diagnostic d : parsed.diagnostics)
+    if (d.severity == Severity::Error) {
+      d.code = "witness.bad-profiles";
+      diagnostics.push_back(std::move(d));
+    }
+  if (!parsed.ok()) return false;
+  pack = std::move(parsed.pack);
+  return true;
+}
+
+// Opens `path`, else the first default Kai font that opens; a Warning
+// "witness.no-font" when none does (glyphs and labels are left out).
+void openFont(brush::Font& font, const std::string& path, Diagnostics& diagnostics) {
+  std::vector<std::string> candidates;
+  if (!path.empty()) candidates.push_back(path);
+  else candidates = brush::defaultKaiFonts();
+  for (const std::string& f : candidates)
+    if (font.open(f).empty() && font.isOpen()) break;
+  if (!font.isOpen())
+    diagnostics.push_back({Severity::Warning, "witness.no-font", "no Kai font: glyphs and labels are left out", {}});
+}
+
+// A finding's sheet: a title band of `header` px, one row of panes `pane`
+// px square `gap` px apart, a label line of `footer` px under them.
+struct SheetLayout {
+  int pane = 320;
+  int gap = 16, header = 64, footer = 28;
+  int paneX(std::size_t k) const { return gap + int(k) * (pane + gap); }
+};
+
+// The stroke panes of finding f: `trajectory` drawn with each of `styles`
+// (the pack's profiles, or a plain 6 px line without a pack), labelled with
+// the style and its rule ids.
+void drawStrokePanes(geometry::GreyImage& sheet, const SheetLayout& l, const Finding& f,
+                     const std::vector<std::string>& styles, const Polyline& trajectory, const brush::StylePack* pack,
+                     brush::Font& font) {
+  const int P = l.pane;
+  for (std::size_t k = 0; k < styles.size(); ++k) {
+    const int x = l.paneX(k);
+    geometry::GreyImage pane(P, P, 0);
+    brush::drawGuide(pane, 0, 0, P, brush::Guide::Jiu, 50, 110);
+    const std::string code(engine::name(f.group));
+    if (pack) {
+      brush::CharacterInput ch;
+      ch.meta.id = "witness";
+      brush::StrokeInput s;
+      s.trajectory = trajectory;
+      s.meta.type = code;
+      s.meta.style = styles[k];
+      ch.strokes.push_back(s);
+      brush::RenderOptions ro;
+      ro.width = ro.height = P;
+      brush::RasterResult r = brush::renderRaster(ch, *pack, ro);
+      if (r.image.width == P) paste(pane, r.image, 0, 0);
+    } else {
+      const double scale = P / 400.0;
+      for (std::size_t j = 1; j < trajectory.size(); ++j)
+        brush::drawLine(pane, P2{trajectory[j - 1].x * scale, trajectory[j - 1].y * scale},
+                        P2{trajectory[j].x * scale, trajectory[j].y * scale}, 6, 255);
+    }
+    paste(sheet, pane, x, l.header);
+    if (font.isOpen()) {
+      std::string label = styles[k].empty() ? code + " (base profile: no row applies)" : styles[k];
+      if (!styles[k].empty())
+        for (std::size_t r = 0; r < f.rows.size(); ++r)
+          if (r < f.ruleIds.size()) label += r == 0 ? "  " + f.ruleIds[r] : "," + f.ruleIds[r];
+      font.drawText(sheet, label, x, l.header + P + 20, 16);
+    }
+  }
+}
+
+// The copybook glyph of f's first corpus example in the pane at x = gx;
+// returns that example ("" when it has none).
+std::string drawExample(geometry::GreyImage& sheet, const SheetLayout& l, const Finding& f, int gx, brush::Font& font) {
+  const int P = l.pane;
+  std::string example;
+  if (!f.corpus.examples.empty()) {
+    example = f.corpus.examples.front();
+    const std::u32string cps = brush::decodeUtf8(example);
+    if (!cps.empty() && font.isOpen()) {
+      geometry::GreyImage glyph;
+      brush::GlyphOptions go;
+      go.size = P;
+      if (font.renderGlyph(cps.front(), glyph, go).empty()) {
+        brush::drawGuide(glyph, 0, 0, P, brush::Guide::Jiu, 50, 110);
+        paste(sheet, glyph, gx, l.header);
+      }
+      font.drawText(sheet, "copybook: " + example, gx, l.header + P + 20, 16);
+    }
+  } else if (font.isOpen()) {
+    font.drawText(sheet, "(no corpus example: run with --corpus)", gx, l.header + P / 2, 14);
+  }
+  return example;
+}
+
+// The index.html rows of drawing number `drawn` (finding f, file `name`).
+std::string findingHtml(const ValidationReport& report, const Finding& f, std::size_t drawn, const std::string& name) {
+  std::string html = "<tr><td><b>" + std::to_string(drawn) + ". " + htmlEscape(f.code) + " [" +
+                     std::string(engine::name(f.group)) + "]</b><br>" + htmlEscape(f.message) +
+                     "<br><code>witness: " + htmlEscape(segmentText(*f.witness)) + "</code>";
+  if (report.ranked) {
+    html += "<br>corpus: " + std::to_string(f.corpus.count) + " segments";
+    for (const std::string& e : f.corpus.examples) html += " " + htmlEscape(e);
+  }
+  html += "</td></tr>\n<tr><td><img src=\"" + name + "\" alt=\"" + htmlEscape(f.code) + "\"></td></tr>\n";
+  return html;
+}
+
+// The sheet of finding f: its stroke panes, its corpus example and its
+// title; `example` gets the example shown.
+geometry::GreyImage findingSheet(const ValidationReport& report, const Finding& f, const SheetLayout& l,
+                                 const brush::StylePack* pack, brush::Font& font, std::string& example) {
+  // Stroke panes: one per style (a gap: the INPUT's base profile).
+  std::vector<std::string> styles = f.kind == FindingKind::Gap ? std::vector<std::string>{""} : f.styles;
+  // Tail position when the region pins it and leaves the lengths free.
+  bool useTail = false;
+  if (f.region.columns.size() == 15) {
+    const auto anyCol = [&](int c) { return f.region.columns[std::size_t(c)].any; };
+    useTail = (!anyCol(2) || !anyCol(3)) && anyCol(6) && anyCol(7);
+  }
+  const Polyline trajectory = witnessTrajectory(*f.witness, useTail);
+  const int panes = int(styles.size()) + 1;
+  geometry::GreyImage sheet(l.gap + panes * (l.pane + l.gap), l.header + l.pane + l.footer + l.gap, 0);
+  drawStrokePanes(sheet, l, f, styles, trajectory, pack, font);
+  example = drawExample(sheet, l, f, l.paneX(styles.size()), font);
+  if (font.isOpen()) {
+    std::string title = std::string(severityName(f.severity)) + " " + f.code + " [" + std::string(engine::name(f.group)) + "]";
+    if (report.ranked) title += "  " + std::to_string(f.corpus.count) + " corpus segments";
+    font.drawText(sheet, title, l.gap, 26, 18);
+    font.drawText(sheet, "witness: " + shortWitness(*f.witness), l.gap, 52, 14);
+  }
+  return sheet;
+}
+
+}  // namespace
+
 WitnessDrawingResult drawWitnesses(const ValidationReport& report, const WitnessDrawingOptions& options) {
   WitnessDrawingResult out;
   std::error_code ec;
@@ -137,27 +279,13 @@ WitnessDrawingResult drawWitnesses(const ValidationReport& report, const Witness
   brush::StylePack pack;
   bool havePack = false;
   if (!options.profiles.empty()) {
-    brush::StylePackParseResult parsed = brush::loadStylePack(options.profiles);
-    for (Diagnostic d : parsed.diagnostics)
-      if (d.severity == Severity::Error) {
-        d.code = "witness.bad-profiles";
-        out.diagnostics.push_back(std::move(d));
-      }
-    if (!parsed.ok()) return out;
-    pack = std::move(parsed.pack);
+    if (!loadPack(options.profiles, pack, out.diagnostics)) return out;
     havePack = true;
   }
   brush::Font font;
-  {
-    std::vector<std::string> candidates;
-    if (!options.font.empty()) candidates.push_back(options.font);
-    else candidates = brush::defaultKaiFonts();
-    for (const std::string& f : candidates)
-      if (font.open(f).empty() && font.isOpen()) break;
-    if (!font.isOpen())
-      out.diagnostics.push_back({Severity::Warning, "witness.no-font", "no Kai font: glyphs and labels are left out", {}});
-  }
-  const int P = std::max(64, options.pane), gap = 16, header = 64, footer = 28;
+  openFont(font, options.font, out.diagnostics);
+  SheetLayout layout;
+  layout.pane = std::max(64, options.pane);
   std::string html =
       "<!doctype html>\n<meta charset=\"utf-8\">\n<title>Witnesses: " + htmlEscape(report.gridName) +
       "</title>\n<style>body{font-family:sans-serif}td{vertical-align:top;padding:6px}img{max-width:100%}</style>\n"
@@ -168,73 +296,8 @@ WitnessDrawingResult drawWitnesses(const ValidationReport& report, const Witness
     const Finding& f = report.findings[i];
     if ((f.kind != FindingKind::Overlap && f.kind != FindingKind::Gap) || !f.witness) continue;
     ++drawn;
-    // Stroke panes: one per style (a gap: the INPUT's base profile).
-    std::vector<std::string> styles = f.kind == FindingKind::Gap ? std::vector<std::string>{""} : f.styles;
-    // Tail position when the region pins it and leaves the lengths free.
-    bool useTail = false;
-    if (f.region.columns.size() == 15) {
-      const auto anyCol = [&](int c) { return f.region.columns[std::size_t(c)].any; };
-      useTail = (!anyCol(2) || !anyCol(3)) && anyCol(6) && anyCol(7);
-    }
-    const Polyline trajectory = witnessTrajectory(*f.witness, useTail);
-    const int panes = int(styles.size()) + 1;
-    geometry::GreyImage sheet(gap + panes * (P + gap), header + P + footer + gap, 0);
-    for (std::size_t k = 0; k < styles.size(); ++k) {
-      const int x = gap + int(k) * (P + gap);
-      geometry::GreyImage pane(P, P, 0);
-      brush::drawGuide(pane, 0, 0, P, brush::Guide::Jiu, 50, 110);
-      const std::string code(engine::name(f.group));
-      if (havePack) {
-        brush::CharacterInput ch;
-        ch.meta.id = "witness";
-        brush::StrokeInput s;
-        s.trajectory = trajectory;
-        s.meta.type = code;
-        s.meta.style = styles[k];
-        ch.strokes.push_back(s);
-        brush::RenderOptions ro;
-        ro.width = ro.height = P;
-        brush::RasterResult r = brush::renderRaster(ch, pack, ro);
-        if (r.image.width == P) paste(pane, r.image, 0, 0);
-      } else {
-        const double scale = P / 400.0;
-        for (std::size_t j = 1; j < trajectory.size(); ++j)
-          brush::drawLine(pane, P2{trajectory[j - 1].x * scale, trajectory[j - 1].y * scale},
-                          P2{trajectory[j].x * scale, trajectory[j].y * scale}, 6, 255);
-      }
-      paste(sheet, pane, x, header);
-      if (font.isOpen()) {
-        std::string label = styles[k].empty() ? code + " (base profile: no row applies)" : styles[k];
-        if (!styles[k].empty())
-          for (std::size_t r = 0; r < f.rows.size(); ++r)
-            if (r < f.ruleIds.size()) label += r == 0 ? "  " + f.ruleIds[r] : "," + f.ruleIds[r];
-        font.drawText(sheet, label, x, header + P + 20, 16);
-      }
-    }
     std::string example;
-    const int gx = gap + int(styles.size()) * (P + gap);
-    if (!f.corpus.examples.empty()) {
-      example = f.corpus.examples.front();
-      const std::u32string cps = brush::decodeUtf8(example);
-      if (!cps.empty() && font.isOpen()) {
-        geometry::GreyImage glyph;
-        brush::GlyphOptions go;
-        go.size = P;
-        if (font.renderGlyph(cps.front(), glyph, go).empty()) {
-          brush::drawGuide(glyph, 0, 0, P, brush::Guide::Jiu, 50, 110);
-          paste(sheet, glyph, gx, header);
-        }
-        font.drawText(sheet, "copybook: " + example, gx, header + P + 20, 16);
-      }
-    } else if (font.isOpen()) {
-      font.drawText(sheet, "(no corpus example: run with --corpus)", gx, header + P / 2, 14);
-    }
-    if (font.isOpen()) {
-      std::string title = std::string(severityName(f.severity)) + " " + f.code + " [" + std::string(engine::name(f.group)) + "]";
-      if (report.ranked) title += "  " + std::to_string(f.corpus.count) + " corpus segments";
-      font.drawText(sheet, title, gap, 26, 18);
-      font.drawText(sheet, "witness: " + shortWitness(*f.witness), gap, 52, 14);
-    }
+    const geometry::GreyImage sheet = findingSheet(report, f, layout, havePack ? &pack : nullptr, font, example);
     char name[96];
     std::snprintf(name, sizeof name, "%02zu-%s-%s.png", drawn, f.kind == FindingKind::Gap ? "gap" : "overlap",
                   std::string(engine::name(f.group)).c_str());
@@ -245,13 +308,7 @@ WitnessDrawingResult drawWitnesses(const ValidationReport& report, const Witness
     }
     if (hasErrors(w)) return out;
     out.drawings.push_back({name, i, example});
-    html += "<tr><td><b>" + std::to_string(drawn) + ". " + htmlEscape(f.code) + " [" + std::string(engine::name(f.group)) +
-            "]</b><br>" + htmlEscape(f.message) + "<br><code>witness: " + htmlEscape(segmentText(*f.witness)) + "</code>";
-    if (report.ranked) {
-      html += "<br>corpus: " + std::to_string(f.corpus.count) + " segments";
-      for (const std::string& e : f.corpus.examples) html += " " + htmlEscape(e);
-    }
-    html += "</td></tr>\n<tr><td><img src=\"" + std::string(name) + "\" alt=\"" + htmlEscape(f.code) + "\"></td></tr>\n";
+    html += findingHtml(report, f, drawn, name);
   }
   html += "</table>\n";
   std::ofstream index(options.directory / "index.html", std::ios::binary);
