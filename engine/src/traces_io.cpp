@@ -32,6 +32,112 @@ bool readPoint(const json& p, geometry::Point& out) {
   return true;
 }
 
+// The document's optional "frame" into `frame`: false (a diagnostic
+// appended) when it is there but not [width, height] within [kMinFrame,
+// kMaxFrame].
+bool readFrame(const json& doc, const std::string& fileName, std::array<double, 2>& frame, Diagnostics& diagnostics) {
+  const auto it = doc.find("frame");
+  if (it == doc.end()) return true;
+  // A frame is a size in the source's units: a tablet's counts, a scan's
+  // pixels. Outside [kMinFrame, kMaxFrame] the scale into the 400 frame
+  // would overflow or lose every digit (a frame of 4.9e-324 scaled points to inf).
+  double w = 0, h = 0;
+  if (it->is_array() && it->size() == 2) {
+    w = bifa::json::number((*it)[0]).value_or(0.0);
+    h = bifa::json::number((*it)[1]).value_or(0.0);
+  }
+  if (!(w >= kMinFrame && h >= kMinFrame && w <= kMaxFrame && h <= kMaxFrame)) {
+    diagnostics.push_back(problem(fileName, "traces.frame", "frame must be [width, height], each in [1e-3, 1e9]", "/frame"));
+    return false;
+  }
+  frame = {w, h};
+  return true;
+}
+
+// Stroke `js` at JSON pointer `path` into t, its points scaled by (sx, sy)
+// into the 400 frame: false (one diagnostic appended) when the stroke is
+// refused, which drops its character.
+bool readStroke(const json& js, const std::string& path, const std::string& fileName, double sx, double sy,
+                const TracesLimits& limits, Trajectory& t, Diagnostics& diagnostics) {
+  if (!js.is_object() || !js.contains("points") || !js["points"].is_array()) {
+    diagnostics.push_back(problem(fileName, "traces.stroke", "a stroke needs an array \"points\"", path));
+    return false;
+  }
+  const std::size_t points = js["points"].size();
+  if (points > limits.maxPoints) {
+    diagnostics.push_back(problem(fileName, "traces.too-many-points",
+                                  std::to_string(points) + " points; the limit is " + std::to_string(limits.maxPoints),
+                                  path + "/points"));
+    return false;
+  }
+  for (std::size_t p = 0; p < js["points"].size(); ++p) {
+    geometry::Point pt;
+    if (!readPoint(js["points"][p], pt)) {
+      diagnostics.push_back(
+          problem(fileName, "traces.point", "a point must be [x, y] numbers", path + "/points/" + std::to_string(p)));
+      return false;
+    }
+    const geometry::Point scaled{pt.x * sx, pt.y * sy};
+    if (!std::isfinite(scaled.x) || !std::isfinite(scaled.y)) {
+      diagnostics.push_back(problem(fileName, "traces.point", "a point is out of range once scaled into the 400 frame",
+                                    path + "/points/" + std::to_string(p)));
+      return false;
+    }
+    t.points.push_back(scaled);
+  }
+  if (const auto pr = js.find("pressure"); pr != js.end()) {
+    if (!pr->is_array()) {
+      diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
+      return false;
+    }
+    for (const json& v : *pr) {
+      if (!bifa::json::number(v)) {
+        diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
+        return false;
+      }
+      t.pressure.push_back(v.get<double>());
+    }
+  }
+  if (const auto nm = js.find("name"); nm != js.end() && !nm->is_null()) {
+    const auto stated = nm->is_string() ? strokeClassFromName(nm->get<std::string>()) : std::nullopt;
+    if (!stated) {
+      diagnostics.push_back(problem(fileName, "traces.name",
+                                    "name must be a standard stroke name such as \"横折钩\" (docs/phase1.md)",
+                                    path + "/name"));
+      return false;
+    }
+    t.statedName = stated;
+  }
+  return true;
+}
+
+// Character c (`jc`) into ch: false (one diagnostic appended) when it is
+// refused, and the document leaves it out.
+bool readCharacter(const json& jc, std::size_t c, const std::string& fileName, double sx, double sy,
+                   const TracesLimits& limits, CharacterTraces& ch, Diagnostics& diagnostics) {
+  const std::string base = "/characters/" + std::to_string(c);
+  if (!jc.is_object() || !jc.contains("strokes") || !jc["strokes"].is_array()) {
+    diagnostics.push_back(problem(fileName, "traces.character", "a character needs an array \"strokes\"", base));
+    return false;
+  }
+  if (const auto id = jc.find("id"); id != jc.end()) ch.id = id->is_string() ? id->get<std::string>() : id->dump();
+  else ch.id = std::to_string(c);
+  if (jc["strokes"].size() > limits.maxStrokes) {
+    diagnostics.push_back(problem(fileName, "traces.too-many-strokes",
+                                  std::to_string(jc["strokes"].size()) + " strokes; the limit is " +
+                                      std::to_string(limits.maxStrokes),
+                                  base + "/strokes"));
+    return false;
+  }
+  for (std::size_t s = 0; s < jc["strokes"].size(); ++s) {
+    Trajectory t;
+    if (!readStroke(jc["strokes"][s], base + "/strokes/" + std::to_string(s), fileName, sx, sy, limits, t, diagnostics))
+      return false;
+    ch.strokes.push_back(std::move(t));
+  }
+  return true;
+}
+
 }  // namespace
 
 TracesLoad parseTraces(std::string_view text, const std::string& fileName, const TracesLimits& limits) {
@@ -52,22 +158,7 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
         problem(fileName, "traces.format", "expected \"format\": \"bifa-traces/1\"", "/format"));
     return result;
   }
-  if (const auto frame = doc.find("frame"); frame != doc.end()) {
-    // A frame is a size in the source's units: a tablet's counts, a scan's
-    // pixels. Outside [kMinFrame, kMaxFrame] the scale into the 400 frame
-    // would overflow or lose every digit (a frame of 4.9e-324 scaled points to inf).
-    double w = 0, h = 0;
-    if (frame->is_array() && frame->size() == 2) {
-      w = bifa::json::number((*frame)[0]).value_or(0.0);
-      h = bifa::json::number((*frame)[1]).value_or(0.0);
-    }
-    if (!(w >= kMinFrame && h >= kMinFrame && w <= kMaxFrame && h <= kMaxFrame)) {
-      result.diagnostics.push_back(problem(fileName, "traces.frame",
-                                           "frame must be [width, height], each in [1e-3, 1e9]", "/frame"));
-      return result;
-    }
-    result.document.frame = {w, h};
-  }
+  if (!readFrame(doc, fileName, result.document.frame, result.diagnostics)) return result;
   const double sx = 400.0 / result.document.frame[0], sy = 400.0 / result.document.frame[1];
   const auto chars = doc.find("characters");
   if (chars == doc.end() || !chars->is_array()) {
@@ -82,88 +173,9 @@ TracesLoad parseTraces(std::string_view text, const std::string& fileName, const
     return result;
   }
   for (std::size_t c = 0; c < chars->size(); ++c) {
-    const json& jc = (*chars)[c];
-    const std::string base = "/characters/" + std::to_string(c);
-    if (!jc.is_object() || !jc.contains("strokes") || !jc["strokes"].is_array()) {
-      result.diagnostics.push_back(problem(fileName, "traces.character", "a character needs an array \"strokes\"", base));
-      continue;
-    }
     CharacterTraces ch;
-    if (const auto id = jc.find("id"); id != jc.end()) ch.id = id->is_string() ? id->get<std::string>() : id->dump();
-    else ch.id = std::to_string(c);
-    if (jc["strokes"].size() > limits.maxStrokes) {
-      result.diagnostics.push_back(problem(fileName, "traces.too-many-strokes",
-                                           std::to_string(jc["strokes"].size()) + " strokes; the limit is " +
-                                               std::to_string(limits.maxStrokes),
-                                           base + "/strokes"));
-      continue;
-    }
-    bool ok = true;
-    for (std::size_t s = 0; s < jc["strokes"].size() && ok; ++s) {
-      const json& js = jc["strokes"][s];
-      const std::string path = base + "/strokes/" + std::to_string(s);
-      if (!js.is_object() || !js.contains("points") || !js["points"].is_array()) {
-        result.diagnostics.push_back(problem(fileName, "traces.stroke", "a stroke needs an array \"points\"", path));
-        ok = false;
-        break;
-      }
-      const std::size_t points = js["points"].size();
-      if (points > limits.maxPoints) {
-        result.diagnostics.push_back(problem(fileName, "traces.too-many-points",
-                                             std::to_string(points) + " points; the limit is " +
-                                                 std::to_string(limits.maxPoints),
-                                             path + "/points"));
-        ok = false;
-        break;
-      }
-      Trajectory t;
-      for (std::size_t p = 0; p < js["points"].size(); ++p) {
-        geometry::Point pt;
-        if (!readPoint(js["points"][p], pt)) {
-          result.diagnostics.push_back(
-              problem(fileName, "traces.point", "a point must be [x, y] numbers", path + "/points/" + std::to_string(p)));
-          ok = false;
-          break;
-        }
-        const geometry::Point scaled{pt.x * sx, pt.y * sy};
-        if (!std::isfinite(scaled.x) || !std::isfinite(scaled.y)) {
-          result.diagnostics.push_back(problem(fileName, "traces.point",
-                                               "a point is out of range once scaled into the 400 frame",
-                                               path + "/points/" + std::to_string(p)));
-          ok = false;
-          break;
-        }
-        t.points.push_back(scaled);
-      }
-      if (const auto pr = js.find("pressure"); ok && pr != js.end()) {
-        if (!pr->is_array()) {
-          result.diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
-          ok = false;
-          break;
-        }
-        for (const json& v : *pr) {
-          if (!bifa::json::number(v)) {
-            result.diagnostics.push_back(problem(fileName, "traces.pressure", "pressure must be an array of numbers", path + "/pressure"));
-            ok = false;
-            break;
-          }
-          t.pressure.push_back(v.get<double>());
-        }
-      }
-      if (const auto nm = js.find("name"); ok && nm != js.end() && !nm->is_null()) {
-        const auto stated = nm->is_string() ? strokeClassFromName(nm->get<std::string>()) : std::nullopt;
-        if (!stated) {
-          result.diagnostics.push_back(problem(fileName, "traces.name",
-                                               "name must be a standard stroke name such as \"横折钩\" (docs/phase1.md)",
-                                               path + "/name"));
-          ok = false;
-          break;
-        }
-        t.statedName = stated;
-      }
-      ch.strokes.push_back(std::move(t));
-    }
-    if (ok) result.document.characters.push_back(std::move(ch));
+    if (readCharacter((*chars)[c], c, fileName, sx, sy, limits, ch, result.diagnostics))
+      result.document.characters.push_back(std::move(ch));
   }
   return result;
 }
