@@ -74,6 +74,118 @@ bool needsQuotes(std::string_view t) {
   return t.find_first_of(",\"\r\n") != std::string_view::npos;
 }
 
+// The state machine over the records (RFC 4180): reads from `pos` on,
+// appends the fatal error that stops it to `diagnostics`, and notes what
+// is readable but not what export writes.
+class CsvScanner {
+ public:
+  CsvScanner(std::string_view text, std::size_t pos, const LineIndex& lines, std::string_view fileName,
+             Diagnostics& diagnostics)
+      : m_text(text), m_n(text.size()), m_pos(pos), m_lines(lines), m_file(fileName), m_diagnostics(diagnostics) {}
+
+  bool atEnd() const { return m_pos >= m_n; }
+
+  // The record at the current position; false on a fatal error (the record
+  // is incomplete).
+  bool record(CsvRecord& record) {
+    record.line = locate(m_pos).line;
+    bool endOfRecord = false;
+    while (!endOfRecord) {
+      CsvField field;
+      if (!readField(field)) return false;
+      record.fields.push_back(std::move(field));
+      if (!separator(endOfRecord)) return false;
+    }
+    return true;
+  }
+
+  bool sawCrlf = false, sawNeedlessQuotes = false, missingFinalNewline = false;
+
+ private:
+  Location locate(std::size_t offset) const { return m_lines.locate(std::int64_t(offset), m_file); }
+  void fatal(const char* code, std::string message, Location where) {
+    m_diagnostics.push_back(make(Severity::Error, code, std::move(message), std::move(where)));
+  }
+
+  bool readField(CsvField& field) {
+    const Location at = locate(m_pos);
+    field.line = at.line;
+    field.column = at.column;
+    field.offset = at.offset;
+    return m_pos < m_n && m_text[m_pos] == '"' ? quotedField(field, at) : plainField(field);
+  }
+
+  bool quotedField(CsvField& field, const Location& at) {
+    field.quoted = true;
+    std::size_t i = m_pos + 1;
+    bool closed = false;
+    while (i < m_n) {
+      if (m_text[i] == '"') {
+        if (i + 1 < m_n && m_text[i + 1] == '"') { field.text += '"'; i += 2; continue; }
+        closed = true;
+        ++i;
+        break;
+      }
+      field.text += m_text[i++];
+    }
+    if (!closed) {
+      fatal("csv.unterminated-quote", "quoted field is not closed before the end of the file", at);
+      return false;
+    }
+    if (!needsQuotes(field.text)) sawNeedlessQuotes = true;
+    m_pos = i;
+    if (m_pos < m_n && m_text[m_pos] != ',' && m_text[m_pos] != '\n' && m_text[m_pos] != '\r') {
+      fatal("csv.text-after-quote", "expected ',' or end of line after a closing quote", locate(m_pos));
+      return false;
+    }
+    return true;
+  }
+
+  bool plainField(CsvField& field) {
+    std::size_t i = m_pos;
+    while (i < m_n && m_text[i] != ',' && m_text[i] != '\n' && m_text[i] != '\r') {
+      if (m_text[i] == '"') {
+        fatal("csv.quote-in-field", "a '\"' inside an unquoted field (quote the whole field and double it)", locate(i));
+        return false;
+      }
+      ++i;
+    }
+    field.text.assign(m_text.substr(m_pos, i - m_pos));
+    m_pos = i;
+    return true;
+  }
+
+  // Field separator or record end (endOfRecord set); false on a bare CR.
+  bool separator(bool& endOfRecord) {
+    if (m_pos >= m_n) {
+      missingFinalNewline = true;
+      endOfRecord = true;
+    } else if (m_text[m_pos] == ',') {
+      ++m_pos;
+    } else if (m_text[m_pos] == '\n') {
+      ++m_pos;
+      endOfRecord = true;
+    } else {  // '\r'
+      if (m_pos + 1 < m_n && m_text[m_pos + 1] == '\n') {
+        sawCrlf = true;
+        m_pos += 2;
+        endOfRecord = true;
+      } else {
+        fatal("csv.bare-cr", "carriage return not followed by line feed", locate(m_pos));
+        return false;
+      }
+    }
+    return true;
+  }
+
+  std::string_view m_text;
+  std::size_t m_n;
+  std::size_t m_pos;
+  const LineIndex& m_lines;
+  std::string_view m_file;
+  Diagnostics& m_diagnostics;
+};
+
 }  // namespace
 
 CsvTable readCsv(std::string_view text, std::string_view fileName) {
@@ -96,7 +208,6 @@ CsvTable readCsv(std::string_view text, std::string_view fileName) {
   }
   std::size_t pos = 0;
   const std::size_t n = text.size();
-  bool sawCrlf = false, sawNeedlessQuotes = false, missingFinalNewline = false;
   if (text.substr(0, 3) == "\xEF\xBB\xBF") {
     pos = 3;
     out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
@@ -106,94 +217,21 @@ CsvTable readCsv(std::string_view text, std::string_view fileName) {
     out.diagnostics.push_back(make(Severity::Error, "csv.empty", "the file has no records", lines.locate(0, fileName)));
     return out;
   }
+  CsvScanner scan(text, pos, lines, fileName, out.diagnostics);
   bool fatal = false;
-  while (pos < n && !fatal) {
+  while (!scan.atEnd() && !fatal) {
     CsvRecord record;
-    record.line = lines.locate(std::int64_t(pos), fileName).line;
-    bool endOfRecord = false;
-    while (!endOfRecord && !fatal) {
-      CsvField field;
-      const Location at = lines.locate(std::int64_t(pos), fileName);
-      field.line = at.line;
-      field.column = at.column;
-      field.offset = at.offset;
-      if (pos < n && text[pos] == '"') {
-        field.quoted = true;
-        std::size_t i = pos + 1;
-        bool closed = false;
-        while (i < n) {
-          if (text[i] == '"') {
-            if (i + 1 < n && text[i + 1] == '"') { field.text += '"'; i += 2; continue; }
-            closed = true;
-            ++i;
-            break;
-          }
-          field.text += text[i++];
-        }
-        if (!closed) {
-          out.diagnostics.push_back(make(Severity::Error, "csv.unterminated-quote",
-                                         "quoted field is not closed before the end of the file", at));
-          fatal = true;
-          break;
-        }
-        if (!needsQuotes(field.text)) sawNeedlessQuotes = true;
-        pos = i;
-        if (pos < n && text[pos] != ',' && text[pos] != '\n' && text[pos] != '\r') {
-          out.diagnostics.push_back(make(Severity::Error, "csv.text-after-quote",
-                                         "expected ',' or end of line after a closing quote",
-                                         lines.locate(std::int64_t(pos), fileName)));
-          fatal = true;
-          break;
-        }
-      } else {
-        std::size_t i = pos;
-        while (i < n && text[i] != ',' && text[i] != '\n' && text[i] != '\r') {
-          if (text[i] == '"') {
-            out.diagnostics.push_back(make(Severity::Error, "csv.quote-in-field",
-                                           "a '\"' inside an unquoted field (quote the whole field and double it)",
-                                           lines.locate(std::int64_t(i), fileName)));
-            fatal = true;
-            break;
-          }
-          ++i;
-        }
-        if (fatal) break;
-        field.text.assign(text.substr(pos, i - pos));
-        pos = i;
-      }
-      record.fields.push_back(std::move(field));
-      // Field separator or record end.
-      if (pos >= n) {
-        missingFinalNewline = true;
-        endOfRecord = true;
-      } else if (text[pos] == ',') {
-        ++pos;
-      } else if (text[pos] == '\n') {
-        ++pos;
-        endOfRecord = true;
-      } else {  // '\r'
-        if (pos + 1 < n && text[pos + 1] == '\n') {
-          sawCrlf = true;
-          pos += 2;
-          endOfRecord = true;
-        } else {
-          out.diagnostics.push_back(make(Severity::Error, "csv.bare-cr",
-                                         "carriage return not followed by line feed",
-                                         lines.locate(std::int64_t(pos), fileName)));
-          fatal = true;
-        }
-      }
-    }
-    if (!fatal) out.records.push_back(std::move(record));
+    if (scan.record(record)) out.records.push_back(std::move(record));
+    else fatal = true;
   }
-  if (sawCrlf)
+  if (scan.sawCrlf)
     out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
                                    "CRLF line ends read; export writes LF", lines.locate(0, fileName)));
-  if (sawNeedlessQuotes)
+  if (scan.sawNeedlessQuotes)
     out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
                                    "quotes around fields that need none; export drops them",
                                    lines.locate(0, fileName)));
-  if (missingFinalNewline && !fatal)
+  if (scan.missingFinalNewline && !fatal)
     out.diagnostics.push_back(make(Severity::Info, "csv.non-canonical",
                                    "no line end after the last record; export adds one",
                                    lines.locate(std::int64_t(n), fileName)));
