@@ -9,6 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(BIFA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# CI builds with warnings as errors (.ci/run sets BIFA_WERROR=ON for scripts/build).
+option(BIFA_WERROR "Treat compiler warnings as errors" OFF)
 option(BIFA_BUILD_GUI "Build the Qt workbench (needs Qt6)" ON)
 option(BIFA_BUILD_TESTS "Build the tests" ON)
 option(BIFA_BUILD_BENCH "Build bifa-bench (needs Google Benchmark)" ON)

@@ -235,7 +235,8 @@ TEST(Layout, SheetHasThreePanes) {
   s.paneSize = 200;
   Font font;
   const auto fonts = defaultKaiFonts();
-  if (!fonts.empty()) font.open(fonts[0]);
+  ASSERT_FALSE(fonts.empty()) << "no Kai font: scripts/setup installs fonts-arphic-ukai";
+  ASSERT_TRUE(font.open(fonts[0]).empty());
   Diagnostics ds;
   const geometry::GreyImage sheet = composeSheet(s, &font, ds);
   EXPECT_TRUE(ds.empty());

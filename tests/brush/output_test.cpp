@@ -63,9 +63,9 @@ TEST(Svg, OnePathPerStrokeGroupedPerCharacterWithMetadata) {
   c.strokes.push_back({{{100, 150}, {300, 150}}, {0, "A1", "A1b", "rule-7"}, {}, {}});
   c.strokes.push_back({{{80, 250}, {320, 250}}, {0, "A1", "", "a<b&\"c\""}, {}, {}});
   SvgWriter svg(800, 400);
-  renderCharacter(c, pack, RenderOptions{}, svg);
+  EXPECT_FALSE(hasErrors(renderCharacter(c, pack, RenderOptions{}, svg)));
   svg.setOffset({400, 0});
-  renderCharacter(c, pack, RenderOptions{}, svg);
+  EXPECT_FALSE(hasErrors(renderCharacter(c, pack, RenderOptions{}, svg)));
   const std::string doc = svg.document();
   const auto count = [&](const std::string& re) {
     const std::regex r(re);

@@ -277,11 +277,11 @@ void differential(const StylePack& pack, DiffStats& st, int size = 400) {
       EXPECT_GE(v, 0.98) << pack.name << " " << s.name << " " << code;
       if (v < 0.98 && std::getenv("BIFA_BRUSH_DUMP")) {  // debugging aid: writes both rasters
         const std::string stem = std::string(std::getenv("BIFA_BRUSH_DUMP")) + "/" + pack.name + "-" + s.name + "-" + code;
-        writePng(stem + "-fast.png", a);
-        writePng(stem + "-stamp.png", b);
+        EXPECT_TRUE(writePng(stem + "-fast.png", a).empty());
+        EXPECT_TRUE(writePng(stem + "-stamp.png", b).empty());
         GreyImage d(a.width, a.height);  // 128 = agree, darker = fast only, lighter = stamp only
         for (std::size_t i = 0; i < d.pixels.size(); ++i) d.pixels[i] = std::uint8_t(128 + (a.pixels[i] - b.pixels[i]) / 2);
-        writePng(stem + "-diff.png", d);
+        EXPECT_TRUE(writePng(stem + "-diff.png", d).empty());
       }
       if (v < st.min) { st.min = v; st.worst = pack.name + " " + s.name + " " + code; }
       st.sum += v;
@@ -534,7 +534,7 @@ TEST(Render, GoldenRasters) {
       if (std::getenv("BIFA_UPDATE_GOLDENS")) {
         std::filesystem::create_directories(kData + "/golden");
         ASSERT_TRUE(writePgm(path, img).empty());
-        writePng(std::string(BIFA_BIN_DIR) + "/../yong-" + name + "-" + std::to_string(size) + ".png", img);
+        EXPECT_TRUE(writePng(std::string(BIFA_BIN_DIR) + "/../yong-" + name + "-" + std::to_string(size) + ".png", img).empty());
       }
       GreyImage golden;
       ASSERT_TRUE(readPgm(path, golden).empty()) << path;

@@ -41,18 +41,18 @@ geometry::Point travelDirection(const Polyline& line, double s, double length);
 
 // Arc fractions (0..1) of a profile's knots on a segment of `length` px: the
 // range midpoints after end anchoring (anchoredPercent), one per range.
-std::vector<double> knotFractions(const StrokeProfile& profile, double length);
+[[nodiscard]] std::vector<double> knotFractions(const StrokeProfile& profile, double length);
 
 // The context of `trajectory` at each fraction in `fractions`, against the
 // segments of the character's other trajectories.
-std::vector<KnotContext> knotContexts(const Polyline& trajectory, std::span<const double> fractions,
+[[nodiscard]] std::vector<KnotContext> knotContexts(const Polyline& trajectory, std::span<const double> fractions,
                                       std::span<const Neighbour> others);
 
 // The contexts of stroke `stroke` of a character for `profile` (one per
 // range): its neighbours are the strokes of the other trajectories, where a
 // trajectory is a run of strokes chained by joined ends (StrokeInput::start
 // / end). Empty when the profile does not use context.
-std::vector<KnotContext> strokeContext(const CharacterInput& character, std::size_t stroke,
+[[nodiscard]] std::vector<KnotContext> strokeContext(const CharacterInput& character, std::size_t stroke,
                                        const StrokeProfile& profile);
 
 }  // namespace bifa::brush

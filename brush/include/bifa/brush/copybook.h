@@ -15,7 +15,7 @@ namespace bifa::brush {
 
 // Debian's Kai fonts (fonts-arphic-ukai, fonts-arphic-gkai00mp), in order of
 // preference; only those that exist are returned.
-std::vector<std::string> defaultKaiFonts();
+[[nodiscard]] std::vector<std::string> defaultKaiFonts();
 
 // Glyph placement. Defaults:
 //   size       400    output image side, px (1..8192)
@@ -41,14 +41,14 @@ public:
 
   // Opens face `faceIndex` of a font file (ukai.ttc holds several faces).
   // Error "copybook.font-error" on failure; the Font is then closed.
-  Diagnostics open(const std::string& path, int faceIndex = 0);
+  [[nodiscard]] Diagnostics open(const std::string& path, int faceIndex = 0);
   bool isOpen() const;
-  bool hasGlyph(char32_t codePoint) const;
+  [[nodiscard]] bool hasGlyph(char32_t codePoint) const;
 
   // Renders one code point as ink (255 = black) into a new size x size image.
   // Errors: "copybook.no-font", "copybook.missing-glyph", "brush.bad-size";
   // `image` is left untouched on error.
-  Diagnostics renderGlyph(char32_t codePoint, geometry::GreyImage& image, const GlyphOptions& options = {}) const;
+  [[nodiscard]] Diagnostics renderGlyph(char32_t codePoint, geometry::GreyImage& image, const GlyphOptions& options = {}) const;
 
   // Draws UTF-8 text with its baseline starting at (x, baselineY), pixel
   // size `pixelSize`, ink combined with max(). Returns the advance in px.
@@ -74,10 +74,10 @@ std::u32string decodeUtf8(std::string_view utf8);
 
 // Loads a scan (PNG, JPEG or PGM, see readImage) as ink (255 - luminance). With size > 0 it is scaled to
 // fit size x size (aspect kept, box filter / bilinear) and centred on white.
-Diagnostics loadScan(const std::string& path, geometry::GreyImage& image, int size = 400);
+[[nodiscard]] Diagnostics loadScan(const std::string& path, geometry::GreyImage& image, int size = 400);
 
 // Scales an image to fit w x h, aspect kept, centred (bilinear; area average
 // when shrinking).
-geometry::GreyImage fitImage(const geometry::GreyImage& image, int width, int height);
+[[nodiscard]] geometry::GreyImage fitImage(const geometry::GreyImage& image, int width, int height);
 
 }  // namespace bifa::brush

@@ -25,16 +25,16 @@ namespace bifa::brush {
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::int64_t kMaxImagePixels = std::int64_t(1) << 26;
 
-Diagnostics writePng(const std::string& path, const geometry::GreyImage& image);
+[[nodiscard]] Diagnostics writePng(const std::string& path, const geometry::GreyImage& image);
 Diagnostics readPng(const std::string& path, geometry::GreyImage& image);
-Diagnostics readJpeg(const std::string& path, geometry::GreyImage& image);
+[[nodiscard]] Diagnostics readJpeg(const std::string& path, geometry::GreyImage& image);
 
 // Any of the three, told apart by the file's first bytes (not its name):
 // a copybook scan may be a PNG or a JPEG.
-Diagnostics readImage(const std::string& path, geometry::GreyImage& image);
+[[nodiscard]] Diagnostics readImage(const std::string& path, geometry::GreyImage& image);
 
 // Binary PGM (P5) of the ink image, same white-paper convention; for goldens.
-Diagnostics writePgm(const std::string& path, const geometry::GreyImage& image);
+[[nodiscard]] Diagnostics writePgm(const std::string& path, const geometry::GreyImage& image);
 Diagnostics readPgm(const std::string& path, geometry::GreyImage& image);
 
 }  // namespace bifa::brush

@@ -43,11 +43,11 @@ struct PageLayout {
 };
 
 // cells per line so that N cells fill `lines` columns (or rows); >= 1.
-int perLineFor(int cellCount, int lines);
+[[nodiscard]] int perLineFor(int cellCount, int lines);
 
 // Lays the cells out; an empty cell list gives a margin-only page. Bad sizes
 // (cellSize <= 0, page > 8192) give an Error "layout.bad-size" and 0x0.
-geometry::GreyImage composePage(const std::vector<geometry::GreyImage>& cells, const PageLayout& layout,
+[[nodiscard]] geometry::GreyImage composePage(const std::vector<geometry::GreyImage>& cells, const PageLayout& layout,
                                 Diagnostics& diagnostics);
 
 // Images one above the other, left-aligned, `gap` px apart, on white (ink 0).
@@ -69,7 +69,7 @@ void drawLine(geometry::GreyImage& image, geometry::Point a, geometry::Point b, 
 
 // The trajectories pane: each polyline scaled from the frame (frameSize) to
 // size x size, drawn `width` px wide, with a dot at its start.
-geometry::GreyImage drawTrajectories(const std::vector<geometry::Polyline>& trajectories, int size,
+[[nodiscard]] geometry::GreyImage drawTrajectories(const std::vector<geometry::Polyline>& trajectories, int size,
                                      double frameSize = 400.0, double width = 2.0, std::uint8_t ink = 200);
 
 struct SheetLabel {
@@ -90,6 +90,6 @@ struct Sheet {
 };
 
 // Composes the sheet; `font` may be null or closed (no text then).
-geometry::GreyImage composeSheet(const Sheet& sheet, const Font* font, Diagnostics& diagnostics);
+[[nodiscard]] geometry::GreyImage composeSheet(const Sheet& sheet, const Font* font, Diagnostics& diagnostics);
 
 }  // namespace bifa::brush

@@ -33,7 +33,7 @@ struct BrushParams {
   double bundleLength = 54.0;
   double minRadius = 0.35;
   // Contact radius for a press fraction p = d / L, clamped to [0, 1].
-  double contactRadius(double pressFraction) const;
+  [[nodiscard]] double contactRadius(double pressFraction) const;
 };
 
 enum class OrientationMode {
@@ -80,7 +80,7 @@ struct ProfileRange {
   // doubling of the character's stroke count, see adapted().
   struct Slopes {
     double deviation = 0.0, major = 0.0, minor = 0.0, angle = 0.0;
-    bool zero() const { return deviation == 0.0 && major == 0.0 && minor == 0.0 && angle == 0.0; }
+    [[nodiscard]] bool zero() const { return deviation == 0.0 && major == 0.0 && minor == 0.0 && angle == 0.0; }
   };
   Slopes byLength;   // px (degrees for angle) per doubling of length
   Slopes byStrokes;  // px (degrees) per doubling of the stroke count
@@ -155,10 +155,10 @@ struct StrokeProfile {
   double touchGapReference = 10.0;
 
   // True when some range has a non-zero slope or delta, or ends are anchored.
-  bool adaptive() const;
+  [[nodiscard]] bool adaptive() const;
   // True when some range has a non-zero room or touch slope (its knots need
   // a KnotContext each).
-  bool usesContext() const;
+  [[nodiscard]] bool usesContext() const;
 
   // Parameters at fraction u (0..1) of the stroke's arc length. Precondition:
   // the profile passes validate() (no diagnostics with Error severity).
@@ -195,7 +195,7 @@ std::array<double, kContextTerms> contextTerms(const KnotContext& knot, const St
 // clamped to [1/8, 45 / A], bounds b <= A go to b * k, bounds b >= 100 - A
 // to 100 - (100 - b) * k, and those between map linearly onto
 // [A k, 100 - A k]. Identity when anchoredEnds <= 0 or length <= 0.
-double anchoredPercent(double percent, double anchoredEnds, double lengthReference, double length);
+[[nodiscard]] double anchoredPercent(double percent, double anchoredEnds, double lengthReference, double length);
 
 // Checks the contract above: at least one range, from/to finite in [0, 100],
 // first from 0, last to 100, no overlaps ("profile.range-overlap"), no holes
@@ -204,7 +204,7 @@ double anchoredPercent(double percent, double anchoredEnds, double lengthReferen
 // +-20 ("profile.bad-slope"), join deltas finite with radii and deviation
 // within +-60 px and angle within +-180 degrees ("profile.bad-join").
 // `path` prefixes the JSON paths.
-Diagnostics validate(const StrokeProfile& profile, std::string_view path = "");
+[[nodiscard]] Diagnostics validate(const StrokeProfile& profile, std::string_view path = "");
 
 // A style pack: one profile per style code, plus base-code defaults.
 struct StylePack {
@@ -224,7 +224,7 @@ struct StylePack {
 struct StylePackParseResult {
   StylePack pack;           // profiles with errors are left out
   Diagnostics diagnostics;  // Location.path is a JSON pointer, e.g. "/profiles/A1a/ranges/2/major"
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Parses a pack. Never throws (std::bad_alloc aside), never prints.
@@ -241,6 +241,6 @@ struct StylePackParseResult {
 [[nodiscard]] StylePackParseResult loadStylePack(const std::string& path);
 // Serialises a pack back to the file format (radii explicit, version 1),
 // sorted by code, so that files are stable for diffs.
-std::string toJson(const StylePack& pack);
+[[nodiscard]] std::string toJson(const StylePack& pack);
 
 }  // namespace bifa::brush

@@ -55,7 +55,7 @@ struct StrokeInput {
 // directions over the last / first `window` px, radians in (-pi, pi],
 // positive clockwise on the y-down page. 0 when either is shorter than a
 // point.
-double joinTurn(const Polyline& before, const Polyline& after, double window = 6.0);
+[[nodiscard]] double joinTurn(const Polyline& before, const Polyline& after, double window = 6.0);
 
 struct CharacterInput {
   CharacterMeta meta;
@@ -81,14 +81,14 @@ geometry::Affine frameToOutput(const RenderOptions& options);
 
 // Cleans the size at the entry point: Error "brush.bad-size" for <= 0 (false
 // returned), Warning "brush.size-clamped" and clamp for > kMaxOutputSize.
-bool checkOutputSize(int& width, int& height, Diagnostics& diagnostics);
+[[nodiscard]] bool checkOutputSize(int& width, int& height, Diagnostics& diagnostics);
 
 // Renders every stroke into the sink, each with its style's profile adapted
 // to its length and the character's stroke count (brush::adapted; plain
 // profiles as they are). A stroke whose style is unknown falls
 // back to its base code (Warning) or is skipped (Error "profile.unknown-style");
 // Location.path is "strokes[i]". The sink sees begin/end even if all fail.
-Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pack, const RenderOptions& options,
+[[nodiscard]] Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pack, const RenderOptions& options,
                             StrokeSink& sink);
 
 // Grey raster sink: collects a character's outlines and fills them as one
@@ -100,7 +100,7 @@ public:
   void stroke(const StrokeMeta& meta, const std::vector<Polyline>& outline) override;
   void endCharacter() override;
   const geometry::GreyImage& image() const { return m_image; }
-  geometry::GreyImage takeImage() { return std::move(m_image); }
+  [[nodiscard]] geometry::GreyImage takeImage() { return std::move(m_image); }
 
 private:
   geometry::GreyImage m_image;
@@ -132,10 +132,10 @@ struct RasterResult {
   geometry::GreyImage image;
   Diagnostics diagnostics;
 };
-RasterResult renderRaster(const CharacterInput& character, const StylePack& pack, const RenderOptions& options = {});
+[[nodiscard]] RasterResult renderRaster(const CharacterInput& character, const StylePack& pack, const RenderOptions& options = {});
 
 // The same character with the stamping reference (slow twin).
-RasterResult renderRasterReference(const CharacterInput& character, const StylePack& pack,
+[[nodiscard]] RasterResult renderRasterReference(const CharacterInput& character, const StylePack& pack,
                                    const RenderOptions& options = {});
 
 }  // namespace bifa::brush

@@ -75,12 +75,12 @@ Polyline footprintPolygon(const Footprint& footprint, double flatness = 0.1);
 // "brush.bad-trajectory" (non-finite point); Warning
 // "brush.zero-length-trajectory" (drawn as a single footprint at its point,
 // with the profile's 50% values). Returns false when nothing can be drawn.
-bool checkTrajectory(const Polyline& trajectory, Diagnostics& diagnostics, std::string_view path = "");
+[[nodiscard]] bool checkTrajectory(const Polyline& trajectory, Diagnostics& diagnostics, std::string_view path = "");
 
 // The swept area as closed polygons in the output frame, to be filled with
 // the non-zero rule (pieces overlap; all have the same orientation). Empty
 // when checkTrajectory fails or the profile is invalid (diagnostics say why).
-std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfile& profile, const BrushParams& brush,
+[[nodiscard]] std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfile& profile, const BrushParams& brush,
                                    const geometry::Affine& toOutput, const SweepParams& params,
                                    Diagnostics& diagnostics);
 

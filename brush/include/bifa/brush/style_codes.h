@@ -12,7 +12,7 @@ using codes::kBaseCodes;
 using codes::kStyleCodes;
 
 // True for a Figure 4.5 style code ("A1a") or a base code ("A1").
-bool isKnownCode(std::string_view code);
+[[nodiscard]] bool isKnownCode(std::string_view code);
 // "A1b" -> "A1"; a base code maps to itself; "" for anything too short.
 std::string_view baseCode(std::string_view code);
 

@@ -19,7 +19,7 @@ public:
   void stroke(const StrokeMeta& meta, const std::vector<Polyline>& outline) override;
   void endCharacter() override;
   // The whole document (XML declaration, <svg>, the groups so far).
-  std::string document() const;
+  [[nodiscard]] std::string document() const;
   Diagnostics write(const std::string& path) const;
 
 private:
@@ -30,6 +30,6 @@ private:
 };
 
 // XML-escapes text for attribute values.
-std::string xmlEscape(std::string_view text);
+[[nodiscard]] std::string xmlEscape(std::string_view text);
 
 }  // namespace bifa::brush

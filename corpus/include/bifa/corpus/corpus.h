@@ -42,7 +42,7 @@ struct CorpusCharacter {
   std::vector<CorpusStroke> strokes;
   Split split() const { return splitOf(codePoint); }
   // True when cnchar-order gives a type for every stroke (stroke counts agree).
-  bool labelled() const;
+  [[nodiscard]] bool labelled() const;
 };
 
 // The character's medians as trajectories, the stand-in for a tablet trace.
@@ -56,13 +56,13 @@ engine::CharacterTraces tracesOf(const CorpusCharacter& character);
 [[nodiscard]] std::optional<engine::LabelledCharacter> labelledCharacter(const CorpusCharacter& character);
 
 // The outline of one stroke as closed polygons in a size x size copybook frame.
-std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size = 400.0,
+[[nodiscard]] std::vector<geometry::Polyline> outlinePolygons(const CorpusStroke& stroke, double size = 400.0,
                                                 Diagnostics* diagnostics = nullptr);
 
 struct CorpusLoad {
   std::vector<CorpusCharacter> characters;  // sorted by code point
   Diagnostics diagnostics;                  // missing files, malformed JSON, ...
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 struct CorpusOptions {
@@ -82,12 +82,12 @@ struct CharacterLoad {
   Diagnostics diagnostics;
 };
 // Loads one character by its UTF-8 text; a clear error if the data has none.
-CharacterLoad loadCharacter(const std::filesystem::path& dataDir, const std::string& text);
+[[nodiscard]] CharacterLoad loadCharacter(const std::filesystem::path& dataDir, const std::string& text);
 // Loads several, reading cnchar-order's tables once: one result per text, in order.
-std::vector<CharacterLoad> loadCharacters(const std::filesystem::path& dataDir, const std::vector<std::string>& texts);
+[[nodiscard]] std::vector<CharacterLoad> loadCharacters(const std::filesystem::path& dataDir, const std::vector<std::string>& texts);
 
 // Decodes the first UTF-8 code point of text; nullopt if malformed.
-std::optional<char32_t> firstCodePoint(const std::string& text);
+[[nodiscard]] std::optional<char32_t> firstCodePoint(const std::string& text);
 std::string toUtf8(char32_t codePoint);
 
 }  // namespace bifa::corpus

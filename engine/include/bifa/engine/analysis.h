@@ -98,12 +98,12 @@ class Analyzer {
   // Hand rules only.
   Analyzer();
   explicit Analyzer(std::shared_ptr<const StrokeModel> model, AnalyzerOptions options = {});
-  CharacterAnalysis analyze(const CharacterTraces& traces) const;
+  [[nodiscard]] CharacterAnalysis analyze(const CharacterTraces& traces) const;
   // The learned namer's input for every stroke (nullopt for a rejected
   // stroke), exactly as analyze() computes it; used to train the model.
-  std::vector<std::optional<std::array<float, 124>>> features(const CharacterTraces& traces) const;
+  [[nodiscard]] std::vector<std::optional<std::array<float, 124>>> features(const CharacterTraces& traces) const;
   const AnalyzerOptions& options() const { return m_options; }
-  bool hasModel() const { return m_model != nullptr; }
+  [[nodiscard]] bool hasModel() const { return m_model != nullptr; }
 
  private:
   struct Prepared;

@@ -67,9 +67,9 @@ inline constexpr std::array<AttributeSpec, kAttributeCount> kAttributeSchema = {
 
 inline const AttributeSpec& spec(Attr a) { return kAttributeSchema[std::size_t(a)]; }
 // Real and Integer attributes are numeric; the others are symbols.
-inline bool isNumeric(AttrType t) { return t == AttrType::Real || t == AttrType::Integer; }
+[[nodiscard]] inline bool isNumeric(AttrType t) { return t == AttrType::Real || t == AttrType::Integer; }
 inline bool isNumeric(Attr a) { return isNumeric(spec(a).type); }
-std::optional<Attr> parseAttr(std::string_view name);  // exact upper-case name
+[[nodiscard]] std::optional<Attr> parseAttr(std::string_view name);  // exact upper-case name
 
 // One segment's attribute values.
 struct SegmentAttributes {
@@ -83,11 +83,11 @@ struct SegmentAttributes {
   std::optional<SegmentCode> before1, next1, before2, next2;
 
   // Numeric value of a Real or Integer attribute (precondition: that type).
-  double number(Attr a) const;
+  [[nodiscard]] double number(Attr a) const;
   // Code, Touch or Neighbour attributes as text: "A1", "B1T", "NULL".
-  std::string symbol(Attr a) const;
+  [[nodiscard]] std::string symbol(Attr a) const;
   const Touch& touch(Attr a) const;  // HEAD or TAIL
-  std::optional<SegmentCode> neighbour(Attr a) const;  // BEFORE1..NEXT2
+  [[nodiscard]] std::optional<SegmentCode> neighbour(Attr a) const;  // BEFORE1..NEXT2
 };
 
 }  // namespace bifa::engine

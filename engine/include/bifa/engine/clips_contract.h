@@ -19,11 +19,11 @@ inline constexpr const char* kSegmentTemplate = "segment";
 inline constexpr const char* kConclusionTemplate = "conclusion";
 
 // Both deftemplates, one per line, deterministic.
-std::string clipsTemplates();
+[[nodiscard]] std::string clipsTemplates();
 // "(segment (id 3) (INPUT A1) (HEADX 12.5) ... (NEXT2 NULL))". Numbers are
 // written in their shortest round-trip form, so CLIPS sees the exact doubles.
-std::string clipsFact(int id, const SegmentAttributes& attributes);
+[[nodiscard]] std::string clipsFact(int id, const SegmentAttributes& attributes);
 // Shortest round-trip decimal text of a double ("12", "12.5", "0.1").
-std::string shortestNumber(double value);
+[[nodiscard]] std::string shortestNumber(double value);
 
 }  // namespace bifa::engine

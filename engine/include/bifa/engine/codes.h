@@ -24,7 +24,7 @@ inline constexpr std::array<std::string_view, kSegmentCodeCount> kSegmentCodeNam
 
 inline std::string_view name(SegmentCode c) { return kSegmentCodeNames[std::size_t(c)]; }
 // Parses "A1" etc.; nullopt for anything else (case-sensitive).
-std::optional<SegmentCode> parseSegmentCode(std::string_view text);
+[[nodiscard]] std::optional<SegmentCode> parseSegmentCode(std::string_view text);
 
 // Which part of a segment a touch lands on: head (first part), body, tail.
 enum class Part : std::uint8_t { Head, Body, Tail };
@@ -41,6 +41,6 @@ struct Touch {
   }
 };
 // "B1T", or "NULL".
-std::string toString(const Touch& touch);
+[[nodiscard]] std::string toString(const Touch& touch);
 
 }  // namespace bifa::engine

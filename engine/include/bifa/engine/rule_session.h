@@ -99,10 +99,10 @@ class RuleSession {
   // message. Transactional: if any form fails (or the text leaves the session
   // without the `segment` and `conclusion` templates), the session is rebuilt
   // as it was before the call. May be called several times; constructs add up.
-  Diagnostics load(std::string_view text, std::string_view sourceName = "<rules>");
+  [[nodiscard]] Diagnostics load(std::string_view text, std::string_view sourceName = "<rules>");
 
   // True once a load() succeeded: the templates exist and rules can run.
-  bool isLoaded() const;
+  [[nodiscard]] bool isLoaded() const;
   int ruleCount() const;  // defrules currently defined
 
   // Per character: reset, assert one segment fact per element (clipsFact),

@@ -33,9 +33,9 @@ StrokeGeometry strokeGeometry(const geometry::Polyline& cleaned);
 // Chooses the corners that split the stroke into [minSegments, maxSegments]
 // pieces: the corners at least kCornerTurn sharp, then trimmed to the
 // strongest or topped up with the next strongest candidates. Sorted by index.
-std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int maxSegments);
+[[nodiscard]] std::vector<int> chooseCorners(const StrokeGeometry& g, int minSegments, int maxSegments);
 // Cuts the resampled points at the corner indices (the corner point is shared).
-std::vector<geometry::Polyline> splitAt(const geometry::Polyline& points, const std::vector<int>& corners);
+[[nodiscard]] std::vector<geometry::Polyline> splitAt(const geometry::Polyline& points, const std::vector<int>& corners);
 
 // Measures the direction graph uses: chord angle (degrees, y up, from the
 // +x axis), chord length, deviation (max distance from chord / chord length),
@@ -54,11 +54,11 @@ inline SegmentCode classifySegment(const geometry::Polyline& s) { return classif
 struct SegmentRange { int min = 1, max = 1; };
 SegmentRange segmentRange(StrokeClass name);
 // Expected segment families, e.g. 横折钩 -> "H V|L K" (docs/phase1.md).
-std::string expectedCodes(StrokeClass name);
+[[nodiscard]] std::string expectedCodes(StrokeClass name);
 // The codes of a named stroke's segments: the name fixes each segment's
 // family (横, 竖, 撇, 钩, ...), the direction graph chooses among a
 // position's alternatives, and length and deviation choose the code.
-std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<SegmentShape>& shapes);
+[[nodiscard]] std::vector<SegmentCode> codesForName(StrokeClass name, const std::vector<SegmentShape>& shapes);
 
 // The hand-rule namer: natural corners, codes by the direction graph, then
 // the name from the code pattern. Explainable, no learning.

@@ -50,7 +50,7 @@ inline constexpr std::array<StressTransform, 9> kStressTransforms = {{
 // The corner index (into `points`) where a hooked stroke's hook starts: the
 // sharpest turn (>= 45 degrees over a 6 px window each side) in the last 45%
 // of the arc. nullopt when the class has no hook or no such turn is found.
-std::optional<std::size_t> hookCorner(const geometry::Polyline& points, StrokeClass label);
+[[nodiscard]] std::optional<std::size_t> hookCorner(const geometry::Polyline& points, StrokeClass label);
 
 struct StressedCharacter {
   CharacterTraces traces;
@@ -60,7 +60,7 @@ struct StressedCharacter {
 // Applies transform `name` to a character whose strokes carry `labels` (one
 // per stroke). nullopt for an unknown name or a label count that differs
 // from the stroke count.
-std::optional<StressedCharacter> applyStress(std::string_view name, const CharacterTraces& traces,
+[[nodiscard]] std::optional<StressedCharacter> applyStress(std::string_view name, const CharacterTraces& traces,
                                              const std::vector<StrokeClass>& labels, std::uint64_t seed);
 
 }  // namespace bifa::engine

@@ -61,9 +61,9 @@ class StrokeModel {
   // Text format "bifa-phase1-mlp/1": header, sizes, then weights as decimal
   // floats; see docs/phase1.md. load() fails with a diagnostic naming the file
   // and line; the model is then left empty (isEmpty()).
-  bool save(const std::filesystem::path& file, Diagnostics& diagnostics) const;
+  [[nodiscard]] bool save(const std::filesystem::path& file, Diagnostics& diagnostics) const;
   static std::optional<StrokeModel> load(const std::filesystem::path& file, Diagnostics& diagnostics);
-  bool isEmpty() const { return m_hidden == 0; }
+  [[nodiscard]] bool isEmpty() const { return m_hidden == 0; }
   int hidden() const { return m_hidden; }
 
  private:
@@ -76,7 +76,7 @@ class StrokeModel {
   // outputs and vectorises without reordering any sum; rebuilt by train()
   // and load().
   std::vector<float> m_w1t, m_b1p, m_w2t, m_b2p;
-  int paddedHidden() const;
+  [[nodiscard]] int paddedHidden() const;
   void buildTransposed();
 };
 

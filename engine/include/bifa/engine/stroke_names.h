@@ -45,7 +45,7 @@ inline constexpr std::array<std::string_view, kStrokeClassCount> kStrokeClassNam
 
 inline std::string_view name(StrokeClass c) { return kStrokeClassNames[std::size_t(c)]; }
 inline char letter(StrokeClass c) { return char('a' + int(c)); }
-std::optional<StrokeClass> strokeClassFromLetter(char letter);
+[[nodiscard]] std::optional<StrokeClass> strokeClassFromLetter(char letter);
 std::optional<StrokeClass> strokeClassFromName(std::string_view name);
 
 }  // namespace bifa::engine

@@ -49,7 +49,7 @@ struct TracesLimits {
 struct TracesLoad {
   TracesDocument document;  // every character that could be read
   Diagnostics diagnostics;  // line/column for JSON syntax, a JSON path for structure
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Structural problems in one character (a stroke that is not a list of
@@ -62,6 +62,6 @@ struct TracesLoad {
                                      const TracesLimits& limits = {});
 [[nodiscard]] TracesLoad readTraces(const std::filesystem::path& file, const TracesLimits& limits = {});
 // Writes a document in the 400 frame, points with shortest round-trip numbers.
-std::string writeTraces(const std::vector<CharacterTraces>& characters);
+[[nodiscard]] std::string writeTraces(const std::vector<CharacterTraces>& characters);
 
 }  // namespace bifa::engine

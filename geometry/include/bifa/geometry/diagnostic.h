@@ -28,9 +28,9 @@ struct Diagnostic {
 
 using Diagnostics = std::vector<Diagnostic>;
 
-bool hasErrors(const Diagnostics& diagnostics);
+[[nodiscard]] bool hasErrors(const Diagnostics& diagnostics);
 const char* severityName(Severity severity);
 // "file:line:column: error: message [code]" with the parts that are known.
-std::string format(const Diagnostic& diagnostic);
+[[nodiscard]] std::string format(const Diagnostic& diagnostic);
 
 }  // namespace bifa

@@ -29,13 +29,13 @@ using Path = std::vector<Contour>;
 struct PathParseResult {
   Path path;              // the contours read before the first error
   Diagnostics diagnostics;  // offsets are byte offsets into the text
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
-PathParseResult parsePath(std::string_view text);
+[[nodiscard]] PathParseResult parsePath(std::string_view text);
 Path transformed(const Path& path, const Affine& map);
 // Flattens each contour into a closed polygon; curves are split until the
 // chord error is below tolerance (same units as the path).
-std::vector<Polyline> flatten(const Path& path, double tolerance = 0.25);
+[[nodiscard]] std::vector<Polyline> flatten(const Path& path, double tolerance = 0.25);
 
 }  // namespace bifa::geometry

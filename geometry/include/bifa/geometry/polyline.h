@@ -13,20 +13,20 @@ using Polyline = std::vector<Point>;
 struct Box {
   Point min{0.0, 0.0};
   Point max{0.0, 0.0};
-  double width() const { return max.x - min.x; }
+  [[nodiscard]] double width() const { return max.x - min.x; }
   double height() const { return max.y - min.y; }
 };
 
 // Sum of segment lengths; 0 for fewer than two points.
-double length(const Polyline& line);
+[[nodiscard]] double length(const Polyline& line);
 // Bounding box; the default Box for an empty line.
 Box bounds(const Polyline& line);
 // Euclidean distance from p to segment [a,b] (a point segment when a == b).
-double distanceToSegment(Point p, Point a, Point b);
+[[nodiscard]] double distanceToSegment(Point p, Point a, Point b);
 // Distance from p to the nearest point of the polyline (p itself if it has one point).
-double distanceToPolyline(Point p, const Polyline& line);
+[[nodiscard]] double distanceToPolyline(Point p, const Polyline& line);
 // Closest arc-length parameter on the polyline to p, in [0, length(line)].
-double projectArcLength(Point p, const Polyline& line);
+[[nodiscard]] double projectArcLength(Point p, const Polyline& line);
 
 // Resample to exactly n >= 2 points equally spaced by arc length. The first
 // and last points are kept. A line of zero length yields n copies of its point.
@@ -41,6 +41,6 @@ Point pointAt(const Polyline& line, double s);
 // Removes consecutive duplicate points (closer than eps).
 Polyline dedupe(const Polyline& line, double eps = 1e-9);
 // Largest distance of any vertex from the chord first->last.
-double maxChordDeviation(const Polyline& line);
+[[nodiscard]] double maxChordDeviation(const Polyline& line);
 
 }  // namespace bifa::geometry

@@ -27,10 +27,10 @@ void fillPolygons(GreyImage& image, const std::vector<Polyline>& polygons, int s
 // winding-number point-in-polygon test. Slow; for differential tests.
 void fillPolygonsReference(GreyImage& image, const std::vector<Polyline>& polygons, int samples = 4);
 // Non-zero winding number of p with respect to the polygons.
-int windingNumber(Point p, const std::vector<Polyline>& polygons);
+[[nodiscard]] int windingNumber(Point p, const std::vector<Polyline>& polygons);
 
 // Intersection over union of the masks (value >= threshold). Two empty masks
 // have IoU 1. Precondition: same size.
-double iou(const GreyImage& a, const GreyImage& b, std::uint8_t threshold = 128);
+[[nodiscard]] double iou(const GreyImage& a, const GreyImage& b, std::uint8_t threshold = 128);
 
 }  // namespace bifa::geometry

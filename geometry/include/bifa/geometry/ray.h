@@ -13,6 +13,6 @@ namespace bifa::geometry {
 // so a ray through a shared vertex meets it once; edges parallel to the
 // ray (|dir x (b - a)| < 1e-12) are never met. A ray starting on an edge
 // (t = 0) does not meet that edge.
-double rayHit(Point p, Point dir, const std::vector<Polyline>& polygons);
+[[nodiscard]] double rayHit(Point p, Point dir, const std::vector<Polyline>& polygons);
 
 }  // namespace bifa::geometry

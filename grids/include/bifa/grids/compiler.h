@@ -25,14 +25,14 @@ struct CompileOptions {
 struct CompileResult {
   std::string clips;        // empty when !ok(): nothing is emitted for a broken grid
   Diagnostics diagnostics;  // compile.invalid-cell / compile.unknown-style (errors)
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
-CompileResult compileToClips(const Grid& grid, const CompileOptions& options = {});
+[[nodiscard]] CompileResult compileToClips(const Grid& grid, const CompileOptions& options = {});
 
 // The CLIPS defrule name of a row: "<grid>-<row id>", characters outside
 // [A-Za-z0-9_-] replaced by '_', prefixed with "g" if it would not start
 // with a letter.
-std::string clipsRuleName(const Grid& grid, const Row& row);
+[[nodiscard]] std::string clipsRuleName(const Grid& grid, const Row& row);
 
 }  // namespace bifa::grids

@@ -29,7 +29,7 @@ enum class CompareOp : std::uint8_t { Less, LessEqual, Greater, GreaterEqual, Eq
 // "<", "<=", ">", ">=", "=", "!=".
 std::string_view toString(CompareOp op);
 // Does `lhs op rhs` hold? Exact double comparison (attribute values are exact).
-bool compare(double lhs, CompareOp op, double rhs);
+[[nodiscard]] bool compare(double lhs, CompareOp op, double rhs);
 
 // A comparison of a Real/Integer column's value with a number or with another
 // numeric attribute of the same segment (`=STRKN`).
@@ -69,7 +69,7 @@ struct Conjunction {
 // At least one alternative must hold. No alternatives = don't care (always true).
 struct Condition {
   std::vector<Conjunction> alternatives;
-  bool isDontCare() const { return alternatives.empty(); }
+  [[nodiscard]] bool isDontCare() const { return alternatives.empty(); }
   bool operator==(const Condition&) const = default;
 };
 
@@ -83,7 +83,7 @@ struct CellPosition {
 struct ConditionParse {
   Condition condition;      // meaningful only when ok()
   Diagnostics diagnostics;  // see below
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Parses `text` as a condition of column `column`.
@@ -101,14 +101,14 @@ struct ConditionParse {
 //   condition.null-not-allowed  `NULL` in the INPUT column
 //   condition.bad-character     a byte outside printable ASCII
 // On error the returned condition is unspecified (use ok()).
-ConditionParse parseCondition(std::string_view text, engine::Attr column, const CellPosition& at = {});
+[[nodiscard]] ConditionParse parseCondition(std::string_view text, engine::Attr column, const CellPosition& at = {});
 
 // Canonical text of a condition: atoms separated by one space, alternatives by
 // " or ", numbers in shortest round-trip form, "" for don't care.
 // parseCondition(toText(c), col).condition equals c up to atom offsets.
-std::string toText(const Condition& condition);
+[[nodiscard]] std::string toText(const Condition& condition);
 
 // Does the condition hold for `segment`'s value of `column`?
-bool holds(const Condition& condition, engine::Attr column, const engine::SegmentAttributes& segment);
+[[nodiscard]] bool holds(const Condition& condition, engine::Attr column, const engine::SegmentAttributes& segment);
 
 }  // namespace bifa::grids

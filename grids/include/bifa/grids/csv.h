@@ -57,7 +57,7 @@ struct CsvTable {
 //   csv.empty               no records at all
 //   csv.too-large           above kMaxCsvBytes (fatal; no records)
 // Infos: csv.non-canonical (see above).
-CsvTable readCsv(std::string_view text, std::string_view fileName = {});
+[[nodiscard]] CsvTable readCsv(std::string_view text, std::string_view fileName = {});
 
 struct CsvImport {
   Grid grid;                // rows that could be read; cells that failed to parse have valid == false
@@ -69,12 +69,12 @@ struct CsvImport {
   //   grid.style-input-mismatch  STYLE's code differs from a single-code INPUT (warning)
   //   condition.*            from parseCondition; where = file, line, byte column and
   //                          absolute offset of the offending byte; path = "<rowId>.<COLUMN>[<offset in cell>]"
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Parses a grid. `gridName` names the grid; if empty, the stem of `fileName`,
 // or "grid". Never throws.
-CsvImport importCsv(std::string_view text, std::string_view fileName = {}, std::string_view gridName = {});
+[[nodiscard]] CsvImport importCsv(std::string_view text, std::string_view fileName = {}, std::string_view gridName = {});
 
 // importCsv of a file: the file's size is checked before it is read (Error
 // csv.too-large above kMaxCsvBytes), and a file that cannot be read is Error
@@ -82,10 +82,10 @@ CsvImport importCsv(std::string_view text, std::string_view fileName = {}, std::
 [[nodiscard]] CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName = {});
 
 // Canonical CSV of a grid (see above). Deterministic.
-std::string exportCsv(const Grid& grid);
+[[nodiscard]] std::string exportCsv(const Grid& grid);
 
 // One field in canonical form (quoted only when needed).
-std::string csvField(std::string_view text);
+[[nodiscard]] std::string csvField(std::string_view text);
 
 // Index of the first invalid UTF-8 byte, or -1 if `text` is valid UTF-8
 // (no overlongs, no surrogates, max U+10FFFF).

@@ -23,15 +23,15 @@ struct SegmentMatch {
   std::vector<std::string> ruleIds;  // their Row::id, same order
   std::vector<std::string> styles;   // their distinct styles, in order of first match
   // The one style when exactly one is concluded, else nullopt (none or a conflict).
-  std::optional<std::string> style() const {
+  [[nodiscard]] std::optional<std::string> style() const {
     return styles.size() == 1 ? std::optional<std::string>(styles[0]) : std::nullopt;
   }
 };
 
-bool rowMatches(const Row& row, const engine::SegmentAttributes& segment);
+[[nodiscard]] bool rowMatches(const Row& row, const engine::SegmentAttributes& segment);
 
 // One SegmentMatch per segment, in input order.
-std::vector<SegmentMatch> evaluate(const Grid& grid, const std::vector<engine::SegmentAttributes>& segments);
+[[nodiscard]] std::vector<SegmentMatch> evaluate(const Grid& grid, const std::vector<engine::SegmentAttributes>& segments);
 
 // Explanation of one cell of a row for one segment.
 struct CellExplanation {
@@ -69,11 +69,11 @@ struct NearMiss {
 };
 
 // The rows whose INPUT cell holds for `segment` but that do not match, in row order.
-std::vector<NearMiss> whyNot(const Grid& grid, const engine::SegmentAttributes& segment);
+[[nodiscard]] std::vector<NearMiss> whyNot(const Grid& grid, const engine::SegmentAttributes& segment);
 
 // Distance from `segment`'s value to the set where the numeric condition holds
 // (0 if it holds). nullopt for non-numeric columns or invalid cells.
-std::optional<double> numericDistance(const Condition& condition, engine::Attr column,
+[[nodiscard]] std::optional<double> numericDistance(const Condition& condition, engine::Attr column,
                                       const engine::SegmentAttributes& segment);
 
 }  // namespace bifa::grids

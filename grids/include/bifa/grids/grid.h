@@ -22,9 +22,9 @@ std::string_view columnName(int column);
 // The style codes of seed Figure 4.5 (a segment code plus a letter, e.g.
 // A1a) come from the one table, bifa/codes/style_codes.h.
 // True for "A1a" ... "H1b" exactly as listed in Figure 4.5 (case-sensitive).
-bool isStyleCode(std::string_view text);
+[[nodiscard]] bool isStyleCode(std::string_view text);
 // All style codes of Figure 4.5 in table order (A1a, A1b, ..., H1b).
-std::vector<std::string> allStyleCodes();
+[[nodiscard]] std::vector<std::string> allStyleCodes();
 
 // One cell: the text as written (kept verbatim for byte-exact export) and its
 // parsed condition. `valid` is false when the text did not parse; such a cell
@@ -59,6 +59,6 @@ struct Grid {
 Cell makeCell(std::string text, engine::Attr a, const CellPosition& at, Diagnostics& diagnostics);
 
 // The row id for 1-based data row `n`: "r<n>".
-std::string rowIdFor(int n);
+[[nodiscard]] std::string rowIdFor(int n);
 
 }  // namespace bifa::grids

@@ -59,26 +59,26 @@ class Inferencer {
  public:
   // Compiles the pack's grid (grids::compileToClips) and loads it into a
   // fresh session. Fails (nullopt) on any Error diagnostic.
-  static InferencerBuild create(StylePack pack, engine::Analyzer analyzer, InferencerOptions options = {});
+  [[nodiscard]] static InferencerBuild create(StylePack pack, engine::Analyzer analyzer, InferencerOptions options = {});
 
   // Analyzer -> segments' attributes -> RuleSession::classify.
-  CharacterInference infer(const engine::CharacterTraces& traces);
+  [[nodiscard]] CharacterInference infer(const engine::CharacterTraces& traces);
   // The CLIPS step alone, for attributes already computed. One SegmentStyle
   // per input, in input order; diagnostics/complete as in CharacterInference.
-  std::vector<SegmentStyle> classify(std::span<const engine::SegmentAttributes> segments,
+  [[nodiscard]] std::vector<SegmentStyle> classify(std::span<const engine::SegmentAttributes> segments,
                                      Diagnostics* diagnostics = nullptr, bool* complete = nullptr);
   // The grids reference evaluator on the same grid: one SegmentStyle per
   // input; `rules` in row order.
-  std::vector<SegmentStyle> reference(std::span<const engine::SegmentAttributes> segments) const;
+  [[nodiscard]] std::vector<SegmentStyle> reference(std::span<const engine::SegmentAttributes> segments) const;
 
   // Explanation: for each rule of `fired` (row ids, in the given order), each
   // non-don't-care cell's condition and the segment's value that met it.
   // Ids that name no row are skipped.
-  std::vector<grids::RowExplanation> explain(const engine::SegmentAttributes& segment,
+  [[nodiscard]] std::vector<grids::RowExplanation> explain(const engine::SegmentAttributes& segment,
                                              const std::vector<std::string>& fired) const;
   // Why-not: the other rows of the same INPUT that did not match, in row
   // order, each with its first failing cell and by how much.
-  std::vector<grids::NearMiss> whyNot(const engine::SegmentAttributes& segment) const;
+  [[nodiscard]] std::vector<grids::NearMiss> whyNot(const engine::SegmentAttributes& segment) const;
 
   const StylePack& pack() const { return m_pack; }
   const std::string& clips() const { return m_clips; }  // the compiled rules as loaded
@@ -98,7 +98,7 @@ struct InferencerBuild {
 };
 
 // The attributes of every segment of an analysis, in order.
-std::vector<engine::SegmentAttributes> segmentAttributes(const engine::CharacterAnalysis& analysis);
+[[nodiscard]] std::vector<engine::SegmentAttributes> segmentAttributes(const engine::CharacterAnalysis& analysis);
 
 // Exact comparison (issue 3: "the styles and fired rows match exactly"):
 // the same outcome, the same distinct styles as a set, and the same fired
@@ -106,6 +106,6 @@ std::vector<engine::SegmentAttributes> segmentAttributes(const engine::Character
 // in row order; a row firing twice for one segment would differ). Empty when
 // they agree. Precondition: equal sizes (a size mismatch reports every extra
 // segment).
-std::vector<Disagreement> compare(const std::vector<SegmentStyle>& clips, const std::vector<SegmentStyle>& reference);
+[[nodiscard]] std::vector<Disagreement> compare(const std::vector<SegmentStyle>& clips, const std::vector<SegmentStyle>& reference);
 
 }  // namespace bifa::inference

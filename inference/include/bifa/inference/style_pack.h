@@ -38,7 +38,7 @@ struct StylePack {
 struct StylePackLoad {
   StylePack pack;           // meaningful only when ok()
   Diagnostics diagnostics;  // see loadStylePack
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Loads the pack in folder `dir`. Never throws (std::bad_alloc aside), never prints.
@@ -55,11 +55,11 @@ struct StylePackLoad {
 //   pack.no-profiles      no profiles file (Warning)
 //   pack.no-metadata      no pack.json; name = folder name (Info)
 //   and the grid's own warnings / infos.
-StylePackLoad loadStylePack(const std::filesystem::path& dir);
+[[nodiscard]] StylePackLoad loadStylePack(const std::filesystem::path& dir);
 
 // `nameOrDir` is a pack name looked up as stylesDir/<name>, or, if it contains
 // a '/' or names an existing folder, a folder path.
-StylePackLoad loadStylePack(std::string_view nameOrDir, const std::filesystem::path& stylesDir);
+[[nodiscard]] StylePackLoad loadStylePack(std::string_view nameOrDir, const std::filesystem::path& stylesDir);
 
 // pack.json alone, from its text (what loadStylePack reads first). Fills
 // the pack's name, description, version and master; the grid and profiles
@@ -97,7 +97,7 @@ struct BundleLoad {
 struct PackExport {
   std::string text;         // the bundle; empty when !ok()
   Diagnostics diagnostics;  // compile.* from the grid compiler, pack.bad-profiles
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // The "bifa-pack/1" bundle: one JSON object, keys sorted, deterministic:
@@ -105,7 +105,7 @@ struct PackExport {
 //    "grid": {"file": "grid.csv", "csv": "<CSV text>"},
 //    "rules": {"file": "<name>.clp", "clips": "<CLIPS text>"},
 //    "profiles": <profiles.json's object, or null>}
-PackExport exportBundle(const StylePack& pack);
+[[nodiscard]] PackExport exportBundle(const StylePack& pack);
 
 // pack.json's text for `pack` (the inverse of parsePackMetadata): "format",
 // "name", "description", "version", "master", "grid" = gridFile and, when
@@ -118,6 +118,6 @@ PackExport exportBundle(const StylePack& pack);
 // <name>.clp and profiles.json (if the pack has one). Creates `dir` if
 // needed; existing files of those names are replaced, each atomically. On
 // error some files may already be written (the diagnostics name them).
-Diagnostics exportFolder(const StylePack& pack, const std::filesystem::path& dir);
+[[nodiscard]] Diagnostics exportFolder(const StylePack& pack, const std::filesystem::path& dir);
 
 }  // namespace bifa::inference

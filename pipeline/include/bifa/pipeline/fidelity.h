@@ -21,7 +21,7 @@ namespace bifa::pipeline {
 using Outline = std::vector<geometry::Polyline>;
 
 // The union of outlines filled at size x size (frame scaled by size / 400).
-geometry::GreyImage outlineRaster(const std::vector<Outline>& outlines, int size);
+[[nodiscard]] geometry::GreyImage outlineRaster(const std::vector<Outline>& outlines, int size);
 
 struct CharacterScore {
   double iou = 0.0;                // character: rendered vs union of outlines
@@ -33,7 +33,7 @@ struct CharacterScore {
 // Scores one styled character against the outlines of its strokes (one per
 // trajectory, same order). Strokes without an outline score against nothing.
 // `perStroke`: also fill strokeIou (one more render per stroke).
-CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::StylePack& profiles,
+[[nodiscard]] CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::StylePack& profiles,
                               const std::vector<Outline>& outlines, int size = 256, bool perStroke = false);
 
 struct Summary {
@@ -42,7 +42,7 @@ struct Summary {
   double median = 0.0;  // of an even count: mean of the two middle values
   double min = 0.0;
 };
-Summary summarize(std::vector<double> values);
+[[nodiscard]] Summary summarize(std::vector<double> values);
 
 // Fidelity over many characters (`bifa eval fidelity`): every character's
 // IoU, and every stroke's IoU under its type's name.

@@ -122,7 +122,7 @@ struct FitResult {
 
 // Fits a pack named `name`. `templatePack` supplies the brush parameters and
 // profiles for codes with no TRAIN samples at all (base code absent too).
-FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
+[[nodiscard]] FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
                       const std::string& name, const FitOptions& options = {});
 
 // The fit's input from one styled TRAIN character: one FitStroke per stroke

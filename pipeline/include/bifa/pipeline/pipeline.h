@@ -65,7 +65,7 @@ struct StyleLoad {
 // `nameOrDir`: a pack name under stylesDir ("yan", "liu", "kai-ref") or a
 // folder. Fails (nullopt) on a pack or profile error, or when the pack has no
 // profiles file. Unknown names give pack.not-found.
-StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& stylesDir);
+[[nodiscard]] StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& stylesDir);
 
 struct PipelineBuild;
 
@@ -76,7 +76,7 @@ class Pipeline {
   // Builds the inferencer from the style's grid. When the grid does not
   // compile or load, the pipeline still works with every segment styled by
   // its base code (Warning "pipeline.no-rules"), see StyledSegment::fallback.
-  static PipelineBuild create(Style style, engine::Analyzer analyzer);
+  [[nodiscard]] static PipelineBuild create(Style style, engine::Analyzer analyzer);
   ~Pipeline();
   Pipeline(Pipeline&&) noexcept;
   Pipeline& operator=(Pipeline&&) noexcept;
@@ -84,7 +84,7 @@ class Pipeline {
   // Phases 1 and 2.
   StyledCharacter style(const engine::CharacterTraces& traces);
   const Style& styleInfo() const { return m_style; }
-  bool hasRules() const { return m_inferencer != nullptr; }
+  [[nodiscard]] bool hasRules() const { return m_inferencer != nullptr; }
 
  private:
   Pipeline(Style style, engine::Analyzer analyzer, std::unique_ptr<inference::Inferencer> inferencer);
@@ -104,7 +104,7 @@ brush::CharacterInput brushInput(const StyledCharacter& styled, const std::strin
 
 // Output size check at the entry point: Error "brush.bad-size" for <= 0;
 // > 8192 is clamped to 8192 with a Warning "brush.size-clamped".
-bool checkSize(int& size, Diagnostics& diagnostics);
+[[nodiscard]] bool checkSize(int& size, Diagnostics& diagnostics);
 
 struct Rendered {
   geometry::GreyImage image;  // size x size ink (0 none, 255 black); 0x0 on a bad size
@@ -114,12 +114,12 @@ struct Rendered {
 
 // The brush stage alone: raster (fast outline fill) and SVG of a styled
 // character at `size` px. `withSvg` false skips the SVG text.
-Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& profiles, int size = 400,
+[[nodiscard]] Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& profiles, int size = 400,
                       bool withSvg = true);
 
 // Ink image -> its text label positions for sheets: each segment's label
 // "A1b r12" at its midpoint, in px of a `size` pane.
-std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size);
+[[nodiscard]] std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size);
 
 // Seed Figure 5.1's sheet for one styled character: `copybook` | `result` |
 // its trajectories, with each segment's style code and rule on the result

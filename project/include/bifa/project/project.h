@@ -96,7 +96,7 @@ class Project {
   //   project.newer-version user_version above kSchemaVersion
   //   project.old-version   ReadOnly open of a file that needs migration
   //   project.io            cannot open, lock or write
-  static std::optional<Project> open(const std::string& path, Diagnostics& diagnostics,
+  [[nodiscard]] static std::optional<Project> open(const std::string& path, Diagnostics& diagnostics,
                                      OpenMode mode = OpenMode::OpenOrCreate);
 
   // Closing never fails visibly: every edit was committed or rolled back already.
@@ -108,40 +108,40 @@ class Project {
   Project& operator=(const Project&) = delete;
 
   const std::string& path() const;
-  int schemaVersion() const;  // kSchemaVersion once open() succeeded
+  [[nodiscard]] int schemaVersion() const;  // kSchemaVersion once open() succeeded
   // PRAGMA integrity_check; false with a "project.corrupt" diagnostic per problem.
-  bool integrityCheck(Diagnostics& diagnostics) const;
+  [[nodiscard]] bool integrityCheck(Diagnostics& diagnostics) const;
 
   // --- grids. Writes return false with diagnostics and change nothing on failure.
-  std::vector<std::string> gridNames() const;  // sorted
+  [[nodiscard]] std::vector<std::string> gridNames() const;  // sorted
   std::optional<Grid> grid(std::string_view name, Diagnostics& diagnostics) const;
   // Inserts or replaces the whole grid named grid.name. Rows keep their ids;
   // cells must name a column of the grid; row ids must be unique and non-empty.
-  bool saveGrid(const Grid& grid, Diagnostics& diagnostics);
+  [[nodiscard]] bool saveGrid(const Grid& grid, Diagnostics& diagnostics);
   bool removeGrid(std::string_view name, Diagnostics& diagnostics);
   // Sets (or, with empty text, clears) one cell. The row and column must exist.
-  bool setCell(std::string_view grid, std::string_view rowId, std::string_view column,
+  [[nodiscard]] bool setCell(std::string_view grid, std::string_view rowId, std::string_view column,
                std::string_view condition, Diagnostics& diagnostics);
   // Inserts `row` before index `position` (clamped to [0, rows]).
-  bool insertRow(std::string_view grid, int position, const GridRow& row, Diagnostics& diagnostics);
+  [[nodiscard]] bool insertRow(std::string_view grid, int position, const GridRow& row, Diagnostics& diagnostics);
   bool removeRow(std::string_view grid, std::string_view rowId, Diagnostics& diagnostics);
 
   // --- style packs
-  std::vector<StylePack> stylePacks() const;  // sorted by name
+  [[nodiscard]] std::vector<StylePack> stylePacks() const;  // sorted by name
   bool saveStylePack(const StylePack& pack, Diagnostics& diagnostics);  // insert or replace
   // Grids owned by the pack keep existing with an empty stylePack.
-  bool removeStylePack(std::string_view name, Diagnostics& diagnostics);
+  [[nodiscard]] bool removeStylePack(std::string_view name, Diagnostics& diagnostics);
 
   // --- traced characters
-  std::vector<std::string> characterLabels() const;  // sorted
+  [[nodiscard]] std::vector<std::string> characterLabels() const;  // sorted
   std::optional<TracedCharacter> character(std::string_view label) const;
-  bool saveCharacter(const TracedCharacter& character, Diagnostics& diagnostics);
+  [[nodiscard]] bool saveCharacter(const TracedCharacter& character, Diagnostics& diagnostics);
   bool removeCharacter(std::string_view label, Diagnostics& diagnostics);
 
   // --- blobs (profiles, copybook images)
-  std::vector<std::string> blobNames(BlobKind kind) const;  // sorted
+  [[nodiscard]] std::vector<std::string> blobNames(BlobKind kind) const;  // sorted
   std::optional<Blob> blob(BlobKind kind, std::string_view name) const;
-  bool saveBlob(BlobKind kind, const Blob& blob, Diagnostics& diagnostics);
+  [[nodiscard]] bool saveBlob(BlobKind kind, const Blob& blob, Diagnostics& diagnostics);
   bool removeBlob(BlobKind kind, std::string_view name, Diagnostics& diagnostics);
 
  private:
@@ -162,7 +162,7 @@ class Transaction {
   Transaction& operator=(const Transaction&) = delete;
   // False (with diagnostics) if the savepoint could not be released; the
   // edits are then rolled back by the destructor.
-  bool commit(Diagnostics& diagnostics);
+  [[nodiscard]] bool commit(Diagnostics& diagnostics);
   bool active() const { return m_active; }
 
  private:

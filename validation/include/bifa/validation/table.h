@@ -109,17 +109,17 @@ struct TableAnalysis {
 // then the exact set of rules applying at each of its points, so the
 // maximal such sets are the maximal overlap sets and the empty cells the
 // gaps. Never throws; malformed cells (wrong word count) are read as `any`.
-TableAnalysis analyzeTable(const Table& table, const AnalysisOptions& options = {});
+[[nodiscard]] TableAnalysis analyzeTable(const Table& table, const AnalysisOptions& options = {});
 
 // Set algebra on one column; results normalised (as in Box).
 CellSet intersectCells(const Column& column, const CellSet& a, const CellSet& b);
 CellSet subtractCells(const Column& column, const CellSet& a, const CellSet& b);
-bool isEmpty(const Column& column, const CellSet& set);
+[[nodiscard]] bool isEmpty(const Column& column, const CellSet& set);
 bool isSubset(const Column& column, const CellSet& a, const CellSet& b);
 
 // Does `point` lie in `set` (for column `column`)?
-bool contains(const Column& column, const CellSet& set, double value);
+[[nodiscard]] bool contains(const Column& column, const CellSet& set, double value);
 // Does `point` lie in the rule's / box's region?
-bool contains(const Table& table, const std::vector<CellSet>& region, const Point& point);
+[[nodiscard]] bool contains(const Table& table, const std::vector<CellSet>& region, const Point& point);
 
 }  // namespace bifa::validation

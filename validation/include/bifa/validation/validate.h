@@ -59,15 +59,15 @@ struct ValidationReport {
   int groups = 0;                 // INPUT groups with at least one row
   bool truncated = false;         // a cap was hit somewhere
   bool ranked = false;            // rankByCorpus ran: findings sorted by corpus count
-  std::size_t count(Severity s) const;
+  [[nodiscard]] std::size_t count(Severity s) const;
   std::size_t count(FindingKind k) const;
-  bool ok() const { return count(Severity::Error) == 0; }
+  [[nodiscard]] bool ok() const { return count(Severity::Error) == 0; }
 };
 
 // The 15 columns of a group table: HEADX HEADY TAILX TAILY MAXX MAXY LENGX
 // LENGY, STRKN*NTH (value (STRKN-1)*64 + NTH-1), HEAD TAIL (value code*3+part,
 // 54 = NULL), BEFORE1 NEXT1 BEFORE2 NEXT2 (value = code, 18 = NULL).
-std::vector<Column> gridColumns(const ValidationOptions& options = {});
+[[nodiscard]] std::vector<Column> gridColumns(const ValidationOptions& options = {});
 // The group-table point of a segment (values clamped into the domains).
 Point toPoint(const engine::SegmentAttributes& segment);
 // The segment of a group-table point, with INPUT = group.
@@ -75,15 +75,15 @@ engine::SegmentAttributes toSegment(engine::SegmentCode group, const Point& poin
 // The group table of one INPUT group: one TableRule per row whose INPUT cell
 // admits `group` (TableRule::id = Row::id). `rowIndex` receives the 0-based
 // row of each TableRule; `approximated` the rows with approximated cells.
-Table groupTable(const grids::Grid& grid, engine::SegmentCode group, const ValidationOptions& options,
+[[nodiscard]] Table groupTable(const grids::Grid& grid, engine::SegmentCode group, const ValidationOptions& options,
                  std::vector<int>& rowIndex, std::vector<int>* approximated = nullptr);
 
 // Box text of a group-table region, e.g. "LENGX [0..100) HEAD {NULL}";
 // "(everything)" when every column is full.
-std::string regionText(const Box& box, const ValidationOptions& options = {});
+[[nodiscard]] std::string regionText(const Box& box, const ValidationOptions& options = {});
 std::string segmentText(const engine::SegmentAttributes& s);  // "HEADX=200 ... NEXT2=NULL"
 
-ValidationReport validateGrid(const grids::Grid& grid, const ValidationOptions& options = {});
+[[nodiscard]] ValidationReport validateGrid(const grids::Grid& grid, const ValidationOptions& options = {});
 
 // A real segment's attributes and a label (e.g. the character and segment index).
 struct LabeledVector {
@@ -119,7 +119,7 @@ struct SensitiveVector {
 };
 // One entry per (vector, attribute) that flips (the first delta that flips),
 // in input order then attribute order.
-std::vector<SensitiveVector> boundarySensitivity(const grids::Grid& grid, const std::vector<LabeledVector>& vectors,
+[[nodiscard]] std::vector<SensitiveVector> boundarySensitivity(const grids::Grid& grid, const std::vector<LabeledVector>& vectors,
                                                  double epsilon = 2.0);
 
 // A fix: replace row `replaceRow` (0-based; -1 = none) by `rows`, or append
@@ -136,17 +136,17 @@ struct FixProposal {
 // For each conflicting overlap: the least specific member (most don't-care
 // cells; ties: later row) is replaced by itself minus the most specific one,
 // which makes the pair exclusive. Deterministic order.
-std::vector<FixProposal> proposeFixes(const grids::Grid& grid, const ValidationReport& report,
+[[nodiscard]] std::vector<FixProposal> proposeFixes(const grids::Grid& grid, const ValidationReport& report,
                                       const ValidationOptions& options = {});
 // Applies proposals in order (a row replaced twice: the first wins); new rows
 // are appended; ids renumbered r1..rN. Cell texts are parsed again.
-grids::Grid applyFixes(const grids::Grid& grid, const std::vector<FixProposal>& proposals);
+[[nodiscard]] grids::Grid applyFixes(const grids::Grid& grid, const std::vector<FixProposal>& proposals);
 // Makes the rows exclusive in one pass (each row minus every more specific
 // row of another style; specificity = non-don't-care cells, then row order),
 // then validate -> propose -> apply (gap rows) for up to `rounds` rounds.
-grids::Grid fixUntilClean(const grids::Grid& grid, const ValidationOptions& options = {}, int rounds = 6);
+[[nodiscard]] grids::Grid fixUntilClean(const grids::Grid& grid, const ValidationOptions& options = {}, int rounds = 6);
 
 // Human-readable report, stable order; one block per finding.
-std::string formatReport(const ValidationReport& report);
+[[nodiscard]] std::string formatReport(const ValidationReport& report);
 
 }  // namespace bifa::validation

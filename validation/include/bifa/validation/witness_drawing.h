@@ -55,7 +55,7 @@ struct WitnessDrawingResult {
   std::vector<WitnessDrawing> drawings;  // in report order
   std::string index;                     // "index.html", or "" when not written
   Diagnostics diagnostics;               // witness.* (I/O, font, profiles)
-  bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Draws the first `top` overlap and gap findings that have a witness. Panes:
@@ -64,6 +64,6 @@ struct WitnessDrawingResult {
 // then the glyph of the finding's first corpus example. Errors
 // ("witness.io-error", "witness.bad-profiles") stop the drawing; a missing
 // font is a Warning ("witness.no-font"). Files already written stay.
-WitnessDrawingResult drawWitnesses(const ValidationReport& report, const WitnessDrawingOptions& options);
+[[nodiscard]] WitnessDrawingResult drawWitnesses(const ValidationReport& report, const WitnessDrawingOptions& options);
 
 }  // namespace bifa::validation
