@@ -48,10 +48,10 @@ CharacterInput twelveStrokes() {
   return c;
 }
 
-const bifa::brush::StylePack& yanPack() {
+const bifa::brush::ProfileSet& yanPack() {
   // Loaded once per process for the benchmark harness only (not library
   // code, so the no-statics rule of the libraries does not apply here).
-  static const bifa::brush::StylePack pack =
+  static const bifa::brush::ProfileSet pack =
       bifa::brush::loadStylePack(std::string(BIFA_SOURCE_DIR) + "/styles/yan/profiles.json").pack;
   return pack;
 }
@@ -106,7 +106,7 @@ BENCHMARK(BM_BrushFloor)->Name("brush/floor_fill_160k")->Unit(benchmark::kMicros
 
 struct CorpusBrushData {
   std::vector<CharacterInput> characters;
-  bifa::brush::StylePack profiles;
+  bifa::brush::ProfileSet profiles;
   long strokes = 0;
 };
 using CorpusFixture = std::shared_ptr<std::optional<CorpusBrushData>>;

@@ -267,12 +267,12 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
   return out;
 }
 
-const StrokeProfile* StylePack::find(std::string_view code) const {
+const StrokeProfile* ProfileSet::find(std::string_view code) const {
   const auto it = profiles.find(code);
   return it == profiles.end() ? nullptr : &it->second;
 }
 
-const StrokeProfile* StylePack::resolve(std::string_view code, Diagnostics& diagnostics) const {
+const StrokeProfile* ProfileSet::resolve(std::string_view code, Diagnostics& diagnostics) const {
   if (const StrokeProfile* p = find(code)) return p;
   const std::string_view b = baseCode(code);
   if (!b.empty())

@@ -163,7 +163,7 @@ public:
     return valid;
   }
 
-  void parse(const json& root, StylePack& pack) {
+  void parse(const json& root, ProfileSet& pack) {
     if (!root.is_object()) {
       add(Severity::Error, "profile.bad-type", "a style pack must be a JSON object", "");
       return;
@@ -241,7 +241,7 @@ StylePackParseResult loadStylePack(const std::string& path) {
   return result;
 }
 
-std::string toJson(const StylePack& pack) {
+std::string toJson(const ProfileSet& pack) {
   json root;
   root["version"] = 1;
   root["pack"] = pack.name;

@@ -15,7 +15,7 @@ void prefix(Diagnostics& ds, std::size_t from, const std::string& path) {
     ds[k].where.path = ds[k].where.path.empty() ? path : path + ds[k].where.path;
 }
 
-const StrokeProfile* profileFor(const StrokeMeta& meta, const StylePack& pack, Diagnostics& ds) {
+const StrokeProfile* profileFor(const StrokeMeta& meta, const ProfileSet& pack, Diagnostics& ds) {
   // Segments with no style use the base-code default (seed 000 §4.3: phase 1
   // assigns the base code, phase 2 the style letter).
   return pack.resolve(meta.style.empty() ? meta.type : meta.style, ds);
@@ -25,7 +25,7 @@ const StrokeProfile* profileFor(const StrokeMeta& meta, const StylePack& pack, D
 // above), adapted to the stroke's length and the character's stroke count
 // when it has context slopes (into `scratch`; plain profiles are not copied,
 // this runs once per stroke). nullptr when the style is unknown.
-const StrokeProfile* strokeProfile(const CharacterInput& character, std::size_t stroke, const StylePack& pack,
+const StrokeProfile* strokeProfile(const CharacterInput& character, std::size_t stroke, const ProfileSet& pack,
                                    StrokeProfile& scratch, Diagnostics& diagnostics) {
   const StrokeInput& s = character.strokes[stroke];
   const StrokeProfile* p = profileFor(s.meta, pack, diagnostics);
@@ -77,7 +77,7 @@ bool checkOutputSize(int& width, int& height, Diagnostics& diagnostics) {
   return true;
 }
 
-Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pack, const RenderOptions& options,
+Diagnostics renderCharacter(const CharacterInput& character, const ProfileSet& pack, const RenderOptions& options,
                             StrokeSink& sink) {
   Diagnostics ds;
   RenderOptions o = options;
@@ -121,7 +121,7 @@ void RasterCanvas::endCharacter() {
   m_pending.clear();
 }
 
-RasterResult renderRaster(const CharacterInput& character, const StylePack& pack, const RenderOptions& options) {
+RasterResult renderRaster(const CharacterInput& character, const ProfileSet& pack, const RenderOptions& options) {
   RasterResult r;
   RenderOptions o = options;
   if (!checkOutputSize(o.width, o.height, r.diagnostics)) return r;
@@ -132,7 +132,7 @@ RasterResult renderRaster(const CharacterInput& character, const StylePack& pack
   return r;
 }
 
-RasterResult renderRasterReference(const CharacterInput& character, const StylePack& pack,
+RasterResult renderRasterReference(const CharacterInput& character, const ProfileSet& pack,
                                    const RenderOptions& options) {
   RasterResult r;
   RenderOptions o = options;

@@ -53,7 +53,7 @@ inline bool fuzzBundle(std::string_view text) {
       if (d.code.rfind("json.", 0) == 0) return broken("a bundle's profiles text is not JSON", &d);
   }
   if (!r.ok()) return true;
-  const inference::StylePack& pack = r.pack;
+  const inference::RulePack& pack = r.pack;
   if (pack.name.empty()) return broken("a bundle read with no error has no name");
   if (pack.grid.name != pack.name) return broken("a bundle's grid is not named after the pack");
 
@@ -68,7 +68,7 @@ inline bool fuzzBundle(std::string_view text) {
     for (const Diagnostic& d : back.diagnostics)
       if (d.severity == Severity::Error) return broken("exportBundle output does not read back", &d);
   }
-  const inference::StylePack& b = back.pack;
+  const inference::RulePack& b = back.pack;
   if (b.name != pack.name || b.description != pack.description || b.version != pack.version ||
       b.master != pack.master || b.gridCsv != pack.gridCsv)
     return broken("exportBundle -> parseBundle changed a text field");

@@ -41,10 +41,10 @@ const grids::Row* rowById(const grids::Grid& grid, const std::string& id) {
 
 }  // namespace
 
-Inferencer::Inferencer(StylePack pack, engine::Analyzer analyzer, std::string clips, engine::RuleSession session)
+Inferencer::Inferencer(RulePack pack, engine::Analyzer analyzer, std::string clips, engine::RuleSession session)
     : m_pack(std::move(pack)), m_analyzer(std::move(analyzer)), m_clips(std::move(clips)), m_session(std::move(session)) {}
 
-InferencerBuild Inferencer::create(StylePack pack, engine::Analyzer analyzer, InferencerOptions options) {
+InferencerBuild Inferencer::create(RulePack pack, engine::Analyzer analyzer, InferencerOptions options) {
   InferencerBuild out;
   grids::CompileResult compiled = grids::compileToClips(pack.grid);
   out.diagnostics = std::move(compiled.diagnostics);

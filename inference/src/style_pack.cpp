@@ -62,7 +62,7 @@ struct Metadata {
   bool ok = true;
 };
 
-Metadata readMetadata(const bifa::json::Parsed& parsed, const fs::path& file, StylePack& pack,
+Metadata readMetadata(const bifa::json::Parsed& parsed, const fs::path& file, RulePack& pack,
                       Diagnostics& diagnostics) {
   Metadata meta;
   if (!parsed.ok()) {
@@ -160,7 +160,7 @@ BundleLoad parseBundle(std::string_view text, const std::string& fileName) {
                          "/format"));
     return out;
   }
-  StylePack& pack = out.pack;
+  RulePack& pack = out.pack;
   bool ok = bundleText(j, "name", pack.name, true, fileName, diags);
   ok = bundleText(j, "description", pack.description, false, fileName, diags) && ok;
   ok = bundleText(j, "version", pack.version, false, fileName, diags) && ok;
@@ -211,7 +211,7 @@ BundleLoad parseBundle(std::string_view text, const std::string& fileName) {
 
 StylePackLoad loadStylePack(const fs::path& dir) {
   StylePackLoad out;
-  StylePack& pack = out.pack;
+  RulePack& pack = out.pack;
   Diagnostics& diags = out.diagnostics;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
@@ -264,7 +264,7 @@ StylePackLoad loadStylePack(std::string_view nameOrDir, const fs::path& stylesDi
   return loadStylePack(stylesDir / asGiven);
 }
 
-PackExport exportBundle(const StylePack& pack) {
+PackExport exportBundle(const RulePack& pack) {
   PackExport out;
   grids::CompileResult compiled = grids::compileToClips(pack.grid);
   out.diagnostics = std::move(compiled.diagnostics);
@@ -289,7 +289,7 @@ PackExport exportBundle(const StylePack& pack) {
   return out;
 }
 
-std::string packMetadataJson(const StylePack& pack, const std::string& gridFile, const std::string& profilesFile) {
+std::string packMetadataJson(const RulePack& pack, const std::string& gridFile, const std::string& profilesFile) {
   nlohmann::ordered_json meta;
   meta["format"] = kPackFormat;
   meta["name"] = pack.name;
@@ -301,7 +301,7 @@ std::string packMetadataJson(const StylePack& pack, const std::string& gridFile,
   return meta.dump(1) + "\n";
 }
 
-Diagnostics exportFolder(const StylePack& pack, const fs::path& dir) {
+Diagnostics exportFolder(const RulePack& pack, const fs::path& dir) {
   Diagnostics diags;
   grids::CompileResult compiled = grids::compileToClips(pack.grid);
   diags = std::move(compiled.diagnostics);

@@ -30,7 +30,7 @@ geometry::GreyImage outlineRaster(const std::vector<Outline>& outlines, int size
   return image;
 }
 
-CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::StylePack& profiles,
+CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::ProfileSet& profiles,
                               const std::vector<Outline>& outlines, int size, bool perStroke) {
   CharacterScore out;
   Rendered r = renderStyled(styled, profiles, size, false);

@@ -125,7 +125,7 @@ std::vector<brush::KnotContext> contextsOf(const FitStroke& s, const StyledSegme
   return brush::knotContexts(g.points, u, others);
 }
 
-Prepared prepare(const FitStroke& s, double scale, const brush::StylePack& pack, bool characterObjective) {
+Prepared prepare(const FitStroke& s, double scale, const brush::ProfileSet& pack, bool characterObjective) {
   Prepared p;
   p.stroke = &s;
   for (const StyledSegment& g : s.segments) {
@@ -166,7 +166,7 @@ Prepared prepare(const FitStroke& s, double scale, const brush::StylePack& pack,
   return p;
 }
 
-double strokeIou(const Prepared& p, const brush::StylePack& pack) {
+double strokeIou(const Prepared& p, const brush::ProfileSet& pack) {
   geometry::GreyImage image(p.width, p.height);
   std::vector<Polyline> polys;
   Diagnostics ignored;  // fallbacks to base codes are expected here
@@ -195,7 +195,7 @@ double strokeIou(const Prepared& p, const brush::StylePack& pack) {
   return 1.0 - 10.0 * double(wrong) * p.weight;
 }
 
-double objective(const std::vector<Prepared>& set, const brush::StylePack& pack) {
+double objective(const std::vector<Prepared>& set, const brush::ProfileSet& pack) {
   if (set.empty()) return 0.0;
   double sum = 0.0;
   for (const Prepared& p : set) sum += strokeIou(p, pack);
@@ -541,7 +541,7 @@ CodeIndex indexCodes(const std::vector<FitStroke>& strokes) {
 // make (rebuildPack).
 struct FitState {
   const std::vector<FitStroke>& strokes;
-  const brush::StylePack& templatePack;
+  const brush::ProfileSet& templatePack;
   const FitOptions& options;
   FitResult& out;
   std::set<std::string> codes;  // Figure 4.5's codes, the base codes and every code in the input
@@ -692,7 +692,7 @@ void refineCode(FitState& st, const std::string& code, int round) {
   CodeFit& f = st.fits[code];
   if (f.source != ProfileSource::Fitted) return;
   const FitOptions& options = st.options;
-  brush::StylePack& pack = st.out.pack;
+  brush::ProfileSet& pack = st.out.pack;
   std::vector<Prepared> set;
   for (std::size_t i : st.sampleOf[code])
     set.push_back(prepare(st.strokes[i], options.fitScale, pack, options.characterObjective));
@@ -756,7 +756,7 @@ const char* sourceName(ProfileSource source) {
 }
 
 // The steps are those of fit.h; each is a function above.
-FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
+FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::ProfileSet& templatePack,
                       const std::string& name, const FitOptions& options) {
   FitResult out;
   out.pack.name = name;

@@ -146,7 +146,7 @@ bool checkSize(int& size, Diagnostics& diagnostics) {
   return ok;
 }
 
-Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& profiles, int size, bool withSvg) {
+Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size, bool withSvg) {
   Rendered out;
   if (!checkSize(size, out.diagnostics)) return out;
   const brush::CharacterInput input = brushInput(styled);

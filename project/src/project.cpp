@@ -578,14 +578,14 @@ bool Project::removeRow(std::string_view grid, std::string_view rowId, Diagnosti
 
 // --- style packs -----------------------------------------------------------
 
-std::vector<StylePack> Project::stylePacks() const {
-  std::vector<StylePack> out;
+std::vector<StoredPack> Project::stylePacks() const {
+  std::vector<StoredPack> out;
   Statement s(m_impl->db, "SELECT name, description, version FROM style_packs ORDER BY name");
   while (s.step() == SQLITE_ROW) out.push_back({s.text(0), s.text(1), s.text(2)});
   return out;
 }
 
-bool Project::saveStylePack(const StylePack& pack, Diagnostics& diags) {
+bool Project::saveStylePack(const StoredPack& pack, Diagnostics& diags) {
   Impl& p = *m_impl;
   // An upsert keeps the pack's id, so grids that belong to it stay attached.
   Statement s(p.db,

@@ -63,7 +63,7 @@ TEST(ProfileAdapt, AnchoredRangesAreWarpedToTheSegment) {
   EXPECT_DOUBLE_EQ(u[1], 0.5);
   EXPECT_DOUBLE_EQ(u[2], 0.975);
   // The file format keeps it.
-  StylePack pack;
+  ProfileSet pack;
   pack.profiles["A1a"] = p;
   const StylePackParseResult again = parseStylePack(toJson(pack));
   ASSERT_TRUE(again.ok());
@@ -102,7 +102,7 @@ TEST(ProfileAdapt, ContextSlopesFollowEachKnot) {
   const KnotContext crowded[] = {{24, 24, true, 0}};
   EXPECT_DOUBLE_EQ(adapted(p, 100.0, 10, {}, {}, crowded).ranges[0].minor, 0.3);
   // The slopes survive the file format.
-  StylePack pack;
+  ProfileSet pack;
   pack.profiles["A1a"] = p;
   const StylePackParseResult again = parseStylePack(toJson(pack));
   ASSERT_TRUE(again.ok());

@@ -52,7 +52,7 @@ TEST(Pgm, RoundTrip) {
 }
 
 TEST(Svg, OnePathPerStrokeGroupedPerCharacterWithMetadata) {
-  StylePack pack;
+  ProfileSet pack;
   pack.name = "t";
   StrokeProfile p;
   p.code = "A1";

@@ -213,7 +213,7 @@ TEST(JoinTurn, SignedAngleBetweenConsecutiveSegments) {
 }
 
 TEST(ProfileAdapt, PlainProfilesAreUnchanged) {
-  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  const ProfileSet yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
   for (const auto& [code, p] : yan.profiles) {
     EXPECT_FALSE(p.adaptive()) << code;
     EXPECT_EQ(adapted(p, 37.0, 17).ranges.size(), p.ranges.size());
@@ -250,8 +250,8 @@ double maxWidth(const StrokeProfile& p) {
 }
 
 TEST(StylePacks, SeedContrastsHold) {
-  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
-  const StylePack liu = loadStylePack(kStyles + "/liu/profiles.json").pack;
+  const ProfileSet yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  const ProfileSet liu = loadStylePack(kStyles + "/liu/profiles.json").pack;
   EXPECT_GT(maxWidth(*yan.find("D1c")), maxWidth(*yan.find("D1d")) * 1.3);  // Figure 4.8: wider vs narrower
   EXPECT_GT(maxWidth(*yan.find("E1a")), maxWidth(*yan.find("E1b")));        // Figure 4.7b: imposing first dot
   // Figure 4.7d: A1d has the heavier head, A1e the heavier end.
@@ -264,7 +264,7 @@ TEST(StylePacks, SeedContrastsHold) {
 }
 
 TEST(StylePacks, ResolveFallsBackThenFails) {
-  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  const ProfileSet yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
   Diagnostics ds;
   EXPECT_EQ(yan.resolve("A1b", ds), yan.find("A1b"));
   EXPECT_TRUE(ds.empty());
@@ -277,7 +277,7 @@ TEST(StylePacks, ResolveFallsBackThenFails) {
 }
 
 TEST(StylePacks, JsonRoundTrip) {
-  const StylePack yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
+  const ProfileSet yan = loadStylePack(kStyles + "/yan/profiles.json").pack;
   const StylePackParseResult again = parseStylePack(toJson(yan));
   ASSERT_TRUE(again.ok());
   ASSERT_EQ(again.pack.profiles.size(), yan.profiles.size());

@@ -29,7 +29,7 @@ using geometry::Polyline;
 const std::string kStyles = std::string(BIFA_SOURCE_DIR) + "/styles";
 const std::string kData = std::string(BIFA_TEST_DATA) + "/brush";
 
-StylePack loadPack(const std::string& name) {
+ProfileSet loadPack(const std::string& name) {
   StylePackParseResult r = loadStylePack(kStyles + "/" + name + "/profiles.json");
   EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : format(r.diagnostics.front()));
   return r.pack;
@@ -200,7 +200,7 @@ TEST(FillNonZero, HolesSelfIntersectionsAndOverlappingPieces) {
 TEST(FillNonZero, BrushOutlinesAgreeWithSuperSampledReference) {
   // Real outlines (every piece of a few synthetic strokes with the yan
   // profiles) at 96 px, where the reference is affordable.
-  const StylePack pack = loadPack("yan");
+  const ProfileSet pack = loadPack("yan");
   RenderOptions o;
   o.width = o.height = 96;
   for (const testing::SyntheticStroke& s : testing::syntheticStrokes()) {
@@ -264,7 +264,7 @@ struct DiffStats {
   std::string worst;
 };
 
-void differential(const StylePack& pack, DiffStats& st, int size = 400) {
+void differential(const ProfileSet& pack, DiffStats& st, int size = 400) {
   for (const testing::SyntheticStroke& s : testing::syntheticStrokes()) {
     std::vector<std::string> codes = {s.base};
     for (std::string_view c : kStyleCodes)
@@ -308,7 +308,7 @@ TEST(Differential, EveryPackProfileOnItsFamilyShape) {
   DiffStats st;
   const std::vector<testing::SyntheticStroke> shapes = testing::syntheticStrokes();
   for (const char* name : {"yan", "liu"}) {
-    const StylePack pack = loadPack(name);
+    const ProfileSet pack = loadPack(name);
     for (const auto& [code, profile] : pack.profiles) {
       const auto shape = std::find_if(shapes.begin(), shapes.end(),
                                       [&](const auto& s) { return s.base == baseCode(code); });
@@ -434,7 +434,7 @@ TEST(BadInput, TrajectoriesAndProfilesGiveDiagnosticsNotCrashes) {
 }
 
 TEST(BadInput, OutputSizesAndUnknownStyles) {
-  const StylePack pack = loadPack("yan");
+  const ProfileSet pack = loadPack("yan");
   CharacterInput c;
   c.strokes.push_back({{{100, 200}, {300, 200}}, {0, "A1", "A1b", "r1"}, {}, {}});
   c.strokes.push_back({{{100, 100}, {300, 100}}, {0, "A1", "A1z", ""}, {}, {}});  // falls back to A1
@@ -484,7 +484,7 @@ CharacterInput yong() {
 }
 
 TEST(Render, SinksSeeEveryStrokeWithMetadata) {
-  const StylePack pack = loadPack("yan");
+  const ProfileSet pack = loadPack("yan");
   RecordingSink rec;
   const Diagnostics ds = renderCharacter(yong(), pack, RenderOptions{}, rec);
   EXPECT_FALSE(hasErrors(ds));
@@ -499,7 +499,7 @@ TEST(Render, SinksSeeEveryStrokeWithMetadata) {
 
 TEST(Render, CharacterFastAgreesWithReferenceAtSeveralSizes) {
   for (const char* name : {"yan", "liu"}) {
-    const StylePack pack = loadPack(name);
+    const ProfileSet pack = loadPack(name);
     for (int size : {100, 256, 400}) {
       RenderOptions o;
       o.width = o.height = size;
@@ -510,7 +510,7 @@ TEST(Render, CharacterFastAgreesWithReferenceAtSeveralSizes) {
 }
 
 TEST(Render, DeterministicOutput) {
-  const StylePack pack = loadPack("yan");
+  const ProfileSet pack = loadPack("yan");
   EXPECT_EQ(renderRaster(yong(), pack).image.pixels, renderRaster(yong(), pack).image.pixels);
 }
 
@@ -525,7 +525,7 @@ TEST(Render, EmptyCharacterIsExactlyBlank) {
 // BIFA_UPDATE_GOLDENS=1 rewrites them.
 TEST(Render, GoldenRasters) {
   for (const char* name : {"yan", "liu"}) {
-    const StylePack pack = loadPack(name);
+    const ProfileSet pack = loadPack(name);
     for (int size : {128, 400}) {
       RenderOptions o;
       o.width = o.height = size;

@@ -80,7 +80,7 @@ TEST(Golden, YanGridToClipsToStyles) {
   EXPECT_EQ(clp.clips, test::readText(caseDir() / "yan.clp")) << "compiled rules differ from yan.clp";
 
   // .clp -> styles.
-  StylePack pack;
+  RulePack pack;
   pack.name = "yan";
   pack.gridCsv = csv;
   pack.grid = grid.grid;

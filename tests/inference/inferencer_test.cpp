@@ -11,8 +11,8 @@ namespace {
 
 // A two-row grid where both rows match any A1 with LENGX >= 100: a conflict
 // on long A1s, a gap on short ones, and one style for B1.
-StylePack tinyPack() {
-  StylePack p;
+RulePack tinyPack() {
+  RulePack p;
   p.name = "tiny";
   p.gridCsv =
       "INPUT,HEADX,HEADY,TAILX,TAILY,STRKN,MAXX,MAXY,NTH,LENGX,LENGY,HEAD,TAIL,BEFORE1,NEXT1,BEFORE2,NEXT2,STYLE\n"
@@ -118,7 +118,7 @@ TEST(Inferencer, YongOnTheYanGrid) {
 }
 
 TEST(Inferencer, BrokenGridDoesNotBuild) {
-  StylePack p = tinyPack();
+  RulePack p = tinyPack();
   p.grid.rows[0].cells[std::size_t(engine::Attr::LENGX)].valid = false;
   const InferencerBuild build = Inferencer::create(p, engine::Analyzer());
   EXPECT_FALSE(build.inferencer);

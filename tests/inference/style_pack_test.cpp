@@ -26,7 +26,7 @@ std::string dump(const Diagnostics& diags) {
   return out;
 }
 
-TEST(StylePack, LoadsShippedYan) {
+TEST(RulePack, LoadsShippedYan) {
   const StylePackLoad load = loadStylePack("yan", test::stylesDir());
   ASSERT_TRUE(load.ok()) << dump(load.diagnostics);
   EXPECT_EQ(load.pack.name, "yan");
@@ -42,7 +42,7 @@ TEST(StylePack, LoadsShippedYan) {
   EXPECT_EQ(load.pack.gridCsv, readText(test::stylesDir() / "yan" / "grid.csv"));
 }
 
-TEST(StylePack, LiuReusesYansGridByRelativePath) {
+TEST(RulePack, LiuReusesYansGridByRelativePath) {
   const StylePackLoad liu = loadStylePack("liu", test::stylesDir());
   ASSERT_TRUE(liu.ok()) << dump(liu.diagnostics);
   const StylePackLoad yan = loadStylePack("yan", test::stylesDir());
@@ -54,7 +54,7 @@ TEST(StylePack, LiuReusesYansGridByRelativePath) {
   EXPECT_EQ(liu.pack.profilesPath, test::stylesDir() / "liu" / "profiles.json");
 }
 
-TEST(StylePack, FolderPathOrName) {
+TEST(RulePack, FolderPathOrName) {
   const StylePackLoad byPath = loadStylePack((test::stylesDir() / "yan").string(), "/nonexistent");
   ASSERT_TRUE(byPath.ok()) << dump(byPath.diagnostics);
   EXPECT_EQ(byPath.pack.name, "yan");
@@ -64,7 +64,7 @@ TEST(StylePack, FolderPathOrName) {
 }
 
 // Every folder of tests/data/inference/bad/ says whether it should load.
-TEST(StylePack, BadInputFolder) {
+TEST(RulePack, BadInputFolder) {
   int cases = 0;
   std::vector<fs::path> dirs;
   for (const auto& e : fs::directory_iterator(test::dataDir() / "bad"))
@@ -86,7 +86,7 @@ TEST(StylePack, BadInputFolder) {
   EXPECT_GE(cases, 10);
 }
 
-TEST(StylePack, BadJsonHasLocation) {
+TEST(RulePack, BadJsonHasLocation) {
   const StylePackLoad load = loadStylePack(test::dataDir() / "bad" / "bad-json");
   ASSERT_FALSE(load.diagnostics.empty());
   const auto it = std::find_if(load.diagnostics.begin(), load.diagnostics.end(),
@@ -96,7 +96,7 @@ TEST(StylePack, BadJsonHasLocation) {
   EXPECT_NE(it->where.file.find("pack.json"), std::string::npos);
 }
 
-TEST(StylePack, BundleIsDeterministicAndSelfContained) {
+TEST(RulePack, BundleIsDeterministicAndSelfContained) {
   const StylePackLoad load = loadStylePack("yan", test::stylesDir());
   ASSERT_TRUE(load.ok());
   const PackExport a = exportBundle(load.pack);
@@ -119,7 +119,7 @@ TEST(StylePack, BundleIsDeterministicAndSelfContained) {
   EXPECT_EQ(session.ruleCount(), int(load.pack.grid.rows.size()));
 }
 
-TEST(StylePack, BundleReadsBackWhatExportWrote) {
+TEST(RulePack, BundleReadsBackWhatExportWrote) {
   const StylePackLoad load = loadStylePack("yan", test::stylesDir());
   ASSERT_TRUE(load.ok());
   const PackExport a = exportBundle(load.pack);
@@ -133,7 +133,7 @@ TEST(StylePack, BundleReadsBackWhatExportWrote) {
   EXPECT_EQ(back.clips, grids::compileToClips(load.pack.grid).clips);
   EXPECT_EQ(bifa::json::parse(back.profilesJson).value, bifa::json::parse(readText(load.pack.profilesPath)).value);
   // ... and exporting what was read gives the same bundle again.
-  StylePack again = back.pack;
+  RulePack again = back.pack;
   const fs::path profiles = fs::temp_directory_path() / ("bifa-bundle-profiles-" + std::to_string(::getpid()) + ".json");
   { std::ofstream(profiles, std::ios::binary) << back.profilesJson; }
   again.profilesPath = profiles;
@@ -142,7 +142,7 @@ TEST(StylePack, BundleReadsBackWhatExportWrote) {
 }
 
 // Bundles from elsewhere: each broken one names its problem by code and JSON pointer.
-TEST(StylePack, BadBundles) {
+TEST(RulePack, BadBundles) {
   const std::string grid = "INPUT,HEADX,HEADY,TAILX,TAILY,STRKN,MAXX,MAXY,NTH,LENGX,LENGY,HEAD,TAIL,BEFORE1,NEXT1,"
                            "BEFORE2,NEXT2,STYLE\nA1,,,,,,,,,,,,,,,,,A1a\n";
   const std::string csv = bifa::json::Value(grid).dump();
@@ -188,7 +188,7 @@ TEST(StylePack, BadBundles) {
   }
 }
 
-TEST(StylePack, PackMetadataFromText) {
+TEST(RulePack, PackMetadataFromText) {
   const PackMetadataParse ok = parsePackMetadata(R"({"format":"bifa-style-pack/1","name":"liu","grid":"../yan/grid.csv"})");
   ASSERT_TRUE(ok.ok()) << dump(ok.diagnostics);
   EXPECT_EQ(ok.pack.name, "liu");
@@ -199,7 +199,7 @@ TEST(StylePack, PackMetadataFromText) {
   EXPECT_EQ(big.diagnostics[0].code, "json.too-large");
 }
 
-TEST(StylePack, FolderExportRoundTrips) {
+TEST(RulePack, FolderExportRoundTrips) {
   const StylePackLoad load = loadStylePack("liu", test::stylesDir());
   ASSERT_TRUE(load.ok());
   const fs::path out = fs::temp_directory_path() / ("bifa-pack-export-" + std::to_string(::getpid()));
@@ -226,8 +226,8 @@ namespace {
 
 // packMetadataJson is the writer parsePackMetadata reads: a round trip keeps
 // every field, and the key order is the documented one.
-TEST(StylePack, MetadataWriterRoundTrips) {
-  StylePack p;
+TEST(RulePack, MetadataWriterRoundTrips) {
+  RulePack p;
   p.name = "liu-test";
   p.description = "a \"quoted\" description, with 中文";
   p.version = "2.1.0";

@@ -29,7 +29,7 @@ using bifa::test::shippedAnalyzer;  // tests/support/shipped_model.h
 
 using corpus::tracesOf;  // the medians as traces; the id is an opaque label
 
-inline std::optional<Inferencer> makeInferencer(const StylePack& pack, engine::Analyzer analyzer) {
+inline std::optional<Inferencer> makeInferencer(const RulePack& pack, engine::Analyzer analyzer) {
   InferencerBuild build = Inferencer::create(pack, std::move(analyzer));
   EXPECT_TRUE(build.inferencer.has_value()) << (build.diagnostics.empty() ? "" : format(build.diagnostics[0]));
   return std::move(build.inferencer);

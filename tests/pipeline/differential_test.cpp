@@ -33,7 +33,7 @@ void runDifferential(const std::string& style, std::size_t expectMinStrokes) {
   ASSERT_TRUE(load.ok()) << (load.diagnostics.empty() ? "" : format(load.diagnostics[0]));
   auto pipe = makePipeline(style);
   ASSERT_TRUE(pipe.has_value());
-  const brush::StylePack& pack = pipe->styleInfo().profiles;
+  const brush::ProfileSet& pack = pipe->styleInfo().profiles;
   brush::RenderOptions ro;
   ro.width = ro.height = kDiffSize;
   const geometry::Affine map = brush::frameToOutput(ro);

@@ -260,7 +260,7 @@ TEST(Fit, LearnsThatCrowdedStrokesAreThinner) {
   FitOptions o;
   o.passes = 1;
   o.rounds = 1;  // then step 3 and one more round with the context (the default)
-  const auto midMinor = [](const brush::StylePack& pack, double gap) {
+  const auto midMinor = [](const brush::ProfileSet& pack, double gap) {
     brush::CharacterInput ch;
     for (int i = 0; i < 2; ++i) {
       const double y = 100.0 + i * gap;

@@ -177,7 +177,7 @@ TEST(Project, StylePacksCharactersAndBlobs) {
   ASSERT_TRUE(p.saveGrid(g, d));
   ASSERT_TRUE(p.saveStylePack({"yan", "Yan Zhenqing", "2"}, d));  // update keeps the link
   EXPECT_EQ(p.grid("yan", d)->stylePack, "yan");
-  EXPECT_EQ(p.stylePacks(), (std::vector<StylePack>{{"yan", "Yan Zhenqing", "2"}}));
+  EXPECT_EQ(p.stylePacks(), (std::vector<StoredPack>{{"yan", "Yan Zhenqing", "2"}}));
   ASSERT_TRUE(p.removeStylePack("yan", d));
   EXPECT_EQ(p.grid("yan", d)->stylePack, "");  // ON DELETE SET NULL
   {

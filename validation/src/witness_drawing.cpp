@@ -131,7 +131,7 @@ namespace {
 
 // Loads the pack that draws the stroke panes; false (its errors appended as
 // "witness.bad-profiles") when it does not load.
-bool loadPack(const std::string& path, brush::StylePack& pack, Diagnostics& diagnostics) {
+bool loadPack(const std::string& path, brush::ProfileSet& pack, Diagnostics& diagnostics) {
   brush::StylePackParseResult parsed = brush::loadStylePack(path);
   for (Diagnostic d : parsed.diagnostics)
     if (d.severity == Severity::Error) {
@@ -167,7 +167,7 @@ struct SheetLayout {
 // (the pack's profiles, or a plain 6 px line without a pack), labelled with
 // the style and its rule ids.
 void drawStrokePanes(geometry::GreyImage& sheet, const SheetLayout& l, const Finding& f,
-                     const std::vector<std::string>& styles, const Polyline& trajectory, const brush::StylePack* pack,
+                     const std::vector<std::string>& styles, const Polyline& trajectory, const brush::ProfileSet* pack,
                      brush::Font& font) {
   const int P = l.pane;
   for (std::size_t k = 0; k < styles.size(); ++k) {
@@ -244,7 +244,7 @@ std::string findingHtml(const ValidationReport& report, const Finding& f, std::s
 // The sheet of finding f: its stroke panes, its corpus example and its
 // title; `example` gets the example shown.
 geometry::GreyImage findingSheet(const ValidationReport& report, const Finding& f, const SheetLayout& l,
-                                 const brush::StylePack* pack, brush::Font& font, std::string& example) {
+                                 const brush::ProfileSet* pack, brush::Font& font, std::string& example) {
   // Stroke panes: one per style (a gap: the INPUT's base profile).
   std::vector<std::string> styles = f.kind == FindingKind::Gap ? std::vector<std::string>{""} : f.styles;
   // Tail position when the region pins it and leaves the lengths free.
@@ -277,7 +277,7 @@ WitnessDrawingResult drawWitnesses(const ValidationReport& report, const Witness
     out.diagnostics.push_back({Severity::Error, "witness.io-error", "cannot create " + options.directory.string() + ": " + ec.message(), {}});
     return out;
   }
-  brush::StylePack pack;
+  brush::ProfileSet pack;
   bool havePack = false;
   if (!options.profiles.empty()) {
     if (!loadPack(options.profiles, pack, out.diagnostics)) return out;

@@ -328,7 +328,7 @@ int runFit(const Context& ctx, const FitArgs& a) {
   if (!writeOutput(out / "profiles.json", brush::toJson(fit.pack))) return 1;
   // pack.json: the grid stays the rules pack's (docs/style-pack.md, "grid"
   // relative to the pack folder), so kai-ref is "Yan's rules, fitted brush".
-  inference::StylePack meta;
+  inference::RulePack meta;
   meta.name = name;
   meta.description = "Kai reference pack: profiles fitted by `bifa fit-profiles --style-rules " + a.rules +
                      "` to the AR PL Kai outlines of the TRAIN strokes (hanzi-writer-data); rules from " + a.rules + ".";

@@ -60,9 +60,9 @@ class MainWindow : public QMainWindow {
   CharacterPanel* m_panel;
   QLineEdit* m_character;
   QChartView* m_chart;
-  std::optional<inference::StylePack> m_pack;
+  std::optional<inference::RulePack> m_pack;
   std::optional<pipeline::Pipeline> m_pipeline;  // the pack with the grid as edited
-  brush::StylePack m_profiles;
+  brush::ProfileSet m_profiles;
   brush::Font m_font;
   std::shared_ptr<const engine::StrokeModel> m_phase1;
 };

@@ -206,8 +206,9 @@ std::array<double, kContextTerms> contextTerms(const KnotContext& knot, const St
 // `path` prefixes the JSON paths.
 [[nodiscard]] Diagnostics validate(const StrokeProfile& profile, std::string_view path = "");
 
-// A style pack: one profile per style code, plus base-code defaults.
-struct StylePack {
+// The brush side of a style pack (its profiles.json): one profile per style
+// code, plus base-code defaults. Its rules are an inference::RulePack.
+struct ProfileSet {
   std::string name;  // e.g. "yan"
   std::string description;
   BrushParams brush;
@@ -222,7 +223,7 @@ struct StylePack {
 };
 
 struct StylePackParseResult {
-  StylePack pack;           // profiles with errors are left out
+  ProfileSet pack;           // profiles with errors are left out
   Diagnostics diagnostics;  // Location.path is a JSON pointer, e.g. "/profiles/A1a/ranges/2/major"
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
@@ -241,6 +242,6 @@ struct StylePackParseResult {
 [[nodiscard]] StylePackParseResult loadStylePack(const std::string& path);
 // Serialises a pack back to the file format (radii explicit, version 1),
 // sorted by code, so that files are stable for diffs.
-[[nodiscard]] std::string toJson(const StylePack& pack);
+[[nodiscard]] std::string toJson(const ProfileSet& pack);
 
 }  // namespace bifa::brush

@@ -88,7 +88,7 @@ geometry::Affine frameToOutput(const RenderOptions& options);
 // profiles as they are). A stroke whose style is unknown falls
 // back to its base code (Warning) or is skipped (Error "profile.unknown-style");
 // Location.path is "strokes[i]". The sink sees begin/end even if all fail.
-[[nodiscard]] Diagnostics renderCharacter(const CharacterInput& character, const StylePack& pack, const RenderOptions& options,
+[[nodiscard]] Diagnostics renderCharacter(const CharacterInput& character, const ProfileSet& pack, const RenderOptions& options,
                             StrokeSink& sink);
 
 // Grey raster sink: collects a character's outlines and fills them as one
@@ -132,10 +132,10 @@ struct RasterResult {
   geometry::GreyImage image;
   Diagnostics diagnostics;
 };
-[[nodiscard]] RasterResult renderRaster(const CharacterInput& character, const StylePack& pack, const RenderOptions& options = {});
+[[nodiscard]] RasterResult renderRaster(const CharacterInput& character, const ProfileSet& pack, const RenderOptions& options = {});
 
 // The same character with the stamping reference (slow twin).
-[[nodiscard]] RasterResult renderRasterReference(const CharacterInput& character, const StylePack& pack,
+[[nodiscard]] RasterResult renderRasterReference(const CharacterInput& character, const ProfileSet& pack,
                                    const RenderOptions& options = {});
 
 }  // namespace bifa::brush

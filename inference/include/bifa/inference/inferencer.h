@@ -59,7 +59,7 @@ class Inferencer {
  public:
   // Compiles the pack's grid (grids::compileToClips) and loads it into a
   // fresh session. Fails (nullopt) on any Error diagnostic.
-  [[nodiscard]] static InferencerBuild create(StylePack pack, engine::Analyzer analyzer, InferencerOptions options = {});
+  [[nodiscard]] static InferencerBuild create(RulePack pack, engine::Analyzer analyzer, InferencerOptions options = {});
 
   // Analyzer -> segments' attributes -> RuleSession::classify.
   [[nodiscard]] CharacterInference infer(const engine::CharacterTraces& traces);
@@ -80,13 +80,13 @@ class Inferencer {
   // order, each with its first failing cell and by how much.
   [[nodiscard]] std::vector<grids::NearMiss> whyNot(const engine::SegmentAttributes& segment) const;
 
-  const StylePack& pack() const { return m_pack; }
+  const RulePack& pack() const { return m_pack; }
   const std::string& clips() const { return m_clips; }  // the compiled rules as loaded
   const engine::Analyzer& analyzer() const { return m_analyzer; }
 
  private:
-  Inferencer(StylePack pack, engine::Analyzer analyzer, std::string clips, engine::RuleSession session);
-  StylePack m_pack;
+  Inferencer(RulePack pack, engine::Analyzer analyzer, std::string clips, engine::RuleSession session);
+  RulePack m_pack;
   engine::Analyzer m_analyzer;
   std::string m_clips;
   engine::RuleSession m_session;

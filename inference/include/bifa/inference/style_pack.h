@@ -23,7 +23,10 @@ namespace bifa::inference {
 inline constexpr std::string_view kPackFormat = "bifa-style-pack/1";  // pack.json
 inline constexpr std::string_view kBundleFormat = "bifa-pack/1";      // exported bundle
 
-struct StylePack {
+// The runnable side of a style pack: its metadata and its grid (the rules),
+// as inference runs them. Its brush is a brush::ProfileSet; the project
+// file's record of a pack is a project::StoredPack.
+struct RulePack {
   std::string name;         // pack.json "name", else the folder's name; names the compiled rules
   std::string description;  // free text, may be empty
   std::string version;      // free text, e.g. "1.0.0"; may be empty
@@ -36,7 +39,7 @@ struct StylePack {
 };
 
 struct StylePackLoad {
-  StylePack pack;           // meaningful only when ok()
+  RulePack pack;           // meaningful only when ok()
   Diagnostics diagnostics;  // see loadStylePack
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
@@ -67,7 +70,7 @@ struct StylePackLoad {
 // loadStylePack's pack.json part, plus the json.* ones of bifa/json/reader.h.
 // pack.json above 1 MiB is refused (json.too-large).
 struct PackMetadataParse {
-  StylePack pack;
+  RulePack pack;
   std::string gridFile = "grid.csv";
   std::string profilesFile = "profiles.json";
   Diagnostics diagnostics;
@@ -86,7 +89,7 @@ struct PackMetadataParse {
 // decoded CSV text, not in the bundle. Unknown keys
 // are a Warning (pack.unknown-field).
 struct BundleLoad {
-  StylePack pack;
+  RulePack pack;
   std::string clips;
   std::string profilesJson;
   Diagnostics diagnostics;
@@ -105,19 +108,19 @@ struct PackExport {
 //    "grid": {"file": "grid.csv", "csv": "<CSV text>"},
 //    "rules": {"file": "<name>.clp", "clips": "<CLIPS text>"},
 //    "profiles": <profiles.json's object, or null>}
-[[nodiscard]] PackExport exportBundle(const StylePack& pack);
+[[nodiscard]] PackExport exportBundle(const RulePack& pack);
 
 // pack.json's text for `pack` (the inverse of parsePackMetadata): "format",
 // "name", "description", "version", "master", "grid" = gridFile and, when
 // profilesFile is not empty, "profiles", in that order, one key a line.
 // Both files are relative to the pack folder.
-[[nodiscard]] std::string packMetadataJson(const StylePack& pack, const std::string& gridFile,
+[[nodiscard]] std::string packMetadataJson(const RulePack& pack, const std::string& gridFile,
                                            const std::string& profilesFile);
 
 // Writes the pack as a folder: pack.json (grid "grid.csv"), grid.csv,
 // <name>.clp and profiles.json (if the pack has one). Creates `dir` if
 // needed; existing files of those names are replaced, each atomically. On
 // error some files may already be written (the diagnostics name them).
-[[nodiscard]] Diagnostics exportFolder(const StylePack& pack, const std::filesystem::path& dir);
+[[nodiscard]] Diagnostics exportFolder(const RulePack& pack, const std::filesystem::path& dir);
 
 }  // namespace bifa::inference

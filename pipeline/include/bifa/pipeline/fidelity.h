@@ -33,7 +33,7 @@ struct CharacterScore {
 // Scores one styled character against the outlines of its strokes (one per
 // trajectory, same order). Strokes without an outline score against nothing.
 // `perStroke`: also fill strokeIou (one more render per stroke).
-[[nodiscard]] CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::StylePack& profiles,
+[[nodiscard]] CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::ProfileSet& profiles,
                               const std::vector<Outline>& outlines, int size = 256, bool perStroke = false);
 
 struct Summary {

@@ -115,14 +115,14 @@ struct CodeFit {
 };
 
 struct FitResult {
-  brush::StylePack pack;  // every code of Figure 4.5 plus the base codes
+  brush::ProfileSet pack;  // every code of Figure 4.5 plus the base codes
   std::vector<CodeFit> codes;  // sorted by code
   Diagnostics diagnostics;
 };
 
 // Fits a pack named `name`. `templatePack` supplies the brush parameters and
 // profiles for codes with no TRAIN samples at all (base code absent too).
-[[nodiscard]] FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::StylePack& templatePack,
+[[nodiscard]] FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::ProfileSet& templatePack,
                       const std::string& name, const FitOptions& options = {});
 
 // The fit's input from one styled TRAIN character: one FitStroke per stroke

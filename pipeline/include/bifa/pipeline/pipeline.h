@@ -53,8 +53,8 @@ struct StyledCharacter {
 // A loaded style: the rules (inference pack: grid) and the brush profiles.
 struct Style {
   std::string name;
-  inference::StylePack rules;   // grid and paths
-  brush::StylePack profiles;    // profiles.json of the pack
+  inference::RulePack rules;   // grid and paths
+  brush::ProfileSet profiles;    // profiles.json of the pack
 };
 
 struct StyleLoad {
@@ -114,7 +114,7 @@ struct Rendered {
 
 // The brush stage alone: raster (fast outline fill) and SVG of a styled
 // character at `size` px. `withSvg` false skips the SVG text.
-[[nodiscard]] Rendered renderStyled(const StyledCharacter& styled, const brush::StylePack& profiles, int size = 400,
+[[nodiscard]] Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size = 400,
                       bool withSvg = true);
 
 // Ink image -> its text label positions for sheets: each segment's label

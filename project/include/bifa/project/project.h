@@ -52,11 +52,14 @@ struct Grid {
   bool operator==(const Grid&) const = default;
 };
 
-struct StylePack {
+// A style pack as the project file records it (name, description,
+// version); the pack's rules and brush are inference::RulePack and
+// brush::ProfileSet.
+struct StoredPack {
   std::string name;  // unique
   std::string description;
   std::string version;
-  bool operator==(const StylePack&) const = default;
+  bool operator==(const StoredPack&) const = default;
 };
 
 // A traced character: `traces` is a complete "bifa-traces/1" JSON document
@@ -127,8 +130,8 @@ class Project {
   bool removeRow(std::string_view grid, std::string_view rowId, Diagnostics& diagnostics);
 
   // --- style packs
-  [[nodiscard]] std::vector<StylePack> stylePacks() const;  // sorted by name
-  bool saveStylePack(const StylePack& pack, Diagnostics& diagnostics);  // insert or replace
+  [[nodiscard]] std::vector<StoredPack> stylePacks() const;  // sorted by name
+  bool saveStylePack(const StoredPack& pack, Diagnostics& diagnostics);  // insert or replace
   // Grids owned by the pack keep existing with an empty stylePack.
   [[nodiscard]] bool removeStylePack(std::string_view name, Diagnostics& diagnostics);
 
