@@ -208,7 +208,65 @@ void computeAttributes(std::vector<Segment>& segments, const std::vector<TouchSh
   }
 }
 
+// Context check "namesakes" (docs/phase1.md): seed 000 §4.3.1 names a
+// stroke from its own trajectory, and a learned namer that sees one stroke
+// at a time can name a dot with an upward flick a 卧钩 (the middle dot of
+// 心), giving a character two of a stroke that is written once and large.
+// Of two strokes with such a name, one under `namesakeRatio` of the other's
+// arc length is suspicious; it takes the namer's best name that differs.
+bool sweepsOnce(StrokeClass c) {
+  switch (c) {
+    case StrokeClass::XieGouWoGou:
+    case StrokeClass::ShuWanGou:
+    case StrokeClass::HengXieGou:
+    case StrokeClass::WanGou:
+    case StrokeClass::HengZheZheZheGou:
+    case StrokeClass::ShuZheZheGou: return true;
+    default: return false;
+  }
+}
+
 }  // namespace
+
+void Analyzer::checkNamesakes(const std::vector<StrokeGeometry>& geometries, CharacterAnalysis& result) const {
+  const std::size_t count = result.strokes.size();
+  // The character's box over its accepted strokes: 斜钩 and 卧钩 share one
+  // name, and a character may hold both (忒, 惑), the 卧钩 much the shorter;
+  // a stroke that is short for the whole character is what the check is for.
+  geometry::Point lo{1e300, 1e300}, hi{-1e300, -1e300};
+  for (std::size_t j = 0; j < count; ++j)
+    if (result.strokes[j].valid)
+      for (const geometry::Point& q : geometries[j].points) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  const double diagonal = hi.x >= lo.x ? glm::length(hi - lo) : 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    StrokeResult& r = result.strokes[i];
+    if (!r.valid || r.namedBy != NamedBy::Learned || !sweepsOnce(r.name)) continue;
+    double longest = 0;
+    for (std::size_t j = 0; j < count; ++j)
+      if (j != i && result.strokes[j].valid && result.strokes[j].name == r.name)
+        longest = std::max(longest, geometries[j].length);
+    if (longest == 0 || geometries[i].length >= m_options.namesakeRatio * longest ||
+        geometries[i].length >= m_options.namesakeShare * diagonal)
+      continue;
+    for (std::size_t k = 1; k < r.alternatives.size(); ++k) {
+      const NameAlternative& alt = r.alternatives[k];
+      if (alt.probability <= 0 || alt.name == r.name) continue;
+      Diagnostic d;
+      d.severity = Severity::Info;
+      d.code = "phase1.context-renamed";
+      d.message = "stroke " + std::to_string(i + 1) + " is named " + std::string(engine::name(alt.name)) + ", not " +
+                  std::string(engine::name(r.name)) + ": it is under " +
+                  std::to_string(int(std::lround(100 * m_options.namesakeRatio))) +
+                  "% of the length of another stroke of that name";
+      d.where.path = "strokes[" + std::to_string(i) + "]";
+      result.diagnostics.push_back(std::move(d));
+      r.name = alt.name;
+      r.confidence = alt.probability;
+      r.namedBy = NamedBy::Context;
+      break;
+    }
+  }
+}
 
 Analyzer::Analyzer() = default;
 
@@ -336,6 +394,12 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
       r.confidence = 1.0;
       r.namedBy = NamedBy::Stated;
     }
+  }
+  if (m_options.contextChecks) checkNamesakes(geometries, result);
+  for (int i = 0; i < count; ++i) {
+    StrokeResult& r = result.strokes[std::size_t(i)];
+    if (!r.valid) continue;
+    const StrokeGeometry& g = geometries[std::size_t(i)];
     const SegmentRange range = segmentRange(r.name);
     assert(range.max - 1 <= detail::kMaxCorners);
     r.segmentCount = 1 + detail::chooseCornersInto(g, range.min, range.max, byStrength, corners[std::size_t(i)].data());

@@ -27,6 +27,7 @@ const char* namedByName(NamedBy namedBy) {
   switch (namedBy) {
     case NamedBy::Stated: return "stated";
     case NamedBy::HandRules: return "hand-rules";
+    case NamedBy::Context: return "context";
     case NamedBy::Learned: break;
   }
   return "learned";

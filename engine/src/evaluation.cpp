@@ -60,6 +60,13 @@ Phase1Evaluation evaluatePhase1(const Analyzer& analyzer, const std::vector<Labe
       ++e.total;
       ++e.perTotal[std::size_t(truth)];
       if (r.valid && r.ruleName == truth) ++e.rulesRight;
+      if (r.valid && r.namedBy == NamedBy::Context) {
+        ++e.contextRenamed;
+        const bool before = r.alternatives[0].name == truth, after = r.name == truth;
+        e.contextFixed += !before && after;
+        e.contextBroken += before && !after;
+        e.contextExamples.push_back(ch.text);
+      }
       if (r.valid && r.name == truth) {
         ++e.right;
         ++e.perRight[std::size_t(truth)];

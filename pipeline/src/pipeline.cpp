@@ -114,6 +114,7 @@ StyledCharacter Pipeline::style(const engine::CharacterTraces& traces) {
     }
     out.segments.push_back(std::move(s));
   }
+  out.strokes = std::move(analysis.strokes);
   // Corners inside one trajectory (compound strokes such as 横折): both
   // sides of the cut know the turn, for profiles with join deltas.
   for (std::size_t k = 1; k < out.segments.size(); ++k) {

@@ -133,3 +133,52 @@ TEST(EvaluateUnderStress, UnknownNamesAndTheBaselineOnTheSameStrokes) {
 
 }  // namespace
 }  // namespace bifa::engine
+
+namespace bifa::engine {
+namespace {
+
+// The namesake check (docs/phase1.md, "Context checks"): 心 with its third
+// stroke replaced by its 卧钩 drawn at a sixth of the size (about a 55 px
+// dot with a flick, as people trace it), where that stroke
+// sits. The namer calls the small copy a 卧钩 too; the check renames it.
+TEST(ContextChecks, ASmallSecondWoGouTakesTheNamersNextName) {
+  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "心");
+  ASSERT_TRUE(ch.character);
+  CharacterTraces t = corpus::tracesOf(*ch.character);
+  ASSERT_EQ(t.strokes.size(), 4u);
+  const auto centre = [](const geometry::Polyline& p) {
+    geometry::Point c{0, 0};
+    for (const geometry::Point& q : p) c += q;
+    return c / double(p.size());
+  };
+  const geometry::Point from = centre(t.strokes[1].points), to = centre(t.strokes[2].points);
+  geometry::Polyline small;
+  for (const geometry::Point& q : t.strokes[1].points) small.push_back(to + (q - from) / 6.0);
+  t.strokes[2].points = small;
+
+  AnalyzerOptions off;
+  off.contextChecks = false;
+  const CharacterAnalysis plain = Analyzer(test::shippedModel(), off).analyze(t);
+  ASSERT_EQ(plain.strokes[1].name, StrokeClass::XieGouWoGou);
+  ASSERT_EQ(plain.strokes[2].name, StrokeClass::XieGouWoGou) << "precondition: the namer names the copy a 卧钩";
+
+  const CharacterAnalysis checked = Analyzer(test::shippedModel()).analyze(t);
+  EXPECT_EQ(checked.strokes[1].name, StrokeClass::XieGouWoGou);  // the large one keeps its name
+  EXPECT_EQ(checked.strokes[1].namedBy, NamedBy::Learned);
+  EXPECT_NE(checked.strokes[2].name, StrokeClass::XieGouWoGou);
+  EXPECT_EQ(checked.strokes[2].namedBy, NamedBy::Context);
+  EXPECT_EQ(checked.strokes[2].name, plain.strokes[2].alternatives[1].name);
+  EXPECT_EQ(checked.strokes[2].alternatives[0].name, StrokeClass::XieGouWoGou);  // the namer's own answer stays visible
+  const auto it = std::find_if(checked.diagnostics.begin(), checked.diagnostics.end(),
+                               [](const Diagnostic& d) { return d.code == "phase1.context-renamed"; });
+  ASSERT_NE(it, checked.diagnostics.end());
+  EXPECT_EQ(it->where.path, "strokes[2]");
+  EXPECT_EQ(it->severity, Severity::Info);
+  EXPECT_EQ(analysisJson(checked)["strokes"][2]["named_by"], "context");
+  // The untouched character: no check fires.
+  const CharacterAnalysis clean = Analyzer(test::shippedModel()).analyze(corpus::tracesOf(*ch.character));
+  for (const StrokeResult& r : clean.strokes) EXPECT_NE(r.namedBy, NamedBy::Context);
+}
+
+}  // namespace
+}  // namespace bifa::engine

@@ -11,5 +11,5 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets)
 bifa_add_test(safe_application_test SOURCES safe_application_test.cpp DEPS bifa_workbench_app Qt6::Widgets)
 
 # The workbench's result pane and `bifa render` give the same pixels (issue 13).
-bifa_add_test(same_pixels_test SOURCES same_pixels_test.cpp DEPS bifa::brush)
+bifa_add_test(same_pixels_test SOURCES same_pixels_test.cpp DEPS bifa::brush bifa::corpus bifa::engine)
 add_dependencies(same_pixels_test bifa-workbench bifa)

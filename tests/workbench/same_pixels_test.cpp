@@ -4,15 +4,20 @@
 // pixels. Both files come from brush::writePng, so equal pixels are equal
 // bytes; the test compares the decoded images to name the first difference.
 #include "bifa/brush/image_io.h"
+#include "bifa/corpus/corpus.h"
+#include "bifa/engine/traces_io.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
+namespace corpus = bifa::corpus;
+namespace engine = bifa::engine;
 
 namespace {
 
@@ -59,4 +64,33 @@ TEST(SamePixels, WorkbenchAndRenderAgreeInEveryShippedPack) {
     }
     EXPECT_GT(ink, 4000) << "the character was drawn";
   }
+}
+
+// A name the expert states in the strokes table reaches phase 2 and the
+// brush exactly as a traces file's "name" does in `bifa render`.
+TEST(SamePixels, AStatedNameDrawsAsTheTracesFileStatesIt) {
+  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "永");
+  ASSERT_TRUE(ch.character);
+  engine::CharacterTraces traces = corpus::tracesOf(*ch.character);
+  traces.strokes[1].statedName = engine::StrokeClass::HengZhe;  // the 横折钩 stated as 横折
+  const std::string dir = ::testing::TempDir();
+  const std::string json = dir + "/same_pixels_stated.json";
+  { std::ofstream(json, std::ios::binary) << engine::writeTraces({traces}); }
+  const std::string gui = dir + "/same_pixels_stated_gui.png", cli = dir + "/same_pixels_stated_cli.png",
+                    plain = dir + "/same_pixels_plain_cli.png";
+  ASSERT_EQ(run("QT_QPA_PLATFORM=offscreen " + std::string(BIFA_BIN_DIR) +
+                "/bifa-workbench --pack yan --char 永 --state-name 2=横折 --result-png " + gui + " >/dev/null 2>&1"),
+            0);
+  ASSERT_EQ(run(std::string(BIFA_BIN_DIR) + "/bifa render " + json + " --style yan -o " + cli + " >/dev/null 2>&1"), 0);
+  ASSERT_EQ(run(std::string(BIFA_BIN_DIR) + "/bifa render 永 --style yan -o " + plain + " >/dev/null 2>&1"), 0);
+  bifa::geometry::GreyImage a, b, c;
+  ASSERT_TRUE(bifa::brush::readPng(gui, a).empty());
+  ASSERT_TRUE(bifa::brush::readPng(cli, b).empty());
+  ASSERT_TRUE(bifa::brush::readPng(plain, c).empty());
+  EXPECT_EQ(a.pixels, b.pixels);
+  EXPECT_NE(a.pixels, c.pixels) << "stating a different name changes the drawing";
+  // A name that is not a standard name is a usage error.
+  EXPECT_EQ(run("QT_QPA_PLATFORM=offscreen " + std::string(BIFA_BIN_DIR) +
+                "/bifa-workbench --pack yan --char 永 --state-name 2=nonsense --result-png " + gui + " >/dev/null 2>&1"),
+            2);
 }

@@ -32,7 +32,9 @@ void printTable(const engine::CharacterAnalysis& a) {
     for (int k = 0; k < r.segmentCount; ++k) codes += std::string(k ? " " : "") + std::string(engine::name(a.segments[r.firstSegment + k].code));
     std::printf("  %2zu  %-22s p=%.3f  rules: %-22s segments: %s%s\n", i + 1, std::string(engine::name(r.name)).c_str(),
                 r.confidence, std::string(engine::name(r.ruleName)).c_str(), codes.c_str(),
-                r.namedBy == engine::NamedBy::Stated ? "  (name stated in the traces)" : "");
+                r.namedBy == engine::NamedBy::Stated    ? "  (name stated in the traces)"
+                : r.namedBy == engine::NamedBy::Context ? "  (renamed by a context check)"
+                                                        : "");
   }
   std::printf("  %-3s %-3s", "seg", "str");
   for (const engine::AttributeSpec& s : engine::kAttributeSchema) std::printf(" %7s", std::string(s.name).c_str());
@@ -99,8 +101,10 @@ int runStress(const engine::Analyzer& analyzer, const std::vector<engine::Labell
   std::printf("  %-10s %8s %9s %9s  %s\n", "transform", "strokes", "stressed", "clean", "what it does");
   for (const engine::StressTransform& t : chosen) {
     const engine::StressEvaluation e = *engine::evaluateUnderStress(analyzer, clean, t.name);
-    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s\n", std::string(t.name).c_str(), e.stressed.total,
-                100 * e.stressed.accuracy(), 100 * e.clean.accuracy(), std::string(t.note).c_str());
+    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s (context checks renamed %ld: %ld fixed, %ld broken)\n",
+                std::string(t.name).c_str(), e.stressed.total, 100 * e.stressed.accuracy(), 100 * e.clean.accuracy(),
+                std::string(t.note).c_str(), e.stressed.contextRenamed, e.stressed.contextFixed,
+                e.stressed.contextBroken);
     results.push_back(e.stressed);
   }
   for (std::size_t r = 0; r < results.size(); ++r) {
@@ -137,6 +141,10 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   std::printf("namer: %s\n", o.handRules || !analyzer.hasModel() ? "hand rules" : "learned (MLP)");
   std::printf("top-1 standard name: %.2f%% (%ld/%ld)\n", pct(e.right, e.total), e.right, e.total);
   std::printf("hand rules alone:    %.2f%% (%ld/%ld)\n", pct(e.rulesRight, e.total), e.rulesRight, e.total);
+  std::string renamed;
+  for (const std::string& c : e.contextExamples) renamed += c;
+  std::printf("context checks:      %ld strokes renamed, %ld of them fixed, %ld broken%s%s\n", e.contextRenamed,
+              e.contextFixed, e.contextBroken, renamed.empty() ? "" : ": ", renamed.c_str());
   std::printf("speed: %.0f strokes/s (phase 1 + attributes, one core)\n", double(e.total) / e.seconds);
   std::printf("\nper class:\n");
   printPerClass(e);

@@ -1,13 +1,16 @@
 #pragma once
 // The three panes of seed 000 Figure 5.1 for one character: the copybook
-// glyph, the synthesised result, and the traced trajectories, with each
-// segment's style code and fired rule listed under them.
+// glyph, the synthesised result, and the traced trajectories. Under them,
+// phase 1's name of every stroke with its probability, the learned namer's
+// alternatives and the hand rules' name, where the expert can state a
+// stroke's name (issue 12); then each segment's style code and fired rule.
 #include "bifa/pipeline/pipeline.h"
 
 #include <QWidget>
 
 class QLabel;
 class QPlainTextEdit;
+class QTableWidget;
 
 namespace bifa::workbench {
 
@@ -27,7 +30,19 @@ class CharacterPanel : public QWidget {
   // The result pane's image as last shown (400 x 400 ink); empty before.
   const geometry::GreyImage& resultImage() const { return m_resultImage; }
 
+  // A stroke is unsure when the learned namer gave its name less than this
+  // probability, or the hand rules name it otherwise: its row is marked and
+  // its alternatives are offered first.
+  static constexpr double kUnsure = 0.9;
+
+ signals:
+  // The expert stated stroke `stroke`'s name (an engine::StrokeClass), or
+  // gave it back to the namer (`strokeClass` < 0).
+  void strokeNameStated(int stroke, int strokeClass);
+
  private:
+  void showStrokes(const pipeline::StyledCharacter& styled);
+  QTableWidget* m_strokes;
   geometry::GreyImage m_resultImage;
   QLabel* m_copybook;
   QLabel* m_result;

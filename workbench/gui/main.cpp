@@ -1,5 +1,5 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
-//   bifa-workbench [--pack yan] [--char 永] [--screenshot out.png] [--result-png result.png]
+//   bifa-workbench [--pack yan] [--char 永] [--state-name N=NAME]... [--screenshot out.png] [--result-png result.png]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
 #include "safe_application.h"
@@ -24,6 +24,8 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
   parser.addOption({"screenshot", "save a screenshot and quit", "file"});
   parser.addOption({"result-png", "save the result pane's image (400 x 400, as bifa render draws it) and quit", "file"});
+  parser.addOption({"state-name", "state stroke N's standard name (1-based), as the strokes table does; repeatable",
+                    "N=NAME"});
 }
 
 }  // namespace
@@ -64,6 +66,19 @@ int main(int argc, char** argv) {
   window.show();
   if (!window.openPack(parser.value("pack"))) return 1;
   window.showCharacter(parser.value("char"));
+  for (const QString& spec : parser.values("state-name")) {
+    const qsizetype eq = spec.indexOf('=');
+    bool ok = false;
+    const int stroke = spec.left(eq).toInt(&ok);
+    const std::optional<bifa::engine::StrokeClass> name =
+        eq > 0 ? bifa::engine::strokeClassFromName(spec.mid(eq + 1).toStdString()) : std::nullopt;
+    if (!ok || !name) {
+      std::fprintf(stderr, "bifa-workbench: error: --state-name wants N=NAME with a standard name, got '%s'\n",
+                   spec.toLocal8Bit().constData());
+      return 2;
+    }
+    window.stateStrokeName(stroke - 1, int(*name));
+  }
   if (parser.isSet("result-png")) {
     const bifa::Diagnostics ds = bifa::brush::writePng(parser.value("result-png").toStdString(), window.resultImage());
     for (const bifa::Diagnostic& d : ds) std::fprintf(stderr, "bifa-workbench: %s\n", bifa::format(d).c_str());

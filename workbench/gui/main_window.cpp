@@ -89,8 +89,9 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   connect(m_model, &GridTableModel::gridEdited, this, [this] {
     rebuildRules();
     validate();
-    showCharacter(m_character->text());
+    showTraces();
   });
+  connect(m_panel, &CharacterPanel::strokeNameStated, this, &MainWindow::stateStrokeName);
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
@@ -166,7 +167,24 @@ void MainWindow::showCharacter(const QString& text) {
     statusBar()->showMessage(QString::fromStdString(load.diagnostics.empty() ? "" : format(load.diagnostics[0])));
     return;
   }
-  const engine::CharacterTraces traces = corpus::tracesOf(*load.character);
+  m_traces = corpus::tracesOf(*load.character);
+  m_shownText = text;
+  if (m_character->text() != text) m_character->setText(text);
+  showTraces();
+}
+
+void MainWindow::stateStrokeName(int stroke, int strokeClass) {
+  if (stroke < 0 || stroke >= int(m_traces.strokes.size())) return;
+  std::optional<engine::StrokeClass>& stated = m_traces.strokes[std::size_t(stroke)].statedName;
+  if (strokeClass >= 0 && strokeClass < engine::kStrokeClassCount) stated = engine::StrokeClass(strokeClass);
+  else stated.reset();
+  showTraces();
+}
+
+void MainWindow::showTraces() {
+  if (!m_pipeline || m_traces.strokes.empty()) return;
+  const engine::CharacterTraces& traces = m_traces;
+  const QString text = m_shownText;
   const geometry::GreyImage glyph = brush::copybookGlyph(traces.id, m_font.isOpen() ? &m_font : nullptr, 400);
   const pipeline::StyledCharacter styled = m_panel->show(glyph, traces, *m_pipeline);
 

@@ -38,8 +38,13 @@ class MainWindow : public QMainWindow {
 
   // Loads styles/<name> (or a pack folder); false with a message on failure.
   bool openPack(const QString& nameOrDir);
-  // Shows a character of the corpus in the three panes.
+  // Shows a character of the corpus in the three panes; names stated for the
+  // previous character are dropped.
   void showCharacter(const QString& text);
+  // States stroke `stroke`'s name (an engine::StrokeClass; < 0 gives it back
+  // to the namer) and shows the character again: phase 2 and the brush
+  // follow the stated name.
+  void stateStrokeName(int stroke, int strokeClass);
   GridTableModel* model() const { return m_model; }
   // The result pane's image of the character last shown (400 x 400 ink).
   const geometry::GreyImage& resultImage() const;
@@ -49,6 +54,7 @@ class MainWindow : public QMainWindow {
   void recoverFromError(const QString& what);
 
  private:
+  void showTraces();
   void rebuildRules();
   void validate();
   void saveGrid();
@@ -62,6 +68,8 @@ class MainWindow : public QMainWindow {
   QChartView* m_chart;
   std::optional<inference::RulePack> m_pack;
   std::optional<pipeline::Pipeline> m_pipeline;  // the pack with the grid as edited
+  engine::CharacterTraces m_traces;              // the character shown, with any stated names
+  QString m_shownText;
   brush::ProfileSet m_profiles;
   brush::Font m_font;
   std::shared_ptr<const engine::StrokeModel> m_phase1;

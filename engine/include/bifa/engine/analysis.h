@@ -47,7 +47,9 @@ struct Segment {
 };
 
 // Which namer gave StrokeResult::name.
-enum class NamedBy : std::uint8_t { Learned, HandRules, Stated };
+// Context: the learned namer's next choice, because its first failed a
+// context check (AnalyzerOptions::contextChecks).
+enum class NamedBy : std::uint8_t { Learned, HandRules, Stated, Context };
 
 struct NameAlternative {
   StrokeClass name = StrokeClass::Heng;
@@ -88,9 +90,19 @@ struct AnalyzerOptions {
   double frameMargin = 200.0;
   // Strokes beyond this count are rejected (the character is still analysed up to it).
   int maxStrokes = 64;
+  // Context checks on the learned namer's names (docs/phase1.md, "Context
+  // checks"): a sweeping hooked stroke (斜钩|卧钩, 竖弯钩, 横斜钩, 弯钩,
+  // 横折折折钩, 竖折折钩) is written at full size; a second stroke of the
+  // same name that is under namesakeRatio of the longer one's arc length,
+  // and under namesakeShare of the character box's diagonal, takes the
+  // namer's best other name (NamedBy::Context, Info "phase1.context-renamed").
+  bool contextChecks = true;
+  double namesakeRatio = 0.35;
+  double namesakeShare = 0.2;
 };
 
 class StrokeModel;  // the learned namer; see stroke_model.h
+struct StrokeGeometry;  // segmentation.h
 
 // Analyses characters. Cheap to copy (shares the read-only model).
 class Analyzer {
@@ -108,6 +120,7 @@ class Analyzer {
  private:
   struct Prepared;
   Prepared prepare(const CharacterTraces& traces, Diagnostics& diagnostics) const;
+  void checkNamesakes(const std::vector<StrokeGeometry>& geometries, CharacterAnalysis& result) const;
   std::shared_ptr<const StrokeModel> m_model;
   AnalyzerOptions m_options;
 };

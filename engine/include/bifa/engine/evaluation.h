@@ -33,6 +33,11 @@ struct Phase1Evaluation {
   long total = 0;       // strokes counted
   long right = 0;       // the analyzer's name is the label
   long rulesRight = 0;  // the hand rules' name is the label
+  // Context checks (AnalyzerOptions::contextChecks): strokes they renamed,
+  // of which the namer's own name was wrong and the new one right (fixed),
+  // or the other way round (broken).
+  long contextRenamed = 0, contextFixed = 0, contextBroken = 0;
+  std::vector<std::string> contextExamples;  // the characters of the renamed strokes, in order
   std::array<long, kStrokeClassCount> perTotal{}, perRight{};
   // (truth, predicted or -1 for a rejected stroke) -> the characters' texts.
   std::map<std::pair<int, int>, std::vector<std::string>> confusions;

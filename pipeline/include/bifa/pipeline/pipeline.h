@@ -48,6 +48,7 @@ struct StyledCharacter {
   std::vector<StyledSegment> segments;  // writing order
   int trajectories = 0;                 // the traces' stroke count (the brush's press law)
   Diagnostics diagnostics;              // analyzer + rule session diagnostics
+  std::vector<engine::StrokeResult> strokes;  // phase 1's name of each trajectory, in input order
 };
 
 // A loaded style: the rules (inference pack: grid) and the brush profiles.
