@@ -91,7 +91,9 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
     validate();
     showTraces();
   });
-  connect(m_panel, &CharacterPanel::strokeNameStated, this, &MainWindow::stateStrokeName);
+  // Queued: showing the character again replaces the strokes table's combo
+  // boxes, one of which is emitting this signal.
+  connect(m_panel, &CharacterPanel::strokeNameStated, this, &MainWindow::stateStrokeName, Qt::QueuedConnection);
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
