@@ -230,14 +230,18 @@ bool sweepsOnce(StrokeClass c) {
 
 void Analyzer::checkNamesakes(const std::vector<StrokeGeometry>& geometries, CharacterAnalysis& result) const {
   const std::size_t count = result.strokes.size();
-  // The character's box over its accepted strokes: 斜钩 and 卧钩 share one
-  // name, and a character may hold both (忒, 惑), the 卧钩 much the shorter;
-  // a stroke that is short for the whole character is what the check is for.
-  geometry::Point lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (std::size_t j = 0; j < count; ++j)
-    if (result.strokes[j].valid)
-      for (const geometry::Point& q : geometries[j].points) lo = glm::min(lo, q), hi = glm::max(hi, q);
-  const double diagonal = hi.x >= lo.x ? glm::length(hi - lo) : 0.0;
+  // The diagonal of the character's box over its accepted strokes, measured
+  // only when a stroke is a candidate (the check runs on every character):
+  // 斜钩 and 卧钩 share one name, and a character may hold both (忒, 惑), the
+  // 卧钩 much the shorter; a stroke short for the whole character is the case.
+  double diagonal = -1;
+  const auto characterDiagonal = [&] {
+    geometry::Point lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (std::size_t j = 0; j < count; ++j)
+      if (result.strokes[j].valid)
+        for (const geometry::Point& q : geometries[j].points) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    return hi.x >= lo.x ? double(glm::length(hi - lo)) : 0.0;
+  };
   for (std::size_t i = 0; i < count; ++i) {
     StrokeResult& r = result.strokes[i];
     if (!r.valid || r.namedBy != NamedBy::Learned || !sweepsOnce(r.name)) continue;
@@ -245,9 +249,9 @@ void Analyzer::checkNamesakes(const std::vector<StrokeGeometry>& geometries, Cha
     for (std::size_t j = 0; j < count; ++j)
       if (j != i && result.strokes[j].valid && result.strokes[j].name == r.name)
         longest = std::max(longest, geometries[j].length);
-    if (longest == 0 || geometries[i].length >= m_options.namesakeRatio * longest ||
-        geometries[i].length >= m_options.namesakeShare * diagonal)
-      continue;
+    if (longest == 0 || geometries[i].length >= m_options.namesakeRatio * longest) continue;
+    if (diagonal < 0) diagonal = characterDiagonal();
+    if (geometries[i].length >= m_options.namesakeShare * diagonal) continue;
     for (std::size_t k = 1; k < r.alternatives.size(); ++k) {
       const NameAlternative& alt = r.alternatives[k];
       if (alt.probability <= 0 || alt.name == r.name) continue;

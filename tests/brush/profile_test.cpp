@@ -2,6 +2,7 @@
 #include "bifa/brush/render.h"
 
 #include "profile_builders.h"
+#include "test_files.h"
 #include "bifa/brush/style_codes.h"
 
 #include <gtest/gtest.h>
@@ -320,16 +321,11 @@ TEST(StylePacks, TheGeneratorReproducesTheShippedProfilesFromTheOneTable) {
   const std::string cmd = "python3 " + std::string(BIFA_SOURCE_DIR) + "/brush/tools/make_style_packs.py " +
                           out.string() + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const auto slurp = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
+  using bifa::test::readBytes;
   for (const char* pack : {"yan", "liu"}) {
-    const std::string made = slurp(out / "styles" / pack / "profiles.json");
+    const std::string made = readBytes(out / "styles" / pack / "profiles.json");
     ASSERT_FALSE(made.empty()) << pack;
-    EXPECT_EQ(made, slurp(fs::path(BIFA_SOURCE_DIR) / "styles" / pack / "profiles.json")) << pack;
+    EXPECT_EQ(made, readBytes(fs::path(BIFA_SOURCE_DIR) / "styles" / pack / "profiles.json")) << pack;
     // Every code of the table has a profile in what the generator wrote.
     const bifa::brush::StylePackParseResult r = bifa::brush::parseStylePack(made, pack);
     for (std::string_view c : bifa::codes::kStyleCodes) EXPECT_NE(r.pack.find(c), nullptr) << pack << " " << c;

@@ -1,22 +1,15 @@
 // writeFileAtomic: the one writer every output goes through.
 #include "bifa/geometry/file_io.h"
 
+#include "test_files.h"
+
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("bifa-file-io-" + std::to_string(::getpid()));
@@ -29,10 +22,10 @@ fs::path scratch(const std::string& name) {
 TEST(FileIo, WritesAndReplacesWholeFiles) {
   const fs::path p = scratch("a.txt");
   ASSERT_TRUE(bifa::geometry::writeFileAtomic(p, "first\n").empty());
-  EXPECT_EQ(slurp(p), "first\n");
+  EXPECT_EQ(bifa::test::readBytes(p), "first\n");
   const std::string binary("x\0y\r\n", 5);
   ASSERT_TRUE(bifa::geometry::writeFileAtomic(p, binary).empty());
-  EXPECT_EQ(slurp(p), binary);
+  EXPECT_EQ(bifa::test::readBytes(p), binary);
   EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
 }
 
@@ -52,5 +45,5 @@ TEST(FileIo, AFailedWriteNamesTheFileAndKeepsTheOldOne) {
   const bifa::Diagnostics missing = bifa::geometry::writeFileAtomic(scratch("no") / "such" / "x.txt", "y");
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_NE(missing[0].message.find("such"), std::string::npos);
-  EXPECT_EQ(slurp(p), "keep me");
+  EXPECT_EQ(bifa::test::readBytes(p), "keep me");
 }

@@ -2,6 +2,8 @@
 // (tests/data/grids/bad/MANIFEST.tsv), and the shipped Yan grid.
 #include "bifa/grids/csv.h"
 
+#include "test_files.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,12 +17,7 @@ using bifa::grids::importCsv;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bifa::test::readBytes;
 
 const fs::path kData = fs::path(BIFA_TEST_DATA) / "grids";
 const fs::path kYan = fs::path(BIFA_SOURCE_DIR) / "styles" / "yan" / "grid.csv";  // the fixed grid (FIXES.md)
@@ -53,9 +50,9 @@ TEST(Csv, RoundTripIsByteExact) {
       header() + "A1,-,  -  ,,,\"=1\nor =2\",,,,,,\"B1B,\"\"x\"\"\",,,,,,A1a\n",
   };
   for (const auto& entry : fs::directory_iterator(kData / "golden"))
-    texts.push_back(slurp(entry.path() / "grid.csv"));
-  texts.push_back(slurp(kYan));
-  texts.push_back(slurp(kYanAppendix));
+    texts.push_back(readBytes(entry.path() / "grid.csv"));
+  texts.push_back(readBytes(kYan));
+  texts.push_back(readBytes(kYanAppendix));
   for (const std::string& text : texts) {
     const auto imported = importCsv(text, "t.csv");
     for (const auto& d : imported.diagnostics)
@@ -94,7 +91,7 @@ struct ManifestEntry {
 
 std::vector<ManifestEntry> manifest() {
   std::vector<ManifestEntry> out;
-  std::istringstream in(slurp(kData / "bad" / "MANIFEST.tsv"));
+  std::istringstream in(readBytes(kData / "bad" / "MANIFEST.tsv"));
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -121,7 +118,7 @@ TEST(Csv, BadInputFolder) {
     SCOPED_TRACE(e.file);
     listed.insert(e.file);
     bifa::grids::CsvImport r;
-    EXPECT_NO_THROW(r = importCsv(slurp(kData / "bad" / e.file), e.file));
+    EXPECT_NO_THROW(r = importCsv(readBytes(kData / "bad" / e.file), e.file));
     const bifa::Diagnostic* hit = nullptr;
     if (e.expect == "should-fail") {
       ASSERT_FALSE(r.ok());
@@ -156,7 +153,7 @@ TEST(Csv, BadInputFolder) {
 }
 
 TEST(Csv, CellDiagnosticNamesRowColumnAndCellOffset) {
-  const auto r = importCsv(slurp(kData / "bad" / "trailing-or.csv"), "trailing-or.csv");
+  const auto r = importCsv(readBytes(kData / "bad" / "trailing-or.csv"), "trailing-or.csv");
   ASSERT_FALSE(r.ok());
   const auto& d = r.diagnostics.front();
   EXPECT_EQ(d.where.path, "r1.TAIL[6]");
@@ -165,7 +162,7 @@ TEST(Csv, CellDiagnosticNamesRowColumnAndCellOffset) {
   ASSERT_EQ(r.grid.rows.size(), 1u);
   EXPECT_FALSE(r.grid.rows[0].cell(bifa::engine::Attr::TAIL).valid);
   // The bad cell is kept verbatim, so the file still round-trips.
-  EXPECT_EQ(exportCsv(r.grid), slurp(kData / "bad" / "trailing-or.csv"));
+  EXPECT_EQ(exportCsv(r.grid), readBytes(kData / "bad" / "trailing-or.csv"));
 }
 
 TEST(Csv, Utf8Validator) {
@@ -180,7 +177,7 @@ TEST(Csv, Utf8Validator) {
 }
 
 TEST(YanGrid, ParsesCleanlyWithEveryAppendixRow) {
-  const auto r = importCsv(slurp(kYanAppendix), kYanAppendix.string(), "yan");
+  const auto r = importCsv(readBytes(kYanAppendix), kYanAppendix.string(), "yan");
   for (const auto& d : r.diagnostics) ADD_FAILURE() << bifa::format(d);
   ASSERT_EQ(r.grid.rows.size(), 70u);  // the Appendix prints 70 rows
   EXPECT_EQ(r.grid.name, "yan");
@@ -198,7 +195,7 @@ TEST(YanGrid, ParsesCleanlyWithEveryAppendixRow) {
 }
 
 TEST(YanGrid, StylesWithoutRows) {
-  const auto r = importCsv(slurp(kYanAppendix), "grid.appendix.csv");
+  const auto r = importCsv(readBytes(kYanAppendix), "grid.appendix.csv");
   std::set<std::string> used;
   for (const auto& row : r.grid.rows) used.insert(row.style);
   std::vector<std::string> missing;

@@ -72,14 +72,12 @@ TEST(CorpusCoverage, MostAffectedKeepsTheOrderOfTiesAndLeavesOutZeros) {
 }
 
 TEST(CorpusCoverage, WithACheckerItCountsNoDisagreementOnTheShippedGrid) {
-  const StylePackLoad pack = loadStylePack("yan", test::stylesDir());
-  ASSERT_TRUE(pack.ok());
-  auto inf = test::makeInferencer(pack.pack, test::shippedAnalyzer());
+  auto inf = test::yanInferencer();
   ASSERT_TRUE(inf);
-  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "永");
-  ASSERT_TRUE(ch.character);
+  const engine::CharacterTraces yong = test::yongTraces();
+  ASSERT_FALSE(yong.strokes.empty());
   CorpusCoverage cov;
-  cov.add("永", inf->infer(test::tracesOf(*ch.character)), &*inf);
+  cov.add("永", inf->infer(yong), &*inf);
   EXPECT_EQ(cov.characters, 1);
   EXPECT_GT(cov.segments, 4);
   EXPECT_EQ(cov.disagreements, 0);
@@ -87,13 +85,11 @@ TEST(CorpusCoverage, WithACheckerItCountsNoDisagreementOnTheShippedGrid) {
 }
 
 TEST(InferenceJson, EverySegmentCarriesItsStyleRulesAndOutcome) {
-  const StylePackLoad pack = loadStylePack("yan", test::stylesDir());
-  ASSERT_TRUE(pack.ok());
-  auto inf = test::makeInferencer(pack.pack, test::shippedAnalyzer());
+  auto inf = test::yanInferencer();
   ASSERT_TRUE(inf);
-  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "永");
-  ASSERT_TRUE(ch.character);
-  const CharacterInference r = inf->infer(test::tracesOf(*ch.character));
+  const engine::CharacterTraces yong = test::yongTraces();
+  ASSERT_FALSE(yong.strokes.empty());
+  const CharacterInference r = inf->infer(yong);
   const nlohmann::json plain = characterJson(*inf, r);
   const nlohmann::json full = characterJson(*inf, r, {true, true});
   EXPECT_EQ(plain["complete"], true);

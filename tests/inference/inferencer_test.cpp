@@ -88,13 +88,11 @@ TEST(Inferencer, ExplainAndWhyNot) {
 }
 
 TEST(Inferencer, YongOnTheYanGrid) {
-  const StylePackLoad pack = loadStylePack("yan", test::stylesDir());
-  ASSERT_TRUE(pack.ok());
-  auto inf = test::makeInferencer(pack.pack, test::shippedAnalyzer());
+  auto inf = test::yanInferencer();
   ASSERT_TRUE(inf);
-  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "永");
-  ASSERT_TRUE(ch.character);
-  const CharacterInference r = inf->infer(test::tracesOf(*ch.character));
+  const engine::CharacterTraces yong = test::yongTraces();
+  ASSERT_FALSE(yong.strokes.empty());
+  const CharacterInference r = inf->infer(yong);
   ASSERT_EQ(r.segments.size(), r.analysis.segments.size());
   ASSERT_FALSE(r.segments.empty());
   EXPECT_TRUE(r.complete);
@@ -112,7 +110,7 @@ TEST(Inferencer, YongOnTheYanGrid) {
     }
   }
   // The same traces under another label give the same styles: the label is opaque.
-  engine::CharacterTraces relabelled = test::tracesOf(*ch.character);
+  engine::CharacterTraces relabelled = yong;
   relabelled.id = "something else";
   EXPECT_EQ(inf->infer(relabelled).segments, r.segments);
 }

@@ -35,4 +35,20 @@ inline std::optional<Inferencer> makeInferencer(const RulePack& pack, engine::An
   return std::move(build.inferencer);
 }
 
+// The shipped Yan pack with the shipped namer, and 永's medians: the real
+// pipeline on a known character. Null / empty, with a test failure, when
+// the pack or the corpus is missing.
+inline std::optional<Inferencer> yanInferencer() {
+  const StylePackLoad pack = loadStylePack("yan", stylesDir());
+  EXPECT_TRUE(pack.ok());
+  if (!pack.ok()) return std::nullopt;
+  return makeInferencer(pack.pack, shippedAnalyzer());
+}
+
+inline engine::CharacterTraces yongTraces() {
+  const corpus::CharacterLoad ch = corpus::loadCharacter(BIFA_DATA_DIR, "永");
+  EXPECT_TRUE(ch.character.has_value());
+  return ch.character ? tracesOf(*ch.character) : engine::CharacterTraces{};
+}
+
 }  // namespace bifa::inference::test

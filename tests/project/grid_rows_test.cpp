@@ -3,19 +3,16 @@
 #include "bifa/grids/csv.h"
 #include "bifa/project/grid_rows.h"
 
+#include "test_files.h"
+
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace bifa::project {
 namespace {
 
 std::string readGrid(const char* file) {
-  std::ifstream in(std::string(BIFA_SOURCE_DIR) + "/styles/yan/" + file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test::readBytes(std::string(BIFA_SOURCE_DIR) + "/styles/yan/" + file);
 }
 
 TEST(GridRows, ShippedGridsRoundTripThroughStoredRows) {
