@@ -9,6 +9,8 @@ target_compile_definitions(bifa PRIVATE
   BIFA_DEFAULT_STYLES_DIR="${PROJECT_SOURCE_DIR}/styles"
   BIFA_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/engine/models/phase1_mlp.txt")
 
+add_subdirectory(session)
+
 if(BIFA_BUILD_GUI)
   add_subdirectory(gui)
 endif()

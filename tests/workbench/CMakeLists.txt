@@ -13,3 +13,12 @@ bifa_add_test(safe_application_test SOURCES safe_application_test.cpp DEPS bifa_
 # The workbench's result pane and `bifa render` give the same pixels (issue 13).
 bifa_add_test(same_pixels_test SOURCES same_pixels_test.cpp DEPS bifa::brush bifa::corpus bifa::engine)
 add_dependencies(same_pixels_test bifa-workbench bifa)
+
+# The window in-process (issue 14): edits, undo/redo, row commands, a
+# validation jump, a fix proposal, the log, projects; asserts on the model,
+# the selection and the result pane's pixels.
+bifa_add_test(window_test SOURCES window_test.cpp DEPS bifa_workbench_ui Qt6::Test)
+
+# Autosave to the project survives a real SIGKILL of the workbench (issue 14).
+bifa_add_test(crash_recovery_test SOURCES crash_recovery_test.cpp DEPS bifa::project bifa::grids)
+add_dependencies(crash_recovery_test bifa-workbench)

@@ -20,12 +20,12 @@ TEST(WorkbenchSmoke, OpensThePackInfersAndDraws) {
   ASSERT_EQ(WEXITSTATUS(status), 0);
   const QImage image(QString::fromStdString(shot));
   ASSERT_FALSE(image.isNull());
-  EXPECT_EQ(image.width(), 1500);
-  EXPECT_EQ(image.height(), 900);
+  EXPECT_EQ(image.width(), 1600);
+  EXPECT_EQ(image.height(), 1000);
   // Ink: a fair share of dark pixels where the copybook, result and
   // trajectory panes sit (the right part of the window).
   long dark = 0, total = 0;
-  for (int y = 80; y < 400; ++y)
-    for (int x = 700; x < 1450; ++x, ++total) dark += qGray(image.pixel(x, y)) < 80;
+  for (int y = 110; y < 400; ++y)
+    for (int x = 680; x < 1570; ++x, ++total) dark += qGray(image.pixel(x, y)) < 80;
   EXPECT_GT(double(dark) / double(total), 0.02);
 }

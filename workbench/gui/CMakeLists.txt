@@ -14,10 +14,18 @@ target_include_directories(bifa_workbench_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(bifa_workbench_app PUBLIC Qt6::Widgets bifa::grids)
 bifa_apply_options(bifa_workbench_app)
 
-qt_add_executable(bifa-workbench
-  main.cpp main_window.cpp main_window.h character_panel.cpp character_panel.h)
-target_link_libraries(bifa-workbench PRIVATE bifa_workbench_models bifa_workbench_app Qt6::Widgets Qt6::Charts
-  bifa::pipeline bifa::inference bifa::validation bifa::brush bifa::corpus)
+# The window and its panels, as a library so that the widget tests drive the
+# same window the application shows.
+qt_add_library(bifa_workbench_ui STATIC
+  main_window.cpp main_window.h character_panel.cpp character_panel.h
+  log_panel.cpp log_panel.h refresh_worker.cpp refresh_worker.h)
+target_include_directories(bifa_workbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bifa_workbench_ui PUBLIC bifa_workbench_models bifa_workbench_app Qt6::Widgets Qt6::Charts
+  bifa::workbench_session bifa::pipeline bifa::inference bifa::validation bifa::project bifa::brush bifa::corpus)
+bifa_apply_options(bifa_workbench_ui)
+
+qt_add_executable(bifa-workbench main.cpp)
+target_link_libraries(bifa-workbench PRIVATE bifa_workbench_ui)
 target_compile_definitions(bifa-workbench PRIVATE
   BIFA_DEFAULT_DATA_DIR="${BIFA_DATA_DIR}"
   BIFA_DEFAULT_STYLES_DIR="${PROJECT_SOURCE_DIR}/styles"

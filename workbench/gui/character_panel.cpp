@@ -119,11 +119,9 @@ void CharacterPanel::showStrokes(const pipeline::StyledCharacter& styled) {
   }
 }
 
-pipeline::StyledCharacter CharacterPanel::show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
-                                               pipeline::Pipeline& pipeline) {
-  pipeline::StyledCharacter styled = pipeline.style(traces);
-  const pipeline::Rendered rendered =
-      pipeline::renderStyled(styled, pipeline.styleInfo().profiles, 400, /*withSvg=*/false);
+void CharacterPanel::show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
+                          const pipeline::StyledCharacter& styled, const geometry::GreyImage& result,
+                          const Diagnostics& diagnostics) {
   QStringList legend;
   for (std::size_t k = 0; k < styled.segments.size(); ++k) {
     const pipeline::StyledSegment& seg = styled.segments[k];
@@ -136,17 +134,15 @@ pipeline::StyledCharacter CharacterPanel::show(const geometry::GreyImage& copybo
                   .arg(seg.rule.empty() ? QString() : tr("rules %1").arg(QString::fromStdString(seg.rule)))
                   .arg(seg.statedName ? tr("  (named by hand)") : QString());
   }
-  for (const Diagnostic& d : styled.diagnostics) legend << QString::fromStdString(format(d));
-  for (const Diagnostic& d : rendered.diagnostics) legend << QString::fromStdString(format(d));
+  for (const Diagnostic& d : diagnostics) legend << QString::fromStdString(format(d));
   std::vector<geometry::Polyline> lines;
   for (const engine::Trajectory& t : traces.strokes) lines.push_back(t.points);
-  m_resultImage = rendered.image;
+  m_resultImage = result;
   m_copybook->setPixmap(copybook.width > 0 ? QPixmap::fromImage(toQImage(copybook)) : QPixmap());
   m_result->setPixmap(QPixmap::fromImage(toQImage(m_resultImage)));
   m_trajectories->setPixmap(QPixmap::fromImage(toQImage(brush::drawTrajectories(lines, 400))));
   m_legend->setPlainText(legend.join('\n'));
   showStrokes(styled);
-  return styled;
 }
 
 }  // namespace bifa::workbench

@@ -20,13 +20,13 @@ class CharacterPanel : public QWidget {
  public:
   explicit CharacterPanel(QWidget* parent = nullptr);
 
-  // Shows one character. `copybook` may be empty (no glyph); `traces` are in
-  // the 400 frame. The result is the pipeline's, drawn as `bifa render`
-  // draws it (pipeline::Pipeline::style, then pipeline::renderStyled at
-  // 400 px): the same pixels. Returns the styled character for the
-  // caller's charts.
-  pipeline::StyledCharacter show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
-                                 pipeline::Pipeline& pipeline);
+  // Shows one character as the pipeline styled and rendered it
+  // (EditSession::refresh: pipeline::Pipeline::style, then
+  // pipeline::renderStyled at 400 px, as `bifa render` draws it).
+  // `copybook` may be empty (no glyph); `traces` are in the 400 frame;
+  // `diagnostics` are listed under the segments.
+  void show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
+            const pipeline::StyledCharacter& styled, const geometry::GreyImage& result, const Diagnostics& diagnostics);
   // The result pane's image as last shown (400 x 400 ink); empty before.
   const geometry::GreyImage& resultImage() const { return m_resultImage; }
 

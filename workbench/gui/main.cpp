@@ -1,5 +1,7 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
-//   bifa-workbench [--pack yan] [--char 永] [--state-name N=NAME]... [--screenshot out.png] [--result-png result.png]
+//   bifa-workbench [--open project.bifa | --pack yan] [--char 永] [--set-cell ROW.COLUMN=TEXT]...
+//                  [--state-name N=NAME]... [--panel NAME] [--screenshot out.png]
+//                  [--result-png result.png] [--export-grid grid.csv]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
 #include "safe_application.h"
@@ -9,6 +11,10 @@
 #include <QCommandLineParser>
 #include <QScreen>
 #include <QTimer>
+
+#include "bifa/geometry/file_io.h"
+#include "bifa/grids/csv.h"
+#include "grid_table_model.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +26,12 @@ void addOptions(QCommandLineParser& parser) {
   parser.setApplicationDescription("Bifa workbench: repertory grids, validation and the brush, side by side");
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addOption({"pack", "style pack name or folder", "pack", "yan"});
+  parser.addOption({"pack", "start from this style pack (name or folder), without a project", "pack", "yan"});
+  parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
+  parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
+                    "ROW.COLUMN=TEXT"});
+  parser.addOption({"panel", "raise a panel: grid, result, validation, styles, log or history", "name"});
+  parser.addOption({"export-grid", "save the grid as edited as CSV and quit", "file"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
   parser.addOption({"screenshot", "save a screenshot and quit", "file"});
   parser.addOption({"result-png", "save the result pane's image (400 x 400, as bifa render draws it) and quit", "file"});
@@ -31,6 +42,7 @@ void addOptions(QCommandLineParser& parser) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  QCoreApplication::setOrganizationName("bifa");
   QCoreApplication::setApplicationName("bifa-workbench");
   QCoreApplication::setApplicationVersion("0.1.0");
   // --help and --version answer before the GUI starts, so they work
@@ -62,10 +74,28 @@ int main(int argc, char** argv) {
   bifa::workbench::MainWindow window(paths);
   // An escaped exception is a bug: say so, keep the grid open, autosave it.
   app.setErrorHandler([&window](const QString& what) { window.recoverFromError(what); });
-  window.resize(1500, 900);
+  const bool scripted = parser.isSet("screenshot") || parser.isSet("result-png") || parser.isSet("export-grid");
+  window.resize(1600, 1000);
+  // A scripted run draws the default layout, so its pictures do not depend
+  // on the last session's.
+  if (!scripted) window.restoreLayout();
   window.show();
-  if (!window.openPack(parser.value("pack"))) return 1;
+  QString error;
+  const bool opened = parser.isSet("open") ? window.openProject(parser.value("open"), &error)
+                                           : window.openPack(parser.value("pack"), &error);
+  if (!opened) {
+    std::fprintf(stderr, "bifa-workbench: error: %s\n", error.toLocal8Bit().constData());
+    return 1;
+  }
   window.showCharacter(parser.value("char"));
+  for (const QString& spec : parser.values("set-cell")) {
+    const qsizetype dot = spec.indexOf('.'), eq = spec.indexOf('=');
+    if (dot <= 0 || eq <= dot || !window.setCell(spec.left(dot), spec.mid(dot + 1, eq - dot - 1), spec.mid(eq + 1))) {
+      std::fprintf(stderr, "bifa-workbench: error: --set-cell wants ROW.COLUMN=TEXT with a row id and column of the grid, got '%s'\n",
+                   spec.toLocal8Bit().constData());
+      return 2;
+    }
+  }
   for (const QString& spec : parser.values("state-name")) {
     const qsizetype eq = spec.indexOf('=');
     bool ok = false;
@@ -79,6 +109,22 @@ int main(int argc, char** argv) {
     }
     window.stateStrokeName(stroke - 1, int(*name));
   }
+  if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, validation, styles, log or history, got '%s'\n",
+                 parser.value("panel").toLocal8Bit().constData());
+    return 2;
+  }
+  if (scripted && !window.settle()) {
+    std::fputs("bifa-workbench: error: the refresh did not finish within 20 s\n", stderr);
+    return 1;
+  }
+  if (parser.isSet("export-grid")) {
+    const bifa::Diagnostics ds = bifa::geometry::writeFileAtomic(parser.value("export-grid").toStdString(),
+                                                                 bifa::grids::exportCsv(window.model()->grid()));
+    for (const bifa::Diagnostic& d : ds) std::fprintf(stderr, "bifa-workbench: %s\n", bifa::format(d).c_str());
+    if (bifa::hasErrors(ds)) return 1;
+    if (!parser.isSet("screenshot") && !parser.isSet("result-png")) return 0;
+  }
   if (parser.isSet("result-png")) {
     const bifa::Diagnostics ds = bifa::brush::writePng(parser.value("result-png").toStdString(), window.resultImage());
     for (const bifa::Diagnostic& d : ds) std::fprintf(stderr, "bifa-workbench: %s\n", bifa::format(d).c_str());
@@ -86,7 +132,13 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet("screenshot")) {
     const QString file = parser.value("screenshot");
-    QTimer::singleShot(300, &window, [&window, file] {
+    const QString panel = parser.value("panel");
+    QTimer::singleShot(300, &window, [&window, file, panel] {
+      window.settle();
+      // Raised again once the window is laid out: a tabbed dock raised
+      // before that keeps its tab hidden.
+      if (!panel.isEmpty()) window.showPanel(panel);
+      QCoreApplication::processEvents();
       window.grab().save(file);
       QApplication::quit();
     });

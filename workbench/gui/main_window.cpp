@@ -1,13 +1,16 @@
 #include "main_window.h"
 
 #include "autosave.h"
-
 #include "character_panel.h"
 #include "grid_table_model.h"
+#include "log_panel.h"
+#include "refresh_worker.h"
 
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/stroke_model.h"
+#include "bifa/geometry/file_io.h"
 #include "bifa/grids/csv.h"
+#include "bifa/project/grid_rows.h"
 #include "bifa/validation/validate.h"
 
 #include <QBarCategoryAxis>
@@ -15,164 +18,416 @@
 #include <QBarSet>
 #include <QChart>
 #include <QChartView>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
-#include <QFile>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QStandardPaths>
 #include <QPushButton>
-#include <QSplitter>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableView>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
 #include <map>
 
 namespace bifa::workbench {
+namespace {
+
+QString joined(const Diagnostics& diagnostics) {
+  QStringList lines;
+  for (const Diagnostic& d : diagnostics) lines << QString::fromStdString(format(d));
+  return lines.join('\n');
+}
+
+bool fail(QString* error, const QString& message) {
+  if (error) *error = message;
+  return false;
+}
+
+// The rows a finding names, as indices of the grid now shown (ids are
+// stable across edits, indices are not).
+std::vector<int> rowsOf(const QListWidgetItem* item, const GridTableModel& model) {
+  std::vector<int> rows;
+  if (!item) return rows;
+  for (const QString& id : item->data(Qt::UserRole).toStringList())
+    if (const int r = model.rowOf(id.toStdString()); r >= 0) rows.push_back(r);
+  return rows;
+}
+
+}  // namespace
 
 MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(parent), m_paths(std::move(paths)) {
   setWindowTitle(tr("Bifa workbench"));
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
   m_model = new GridTableModel(this);
+  m_undo = new QUndoStack(this);
+  m_model->setUndoStack(m_undo);
   m_table = new QTableView;
+  m_table->setObjectName(QStringLiteral("grid"));
   m_table->setModel(m_model);
   m_table->horizontalHeader()->setDefaultSectionSize(72);
-  m_findings = new QListWidget;
-  m_panel = new CharacterPanel;
+  m_table->setContextMenuPolicy(Qt::CustomContextMenu);
+  setCentralWidget(m_table);
+
+  auto* result = new QWidget;
+  auto* rl = new QVBoxLayout(result);
+  auto* row = new QHBoxLayout;
   m_character = new QLineEdit(QStringLiteral("永"));
-  auto* show = new QPushButton(tr("Infer"));
+  auto* infer = new QPushButton(tr("Show"));
+  row->addWidget(m_character);
+  row->addWidget(infer);
+  rl->addLayout(row);
+  m_panel = new CharacterPanel;
+  rl->addWidget(m_panel);
+  rl->addStretch();
+  addPanel(tr("Result"), QStringLiteral("result"), result, Qt::RightDockWidgetArea);
+
+  auto* validation = new QWidget;
+  auto* vl = new QVBoxLayout(validation);
+  m_findings = new QListWidget;
+  vl->addWidget(m_findings);
+  auto* fixes = new QHBoxLayout;
+  auto* fixOne = new QPushButton(tr("Apply the fix for this finding"));
+  auto* fixAll = new QPushButton(tr("Apply every fix"));
+  fixOne->setObjectName(QStringLiteral("fix-selected"));
+  fixAll->setObjectName(QStringLiteral("fix-all"));
+  fixes->addWidget(fixOne);
+  fixes->addWidget(fixAll);
+  fixes->addStretch();
+  vl->addLayout(fixes);
+  QDockWidget* validationDock = addPanel(tr("Validation"), QStringLiteral("validation"), validation, Qt::BottomDockWidgetArea);
   m_chart = new QChartView;
   m_chart->setMinimumHeight(180);
+  tabifyDockWidget(validationDock, addPanel(tr("Styles"), QStringLiteral("styles"), m_chart, Qt::BottomDockWidgetArea));
+  m_log = new LogPanel;
+  tabifyDockWidget(validationDock, addPanel(tr("Log"), QStringLiteral("log"), m_log, Qt::BottomDockWidgetArea));
+  tabifyDockWidget(validationDock, addPanel(tr("History"), QStringLiteral("history"), new QUndoView(m_undo), Qt::BottomDockWidgetArea));
+  validationDock->raise();
+  resizeDocks({validationDock}, {230}, Qt::Vertical);
 
-  auto* left = new QSplitter(Qt::Vertical);
-  left->addWidget(m_table);
-  left->addWidget(m_findings);
-  left->setStretchFactor(0, 3);
-  auto* right = new QWidget;
-  auto* rl = new QVBoxLayout(right);
-  auto* row = new QHBoxLayout;
-  row->addWidget(m_character);
-  row->addWidget(show);
-  rl->addLayout(row);
-  rl->addWidget(m_panel);
-  rl->addWidget(m_chart);
-  auto* split = new QSplitter;
-  split->addWidget(left);
-  split->addWidget(right);
-  split->setSizes({620, 880});
-  setCentralWidget(split);
+  buildMenus();
 
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open pack…"), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Style pack"), QString::fromStdString(m_paths.stylesDir.string()));
-    if (!dir.isEmpty()) openPack(dir);
-  });
-  file->addAction(tr("&Save grid as…"), this, [this] { saveGrid(); });
-  file->addAction(tr("&Quit"), this, &QWidget::close);
-  QMenu* edit = menuBar()->addMenu(tr("&Rules"));
-  edit->addAction(tr("Add rule"), this, [this] {
-    const int at = m_table->currentIndex().isValid() ? m_table->currentIndex().row() + 1 : m_model->rowCount();
-    m_model->insertRows(at, 1);
-  });
-  edit->addAction(tr("Remove rule"), this, [this] {
-    if (m_table->currentIndex().isValid()) m_model->removeRows(m_table->currentIndex().row(), 1);
-  });
-
-  connect(show, &QPushButton::clicked, this, [this] { showCharacter(m_character->text()); });
+  connect(infer, &QPushButton::clicked, this, [this] { showCharacter(m_character->text()); });
   connect(m_character, &QLineEdit::returnPressed, this, [this] { showCharacter(m_character->text()); });
-  // Every edit: recompile the rules, re-validate, re-infer (the validator
-  // takes about 10 ms on the Yan grid, so this can follow every keystroke).
-  connect(m_model, &GridTableModel::gridEdited, this, [this] {
-    rebuildRules();
-    validate();
-    showTraces();
-  });
+  connect(m_model, &GridTableModel::gridEdited, this, &MainWindow::requestRefresh);
+  connect(m_undo, &QUndoStack::indexChanged, this, &MainWindow::autosave);
   // Queued: showing the character again replaces the strokes table's combo
   // boxes, one of which is emitting this signal.
   connect(m_panel, &CharacterPanel::strokeNameStated, this, &MainWindow::stateStrokeName, Qt::QueuedConnection);
+  // A finding selects its rows, so the expert sees the rules at fault.
+  connect(m_findings, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
+    const std::vector<int> rows = rowsOf(item, *m_model);
+    if (rows.empty()) return;
+    QItemSelection selection;
+    for (int r : rows) selection.select(m_model->index(r, 0), m_model->index(r, m_model->columnCount() - 1));
+    m_table->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect);
+    m_table->scrollTo(m_model->index(rows.front(), 0));
+  });
+  connect(fixOne, &QPushButton::clicked, this, [this] { applyFixes(true); });
+  connect(fixAll, &QPushButton::clicked, this, [this] { applyFixes(false); });
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
     m_phase1 = std::make_shared<const engine::StrokeModel>(std::move(*model));
   if (std::optional<brush::Font> font = brush::openDefaultKaiFont()) m_font = std::move(*font);
-  for (const Diagnostic& d : diags) m_findings->addItem(QString::fromStdString(format(d)));
+  m_log->add(diags, tr("phase 1"));
 }
 
 MainWindow::~MainWindow() = default;
 
-bool MainWindow::openPack(const QString& nameOrDir) {
+QDockWidget* MainWindow::addPanel(const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);  // saveState() keys the layout by it
+  dock->setWidget(widget);
+  addDockWidget(area, dock);
+  m_docks.push_back(dock);
+  return dock;
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New from pack…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Style pack"), QString::fromStdString(m_paths.stylesDir.string()));
+    QString error;
+    if (!dir.isEmpty() && !openPack(dir, &error)) QMessageBox::warning(this, tr("Style pack"), error);
+  });
+  file->addAction(tr("&Open project…"), QKeySequence::Open, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("Bifa projects (*.bifa)"));
+    QString error;
+    if (!path.isEmpty() && !openProject(path, &error)) QMessageBox::warning(this, tr("Open project"), error);
+  });
+  m_recent = file->addMenu(tr("Open &recent"));
+  rebuildRecentMenu();
+  file->addAction(tr("&Save project as…"), QKeySequence::SaveAs, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("Bifa projects (*.bifa)"));
+    QString error;
+    if (!path.isEmpty() && !saveProjectAs(path, &error)) QMessageBox::warning(this, tr("Save project"), error);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Import grid CSV…"), this, &MainWindow::importGrid);
+  file->addAction(tr("&Export grid CSV…"), this, &MainWindow::exportGrid);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = m_undo->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = m_undo->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  buildGridMenu(menuBar()->addMenu(tr("&Rules")));
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* dock : m_docks) view->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::buildGridMenu(QMenu* rules) {
+  QAction* add = rules->addAction(tr("&Add rule"), this, [this] {
+    const int r = currentRow();
+    m_model->insertRows(r < 0 ? m_model->rowCount() : r + 1, 1);
+  });
+  QAction* duplicate = rules->addAction(tr("&Duplicate rule"), this, [this] { m_model->duplicateRow(currentRow()); });
+  QAction* remove = rules->addAction(tr("&Remove rule"), this, [this] {
+    if (currentRow() >= 0) m_model->removeRows(currentRow(), 1);
+  });
+  QAction* up = rules->addAction(tr("Move &up"), this, [this] {
+    const int r = currentRow();
+    if (m_model->moveRow(r, r - 1)) m_table->setCurrentIndex(m_model->index(r - 1, m_table->currentIndex().column()));
+  });
+  QAction* down = rules->addAction(tr("Move do&wn"), this, [this] {
+    const int r = currentRow();
+    if (m_model->moveRow(r, r + 1)) m_table->setCurrentIndex(m_model->index(r + 1, m_table->currentIndex().column()));
+  });
+  duplicate->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+  remove->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Delete));
+  up->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Up));
+  down->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Down));
+  // The same actions on a row's context menu.
+  connect(m_table, &QWidget::customContextMenuRequested, this, [=, this](const QPoint& at) {
+    QMenu menu;
+    menu.addActions({add, duplicate, remove, up, down});
+    menu.exec(m_table->viewport()->mapToGlobal(at));
+  });
+}
+
+int MainWindow::currentRow() const {
+  return m_table->currentIndex().isValid() ? m_table->currentIndex().row() : -1;
+}
+
+bool MainWindow::openPack(const QString& nameOrDir, QString* error) {
   inference::StylePackLoad load = inference::loadStylePack(nameOrDir.toStdString(), m_paths.stylesDir);
-  if (!load.ok()) {
-    QStringList lines;
-    for (const Diagnostic& d : load.diagnostics) lines << QString::fromStdString(format(d));
-    QMessageBox::warning(this, tr("Style pack"), lines.join('\n'));
-    return false;
-  }
-  m_pack = std::move(load.pack);
-  if (!m_pack->profilesPath.empty()) {
-    brush::StylePackParseResult profiles = brush::loadStylePack(m_pack->profilesPath.string());
-    m_profiles = std::move(profiles.pack);
-  }
-  setWindowTitle(tr("Bifa workbench — %1").arg(QString::fromStdString(m_pack->name)));
-  m_model->setGrid(m_pack->grid);
-  rebuildRules();
-  validate();
+  if (!load.ok()) return fail(error, joined(load.diagnostics));
+  grids::Grid grid = load.pack.grid;
+  if (!startPack(std::move(load), std::move(grid), error)) return false;
+  setWindowTitle(tr("Bifa workbench — %1 (no project)").arg(QString::fromStdString(m_pack->name)));
   return true;
 }
 
-void MainWindow::rebuildRules() {
-  if (!m_pack) return;
-  pipeline::Style style;
-  style.name = m_pack->name;
-  style.rules = *m_pack;
-  style.rules.grid = m_model->grid();
-  style.profiles = m_profiles;
-  pipeline::PipelineBuild build = pipeline::Pipeline::create(std::move(style), engine::Analyzer(m_phase1));
-  m_pipeline = std::move(build.pipeline);
-  if (!m_pipeline || !m_pipeline->hasRules())
-    statusBar()->showMessage(tr("the grid does not compile; see the findings"));
-  else statusBar()->showMessage(tr("%1 rules compiled").arg(m_model->rowCount()));
+bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QString* error) {
+  brush::ProfileSet profiles;
+  if (!load.pack.profilesPath.empty()) {
+    brush::StylePackParseResult parsed = brush::loadStylePack(load.pack.profilesPath.string());
+    if (hasErrors(parsed.diagnostics)) return fail(error, joined(parsed.diagnostics));
+    profiles = std::move(parsed.pack);
+  }
+  // From here on the window shows the new grid: the old project, if any,
+  // must not receive its autosaves.
+  m_project.reset();
+  m_projectPath.clear();
+  m_log->add(load.diagnostics, tr("pack"));
+  m_pack = std::move(load.pack);
+  // A new worker (and CLIPS session) per pack; the old one finishes first.
+  m_worker = std::make_unique<RefreshWorker>(EditSession(*m_pack, std::move(profiles), engine::Analyzer(m_phase1)));
+  connect(m_worker.get(), &RefreshWorker::refreshed, this, &MainWindow::onRefreshed);
+  m_undo->clear();
+  m_model->setGrid(std::move(grid));  // emits gridEdited: the first refresh
+  m_undo->setClean();
+  return true;
 }
 
-void MainWindow::validate() {
-  m_findings->clear();
-  const validation::ValidationReport report = validation::validateGrid(m_model->grid());
-  for (const validation::Finding& f : report.findings) {
-    QString rules;
-    for (const std::string& id : f.ruleIds) rules += QString::fromStdString(id) + ' ';
-    auto* item = new QListWidgetItem(QStringLiteral("%1 %2 [%3] %4— %5")
-                                         .arg(QString::fromUtf8(severityName(f.severity)))
-                                         .arg(QString::fromUtf8(engine::name(f.group).data(), 2))
-                                         .arg(QString::fromStdString(f.code))
-                                         .arg(rules)
-                                         .arg(QString::fromStdString(f.regionText)));
-    if (f.severity == Severity::Error) item->setForeground(Qt::darkRed);
-    m_findings->addItem(item);
+bool MainWindow::openProject(const QString& path, QString* error) {
+  Diagnostics d;
+  std::optional<project::Project> p = project::Project::open(path.toStdString(), d, project::OpenMode::OpenExisting);
+  if (!p) return fail(error, joined(d));
+  const std::vector<std::string> names = p->gridNames();
+  if (names.empty()) return fail(error, tr("%1: the project holds no grid").arg(path));
+  std::optional<project::Grid> stored = p->grid(names.front(), d);
+  if (!stored) return fail(error, joined(d));
+  const grids::CsvImport parsed = project::toGrid(*stored, path.toStdString() + ":" + names.front());
+  const std::string packName = stored->stylePack.empty() ? "yan" : stored->stylePack;
+  inference::StylePackLoad load = inference::loadStylePack(packName, m_paths.stylesDir);
+  if (!load.ok()) return fail(error, tr("%1 names the style pack '%2', which does not load:\n%3")
+                                         .arg(path, QString::fromStdString(packName), joined(load.diagnostics)));
+  if (!startPack(std::move(load), parsed.grid, error)) return false;
+  m_log->add(parsed.diagnostics, tr("project"));
+  m_project = std::move(p);
+  m_projectPath = path;
+  m_projectGrid = names.front();
+  rememberProject(path);
+  setWindowTitle(tr("Bifa workbench — %1 (%2)").arg(QFileInfo(path).fileName(), QString::fromStdString(m_projectGrid)));
+  return true;
+}
+
+bool MainWindow::saveProjectAs(const QString& path, QString* error) {
+  Diagnostics d;
+  std::optional<project::Project> p = project::Project::open(path.toStdString(), d, project::OpenMode::OpenOrCreate);
+  if (!p) return fail(error, joined(d));
+  project::Grid stored = project::fromGrid(m_model->grid());
+  stored.stylePack = m_pack ? m_pack->name : std::string();
+  if (m_pack && !p->saveStylePack({m_pack->name, m_pack->description, m_pack->version}, d))
+    return fail(error, joined(d));
+  if (!p->saveGrid(stored, d)) return fail(error, joined(d));
+  m_project = std::move(p);
+  m_projectPath = path;
+  m_projectGrid = stored.name;
+  m_undo->setClean();
+  rememberProject(path);
+  setWindowTitle(tr("Bifa workbench — %1 (%2)").arg(QFileInfo(path).fileName(), QString::fromStdString(m_projectGrid)));
+  statusBar()->showMessage(tr("saved to %1").arg(path));
+  return true;
+}
+
+// Every committed edit (a push, an undo, a redo) is saved at once: to the
+// project in one SQLite transaction, or without a project to the autosave
+// CSV. A kill loses nothing that the undo stack held.
+void MainWindow::autosave() {
+  if (m_project) {
+    Diagnostics d;
+    project::Grid stored = project::fromGrid(m_model->grid());
+    stored.name = m_projectGrid;
+    stored.stylePack = m_pack ? m_pack->name : std::string();
+    if (m_project->saveGrid(stored, d)) m_undo->setClean();
+    else m_log->add(d, tr("autosave"));
+    return;
   }
-  for (int r = 0; r < m_model->rowCount(); ++r)
-    for (int c = 0; c < m_model->columnCount(); ++c)
-      if (!m_model->cellProblem(r, c).isEmpty())
-        m_findings->addItem(QStringLiteral("cell %1.%2: %3")
-                                .arg(QString::fromStdString(m_model->grid().rows[r].id))
-                                .arg(m_model->headerData(c, Qt::Horizontal).toString())
-                                .arg(m_model->cellProblem(r, c)));
+  QString error;
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
+  if (writeAutosave(dir, m_model->grid(), &error).isEmpty())
+    m_log->add({{Severity::Warning, "workbench.autosave", error.toStdString(), {}}}, tr("autosave"));
+}
+
+void MainWindow::rememberProject(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentProjects")).toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue(QStringLiteral("recentProjects"), recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  if (!m_recent) return;
+  m_recent->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("recentProjects")).toStringList();
+  for (const QString& path : recent)
+    m_recent->addAction(path, this, [this, path] {
+      QString error;
+      if (!openProject(path, &error)) QMessageBox::warning(this, tr("Open project"), error);
+    });
+  m_recent->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::importGrid() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import grid"), QString(), tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  grids::CsvImport parsed = grids::importCsvFile(path.toStdString(), m_model->grid().name);
+  m_log->add(parsed.diagnostics, tr("import"));
+  if (hasErrors(parsed.diagnostics) && parsed.grid.rows.empty()) {
+    QMessageBox::warning(this, tr("Import grid"), joined(parsed.diagnostics));
+    return;
+  }
+  m_model->replaceGrid(std::move(parsed.grid), tr("import %1").arg(QFileInfo(path).fileName()));
+}
+
+void MainWindow::exportGrid() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export grid"), QString(), tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  const Diagnostics d = geometry::writeFileAtomic(path.toStdString(), grids::exportCsv(m_model->grid()));
+  if (hasErrors(d)) QMessageBox::warning(this, tr("Export grid"), joined(d));
+}
+
+void MainWindow::applyFixes(bool selectedOnly) {
+  if (!m_shown) return;
+  validation::ValidationReport report = m_shown->refresh.report;
+  if (selectedOnly) {
+    const int at = m_findings->currentRow();
+    if (at < 0 || at >= int(report.findings.size())) return;
+    report.findings = {report.findings[std::size_t(at)]};
+  }
+  const std::vector<validation::FixProposal> fixes = validation::proposeFixes(m_model->grid(), report);
+  if (fixes.empty()) {
+    statusBar()->showMessage(tr("no fix to propose for %1").arg(selectedOnly ? tr("this finding") : tr("these findings")));
+    return;
+  }
+  // One undoable command, however many rows the fixes touch.
+  m_model->replaceGrid(validation::applyFixes(m_model->grid(), fixes),
+                       fixes.size() == 1 ? tr("fix: %1").arg(QString::fromStdString(fixes[0].description))
+                                         : tr("apply %1 fixes").arg(fixes.size()));
+}
+
+bool MainWindow::setCell(const QString& rowId, const QString& column, const QString& text) {
+  const int r = m_model->rowOf(rowId.toStdString());
+  for (int c = 0; c < m_model->columnCount(); ++c)
+    if (r >= 0 && m_model->headerData(c, Qt::Horizontal).toString() == column)
+      return m_model->setData(m_model->index(r, c), text);
+  return false;
+}
+
+bool MainWindow::showPanel(const QString& name) {
+  if (name == QStringLiteral("grid")) {
+    m_table->setFocus();
+    return true;
+  }
+  for (QDockWidget* dock : m_docks)
+    if (dock->objectName() == name) {
+      dock->show();
+      dock->raise();
+      return true;
+    }
+  return false;
+}
+
+bool MainWindow::settle(int timeoutMs) { return !m_worker || m_worker->waitIdle(timeoutMs); }
+
+void MainWindow::restoreLayout() {
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("windowState")).toByteArray());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue(QStringLiteral("geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("windowState"), saveState());
+  event->accept();
 }
 
 void MainWindow::showCharacter(const QString& text) {
-  if (!m_pipeline || text.isEmpty()) return;
+  if (text.isEmpty()) return;
   const corpus::CharacterLoad load = corpus::loadCharacter(m_paths.dataDir, text.left(text.size() > 1 && text[0].isHighSurrogate() ? 2 : 1).toStdString());
   if (!load.character) {
-    statusBar()->showMessage(QString::fromStdString(load.diagnostics.empty() ? "" : format(load.diagnostics[0])));
+    m_log->add(load.diagnostics, tr("corpus"));
+    statusBar()->showMessage(load.diagnostics.empty() ? QString() : QString::fromStdString(format(load.diagnostics[0])));
     return;
   }
   m_traces = corpus::tracesOf(*load.character);
   m_shownText = text;
   if (m_character->text() != text) m_character->setText(text);
-  showTraces();
+  requestRefresh();
 }
 
 void MainWindow::stateStrokeName(int stroke, int strokeClass) {
@@ -180,19 +435,63 @@ void MainWindow::stateStrokeName(int stroke, int strokeClass) {
   std::optional<engine::StrokeClass>& stated = m_traces.strokes[std::size_t(stroke)].statedName;
   if (strokeClass >= 0 && strokeClass < engine::kStrokeClassCount) stated = engine::StrokeClass(strokeClass);
   else stated.reset();
-  showTraces();
+  requestRefresh();
 }
 
-void MainWindow::showTraces() {
-  if (!m_pipeline || m_traces.strokes.empty()) return;
-  const engine::CharacterTraces& traces = m_traces;
-  const QString text = m_shownText;
-  const geometry::GreyImage glyph = brush::copybookGlyph(traces.id, m_font.isOpen() ? &m_font : nullptr, 400);
-  const pipeline::StyledCharacter styled = m_panel->show(glyph, traces, *m_pipeline);
+void MainWindow::requestRefresh() {
+  if (m_worker) m_worker->request(m_model->grid(), m_traces);
+}
 
+void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result) {
+  const Refresh& r = result->refresh;
+  m_shown = result;
+  if (r.gridChanged) m_log->add(r.diagnostics, tr("compile"));
+  showFindings(*result);
+  if (r.styled) {
+    const geometry::GreyImage glyph = brush::copybookGlyph(result->traces.id, m_font.isOpen() ? &m_font : nullptr, 400);
+    m_panel->show(glyph, result->traces, *r.styled, r.result, r.diagnostics);
+    showChart(*result);
+  }
+  statusBar()->showMessage(r.compiled ? tr("%1 rules compiled; %2 errors, %3 warnings in validation; refreshed in %4 ms")
+                                            .arg(m_model->rowCount())
+                                            .arg(r.report.count(Severity::Error))
+                                            .arg(r.report.count(Severity::Warning))
+                                            .arg(r.times.total(), 0, 'f', 1)
+                                      : tr("the grid does not compile; see the log"));
+}
+
+void MainWindow::showFindings(const RefreshResult& result) {
+  m_findings->clear();
+  for (const validation::Finding& f : result.refresh.report.findings) {
+    QStringList ids;
+    for (const std::string& id : f.ruleIds) ids << QString::fromStdString(id);
+    auto* item = new QListWidgetItem(QStringLiteral("%1 %2 [%3] %4 — %5")
+                                         .arg(QString::fromUtf8(severityName(f.severity)))
+                                         .arg(QString::fromUtf8(engine::name(f.group).data(), 2))
+                                         .arg(QString::fromStdString(f.code))
+                                         .arg(ids.join(' '))
+                                         .arg(QString::fromStdString(f.regionText)));
+    item->setData(Qt::UserRole, ids);
+    item->setToolTip(QString::fromStdString(f.message));
+    if (f.severity == Severity::Error) item->setForeground(Qt::darkRed);
+    m_findings->addItem(item);
+  }
+  for (int r = 0; r < m_model->rowCount(); ++r)
+    for (int c = 0; c < m_model->columnCount(); ++c)
+      if (!m_model->cellProblem(r, c).isEmpty()) {
+        const QString id = QString::fromStdString(m_model->grid().rows[std::size_t(r)].id);
+        auto* item = new QListWidgetItem(QStringLiteral("cell %1.%2: %3")
+                                             .arg(id, m_model->headerData(c, Qt::Horizontal).toString(), m_model->cellProblem(r, c)));
+        item->setData(Qt::UserRole, QStringList{id});
+        item->setForeground(Qt::darkRed);
+        m_findings->addItem(item);
+      }
+}
+
+void MainWindow::showChart(const RefreshResult& result) {
   // How many segments each style took (and how many got none).
   std::map<std::string, int> counts;
-  for (const pipeline::StyledSegment& s : styled.segments) ++counts[s.fallback ? "none" : s.style];
+  for (const pipeline::StyledSegment& s : result.refresh.styled->segments) ++counts[s.fallback ? "none" : s.style];
   auto* set = new QBarSet(tr("segments"));
   QStringList categories;
   int most = 1;
@@ -205,7 +504,7 @@ void MainWindow::showTraces() {
   series->append(set);
   auto* chart = new QChart;
   chart->addSeries(series);
-  chart->setTitle(tr("Styles of %1").arg(text));
+  chart->setTitle(tr("Styles of %1").arg(m_shownText));
   auto* x = new QBarCategoryAxis;
   x->append(categories);
   chart->addAxis(x, Qt::AlignBottom);
@@ -233,17 +532,6 @@ void MainWindow::recoverFromError(const QString& what) {
   QMessageBox::critical(this, tr("Internal error"),
                         tr("Bifa hit an internal error: %1\n\n%2\n\nPlease report this with what you were doing.")
                             .arg(what, where));
-}
-
-void MainWindow::saveGrid() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save grid"), QString(), tr("CSV (*.csv)"));
-  if (path.isEmpty()) return;
-  QFile f(path);
-  if (!f.open(QIODevice::WriteOnly)) {
-    QMessageBox::warning(this, tr("Save grid"), f.errorString());
-    return;
-  }
-  f.write(QByteArray::fromStdString(grids::exportCsv(m_model->grid())));
 }
 
 }  // namespace bifa::workbench

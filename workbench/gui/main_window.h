@@ -1,11 +1,16 @@
 #pragma once
-// The workbench window: the repertory grid as an editable table, the
-// validator's findings (re-run on every edit), and the three panes of seed
-// 000 Figure 5.1 for a character, with a chart of the styles it received.
+// The workbench window (issue 14). The repertory grid is the central table;
+// around it, dock panels: the result (seed 000 Figure 5.1's three panes and
+// the strokes), validation (findings, fix proposals), the styles chart, the
+// log of every diagnostic, and the undo history. Every grid change goes
+// through one QUndoStack; compile, validate, style and render run on a
+// worker thread (RefreshWorker), and a newer change cancels older work.
+// Layout and recent projects are kept with QSettings.
 #include "bifa/brush/copybook.h"
 #include "bifa/brush/profile.h"
 #include "bifa/inference/style_pack.h"
 #include "bifa/pipeline/pipeline.h"
+#include "bifa/project/project.h"
 
 #include <QMainWindow>
 
@@ -13,15 +18,21 @@
 #include <memory>
 #include <optional>
 
+class QChartView;
+class QDockWidget;
 class QLineEdit;
 class QListWidget;
+class QMenu;
 class QTableView;
-class QChartView;
+class QUndoStack;
 
 namespace bifa::workbench {
 
 class CharacterPanel;
 class GridTableModel;
+class LogPanel;
+class RefreshWorker;
+struct RefreshResult;
 
 struct WorkbenchPaths {
   std::filesystem::path dataDir;    // the corpus (.cache/data)
@@ -36,41 +47,84 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(WorkbenchPaths paths, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Loads styles/<name> (or a pack folder); false with a message on failure.
-  bool openPack(const QString& nameOrDir);
-  // Shows a character of the corpus in the three panes; names stated for the
-  // previous character are dropped.
+  // "New from pack": loads styles/<name> (or a pack folder) with its grid;
+  // no project file until one is saved. False with `error` set on failure.
+  bool openPack(const QString& nameOrDir, QString* error = nullptr);
+  // Opens a .bifa project: its grid (the first by name) and the pack it
+  // names (yan when it names none). A file that is not a project, is
+  // damaged or comes from a newer Bifa is refused and never written.
+  // From then on every committed edit is saved to it at once (autosave),
+  // so a crash loses no edit.
+  bool openProject(const QString& path, QString* error = nullptr);
+  // Saves the grid to `path` (created if missing) and makes it the project.
+  bool saveProjectAs(const QString& path, QString* error = nullptr);
+  // Shows a character of the corpus; names stated for the previous
+  // character are dropped.
   void showCharacter(const QString& text);
   // States stroke `stroke`'s name (an engine::StrokeClass; < 0 gives it back
-  // to the namer) and shows the character again: phase 2 and the brush
-  // follow the stated name.
+  // to the namer) and shows the character again.
   void stateStrokeName(int stroke, int strokeClass);
+  // Sets a cell as the grid table does (one undoable edit). False when the
+  // row id or column name is unknown.
+  bool setCell(const QString& rowId, const QString& column, const QString& text);
+  // Raises a panel: grid, result, validation, styles, log or history.
+  bool showPanel(const QString& name);
+  // Waits (processing events) until the newest refresh is shown.
+  bool settle(int timeoutMs = 20000);
+  // Restores the dock layout saved by the last session (QSettings).
+  void restoreLayout();
+
   GridTableModel* model() const { return m_model; }
+  QUndoStack* undoStack() const { return m_undo; }
+  LogPanel* log() const { return m_log; }
+  QListWidget* findings() const { return m_findings; }
+  QTableView* table() const { return m_table; }
+  const QString& projectPath() const { return m_projectPath; }
   // The result pane's image of the character last shown (400 x 400 ink).
   const geometry::GreyImage& resultImage() const;
   // After an internal error (SafeApplication): autosaves the grid, then
-  // tells the user what happened and where the grid was saved. The grid
-  // stays open as it was.
+  // tells the user what happened and where the grid was saved.
   void recoverFromError(const QString& what);
 
+ protected:
+  void closeEvent(class QCloseEvent* event) override;
+
  private:
-  void showTraces();
-  void rebuildRules();
-  void validate();
-  void saveGrid();
+  QDockWidget* addPanel(const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area);
+  void buildMenus();
+  void buildGridMenu(QMenu* rules);
+  bool startPack(inference::StylePackLoad load, grids::Grid grid, QString* error);
+  void requestRefresh();
+  void onRefreshed(const std::shared_ptr<const RefreshResult>& result);
+  void showFindings(const RefreshResult& result);
+  void showChart(const RefreshResult& result);
+  void applyFixes(bool selectedOnly);
+  void autosave();
+  void rememberProject(const QString& path);
+  void rebuildRecentMenu();
+  void importGrid();
+  void exportGrid();
+  int currentRow() const;
 
   WorkbenchPaths m_paths;
   GridTableModel* m_model;
+  QUndoStack* m_undo;
   QTableView* m_table;
   QListWidget* m_findings;
   CharacterPanel* m_panel;
+  LogPanel* m_log;
   QLineEdit* m_character;
   QChartView* m_chart;
+  QMenu* m_recent = nullptr;
+  std::vector<QDockWidget*> m_docks;
+  std::unique_ptr<RefreshWorker> m_worker;
   std::optional<inference::RulePack> m_pack;
-  std::optional<pipeline::Pipeline> m_pipeline;  // the pack with the grid as edited
-  engine::CharacterTraces m_traces;              // the character shown, with any stated names
+  std::optional<project::Project> m_project;
+  QString m_projectPath;
+  std::string m_projectGrid;  // the grid's name in the project
+  engine::CharacterTraces m_traces;  // the character shown, with any stated names
   QString m_shownText;
-  brush::ProfileSet m_profiles;
+  std::shared_ptr<const RefreshResult> m_shown;  // the refresh on screen
   brush::Font m_font;
   std::shared_ptr<const engine::StrokeModel> m_phase1;
 };

@@ -1,0 +1,251 @@
+// The workbench window in-process, offscreen (issue 14, "Tests and proof"):
+// each test drives the window as a user does — an edit, an undo and a redo,
+// row commands, a validation jump, a fix proposal, the log filter, a project
+// saved and opened — and asserts on what the window shows: the model's
+// cells, the selected rows, the findings and the result pane's pixels.
+#include "grid_table_model.h"
+#include "log_panel.h"
+#include "main_window.h"
+
+#include "bifa/project/grid_rows.h"
+#include "bifa/project/project.h"
+#include "test_files.h"
+
+#include <QAbstractItemModelTester>
+#include <QApplication>
+#include <QItemSelectionModel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace bifa;
+using workbench::MainWindow;
+
+namespace {
+
+workbench::WorkbenchPaths paths() {
+  return {BIFA_DATA_DIR, std::string(BIFA_SOURCE_DIR) + "/styles",
+          std::string(BIFA_SOURCE_DIR) + "/engine/models/phase1_mlp.txt"};
+}
+
+int columnOf(const workbench::GridTableModel& model, const QString& name) {
+  for (int c = 0; c < model.columnCount(); ++c)
+    if (model.headerData(c, Qt::Horizontal).toString() == name) return c;
+  return -1;
+}
+
+QString cell(const MainWindow& w, const std::string& row, const QString& column) {
+  const workbench::GridTableModel& m = *w.model();
+  return m.data(m.index(m.rowOf(row), columnOf(m, column))).toString();
+}
+
+std::size_t gapCount(const MainWindow& w) {
+  std::size_t n = 0;
+  for (int i = 0; i < w.findings()->count(); ++i) n += w.findings()->item(i)->text().contains("[validation.gap]");
+  return n;
+}
+
+}  // namespace
+
+class WindowTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QStandardPaths::setTestModeEnabled(true);  // settings and autosaves in a test folder
+    QCoreApplication::setOrganizationName("bifa-test");
+    s_app = new QApplication(s_argc, s_argv);
+  }
+  static void TearDownTestSuite() { delete s_app; }
+  void SetUp() override {
+    window = std::make_unique<MainWindow>(paths());
+    window->resize(1600, 1000);
+    window->show();
+    QString error;
+    ASSERT_TRUE(window->openPack("yan", &error)) << error.toStdString();
+    window->showCharacter(QStringLiteral("永"));
+    ASSERT_TRUE(window->settle());
+  }
+  std::unique_ptr<MainWindow> window;
+  static inline int s_argc = 1;
+  static inline char s_name[] = "window_test";
+  static inline char* s_argv[] = {s_name, nullptr};
+  static inline QApplication* s_app = nullptr;
+};
+
+// 永's first stroke (a dot, E1) takes E1c by r74. Restyling r74 changes the
+// result pane; undo brings back the very pixels, redo the edited ones.
+TEST_F(WindowTest, AnEditRedrawsTheResultAndUndoRedoReplayIt) {
+  QAbstractItemModelTester tester(window->model(), QAbstractItemModelTester::FailureReportingMode::Fatal);
+  const geometry::GreyImage before = window->resultImage();
+  ASSERT_EQ(before.width, 400);
+  ASSERT_EQ(cell(*window, "r74", "STYLE"), "E1c");
+  ASSERT_TRUE(window->setCell("r74", "STYLE", "E1a"));
+  ASSERT_TRUE(window->settle());
+  const geometry::GreyImage edited = window->resultImage();
+  EXPECT_EQ(cell(*window, "r74", "STYLE"), "E1a");
+  EXPECT_NE(edited.pixels, before.pixels);
+  window->undoStack()->undo();
+  ASSERT_TRUE(window->settle());
+  EXPECT_EQ(cell(*window, "r74", "STYLE"), "E1c");
+  EXPECT_EQ(window->resultImage().pixels, before.pixels);
+  window->undoStack()->redo();
+  ASSERT_TRUE(window->settle());
+  EXPECT_EQ(cell(*window, "r74", "STYLE"), "E1a");
+  EXPECT_EQ(window->resultImage().pixels, edited.pixels);
+}
+
+// Typing in one cell is one step of undo; another cell starts a new one.
+TEST_F(WindowTest, TypingInOneCellMergesIntoOneUndoStep) {
+  ASSERT_TRUE(window->setCell("r2", "STRKN", "<5"));
+  ASSERT_TRUE(window->setCell("r2", "STRKN", "<6"));
+  ASSERT_TRUE(window->setCell("r3", "HEADX", ">=10"));
+  EXPECT_EQ(window->undoStack()->count(), 2);
+  window->undoStack()->undo();
+  window->undoStack()->undo();
+  EXPECT_EQ(cell(*window, "r2", "STRKN"), "<4");
+  EXPECT_EQ(cell(*window, "r3", "HEADX"), "");
+  EXPECT_FALSE(window->setCell("r999", "STRKN", "<5"));
+  EXPECT_FALSE(window->setCell("r2", "NOSUCH", "<5"));
+}
+
+TEST_F(WindowTest, RowCommandsUndoToTheGridAsItWas) {
+  workbench::GridTableModel& model = *window->model();
+  QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::Fatal);
+  const grids::Grid original = model.grid();
+  ASSERT_TRUE(model.duplicateRow(1));
+  EXPECT_EQ(model.rowCount(), int(original.rows.size()) + 1);
+  EXPECT_EQ(model.grid().rows[2].cells, original.rows[1].cells);  // the copy follows its row
+  EXPECT_NE(model.grid().rows[2].id, original.rows[1].id);        // with an id of its own
+  ASSERT_TRUE(model.moveRow(0, 3));
+  EXPECT_EQ(model.grid().rows[3].id, original.rows[0].id);
+  ASSERT_TRUE(model.removeRows(5, 2));
+  ASSERT_TRUE(model.insertRows(0, 1));
+  EXPECT_FALSE(model.moveRow(0, model.rowCount()));
+  EXPECT_EQ(window->undoStack()->count(), 4);
+  while (window->undoStack()->canUndo()) window->undoStack()->undo();
+  EXPECT_EQ(model.grid(), original);
+  while (window->undoStack()->canRedo()) window->undoStack()->redo();
+  EXPECT_EQ(model.rowCount(), int(original.rows.size()));  // +1 +1 -2
+  EXPECT_EQ(model.grid().rows[4].id, original.rows[0].id);
+}
+
+// Selecting a finding selects the rows it names in the grid table.
+TEST_F(WindowTest, SelectingAFindingSelectsItsRows) {
+  ASSERT_TRUE(window->setCell("r2", "STRKN", "<5"));  // r2 <5, r3 >=4 <15: they overlap at STRKN 4
+  ASSERT_TRUE(window->settle());
+  QListWidget* findings = window->findings();
+  int withRows = -1;
+  for (int i = 0; i < findings->count() && withRows < 0; ++i)
+    if (findings->item(i)->data(Qt::UserRole).toStringList().size() >= 2) withRows = i;
+  ASSERT_GE(withRows, 0);
+  findings->setCurrentRow(withRows);
+  const QStringList ids = findings->item(withRows)->data(Qt::UserRole).toStringList();
+  QStringList selected;
+  for (const QModelIndex& row : window->table()->selectionModel()->selectedRows())
+    selected << QString::fromStdString(window->model()->grid().rows[std::size_t(row.row())].id);
+  selected.sort();
+  QStringList expected = ids;
+  expected.sort();
+  EXPECT_EQ(selected, expected);
+}
+
+// A gap made by an edit, fixed by one proposal applied as one command.
+TEST_F(WindowTest, AFixProposalIsOneUndoableCommand) {
+  const std::size_t gapsBefore = gapCount(*window);
+  ASSERT_TRUE(window->setCell("r2", "STRKN", "<3"));
+  ASSERT_TRUE(window->settle());
+  ASSERT_GT(gapCount(*window), gapsBefore);
+  const grids::Grid gapped = window->model()->grid();
+  const int commands = window->undoStack()->count();
+  QListWidget* findings = window->findings();
+  for (int i = 0; i < findings->count(); ++i)
+    if (findings->item(i)->text().contains("[validation.gap]") && findings->item(i)->text().contains("A1 ")) {
+      findings->setCurrentRow(i);
+      break;
+    }
+  ASSERT_GE(findings->currentRow(), 0);
+  auto* fix = window->findChild<QPushButton*>(QStringLiteral("fix-selected"));
+  ASSERT_NE(fix, nullptr);
+  fix->click();
+  ASSERT_TRUE(window->settle());
+  EXPECT_EQ(window->undoStack()->count(), commands + 1);
+  EXPECT_EQ(gapCount(*window), gapsBefore);
+  window->undoStack()->undo();
+  ASSERT_TRUE(window->settle());
+  EXPECT_EQ(window->model()->grid(), gapped);
+}
+
+TEST_F(WindowTest, TheLogFiltersBySeverity) {
+  workbench::LogPanel& log = *window->log();
+  const int before = log.entryCount();
+  log.add({{Severity::Info, "test.info", "an info", {}},
+           {Severity::Warning, "test.warning", "a warning", {}},
+           {Severity::Error, "test.error", "an error", {}}},
+          "test");
+  EXPECT_EQ(log.entryCount(), before + 3);
+  log.setMinimumSeverity(Severity::Error);
+  const int errors = log.visibleCount();
+  EXPECT_GE(errors, 1);
+  EXPECT_LT(errors, log.entryCount());
+  log.setMinimumSeverity(Severity::Warning);
+  EXPECT_GE(log.visibleCount(), errors + 1);  // the warning, and any earlier ones
+  EXPECT_LT(log.visibleCount(), log.entryCount());  // not the info
+  log.setMinimumSeverity(Severity::Info);
+  EXPECT_EQ(log.visibleCount(), log.entryCount());
+}
+
+// Saved as a project, every edit after that is in the file at once; a new
+// window opening the file shows it.
+TEST_F(WindowTest, AProjectKeepsEveryCommittedEdit) {
+  const std::string path = ::testing::TempDir() + "/window_test.bifa";
+  std::filesystem::remove(path);
+  QString error;
+  ASSERT_TRUE(window->saveProjectAs(QString::fromStdString(path), &error)) << error.toStdString();
+  ASSERT_TRUE(window->setCell("r74", "STYLE", "E1a"));
+  ASSERT_TRUE(window->setCell("r3", "HEADX", ">=10"));
+  window->undoStack()->undo();  // an undo is committed too
+  MainWindow other(paths());
+  ASSERT_TRUE(other.openProject(QString::fromStdString(path), &error)) << error.toStdString();
+  EXPECT_EQ(cell(other, "r74", "STYLE"), "E1a");
+  EXPECT_EQ(cell(other, "r3", "HEADX"), "");
+  EXPECT_EQ(other.model()->grid(), window->model()->grid());
+  // Starting from another pack leaves the project as it was.
+  const grids::Grid saved = other.model()->grid();
+  ASSERT_TRUE(window->openPack("liu", &error)) << error.toStdString();
+  ASSERT_NE(window->model()->grid(), saved);
+  ASSERT_TRUE(window->setCell("r1", "STYLE", "A1b"));
+  MainWindow third(paths());
+  ASSERT_TRUE(third.openProject(QString::fromStdString(path), &error)) << error.toStdString();
+  EXPECT_EQ(third.model()->grid(), saved);
+}
+
+// A file that is not a project, or one from a newer Bifa, is refused with
+// a message naming it, and is left byte for byte as it was.
+TEST_F(WindowTest, AnUnreadableOrNewerProjectIsRefusedAndNotWritten) {
+  const std::string junk = ::testing::TempDir() + "/junk.bifa";
+  std::ofstream(junk) << "not a project at all\n";
+  const std::string newer = ::testing::TempDir() + "/newer.bifa";
+  std::filesystem::remove(newer);
+  {
+    Diagnostics d;
+    std::optional<project::Project> p = project::Project::open(newer, d);
+    ASSERT_TRUE(p);
+  }
+  ASSERT_EQ(std::system(("sqlite3 " + newer + " 'PRAGMA user_version = 99'").c_str()), 0);
+  for (const std::string& path : {junk, newer}) {
+    const std::string bytes = test::readBytes(path);
+    QString error;
+    EXPECT_FALSE(window->openProject(QString::fromStdString(path), &error));
+    EXPECT_TRUE(error.contains(QString::fromStdString(path))) << error.toStdString();
+    EXPECT_EQ(test::readBytes(path), bytes);
+  }
+  EXPECT_EQ(window->projectPath(), QString());  // still the pack it had
+  EXPECT_EQ(cell(*window, "r74", "STYLE"), "E1c");
+}

@@ -1,0 +1,50 @@
+#pragma once
+// Runs the workbench's refresh (EditSession::refresh: compile, validate,
+// style, render) on one worker thread, so that the window never waits for
+// it (issue 14, "Responsiveness"). Each request gets a generation; a newer
+// request cancels older work at the session's next stage, and only the
+// newest result is delivered, on the thread that owns the worker.
+#include "bifa/workbench/edit_session.h"
+
+#include <QObject>
+#include <QThread>
+
+#include <atomic>
+#include <memory>
+
+namespace bifa::workbench {
+
+// A refresh and the traces it showed (the trajectories pane draws them).
+struct RefreshResult {
+  Refresh refresh;
+  engine::CharacterTraces traces;
+};
+
+class RefreshWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit RefreshWorker(EditSession session, QObject* parent = nullptr);
+  // Stops the thread after the refresh under way, if any.
+  ~RefreshWorker() override;
+
+  // Queues a refresh of `grid` showing `traces`; returns its generation.
+  std::uint64_t request(grids::Grid grid, engine::CharacterTraces traces);
+  // True until the newest request's result has been delivered.
+  [[nodiscard]] bool busy() const { return m_delivered != m_latest.load(); }
+  // Processes events until the newest result is delivered or `timeoutMs`
+  // passes; false on timeout. For --screenshot and the tests.
+  bool waitIdle(int timeoutMs);
+
+ signals:
+  void refreshed(std::shared_ptr<const RefreshResult> result);
+
+ private:
+  QThread m_thread;
+  QObject* m_context;  // lives in m_thread: the queued requests run there
+  std::unique_ptr<EditSession> m_session;  // used on m_thread only
+  std::atomic<std::uint64_t> m_latest{0};
+  std::uint64_t m_delivered = 0;
+};
+
+}  // namespace bifa::workbench

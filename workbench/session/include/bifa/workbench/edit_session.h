@@ -1,0 +1,69 @@
+#pragma once
+// What the workbench does after every change (issue 14, "Responsiveness"):
+// compile the grid as edited, validate it, style the character shown and
+// render it at 400 px, as `bifa render` does. It is Qt-free so that
+// `bifa-bench edit-loop` times the very calls the window makes; the window
+// runs refresh() on one worker thread and shows the newest Refresh.
+//
+// Threads: an EditSession is used from one thread at a time (it owns a CLIPS
+// session). refresh() may be cancelled from another thread through `latest`.
+#include "bifa/inference/style_pack.h"
+#include "bifa/pipeline/pipeline.h"
+#include "bifa/validation/validate.h"
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+
+namespace bifa::workbench {
+
+// Milliseconds each stage took; 0 for a stage that did not run.
+struct RefreshTimes {
+  double compile = 0;
+  double validate = 0;
+  double style = 0;
+  double render = 0;
+  [[nodiscard]] double total() const { return compile + validate + style + render; }
+};
+
+struct Refresh {
+  std::uint64_t generation = 0;  // the request's, echoed back
+  bool cancelled = false;        // a newer request came first; nothing else is set
+  bool gridChanged = false;      // the grid differed from the last refresh: recompiled and revalidated
+  bool compiled = false;         // the grid compiled to rules (else every segment takes its base code)
+  Diagnostics diagnostics;       // the compiler's (grid.*, pack.*), then styling's and the brush's
+  validation::ValidationReport report;             // of the grid as refreshed
+  std::optional<pipeline::StyledCharacter> styled;  // set when the traces have strokes
+  geometry::GreyImage result;                      // 400 x 400 ink of `styled`; empty without it
+  RefreshTimes times;
+};
+
+class EditSession {
+ public:
+  // `rules` gives the pack's metadata; its grid is replaced by each
+  // refresh's. `profiles` are the brush's; `analyzer` is phase 1.
+  EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer);
+
+  // Brings the session to `grid` and shows `traces` (which may have no
+  // strokes: then only the grid is compiled and validated). The grid is
+  // compiled and validated only when it differs from the last refresh's;
+  // otherwise the last report is returned again. Before each stage it reads
+  // `latest`: a value above `generation` means a newer request supersedes
+  // this one, and refresh returns at once with `cancelled` set.
+  [[nodiscard]] Refresh refresh(const grids::Grid& grid, const engine::CharacterTraces& traces,
+                                std::uint64_t generation = 0, const std::atomic<std::uint64_t>* latest = nullptr);
+
+  // The pipeline of the last refresh; nullptr before the first.
+  [[nodiscard]] pipeline::Pipeline* pipeline() { return m_pipeline ? &*m_pipeline : nullptr; }
+
+ private:
+  inference::RulePack m_rules;
+  brush::ProfileSet m_profiles;
+  engine::Analyzer m_analyzer;
+  std::optional<grids::Grid> m_lastGrid;
+  std::optional<pipeline::Pipeline> m_pipeline;
+  Diagnostics m_compileDiagnostics;
+  validation::ValidationReport m_report;
+};
+
+}  // namespace bifa::workbench
