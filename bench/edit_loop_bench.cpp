@@ -5,7 +5,9 @@
 // renders: the calls the window's worker thread makes. Prints
 //   edit-loop p50 X ms p95 Y ms
 // with the stages' medians, and the same session refreshed with the grid
-// unchanged (style and render only) as the baseline of the same run.
+// unchanged (style and render only) as the baseline of the same run; then
+//   gallery page p50 X ms p95 Y ms
+// for the first gallery page of every 4th row (EditSession::gallery).
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/analysis.h"
 #include "bifa/workbench/edit_session.h"
@@ -53,7 +55,7 @@ int runEditLoop() {
   const brush::StylePackParseResult profiles = brush::loadStylePack(load.pack.profilesPath.string());
   const engine::CharacterTraces traces = corpus::tracesOf(*yong.character);
   grids::Grid grid = load.pack.grid;
-  workbench::EditSession session(load.pack, profiles.pack, analyzer);
+  workbench::EditSession session(load.pack, profiles.pack, analyzer, BIFA_DATA_DIR);
   (void)session.refresh(grid, traces);  // the window's first refresh, on opening the pack
 
   // The cells with a condition, in grid order; the 200 edits walk them.
@@ -99,5 +101,23 @@ int runEditLoop() {
   std::printf("  baseline, grid unchanged (style + render): p50 %.2f ms p95 %.2f ms; an edit costs %.1fx that\n",
               percentile(baseline, 0.5), percentile(baseline, 0.95),
               percentile(total, 0.5) / std::max(1e-9, percentile(baseline, 0.5)));
+
+  // The gallery: the corpus analysed once, then the first page (12 tiles of
+  // 160 px) of every 4th row, as the window asks for a selected row.
+  const auto indexing = std::chrono::steady_clock::now();
+  const workbench::CorpusIndex& index = session.corpus();
+  const double indexMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - indexing).count();
+  std::vector<double> pages;
+  long tiles = 0;
+  for (std::size_t r = 0; r < grid.rows.size(); r += 4) {
+    const auto start = std::chrono::steady_clock::now();
+    const workbench::GalleryPage page = session.gallery(grid, grid.rows[r].id, 0);
+    pages.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    tiles += long(page.tiles.size());
+  }
+  std::printf("gallery page p50 %.1f ms p95 %.1f ms (%zu rows' first pages, %ld tiles; budget 200 ms)\n",
+              percentile(pages, 0.5), percentile(pages, 0.95), pages.size(), tiles);
+  std::printf("  corpus index, once per session: %.0f ms for %zu characters, %ld segments\n", indexMs, index.size(),
+              index.segments());
   return 0;
 }

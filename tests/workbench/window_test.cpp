@@ -3,6 +3,8 @@
 // row commands, a validation jump, a fix proposal, the log filter, a project
 // saved and opened — and asserts on what the window shows: the model's
 // cells, the selected rows, the findings and the result pane's pixels.
+#include "character_panel.h"
+#include "gallery_panel.h"
 #include "grid_table_model.h"
 #include "log_panel.h"
 #include "main_window.h"
@@ -18,6 +20,7 @@
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTest>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
@@ -248,4 +251,41 @@ TEST_F(WindowTest, AnUnreadableOrNewerProjectIsRefusedAndNotWritten) {
   }
   EXPECT_EQ(window->projectPath(), QString());  // still the pack it had
   EXPECT_EQ(cell(*window, "r74", "STYLE"), "E1c");
+}
+
+// Selecting a row with the gallery on screen shows its first page; choosing
+// a tile shows that character in the result pane.
+TEST_F(WindowTest, TheGalleryFollowsTheSelectedRow) {
+  ASSERT_TRUE(window->showPanel("gallery"));
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(window->selectRow("r74"));
+  ASSERT_TRUE(window->settle());
+  workbench::GalleryPanel& gallery = *window->gallery();
+  EXPECT_EQ(gallery.tileCount(), 12);
+  EXPECT_TRUE(gallery.headline().startsWith(QString::fromUtf8("r74 → E1c fires on "))) << gallery.headline().toStdString();
+  QListWidgetItem* tile = gallery.tiles()->item(3);
+  ASSERT_NE(tile, nullptr);
+  const QString text = tile->data(Qt::UserRole).toString();
+  ASSERT_FALSE(text.isEmpty());
+  emit const_cast<QListWidget*>(gallery.tiles())->itemActivated(tile);
+  ASSERT_TRUE(window->settle());
+  EXPECT_EQ(window->shownCharacter(), text);
+  ASSERT_TRUE(window->selectRow("r2"));
+  ASSERT_TRUE(window->showPanel("gallery"));
+  ASSERT_TRUE(window->settle());
+  EXPECT_TRUE(gallery.headline().startsWith(QStringLiteral("r2 "))) << gallery.headline().toStdString();
+}
+
+// Clicking a segment's line under the result selects the rule that styled it.
+TEST_F(WindowTest, ClickingASegmentSelectsItsRule) {
+  ASSERT_TRUE(window->showPanel("result"));
+  QCoreApplication::processEvents();
+  auto* panel = window->findChild<workbench::CharacterPanel*>();
+  ASSERT_NE(panel, nullptr);
+  auto* segments = panel->findChild<QListWidget*>();
+  ASSERT_NE(segments, nullptr);
+  ASSERT_GT(segments->count(), 0);
+  ASSERT_TRUE(segments->item(0)->text().contains("rules r74")) << segments->item(0)->text().toStdString();
+  QTest::mouseClick(segments->viewport(), Qt::LeftButton, {}, segments->visualItemRect(segments->item(0)).center());
+  EXPECT_EQ(window->table()->currentIndex().row(), window->model()->rowOf("r74"));
 }

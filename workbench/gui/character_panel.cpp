@@ -9,7 +9,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QPixmap>
-#include <QPlainTextEdit>
+#include <QListWidget>
 
 namespace bifa::workbench {
 
@@ -55,9 +55,13 @@ CharacterPanel::CharacterPanel(QWidget* parent) : QWidget(parent) {
   m_strokes->setMaximumHeight(170);
   m_strokes->setEditTriggers(QAbstractItemView::NoEditTriggers);
   grid->addWidget(m_strokes, 2, 0, 1, 3);
-  m_legend = new QPlainTextEdit;
-  m_legend->setReadOnly(true);
-  m_legend->setMaximumHeight(100);
+  m_legend = new QListWidget;
+  m_legend->setMaximumHeight(130);
+  m_legend->setToolTip(tr("Click a segment to select its rule in the grid"));
+  connect(m_legend, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+    const QString rule = item->data(Qt::UserRole).toString();
+    if (!rule.isEmpty()) emit ruleChosen(rule.section('+', 0, 0));
+  });
   grid->addWidget(m_legend, 3, 0, 1, 3);
 }
 
@@ -122,26 +126,28 @@ void CharacterPanel::showStrokes(const pipeline::StyledCharacter& styled) {
 void CharacterPanel::show(const geometry::GreyImage& copybook, const engine::CharacterTraces& traces,
                           const pipeline::StyledCharacter& styled, const geometry::GreyImage& result,
                           const Diagnostics& diagnostics) {
-  QStringList legend;
+  m_legend->clear();
   for (std::size_t k = 0; k < styled.segments.size(); ++k) {
     const pipeline::StyledSegment& seg = styled.segments[k];
-    legend << QStringLiteral("%1. stroke %2  %3 → %4  %5%6")
-                  .arg(k + 1)
-                  .arg(seg.stroke + 1)
-                  .arg(QString::fromStdString(seg.type))
-                  .arg(seg.fallback ? tr("(no style: %1 drawn)").arg(QString::fromStdString(seg.style))
-                                    : QString::fromStdString(seg.style))
-                  .arg(seg.rule.empty() ? QString() : tr("rules %1").arg(QString::fromStdString(seg.rule)))
-                  .arg(seg.statedName ? tr("  (named by hand)") : QString());
+    auto* item = new QListWidgetItem(
+        QStringLiteral("%1. stroke %2  %3 → %4  %5%6")
+            .arg(k + 1)
+            .arg(seg.stroke + 1)
+            .arg(QString::fromStdString(seg.type))
+            .arg(seg.fallback ? tr("(no style: %1 drawn)").arg(QString::fromStdString(seg.style))
+                              : QString::fromStdString(seg.style))
+            .arg(seg.rule.empty() ? QString() : tr("rules %1").arg(QString::fromStdString(seg.rule)))
+            .arg(seg.statedName ? tr("  (named by hand)") : QString()));
+    item->setData(Qt::UserRole, QString::fromStdString(seg.rule));
+    m_legend->addItem(item);
   }
-  for (const Diagnostic& d : diagnostics) legend << QString::fromStdString(format(d));
+  for (const Diagnostic& d : diagnostics) m_legend->addItem(QString::fromStdString(format(d)));
   std::vector<geometry::Polyline> lines;
   for (const engine::Trajectory& t : traces.strokes) lines.push_back(t.points);
   m_resultImage = result;
   m_copybook->setPixmap(copybook.width > 0 ? QPixmap::fromImage(toQImage(copybook)) : QPixmap());
   m_result->setPixmap(QPixmap::fromImage(toQImage(m_resultImage)));
   m_trajectories->setPixmap(QPixmap::fromImage(toQImage(brush::drawTrajectories(lines, 400))));
-  m_legend->setPlainText(legend.join('\n'));
   showStrokes(styled);
 }
 

@@ -9,7 +9,7 @@
 #include <QWidget>
 
 class QLabel;
-class QPlainTextEdit;
+class QListWidget;
 class QTableWidget;
 
 namespace bifa::workbench {
@@ -39,6 +39,8 @@ class CharacterPanel : public QWidget {
   // The expert stated stroke `stroke`'s name (an engine::StrokeClass), or
   // gave it back to the namer (`strokeClass` < 0).
   void strokeNameStated(int stroke, int strokeClass);
+  // The user chose a segment's line: its rule (the first, if several fired).
+  void ruleChosen(const QString& rowId);
 
  private:
   void showStrokes(const pipeline::StyledCharacter& styled);
@@ -47,7 +49,7 @@ class CharacterPanel : public QWidget {
   QLabel* m_copybook;
   QLabel* m_result;
   QLabel* m_trajectories;
-  QPlainTextEdit* m_legend;
+  QListWidget* m_legend;  // one line per segment: its type, style and rule
 };
 
 // Grey ink (255 = black) to a white-paper QImage.

@@ -1,6 +1,6 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
 //   bifa-workbench [--open project.bifa | --pack yan] [--char 永] [--set-cell ROW.COLUMN=TEXT]...
-//                  [--state-name N=NAME]... [--panel NAME] [--screenshot out.png]
+//                  [--state-name N=NAME]... [--row ID] [--panel NAME] [--screenshot out.png]
 //                  [--result-png result.png] [--export-grid grid.csv]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
@@ -30,7 +30,8 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
-  parser.addOption({"panel", "raise a panel: grid, result, validation, styles, log or history", "name"});
+  parser.addOption({"panel", "raise a panel: grid, result, gallery, validation, styles, log or history", "name"});
+  parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
   parser.addOption({"export-grid", "save the grid as edited as CSV and quit", "file"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
   parser.addOption({"screenshot", "save a screenshot and quit", "file"});
@@ -109,8 +110,12 @@ int main(int argc, char** argv) {
     }
     window.stateStrokeName(stroke - 1, int(*name));
   }
+  if (parser.isSet("row") && !window.selectRow(parser.value("row"))) {
+    std::fprintf(stderr, "bifa-workbench: error: --row: the grid has no row '%s'\n", parser.value("row").toLocal8Bit().constData());
+    return 2;
+  }
   if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
-    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, validation, styles, log or history, got '%s'\n",
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, validation, styles, log or history, got '%s'\n",
                  parser.value("panel").toLocal8Bit().constData());
     return 2;
   }
@@ -138,6 +143,8 @@ int main(int argc, char** argv) {
       // Raised again once the window is laid out: a tabbed dock raised
       // before that keeps its tab hidden.
       if (!panel.isEmpty()) window.showPanel(panel);
+      QCoreApplication::processEvents();
+      window.settle();  // the gallery asks for its page once it is raised
       QCoreApplication::processEvents();
       window.grab().save(file);
       QApplication::quit();

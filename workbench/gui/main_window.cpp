@@ -2,6 +2,7 @@
 
 #include "autosave.h"
 #include "character_panel.h"
+#include "gallery_panel.h"
 #include "grid_table_model.h"
 #include "log_panel.h"
 #include "refresh_worker.h"
@@ -91,7 +92,11 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   m_panel = new CharacterPanel;
   rl->addWidget(m_panel);
   rl->addStretch();
-  addPanel(tr("Result"), QStringLiteral("result"), result, Qt::RightDockWidgetArea);
+  QDockWidget* resultDock = addPanel(tr("Result"), QStringLiteral("result"), result, Qt::RightDockWidgetArea);
+  m_gallery = new GalleryPanel;
+  m_galleryDock = addPanel(tr("Gallery"), QStringLiteral("gallery"), m_gallery, Qt::RightDockWidgetArea);
+  tabifyDockWidget(resultDock, m_galleryDock);
+  resultDock->raise();
 
   auto* validation = new QWidget;
   auto* vl = new QVBoxLayout(validation);
@@ -134,6 +139,20 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
     m_table->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect);
     m_table->scrollTo(m_model->index(rows.front(), 0));
   });
+  // The gallery follows the selected row while it is on screen.
+  connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
+    if (current.isValid() && m_galleryDock->isVisible() && !m_gallery->visibleRegion().isEmpty())
+      showGallery(QString::fromStdString(m_model->grid().rows[std::size_t(current.row())].id));
+  });
+  connect(m_galleryDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    if (visible && currentRow() >= 0) showGallery(QString::fromStdString(m_model->grid().rows[std::size_t(currentRow())].id));
+  });
+  connect(m_gallery, &GalleryPanel::pageRequested, this, &MainWindow::showGallery);
+  connect(m_gallery, &GalleryPanel::characterChosen, this, [this](const QString& text) {
+    showCharacter(text);
+    showPanel(QStringLiteral("result"));
+  });
+  connect(m_panel, &CharacterPanel::ruleChosen, this, [this](const QString& rowId) { selectRow(rowId); });
   connect(fixOne, &QPushButton::clicked, this, [this] { applyFixes(true); });
   connect(fixAll, &QPushButton::clicked, this, [this] { applyFixes(false); });
 
@@ -217,6 +236,15 @@ void MainWindow::buildGridMenu(QMenu* rules) {
   // The same actions on a row's context menu.
   connect(m_table, &QWidget::customContextMenuRequested, this, [=, this](const QPoint& at) {
     QMenu menu;
+    const QModelIndex at_ = m_table->indexAt(at);
+    if (at_.isValid()) {
+      const QString id = QString::fromStdString(m_model->grid().rows[std::size_t(at_.row())].id);
+      menu.addAction(tr("Show strokes that fire %1").arg(id), this, [this, id] {
+        showPanel(QStringLiteral("gallery"));
+        showGallery(id);
+      });
+      menu.addSeparator();
+    }
     menu.addActions({add, duplicate, remove, up, down});
     menu.exec(m_table->viewport()->mapToGlobal(at));
   });
@@ -249,8 +277,13 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   m_log->add(load.diagnostics, tr("pack"));
   m_pack = std::move(load.pack);
   // A new worker (and CLIPS session) per pack; the old one finishes first.
-  m_worker = std::make_unique<RefreshWorker>(EditSession(*m_pack, std::move(profiles), engine::Analyzer(m_phase1)));
+  m_worker = std::make_unique<RefreshWorker>(
+      EditSession(*m_pack, std::move(profiles), engine::Analyzer(m_phase1), m_paths.dataDir));
   connect(m_worker.get(), &RefreshWorker::refreshed, this, &MainWindow::onRefreshed);
+  connect(m_worker.get(), &RefreshWorker::galleryReady, this, [this](const std::shared_ptr<const GalleryPage>& page) {
+    m_gallery->show(*page);
+    m_log->add(page->diagnostics, tr("gallery"));
+  });
   m_undo->clear();
   m_model->setGrid(std::move(grid));  // emits gridEdited: the first refresh
   m_undo->setClean();
@@ -385,6 +418,21 @@ bool MainWindow::setCell(const QString& rowId, const QString& column, const QStr
     if (r >= 0 && m_model->headerData(c, Qt::Horizontal).toString() == column)
       return m_model->setData(m_model->index(r, c), text);
   return false;
+}
+
+bool MainWindow::selectRow(const QString& rowId) {
+  const int r = m_model->rowOf(rowId.toStdString());
+  if (r < 0) return false;
+  m_table->setCurrentIndex(m_model->index(r, 0));
+  m_table->selectRow(r);
+  m_table->scrollTo(m_model->index(r, 0));
+  return true;
+}
+
+void MainWindow::showGallery(const QString& rowId, int page) {
+  if (!m_worker) return;
+  m_gallery->showPending(rowId);
+  m_worker->requestGallery(m_model->grid(), rowId.toStdString(), page);
 }
 
 bool MainWindow::showPanel(const QString& name) {

@@ -29,10 +29,12 @@ class QUndoStack;
 namespace bifa::workbench {
 
 class CharacterPanel;
+class GalleryPanel;
 class GridTableModel;
 class LogPanel;
 class RefreshWorker;
 struct RefreshResult;
+struct GalleryPage;
 
 struct WorkbenchPaths {
   std::filesystem::path dataDir;    // the corpus (.cache/data)
@@ -67,7 +69,11 @@ class MainWindow : public QMainWindow {
   // Sets a cell as the grid table does (one undoable edit). False when the
   // row id or column name is unknown.
   bool setCell(const QString& rowId, const QString& column, const QString& text);
-  // Raises a panel: grid, result, validation, styles, log or history.
+  // Selects row `rowId` of the grid (false if there is none).
+  bool selectRow(const QString& rowId);
+  // Shows the gallery of row `rowId`, page `page` (0-based).
+  void showGallery(const QString& rowId, int page = 0);
+  // Raises a panel: grid, result, gallery, validation, styles, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.
   bool settle(int timeoutMs = 20000);
@@ -77,9 +83,11 @@ class MainWindow : public QMainWindow {
   GridTableModel* model() const { return m_model; }
   QUndoStack* undoStack() const { return m_undo; }
   LogPanel* log() const { return m_log; }
+  GalleryPanel* gallery() const { return m_gallery; }
   QListWidget* findings() const { return m_findings; }
   QTableView* table() const { return m_table; }
   const QString& projectPath() const { return m_projectPath; }
+  const QString& shownCharacter() const { return m_shownText; }
   // The result pane's image of the character last shown (400 x 400 ink).
   const geometry::GreyImage& resultImage() const;
   // After an internal error (SafeApplication): autosaves the grid, then
@@ -113,6 +121,8 @@ class MainWindow : public QMainWindow {
   QListWidget* m_findings;
   CharacterPanel* m_panel;
   LogPanel* m_log;
+  GalleryPanel* m_gallery;
+  QDockWidget* m_galleryDock;
   QLineEdit* m_character;
   QChartView* m_chart;
   QMenu* m_recent = nullptr;

@@ -15,6 +15,7 @@ RefreshWorker::RefreshWorker(EditSession session, QObject* parent)
 
 RefreshWorker::~RefreshWorker() {
   m_latest.store(~std::uint64_t(0));  // cancels the refresh under way at its next stage
+  m_galleryLatest.store(~std::uint64_t(0));
   m_thread.quit();
   m_thread.wait();
 }
@@ -41,6 +42,25 @@ std::uint64_t RefreshWorker::request(grids::Grid grid, engine::CharacterTraces t
       },
       Qt::QueuedConnection);
   return generation;
+}
+
+void RefreshWorker::requestGallery(grids::Grid grid, std::string rowId, int page) {
+  const std::uint64_t generation = ++m_galleryLatest;
+  QMetaObject::invokeMethod(
+      m_context,
+      [this, generation, grid = std::move(grid), rowId = std::move(rowId), page] {
+        if (m_galleryLatest.load() > generation) return;
+        auto result = std::make_shared<GalleryPage>(m_session->gallery(grid, rowId, page));
+        QMetaObject::invokeMethod(
+            this,
+            [this, result, generation] {
+              if (generation != m_galleryLatest.load()) return;
+              m_galleryDelivered = generation;
+              emit galleryReady(result);
+            },
+            Qt::QueuedConnection);
+      },
+      Qt::QueuedConnection);
 }
 
 bool RefreshWorker::waitIdle(int timeoutMs) {

@@ -30,14 +30,20 @@ class RefreshWorker : public QObject {
 
   // Queues a refresh of `grid` showing `traces`; returns its generation.
   std::uint64_t request(grids::Grid grid, engine::CharacterTraces traces);
-  // True until the newest request's result has been delivered.
-  [[nodiscard]] bool busy() const { return m_delivered != m_latest.load(); }
+  // Queues gallery page `page` of row `rowId` (EditSession::gallery); a
+  // newer gallery request supersedes it. The first one analyses the corpus.
+  void requestGallery(grids::Grid grid, std::string rowId, int page);
+  // True until the newest request's result (and gallery page) is delivered.
+  [[nodiscard]] bool busy() const {
+    return m_delivered != m_latest.load() || m_galleryDelivered != m_galleryLatest.load();
+  }
   // Processes events until the newest result is delivered or `timeoutMs`
   // passes; false on timeout. For --screenshot and the tests.
   bool waitIdle(int timeoutMs);
 
  signals:
   void refreshed(std::shared_ptr<const RefreshResult> result);
+  void galleryReady(std::shared_ptr<const GalleryPage> page);
 
  private:
   QThread m_thread;
@@ -45,6 +51,8 @@ class RefreshWorker : public QObject {
   std::unique_ptr<EditSession> m_session;  // used on m_thread only
   std::atomic<std::uint64_t> m_latest{0};
   std::uint64_t m_delivered = 0;
+  std::atomic<std::uint64_t> m_galleryLatest{0};
+  std::uint64_t m_galleryDelivered = 0;
 };
 
 }  // namespace bifa::workbench

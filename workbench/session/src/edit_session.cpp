@@ -1,5 +1,6 @@
 #include "bifa/workbench/edit_session.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace bifa::workbench {
@@ -15,8 +16,12 @@ bool superseded(std::uint64_t generation, const std::atomic<std::uint64_t>* late
 
 }  // namespace
 
-EditSession::EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer)
-    : m_rules(std::move(rules)), m_profiles(std::move(profiles)), m_analyzer(std::move(analyzer)) {}
+EditSession::EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer,
+                         std::filesystem::path corpusDir)
+    : m_rules(std::move(rules)),
+      m_profiles(std::move(profiles)),
+      m_analyzer(std::move(analyzer)),
+      m_corpusDir(std::move(corpusDir)) {}
 
 Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTraces& traces,
                              std::uint64_t generation, const std::atomic<std::uint64_t>* latest) {
@@ -68,6 +73,76 @@ Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTra
   out.result = std::move(rendered.image);
   out.diagnostics.insert(out.diagnostics.end(), out.styled->diagnostics.begin(), out.styled->diagnostics.end());
   out.diagnostics.insert(out.diagnostics.end(), rendered.diagnostics.begin(), rendered.diagnostics.end());
+  return out;
+}
+
+const CorpusIndex& EditSession::corpus() {
+  if (!m_corpus) {
+    if (m_corpusDir.empty()) m_corpus = CorpusIndex();
+    else m_corpus = CorpusIndex::build(m_corpusDir, m_analyzer, m_corpusDiagnostics);
+  }
+  return *m_corpus;
+}
+
+namespace {
+
+// The tile of one firing: the character styled by the grid, with the
+// firing's segment forced to the row's style (so a conflicting segment is
+// still drawn as this row would draw it), and that segment alone for the
+// highlight.
+GalleryTile drawTile(pipeline::Pipeline& pipeline, const brush::ProfileSet& profiles, const CorpusIndex& index,
+                     const RowFiring& firing, const std::string& style, const brush::Font* font, int size) {
+  GalleryTile tile;
+  tile.firing = firing;
+  tile.character = index.text(firing.character);
+  tile.segment = firing.segment;
+  const engine::Segment& segment = index.analysis(firing.character).segments[std::size_t(firing.segment)];
+  tile.stroke = segment.stroke;
+  tile.type = std::string(engine::name(segment.code));
+  const double scale = double(size) / 400.0;
+  for (const geometry::Point& p : segment.points) tile.trajectory.push_back(p * scale);
+  tile.copybook = brush::copybookGlyph(tile.character, font, size);
+  pipeline::StyledCharacter styled = pipeline.style(index.traces(firing.character));
+  if (firing.segment >= int(styled.segments.size())) return tile;
+  pipeline::StyledSegment& own = styled.segments[std::size_t(firing.segment)];
+  own.style = style;
+  own.fallback = false;
+  tile.rendered = pipeline::renderStyled(styled, profiles, size, /*withSvg=*/false).image;
+  pipeline::StyledCharacter alone = styled;
+  alone.segments = {own};
+  tile.segmentInk = pipeline::renderStyled(alone, profiles, size, /*withSvg=*/false).image;
+  return tile;
+}
+
+}  // namespace
+
+GalleryPage EditSession::gallery(const grids::Grid& grid, const std::string& rowId, int page, int perPage, int size) {
+  GalleryPage out;
+  out.rowId = rowId;
+  const CorpusIndex& index = corpus();
+  out.diagnostics = m_corpusDiagnostics;
+  const auto start = std::chrono::steady_clock::now();
+  int row = -1;
+  for (int r = 0; r < int(grid.rows.size()); ++r)
+    if (grid.rows[std::size_t(r)].id == rowId) row = r;
+  if (row < 0) return out;
+  out.rowFound = true;
+  out.style = grid.rows[std::size_t(row)].style;
+  if (!m_lastGrid || *m_lastGrid != grid || !m_pipeline) (void)refresh(grid, {});
+  if (!m_fontTried) {
+    m_fontTried = true;
+    m_font = brush::openDefaultKaiFont();
+  }
+  const std::vector<RowFiring> firings = rowFirings(index, grid, row);
+  out.total = long(firings.size());
+  out.conflicting = long(std::count_if(firings.begin(), firings.end(), [](const RowFiring& f) { return f.styles.size() > 1; }));
+  perPage = std::max(1, perPage);
+  out.pages = int((firings.size() + std::size_t(perPage) - 1) / std::size_t(perPage));
+  out.page = std::clamp(page, 0, std::max(0, out.pages - 1));
+  const std::size_t first = std::size_t(out.page) * std::size_t(perPage);
+  for (std::size_t k = first; k < std::min(firings.size(), first + std::size_t(perPage)) && m_pipeline; ++k)
+    out.tiles.push_back(drawTile(*m_pipeline, m_profiles, index, firings[k], out.style, m_font ? &*m_font : nullptr, size));
+  out.milliseconds = msSince(start);
   return out;
 }
 

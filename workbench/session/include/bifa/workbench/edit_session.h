@@ -8,6 +8,7 @@
 // Threads: an EditSession is used from one thread at a time (it owns a CLIPS
 // session). refresh() may be cancelled from another thread through `latest`.
 #include "bifa/inference/style_pack.h"
+#include "bifa/workbench/gallery.h"
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/validation/validate.h"
 
@@ -41,8 +42,10 @@ struct Refresh {
 class EditSession {
  public:
   // `rules` gives the pack's metadata; its grid is replaced by each
-  // refresh's. `profiles` are the brush's; `analyzer` is phase 1.
-  EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer);
+  // refresh's. `profiles` are the brush's; `analyzer` is phase 1;
+  // `corpusDir` is the corpus the gallery draws from (empty: no gallery).
+  EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer,
+              std::filesystem::path corpusDir = {});
 
   // Brings the session to `grid` and shows `traces` (which may have no
   // strokes: then only the grid is compiled and validated). The grid is
@@ -52,6 +55,14 @@ class EditSession {
   // this one, and refresh returns at once with `cancelled` set.
   [[nodiscard]] Refresh refresh(const grids::Grid& grid, const engine::CharacterTraces& traces,
                                 std::uint64_t generation = 0, const std::atomic<std::uint64_t>* latest = nullptr);
+
+  // Page `page` (0-based) of the gallery of row `rowId`: `perPage` tiles of
+  // `size` px panes, most typical first (rowFirings). The grid is compiled
+  // first if it changed. The first call analyses the corpus (seconds).
+  [[nodiscard]] GalleryPage gallery(const grids::Grid& grid, const std::string& rowId, int page, int perPage = 12,
+                                    int size = 160);
+  // The corpus index, built on first use; empty without a corpus.
+  [[nodiscard]] const CorpusIndex& corpus();
 
   // The pipeline of the last refresh; nullptr before the first.
   [[nodiscard]] pipeline::Pipeline* pipeline() { return m_pipeline ? &*m_pipeline : nullptr; }
@@ -64,6 +75,11 @@ class EditSession {
   std::optional<pipeline::Pipeline> m_pipeline;
   Diagnostics m_compileDiagnostics;
   validation::ValidationReport m_report;
+  std::filesystem::path m_corpusDir;
+  std::optional<CorpusIndex> m_corpus;
+  Diagnostics m_corpusDiagnostics;
+  std::optional<brush::Font> m_font;  // the gallery's copybook glyphs
+  bool m_fontTried = false;
 };
 
 }  // namespace bifa::workbench
