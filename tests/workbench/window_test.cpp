@@ -6,6 +6,7 @@
 #include "character_panel.h"
 #include "gallery_panel.h"
 #include "grid_table_model.h"
+#include "tracing_panel.h"
 #include "log_panel.h"
 #include "main_window.h"
 
@@ -20,6 +21,8 @@
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QPointingDevice>
+#include <QTabletEvent>
 #include <QTest>
 #include <QUndoStack>
 
@@ -288,4 +291,73 @@ TEST_F(WindowTest, ClickingASegmentSelectsItsRule) {
   ASSERT_TRUE(segments->item(0)->text().contains("rules r74")) << segments->item(0)->text().toStdString();
   QTest::mouseClick(segments->viewport(), Qt::LeftButton, {}, segments->visualItemRect(segments->item(0)).center());
   EXPECT_EQ(window->table()->currentIndex().row(), window->model()->rowOf("r74"));
+}
+
+// A stroke traced with the mouse on the canvas joins the traces as the next
+// stroke and reaches the result pane; one traced with a tablet keeps the
+// pressure of every point; strokes reorder and delete; a traces file saved
+// opens back the same.
+TEST_F(WindowTest, TracedStrokesReachTheResultPane) {
+  ASSERT_TRUE(window->showPanel("tracing"));
+  QCoreApplication::processEvents();
+  workbench::TracingPanel& tracing = *window->tracing();
+  const std::size_t strokes = tracing.traces().strokes.size();
+  ASSERT_EQ(strokes, 5u);  // 永
+  const geometry::GreyImage before = window->resultImage();
+  QWidget* canvas = tracing.canvas();
+  QTest::mousePress(canvas, Qt::LeftButton, {}, QPoint(60, 380));
+  for (int x = 70; x <= 340; x += 30) QTest::mouseMove(canvas, QPoint(x, 380 - (x - 60) / 20));
+  QTest::mouseRelease(canvas, Qt::LeftButton, {}, QPoint(340, 366));
+  ASSERT_EQ(tracing.traces().strokes.size(), strokes + 1);
+  const engine::Trajectory& traced = tracing.traces().strokes.back();
+  EXPECT_GE(traced.points.size(), 5u);
+  EXPECT_NEAR(traced.points.front().x, 60, 1.0);
+  EXPECT_NEAR(traced.points.front().y, 380, 1.0);
+  EXPECT_TRUE(traced.pressure.empty());  // a mouse has none
+  ASSERT_TRUE(window->settle());
+  EXPECT_NE(window->resultImage().pixels, before.pixels);  // a sixth stroke, a bar along the bottom
+  long bottomInk = 0;
+  for (int x = 100; x < 300; ++x) bottomInk += window->resultImage().at(x, 376) > 128;
+  EXPECT_GT(bottomInk, 150);
+
+  // A tablet stroke down the left edge, pressure rising.
+  const QPointingDevice* pen = QPointingDevice::primaryPointingDevice();
+  const auto send = [&](QEvent::Type type, QPointF at, double pressure) {
+    QTabletEvent e(type, pen, at, canvas->mapToGlobal(at), pressure, 0, 0, 0, 0, 0, {}, Qt::LeftButton, Qt::LeftButton);
+    QCoreApplication::sendEvent(canvas, &e);
+  };
+  send(QEvent::TabletPress, {30, 60}, 0.2);
+  for (int i = 1; i <= 6; ++i) send(QEvent::TabletMove, {30, 60.0 + 40 * i}, 0.2 + 0.1 * i);
+  send(QEvent::TabletRelease, {30, 300}, 0.0);
+  ASSERT_EQ(tracing.traces().strokes.size(), strokes + 2);
+  const engine::Trajectory& pressed = tracing.traces().strokes.back();
+  ASSERT_EQ(pressed.pressure.size(), pressed.points.size());
+  EXPECT_NEAR(pressed.pressure.front(), 0.2, 1e-6);
+  EXPECT_NEAR(pressed.pressure.back(), 0.8, 1e-6);
+
+  const geometry::Polyline first = tracing.traces().strokes[0].points;
+  ASSERT_TRUE(tracing.moveStroke(0, 2));
+  EXPECT_EQ(tracing.traces().strokes[2].points, first);
+  ASSERT_TRUE(tracing.removeStroke(2));
+  EXPECT_EQ(tracing.traces().strokes.size(), strokes + 1);
+  EXPECT_FALSE(tracing.removeStroke(99));
+
+  const QString file = QString::fromStdString(::testing::TempDir() + "/traced.json");
+  ASSERT_FALSE(hasErrors(tracing.saveTraces(file)));
+  const engine::CharacterTraces saved = tracing.traces();
+  window->showCharacter(QStringLiteral("心"));
+  ASSERT_NE(tracing.traces().strokes.size(), saved.strokes.size());
+  ASSERT_FALSE(hasErrors(tracing.openTraces(file)));
+  ASSERT_EQ(tracing.traces().strokes.size(), saved.strokes.size());
+  for (std::size_t i = 0; i < saved.strokes.size(); ++i) {
+    ASSERT_EQ(tracing.traces().strokes[i].points.size(), saved.strokes[i].points.size());
+    EXPECT_EQ(tracing.traces().strokes[i].pressure.size(), saved.strokes[i].pressure.size());
+  }
+  // A broken file changes nothing and says where it broke.
+  const QString broken = QString::fromStdString(::testing::TempDir() + "/broken.json");
+  std::ofstream(broken.toStdString()) << "{\"format\": \"bifa-traces/1\", \"characters\": [";
+  const Diagnostics d = tracing.openTraces(broken);
+  ASSERT_TRUE(hasErrors(d));
+  EXPECT_EQ(d[0].where.file, broken.toStdString());
+  EXPECT_EQ(tracing.traces().strokes.size(), saved.strokes.size());
 }

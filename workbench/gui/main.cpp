@@ -30,7 +30,7 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
-  parser.addOption({"panel", "raise a panel: grid, result, gallery, validation, styles, log or history", "name"});
+  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, validation, styles, log or history", "name"});
   parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
   parser.addOption({"export-grid", "save the grid as edited as CSV and quit", "file"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
-    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, validation, styles, log or history, got '%s'\n",
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, validation, styles, log or history, got '%s'\n",
                  parser.value("panel").toLocal8Bit().constData());
     return 2;
   }

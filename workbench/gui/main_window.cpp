@@ -6,6 +6,7 @@
 #include "grid_table_model.h"
 #include "log_panel.h"
 #include "refresh_worker.h"
+#include "tracing_panel.h"
 
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/stroke_model.h"
@@ -96,6 +97,8 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   m_gallery = new GalleryPanel;
   m_galleryDock = addPanel(tr("Gallery"), QStringLiteral("gallery"), m_gallery, Qt::RightDockWidgetArea);
   tabifyDockWidget(resultDock, m_galleryDock);
+  m_tracing = new TracingPanel;
+  tabifyDockWidget(resultDock, addPanel(tr("Tracing"), QStringLiteral("tracing"), m_tracing, Qt::RightDockWidgetArea));
   resultDock->raise();
 
   auto* validation = new QWidget;
@@ -151,6 +154,15 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   connect(m_gallery, &GalleryPanel::characterChosen, this, [this](const QString& text) {
     showCharacter(text);
     showPanel(QStringLiteral("result"));
+  });
+  // What is traced is what the result pane shows, stroke by stroke.
+  connect(m_tracing, &TracingPanel::tracesChanged, this, [this](const engine::CharacterTraces& traces) {
+    m_traces = traces;
+    requestRefresh();
+  });
+  connect(m_tracing, &TracingPanel::copybookChanged, this, [this](const geometry::GreyImage& copybook) {
+    m_copybook = copybook;
+    requestRefresh();
   });
   connect(m_panel, &CharacterPanel::ruleChosen, this, [this](const QString& rowId) { selectRow(rowId); });
   connect(fixOne, &QPushButton::clicked, this, [this] { applyFixes(true); });
@@ -474,6 +486,9 @@ void MainWindow::showCharacter(const QString& text) {
   }
   m_traces = corpus::tracesOf(*load.character);
   m_shownText = text;
+  m_copybook = brush::copybookGlyph(m_traces.id, m_font.isOpen() ? &m_font : nullptr, 400);
+  m_tracing->setTraces(m_traces);
+  m_tracing->setCopybook(m_copybook);
   if (m_character->text() != text) m_character->setText(text);
   requestRefresh();
 }
@@ -483,6 +498,7 @@ void MainWindow::stateStrokeName(int stroke, int strokeClass) {
   std::optional<engine::StrokeClass>& stated = m_traces.strokes[std::size_t(stroke)].statedName;
   if (strokeClass >= 0 && strokeClass < engine::kStrokeClassCount) stated = engine::StrokeClass(strokeClass);
   else stated.reset();
+  m_tracing->setTraces(m_traces);
   requestRefresh();
 }
 
@@ -496,8 +512,7 @@ void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result)
   if (r.gridChanged) m_log->add(r.diagnostics, tr("compile"));
   showFindings(*result);
   if (r.styled) {
-    const geometry::GreyImage glyph = brush::copybookGlyph(result->traces.id, m_font.isOpen() ? &m_font : nullptr, 400);
-    m_panel->show(glyph, result->traces, *r.styled, r.result, r.diagnostics);
+    m_panel->show(m_copybook, result->traces, *r.styled, r.result, r.diagnostics);
     showChart(*result);
   }
   statusBar()->showMessage(r.compiled ? tr("%1 rules compiled; %2 errors, %3 warnings in validation; refreshed in %4 ms")

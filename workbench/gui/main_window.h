@@ -30,6 +30,7 @@ namespace bifa::workbench {
 
 class CharacterPanel;
 class GalleryPanel;
+class TracingPanel;
 class GridTableModel;
 class LogPanel;
 class RefreshWorker;
@@ -73,7 +74,7 @@ class MainWindow : public QMainWindow {
   bool selectRow(const QString& rowId);
   // Shows the gallery of row `rowId`, page `page` (0-based).
   void showGallery(const QString& rowId, int page = 0);
-  // Raises a panel: grid, result, gallery, validation, styles, log or history.
+  // Raises a panel: grid, result, gallery, tracing, validation, styles, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.
   bool settle(int timeoutMs = 20000);
@@ -84,6 +85,7 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack() const { return m_undo; }
   LogPanel* log() const { return m_log; }
   GalleryPanel* gallery() const { return m_gallery; }
+  TracingPanel* tracing() const { return m_tracing; }
   QListWidget* findings() const { return m_findings; }
   QTableView* table() const { return m_table; }
   const QString& projectPath() const { return m_projectPath; }
@@ -122,6 +124,7 @@ class MainWindow : public QMainWindow {
   CharacterPanel* m_panel;
   LogPanel* m_log;
   GalleryPanel* m_gallery;
+  TracingPanel* m_tracing;
   QDockWidget* m_galleryDock;
   QLineEdit* m_character;
   QChartView* m_chart;
@@ -132,7 +135,8 @@ class MainWindow : public QMainWindow {
   std::optional<project::Project> m_project;
   QString m_projectPath;
   std::string m_projectGrid;  // the grid's name in the project
-  engine::CharacterTraces m_traces;  // the character shown, with any stated names
+  engine::CharacterTraces m_traces;  // the character shown (corpus or traced), with any stated names
+  geometry::GreyImage m_copybook;    // its copybook: the Kai glyph, or a loaded scan
   QString m_shownText;
   std::shared_ptr<const RefreshResult> m_shown;  // the refresh on screen
   brush::Font m_font;
