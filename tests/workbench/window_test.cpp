@@ -361,3 +361,35 @@ TEST_F(WindowTest, TracedStrokesReachTheResultPane) {
   EXPECT_EQ(d[0].where.file, broken.toStdString());
   EXPECT_EQ(tracing.traces().strokes.size(), saved.strokes.size());
 }
+
+// Hovering a segment highlights it in all three panes; choosing it explains
+// it: its attributes, the rule that fired with each cell and the value that
+// met it, and the near misses.
+TEST_F(WindowTest, ASegmentChosenIsHighlightedAndExplained) {
+  workbench::CharacterPanel& panel = *window->characterPanel();
+  const auto redPixels = [&](int pane) {
+    const QImage image = panel.paneImage(pane);
+    long n = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const QRgb p = image.pixel(x, y);
+        n += qRed(p) > 180 && qGreen(p) < 100 && qBlue(p) < 100;
+      }
+    return n;
+  };
+  panel.highlight(-1);
+  for (int pane = 0; pane < 3; ++pane) EXPECT_EQ(redPixels(pane), 0) << pane;
+  // 永's third segment is the 竖 of stroke 2 (B1, by r29), x about 200.
+  const int k = panel.segmentAt({200, 250});
+  ASSERT_EQ(k, 2);
+  panel.chooseSegment(k);
+  EXPECT_EQ(panel.highlighted(), 2);
+  for (int pane = 0; pane < 3; ++pane) EXPECT_GT(redPixels(pane), 300) << pane;
+  const QString text = panel.explanation();
+  EXPECT_TRUE(text.contains("Segment 3")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Attributes: INPUT B1 · HEADX ")) << text.toStdString();
+  EXPECT_TRUE(text.contains(QString::fromUtf8("Fired r29 → B1g: ✓ INPUT B1 B1"))) << text.toStdString();
+  EXPECT_TRUE(text.contains("Why not:")) << text.toStdString();
+  EXPECT_EQ(window->table()->currentIndex().row(), window->model()->rowOf("r29"));
+  EXPECT_EQ(panel.segmentAt({5, 5}), -1);  // far from every stroke
+}

@@ -1,6 +1,6 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
 //   bifa-workbench [--open project.bifa | --pack yan] [--char 永] [--set-cell ROW.COLUMN=TEXT]...
-//                  [--state-name N=NAME]... [--row ID] [--panel NAME] [--screenshot out.png]
+//                  [--state-name N=NAME]... [--row ID] [--explain K] [--panel NAME] [--screenshot out.png]
 //                  [--result-png result.png] [--export-grid grid.csv]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
@@ -14,6 +14,7 @@
 
 #include "bifa/geometry/file_io.h"
 #include "bifa/grids/csv.h"
+#include "character_panel.h"
 #include "grid_table_model.h"
 
 #include <cstdio>
@@ -31,6 +32,7 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
   parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, validation, styles, log or history", "name"});
+  parser.addOption({"explain", "explain segment K (1-based) of the character shown, as a click on it does", "K"});
   parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
   parser.addOption({"export-grid", "save the grid as edited as CSV and quit", "file"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
@@ -122,6 +124,15 @@ int main(int argc, char** argv) {
   if (scripted && !window.settle()) {
     std::fputs("bifa-workbench: error: the refresh did not finish within 20 s\n", stderr);
     return 1;
+  }
+  if (parser.isSet("explain")) {
+    bool ok = false;
+    const int k = parser.value("explain").toInt(&ok);
+    if (!ok || k < 1 || window.characterPanel()->segmentAt({0, 0}, 1e9) < 0) {
+      std::fprintf(stderr, "bifa-workbench: error: --explain wants a segment number of the character shown\n");
+      return 2;
+    }
+    window.characterPanel()->chooseSegment(k - 1);
   }
   if (parser.isSet("export-grid")) {
     const bifa::Diagnostics ds = bifa::geometry::writeFileAtomic(parser.value("export-grid").toStdString(),

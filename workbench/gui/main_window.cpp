@@ -512,7 +512,7 @@ void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result)
   if (r.gridChanged) m_log->add(r.diagnostics, tr("compile"));
   showFindings(*result);
   if (r.styled) {
-    m_panel->show(m_copybook, result->traces, *r.styled, r.result, r.diagnostics);
+    m_panel->show(m_copybook, result->traces, r);
     showChart(*result);
   }
   statusBar()->showMessage(r.compiled ? tr("%1 rules compiled; %2 errors, %3 warnings in validation; refreshed in %4 ms")

@@ -86,6 +86,7 @@ class MainWindow : public QMainWindow {
   LogPanel* log() const { return m_log; }
   GalleryPanel* gallery() const { return m_gallery; }
   TracingPanel* tracing() const { return m_tracing; }
+  CharacterPanel* characterPanel() const { return m_panel; }
   QListWidget* findings() const { return m_findings; }
   QTableView* table() const { return m_table; }
   const QString& projectPath() const { return m_projectPath; }

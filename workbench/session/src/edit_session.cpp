@@ -71,6 +71,18 @@ Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTra
   pipeline::Rendered rendered = pipeline::renderStyled(*out.styled, m_profiles, 400, /*withSvg=*/false);
   out.times.render = msSince(start);
   out.result = std::move(rendered.image);
+  // The explanations use the reference evaluator, whose firings equal the
+  // compiled rules' (the differential tests), on the same analysis.
+  const engine::CharacterAnalysis analysis = m_analyzer.analyze(traces);
+  if (analysis.segments.size() == out.styled->segments.size())
+    for (const engine::Segment& segment : analysis.segments) {
+      SegmentExplanation e;
+      e.attributes = segment.attributes;
+      for (const grids::Row& row : grid.rows)
+        if (grids::rowMatches(row, segment.attributes)) e.fired.push_back(grids::explain(row, segment.attributes));
+      e.nearMisses = grids::whyNot(grid, segment.attributes);
+      out.explanations.push_back(std::move(e));
+    }
   out.diagnostics.insert(out.diagnostics.end(), out.styled->diagnostics.begin(), out.styled->diagnostics.end());
   out.diagnostics.insert(out.diagnostics.end(), rendered.diagnostics.begin(), rendered.diagnostics.end());
   return out;

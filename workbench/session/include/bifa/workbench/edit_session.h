@@ -7,6 +7,7 @@
 //
 // Threads: an EditSession is used from one thread at a time (it owns a CLIPS
 // session). refresh() may be cancelled from another thread through `latest`.
+#include "bifa/grids/evaluator.h"
 #include "bifa/inference/style_pack.h"
 #include "bifa/workbench/gallery.h"
 #include "bifa/pipeline/pipeline.h"
@@ -27,6 +28,15 @@ struct RefreshTimes {
   [[nodiscard]] double total() const { return compile + validate + style + render; }
 };
 
+// Why a segment got its style: its attributes, every row that met them
+// (with each cell's condition and the value that met it), and the rows of
+// its INPUT that did not, nearest first in row order (grids::whyNot).
+struct SegmentExplanation {
+  engine::SegmentAttributes attributes;
+  std::vector<grids::RowExplanation> fired;
+  std::vector<grids::NearMiss> nearMisses;
+};
+
 struct Refresh {
   std::uint64_t generation = 0;  // the request's, echoed back
   bool cancelled = false;        // a newer request came first; nothing else is set
@@ -36,6 +46,7 @@ struct Refresh {
   validation::ValidationReport report;             // of the grid as refreshed
   std::optional<pipeline::StyledCharacter> styled;  // set when the traces have strokes
   geometry::GreyImage result;                      // 400 x 400 ink of `styled`; empty without it
+  std::vector<SegmentExplanation> explanations;     // one per styled segment
   RefreshTimes times;
 };
 
