@@ -117,6 +117,13 @@ int runEditLoop() {
   }
   std::printf("gallery page p50 %.1f ms p95 %.1f ms (%zu rows' first pages, %ld tiles; budget 200 ms)\n",
               percentile(pages, 0.5), percentile(pages, 0.95), pages.size(), tiles);
+  std::vector<double> reports;
+  for (int i = 0; i < 5; ++i) {
+    const workbench::CorpusReport report = session.corpusReport(grid);
+    reports.push_back(report.milliseconds);
+  }
+  std::printf("corpus report p50 %.0f ms (validation ranked by %ld corpus segments, coverage, styles per code; 5 runs)\n",
+              percentile(reports, 0.5), index.segments());
   std::printf("  corpus index, once per session: %.0f ms for %zu characters, %ld segments\n", indexMs, index.size(),
               index.segments());
   return 0;

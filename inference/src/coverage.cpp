@@ -5,12 +5,21 @@
 namespace bifa::inference {
 
 void CorpusCoverage::add(const std::string& label, const CharacterInference& r, const Inferencer* checker) {
+  std::vector<engine::SegmentCode> codes;
+  codes.reserve(r.analysis.segments.size());
+  for (const engine::Segment& s : r.analysis.segments) codes.push_back(s.code);
+  add(label, codes, r.segments, r.complete);
+  if (checker) disagreements += long(compare(r.segments, checker->reference(segmentAttributes(r.analysis))).size());
+}
+
+void CorpusCoverage::add(const std::string& label, const std::vector<engine::SegmentCode>& codes,
+                         const std::vector<SegmentStyle>& styles, bool complete) {
   ++characters;
-  if (!r.complete) ++incomplete;
-  CharacterTally gap{label, 0, int(r.segments.size())}, conflict{label, 0, int(r.segments.size())};
-  for (std::size_t i = 0; i < r.segments.size(); ++i) {
-    const SegmentStyle& s = r.segments[i];
-    CodeTally& code = byCode[std::size_t(r.analysis.segments[i].code)];
+  if (!complete) ++incomplete;
+  CharacterTally gap{label, 0, int(styles.size())}, conflict{label, 0, int(styles.size())};
+  for (std::size_t i = 0; i < styles.size() && i < codes.size(); ++i) {
+    const SegmentStyle& s = styles[i];
+    CodeTally& code = byCode[std::size_t(codes[i])];
     ++code.segments;
     ++segments;
     switch (s.outcome) {
@@ -27,7 +36,6 @@ void CorpusCoverage::add(const std::string& label, const CharacterInference& r, 
   }
   gaps.push_back(std::move(gap));
   conflicts.push_back(std::move(conflict));
-  if (checker) disagreements += long(compare(r.segments, checker->reference(segmentAttributes(r.analysis))).size());
 }
 
 std::vector<CharacterTally> mostAffected(std::vector<CharacterTally> tallies, int n) {

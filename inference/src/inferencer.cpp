@@ -91,9 +91,9 @@ CharacterInference Inferencer::infer(const engine::CharacterTraces& traces) {
   return out;
 }
 
-std::vector<SegmentStyle> Inferencer::reference(std::span<const engine::SegmentAttributes> segments) const {
+std::vector<SegmentStyle> referenceStyles(const grids::Grid& grid, std::span<const engine::SegmentAttributes> segments) {
   const std::vector<engine::SegmentAttributes> copy(segments.begin(), segments.end());
-  const std::vector<grids::SegmentMatch> matches = grids::evaluate(m_pack.grid, copy);
+  const std::vector<grids::SegmentMatch> matches = grids::evaluate(grid, copy);
   std::vector<SegmentStyle> out(matches.size());
   for (std::size_t i = 0; i < matches.size(); ++i) {
     out[i].rules = matches[i].ruleIds;
@@ -101,6 +101,10 @@ std::vector<SegmentStyle> Inferencer::reference(std::span<const engine::SegmentA
     finish(out[i]);
   }
   return out;
+}
+
+std::vector<SegmentStyle> Inferencer::reference(std::span<const engine::SegmentAttributes> segments) const {
+  return referenceStyles(m_pack.grid, segments);
 }
 
 std::vector<grids::RowExplanation> Inferencer::explain(const engine::SegmentAttributes& segment,

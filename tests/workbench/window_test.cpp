@@ -4,6 +4,8 @@
 // saved and opened — and asserts on what the window shows: the model's
 // cells, the selected rows, the findings and the result pane's pixels.
 #include "character_panel.h"
+#include "charts_panel.h"
+#include "validation_panel.h"
 #include "gallery_panel.h"
 #include "grid_table_model.h"
 #include "tracing_panel.h"
@@ -392,4 +394,31 @@ TEST_F(WindowTest, ASegmentChosenIsHighlightedAndExplained) {
   EXPECT_TRUE(text.contains("Why not:")) << text.toStdString();
   EXPECT_EQ(window->table()->currentIndex().row(), window->model()->rowOf("r29"));
   EXPECT_EQ(panel.segmentAt({5, 5}), -1);  // far from every stroke
+}
+
+// Once the corpus report is in, the findings carry their corpus counts, the
+// charts show every rule, every stroke type and their styles, and a selected
+// finding draws its witness beside a real example.
+TEST_F(WindowTest, TheCorpusReportRanksFindingsAndFillsTheCharts) {
+  ASSERT_TRUE(window->setCell("r2", "STRKN", "<3"));  // a gap at STRKN 3 of A1
+  ASSERT_TRUE(window->settle(60000));
+  workbench::ValidationPanel& validation = *window->validation();
+  ASSERT_TRUE(validation.report().ranked);
+  const validation::Finding& top = validation.report().findings.front();
+  EXPECT_EQ(top.severity, Severity::Error);
+  EXPECT_GT(top.corpus.count, 0u);
+  EXPECT_TRUE(window->findings()->item(0)->text().contains(QStringLiteral("%1 corpus strokes").arg(top.corpus.count)));
+  workbench::ChartsPanel& charts = *window->charts();
+  EXPECT_EQ(charts.categories(0), window->model()->rowCount());  // every rule, 0 where it fires nowhere
+  EXPECT_EQ(charts.categories(1), 18);  // every phase-1 code
+  EXPECT_EQ(charts.categories(2), 18);
+  window->findings()->setCurrentRow(0);
+  ASSERT_TRUE(window->settle());
+  const QImage picture = validation.picture();
+  ASSERT_FALSE(picture.isNull());
+  EXPECT_GE(picture.width(), 160 + 6 + 326);  // a witness pane and an example tile
+  long dark = 0;
+  for (int y = 0; y < picture.height(); ++y)
+    for (int x = 0; x < 160; ++x) dark += qGray(picture.pixel(x, y)) < 60;
+  EXPECT_GT(dark, 100);  // the witness stroke is drawn
 }

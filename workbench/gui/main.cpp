@@ -1,6 +1,6 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
 //   bifa-workbench [--open project.bifa | --pack yan] [--char 永] [--set-cell ROW.COLUMN=TEXT]...
-//                  [--state-name N=NAME]... [--row ID] [--explain K] [--panel NAME] [--screenshot out.png]
+//                  [--state-name N=NAME]... [--row ID] [--explain K] [--finding K] [--panel NAME] [--screenshot out.png]
 //                  [--result-png result.png] [--export-grid grid.csv]
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
@@ -10,12 +10,15 @@
 
 #include <QCommandLineParser>
 #include <QScreen>
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include "bifa/geometry/file_io.h"
 #include "bifa/grids/csv.h"
 #include "character_panel.h"
 #include "grid_table_model.h"
+
+#include <QListWidget>
 
 #include <cstdio>
 #include <cstdlib>
@@ -31,8 +34,9 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
-  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, validation, styles, log or history", "name"});
+  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, validation, charts, log or history", "name"});
   parser.addOption({"explain", "explain segment K (1-based) of the character shown, as a click on it does", "K"});
+  parser.addOption({"finding", "select finding K (1-based) of the validation list, and draw its witness", "K"});
   parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
   parser.addOption({"export-grid", "save the grid as edited as CSV and quit", "file"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
@@ -117,13 +121,23 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
-    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, validation, styles, log or history, got '%s'\n",
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, validation, charts, log or history, got '%s'\n",
                  parser.value("panel").toLocal8Bit().constData());
     return 2;
   }
   if (scripted && !window.settle()) {
     std::fputs("bifa-workbench: error: the refresh did not finish within 20 s\n", stderr);
     return 1;
+  }
+  if (parser.isSet("finding")) {
+    bool ok = false;
+    const int k = parser.value("finding").toInt(&ok);
+    if (!ok || k < 1 || k > window.findings()->count()) {
+      std::fprintf(stderr, "bifa-workbench: error: --finding wants 1 to %d, the findings listed\n", window.findings()->count());
+      return 2;
+    }
+    window.findings()->setCurrentRow(k - 1);
+    window.settle();
   }
   if (parser.isSet("explain")) {
     bool ok = false;
@@ -156,7 +170,10 @@ int main(int argc, char** argv) {
       if (!panel.isEmpty()) window.showPanel(panel);
       QCoreApplication::processEvents();
       window.settle();  // the gallery asks for its page once it is raised
-      QCoreApplication::processEvents();
+      // Charts lay out their scene on the events that follow a raise.
+      QElapsedTimer laidOut;
+      laidOut.start();
+      while (laidOut.elapsed() < 200) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
       window.grab().save(file);
       QApplication::quit();
     });

@@ -7,6 +7,8 @@
 #include "log_panel.h"
 #include "refresh_worker.h"
 #include "tracing_panel.h"
+#include "validation_panel.h"
+#include "charts_panel.h"
 
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/stroke_model.h"
@@ -15,11 +17,6 @@
 #include "bifa/project/grid_rows.h"
 #include "bifa/validation/validate.h"
 
-#include <QBarCategoryAxis>
-#include <QBarSeries>
-#include <QBarSet>
-#include <QChart>
-#include <QChartView>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -38,7 +35,6 @@
 #include <QTableView>
 #include <QUndoStack>
 #include <QUndoView>
-#include <QValueAxis>
 #include <QVBoxLayout>
 
 #include <map>
@@ -55,16 +51,6 @@ QString joined(const Diagnostics& diagnostics) {
 bool fail(QString* error, const QString& message) {
   if (error) *error = message;
   return false;
-}
-
-// The rows a finding names, as indices of the grid now shown (ids are
-// stable across edits, indices are not).
-std::vector<int> rowsOf(const QListWidgetItem* item, const GridTableModel& model) {
-  std::vector<int> rows;
-  if (!item) return rows;
-  for (const QString& id : item->data(Qt::UserRole).toStringList())
-    if (const int r = model.rowOf(id.toStdString()); r >= 0) rows.push_back(r);
-  return rows;
 }
 
 }  // namespace
@@ -101,28 +87,15 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   tabifyDockWidget(resultDock, addPanel(tr("Tracing"), QStringLiteral("tracing"), m_tracing, Qt::RightDockWidgetArea));
   resultDock->raise();
 
-  auto* validation = new QWidget;
-  auto* vl = new QVBoxLayout(validation);
-  m_findings = new QListWidget;
-  vl->addWidget(m_findings);
-  auto* fixes = new QHBoxLayout;
-  auto* fixOne = new QPushButton(tr("Apply the fix for this finding"));
-  auto* fixAll = new QPushButton(tr("Apply every fix"));
-  fixOne->setObjectName(QStringLiteral("fix-selected"));
-  fixAll->setObjectName(QStringLiteral("fix-all"));
-  fixes->addWidget(fixOne);
-  fixes->addWidget(fixAll);
-  fixes->addStretch();
-  vl->addLayout(fixes);
-  QDockWidget* validationDock = addPanel(tr("Validation"), QStringLiteral("validation"), validation, Qt::BottomDockWidgetArea);
-  m_chart = new QChartView;
-  m_chart->setMinimumHeight(180);
-  tabifyDockWidget(validationDock, addPanel(tr("Styles"), QStringLiteral("styles"), m_chart, Qt::BottomDockWidgetArea));
+  m_validation = new ValidationPanel;
+  QDockWidget* validationDock = addPanel(tr("Validation"), QStringLiteral("validation"), m_validation, Qt::BottomDockWidgetArea);
+  m_charts = new ChartsPanel;
+  tabifyDockWidget(validationDock, addPanel(tr("Charts"), QStringLiteral("charts"), m_charts, Qt::BottomDockWidgetArea));
   m_log = new LogPanel;
   tabifyDockWidget(validationDock, addPanel(tr("Log"), QStringLiteral("log"), m_log, Qt::BottomDockWidgetArea));
   tabifyDockWidget(validationDock, addPanel(tr("History"), QStringLiteral("history"), new QUndoView(m_undo), Qt::BottomDockWidgetArea));
   validationDock->raise();
-  resizeDocks({validationDock}, {230}, Qt::Vertical);
+  resizeDocks({validationDock}, {300}, Qt::Vertical);
 
   buildMenus();
 
@@ -133,15 +106,24 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   // Queued: showing the character again replaces the strokes table's combo
   // boxes, one of which is emitting this signal.
   connect(m_panel, &CharacterPanel::strokeNameStated, this, &MainWindow::stateStrokeName, Qt::QueuedConnection);
-  // A finding selects its rows, so the expert sees the rules at fault.
-  connect(m_findings, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
-    const std::vector<int> rows = rowsOf(item, *m_model);
-    if (rows.empty()) return;
+  // A finding selects its rows, so the expert sees the rules at fault, and
+  // draws its witness beside a real example.
+  connect(m_validation, &ValidationPanel::rowsSelected, this, [this](const QStringList& ids) {
     QItemSelection selection;
-    for (int r : rows) selection.select(m_model->index(r, 0), m_model->index(r, m_model->columnCount() - 1));
+    int first = -1;
+    for (const QString& id : ids)
+      if (const int r = m_model->rowOf(id.toStdString()); r >= 0) {
+        selection.select(m_model->index(r, 0), m_model->index(r, m_model->columnCount() - 1));
+        if (first < 0) first = r;
+      }
+    if (first < 0) return;
     m_table->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect);
-    m_table->scrollTo(m_model->index(rows.front(), 0));
+    m_table->scrollTo(m_model->index(first, 0));
   });
+  connect(m_validation, &ValidationPanel::findingSelected, this, [this](int f) {
+    if (m_worker) m_worker->requestFindingPicture(m_model->grid(), m_validation->report().findings[std::size_t(f)]);
+  });
+  connect(m_validation, &ValidationPanel::fixRequested, this, &MainWindow::applyFixes);
   // The gallery follows the selected row while it is on screen.
   connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
     if (current.isValid() && m_galleryDock->isVisible() && !m_gallery->visibleRegion().isEmpty())
@@ -165,8 +147,6 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
     requestRefresh();
   });
   connect(m_panel, &CharacterPanel::ruleChosen, this, [this](const QString& rowId) { selectRow(rowId); });
-  connect(fixOne, &QPushButton::clicked, this, [this] { applyFixes(true); });
-  connect(fixAll, &QPushButton::clicked, this, [this] { applyFixes(false); });
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
@@ -292,11 +272,18 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   m_worker = std::make_unique<RefreshWorker>(
       EditSession(*m_pack, std::move(profiles), engine::Analyzer(m_phase1), m_paths.dataDir));
   connect(m_worker.get(), &RefreshWorker::refreshed, this, &MainWindow::onRefreshed);
+  connect(m_worker.get(), &RefreshWorker::corpusReportReady, this, [this](const std::shared_ptr<const CorpusReport>& report) {
+    showFindings(report->report);
+    m_charts->showCorpus(*report);
+  });
+  connect(m_worker.get(), &RefreshWorker::findingPictureReady, this,
+          [this](const std::shared_ptr<const FindingPicture>& picture) { m_validation->showPicture(*picture); });
   connect(m_worker.get(), &RefreshWorker::galleryReady, this, [this](const std::shared_ptr<const GalleryPage>& page) {
     m_gallery->show(*page);
     m_log->add(page->diagnostics, tr("gallery"));
   });
   m_undo->clear();
+  m_reportedGrid.reset();
   m_model->setGrid(std::move(grid));  // emits gridEdited: the first refresh
   m_undo->setClean();
   return true;
@@ -406,11 +393,10 @@ void MainWindow::exportGrid() {
 }
 
 void MainWindow::applyFixes(bool selectedOnly) {
-  if (!m_shown) return;
-  validation::ValidationReport report = m_shown->refresh.report;
+  validation::ValidationReport report = m_validation->report();
   if (selectedOnly) {
-    const int at = m_findings->currentRow();
-    if (at < 0 || at >= int(report.findings.size())) return;
+    const int at = m_validation->currentFinding();
+    if (at < 0) return;
     report.findings = {report.findings[std::size_t(at)]};
   }
   const std::vector<validation::FixProposal> fixes = validation::proposeFixes(m_model->grid(), report);
@@ -509,11 +495,18 @@ void MainWindow::requestRefresh() {
 void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result) {
   const Refresh& r = result->refresh;
   m_shown = result;
-  if (r.gridChanged) m_log->add(r.diagnostics, tr("compile"));
-  showFindings(*result);
+  // Keyed on the grid, not on r.gridChanged: the refresh that compiled a
+  // grid may have been superseded before it was shown.
+  if (!m_reportedGrid || *m_reportedGrid != m_model->grid()) {
+    m_reportedGrid = m_model->grid();
+    m_log->add(r.diagnostics, tr("compile"));
+    // The exact findings at once; ranked by the corpus when its report is in.
+    showFindings(r.report);
+    if (m_worker) m_worker->requestCorpusReport(m_model->grid());
+  }
   if (r.styled) {
     m_panel->show(m_copybook, result->traces, r);
-    showChart(*result);
+    m_charts->showCharacter(*r.styled, m_shownText);
   }
   statusBar()->showMessage(r.compiled ? tr("%1 rules compiled; %2 errors, %3 warnings in validation; refreshed in %4 ms")
                                             .arg(m_model->rowCount())
@@ -523,66 +516,17 @@ void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result)
                                       : tr("the grid does not compile; see the log"));
 }
 
-void MainWindow::showFindings(const RefreshResult& result) {
-  m_findings->clear();
-  for (const validation::Finding& f : result.refresh.report.findings) {
-    QStringList ids;
-    for (const std::string& id : f.ruleIds) ids << QString::fromStdString(id);
-    auto* item = new QListWidgetItem(QStringLiteral("%1 %2 [%3] %4 — %5")
-                                         .arg(QString::fromUtf8(severityName(f.severity)))
-                                         .arg(QString::fromUtf8(engine::name(f.group).data(), 2))
-                                         .arg(QString::fromStdString(f.code))
-                                         .arg(ids.join(' '))
-                                         .arg(QString::fromStdString(f.regionText)));
-    item->setData(Qt::UserRole, ids);
-    item->setToolTip(QString::fromStdString(f.message));
-    if (f.severity == Severity::Error) item->setForeground(Qt::darkRed);
-    m_findings->addItem(item);
-  }
+void MainWindow::showFindings(const validation::ValidationReport& report) {
+  std::vector<ValidationPanel::CellProblem> problems;
   for (int r = 0; r < m_model->rowCount(); ++r)
     for (int c = 0; c < m_model->columnCount(); ++c)
-      if (!m_model->cellProblem(r, c).isEmpty()) {
-        const QString id = QString::fromStdString(m_model->grid().rows[std::size_t(r)].id);
-        auto* item = new QListWidgetItem(QStringLiteral("cell %1.%2: %3")
-                                             .arg(id, m_model->headerData(c, Qt::Horizontal).toString(), m_model->cellProblem(r, c)));
-        item->setData(Qt::UserRole, QStringList{id});
-        item->setForeground(Qt::darkRed);
-        m_findings->addItem(item);
-      }
+      if (!m_model->cellProblem(r, c).isEmpty())
+        problems.push_back({QString::fromStdString(m_model->grid().rows[std::size_t(r)].id),
+                            m_model->headerData(c, Qt::Horizontal).toString(), m_model->cellProblem(r, c)});
+  m_validation->showReport(report, problems);
 }
 
-void MainWindow::showChart(const RefreshResult& result) {
-  // How many segments each style took (and how many got none).
-  std::map<std::string, int> counts;
-  for (const pipeline::StyledSegment& s : result.refresh.styled->segments) ++counts[s.fallback ? "none" : s.style];
-  auto* set = new QBarSet(tr("segments"));
-  QStringList categories;
-  int most = 1;
-  for (const auto& [style, n] : counts) {
-    *set << n;
-    categories << QString::fromStdString(style);
-    most = std::max(most, n);
-  }
-  auto* series = new QBarSeries;
-  series->append(set);
-  auto* chart = new QChart;
-  chart->addSeries(series);
-  chart->setTitle(tr("Styles of %1").arg(m_shownText));
-  auto* x = new QBarCategoryAxis;
-  x->append(categories);
-  chart->addAxis(x, Qt::AlignBottom);
-  series->attachAxis(x);
-  auto* y = new QValueAxis;
-  y->setRange(0, most);
-  y->setLabelFormat("%d");
-  y->setTickCount(most + 1);
-  chart->addAxis(y, Qt::AlignLeft);
-  series->attachAxis(y);
-  chart->legend()->hide();
-  QChart* old = m_chart->chart();
-  m_chart->setChart(chart);
-  delete old;
-}
+QListWidget* MainWindow::findings() const { return m_validation->list(); }
 
 const geometry::GreyImage& MainWindow::resultImage() const { return m_panel->resultImage(); }
 

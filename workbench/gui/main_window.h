@@ -11,6 +11,7 @@
 #include "bifa/inference/style_pack.h"
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/project/project.h"
+#include "bifa/validation/validate.h"
 
 #include <QMainWindow>
 
@@ -18,7 +19,6 @@
 #include <memory>
 #include <optional>
 
-class QChartView;
 class QDockWidget;
 class QLineEdit;
 class QListWidget;
@@ -29,6 +29,8 @@ class QUndoStack;
 namespace bifa::workbench {
 
 class CharacterPanel;
+class ChartsPanel;
+class ValidationPanel;
 class GalleryPanel;
 class TracingPanel;
 class GridTableModel;
@@ -74,7 +76,7 @@ class MainWindow : public QMainWindow {
   bool selectRow(const QString& rowId);
   // Shows the gallery of row `rowId`, page `page` (0-based).
   void showGallery(const QString& rowId, int page = 0);
-  // Raises a panel: grid, result, gallery, tracing, validation, styles, log or history.
+  // Raises a panel: grid, result, gallery, tracing, validation, charts, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.
   bool settle(int timeoutMs = 20000);
@@ -87,7 +89,9 @@ class MainWindow : public QMainWindow {
   GalleryPanel* gallery() const { return m_gallery; }
   TracingPanel* tracing() const { return m_tracing; }
   CharacterPanel* characterPanel() const { return m_panel; }
-  QListWidget* findings() const { return m_findings; }
+  QListWidget* findings() const;
+  ValidationPanel* validation() const { return m_validation; }
+  ChartsPanel* charts() const { return m_charts; }
   QTableView* table() const { return m_table; }
   const QString& projectPath() const { return m_projectPath; }
   const QString& shownCharacter() const { return m_shownText; }
@@ -107,8 +111,7 @@ class MainWindow : public QMainWindow {
   bool startPack(inference::StylePackLoad load, grids::Grid grid, QString* error);
   void requestRefresh();
   void onRefreshed(const std::shared_ptr<const RefreshResult>& result);
-  void showFindings(const RefreshResult& result);
-  void showChart(const RefreshResult& result);
+  void showFindings(const validation::ValidationReport& report);
   void applyFixes(bool selectedOnly);
   void autosave();
   void rememberProject(const QString& path);
@@ -121,14 +124,14 @@ class MainWindow : public QMainWindow {
   GridTableModel* m_model;
   QUndoStack* m_undo;
   QTableView* m_table;
-  QListWidget* m_findings;
+  ValidationPanel* m_validation;
+  ChartsPanel* m_charts;
   CharacterPanel* m_panel;
   LogPanel* m_log;
   GalleryPanel* m_gallery;
   TracingPanel* m_tracing;
   QDockWidget* m_galleryDock;
   QLineEdit* m_character;
-  QChartView* m_chart;
   QMenu* m_recent = nullptr;
   std::vector<QDockWidget*> m_docks;
   std::unique_ptr<RefreshWorker> m_worker;
@@ -140,6 +143,7 @@ class MainWindow : public QMainWindow {
   geometry::GreyImage m_copybook;    // its copybook: the Kai glyph, or a loaded scan
   QString m_shownText;
   std::shared_ptr<const RefreshResult> m_shown;  // the refresh on screen
+  std::optional<grids::Grid> m_reportedGrid;      // the grid whose findings and corpus report were asked for
   brush::Font m_font;
   std::shared_ptr<const engine::StrokeModel> m_phase1;
 };

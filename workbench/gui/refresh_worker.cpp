@@ -15,7 +15,7 @@ RefreshWorker::RefreshWorker(EditSession session, QObject* parent)
 
 RefreshWorker::~RefreshWorker() {
   m_latest.store(~std::uint64_t(0));  // cancels the refresh under way at its next stage
-  m_galleryLatest.store(~std::uint64_t(0));
+  for (Channel* c : {&m_gallery, &m_corpus, &m_finding}) c->latest.store(~std::uint64_t(0));
   m_thread.quit();
   m_thread.wait();
 }
@@ -44,23 +44,50 @@ std::uint64_t RefreshWorker::request(grids::Grid grid, engine::CharacterTraces t
   return generation;
 }
 
-void RefreshWorker::requestGallery(grids::Grid grid, std::string rowId, int page) {
-  const std::uint64_t generation = ++m_galleryLatest;
+template <typename Result, typename Job, typename Deliver>
+void RefreshWorker::post(Channel& channel, Job job, Deliver deliver) {
+  const std::uint64_t generation = ++channel.latest;
   QMetaObject::invokeMethod(
       m_context,
-      [this, generation, grid = std::move(grid), rowId = std::move(rowId), page] {
-        if (m_galleryLatest.load() > generation) return;
-        auto result = std::make_shared<GalleryPage>(m_session->gallery(grid, rowId, page));
+      [this, &channel, generation, job = std::move(job), deliver = std::move(deliver)]() mutable {
+        if (channel.latest.load() > generation) return;  // a newer one is queued
+        auto result = std::make_shared<const Result>(job(*m_session));
         QMetaObject::invokeMethod(
             this,
-            [this, result, generation] {
-              if (generation != m_galleryLatest.load()) return;
-              m_galleryDelivered = generation;
-              emit galleryReady(result);
+            [&channel, result, generation, deliver = std::move(deliver)] {
+              if (generation != channel.latest.load()) return;
+              channel.delivered = generation;
+              deliver(result);
             },
             Qt::QueuedConnection);
       },
       Qt::QueuedConnection);
+}
+
+void RefreshWorker::requestGallery(grids::Grid grid, std::string rowId, int page) {
+  post<GalleryPage>(
+      m_gallery,
+      [grid = std::move(grid), rowId = std::move(rowId), page](EditSession& s) { return s.gallery(grid, rowId, page); },
+      [this](std::shared_ptr<const GalleryPage> r) { emit galleryReady(std::move(r)); });
+}
+
+void RefreshWorker::requestCorpusReport(grids::Grid grid) {
+  post<CorpusReport>(
+      m_corpus, [grid = std::move(grid)](EditSession& s) { return s.corpusReport(grid); },
+      [this](std::shared_ptr<const CorpusReport> r) { emit corpusReportReady(std::move(r)); });
+}
+
+void RefreshWorker::requestFindingPicture(grids::Grid grid, validation::Finding finding) {
+  post<FindingPicture>(
+      m_finding,
+      [grid = std::move(grid), finding = std::move(finding)](EditSession& s) { return s.findingPicture(grid, finding); },
+      [this](std::shared_ptr<const FindingPicture> r) { emit findingPictureReady(std::move(r)); });
+}
+
+bool RefreshWorker::busy() const {
+  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding})
+    if (c->delivered != c->latest.load()) return true;
+  return m_delivered != m_latest.load();
 }
 
 bool RefreshWorker::waitIdle(int timeoutMs) {

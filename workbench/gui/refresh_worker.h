@@ -33,10 +33,12 @@ class RefreshWorker : public QObject {
   // Queues gallery page `page` of row `rowId` (EditSession::gallery); a
   // newer gallery request supersedes it. The first one analyses the corpus.
   void requestGallery(grids::Grid grid, std::string rowId, int page);
-  // True until the newest request's result (and gallery page) is delivered.
-  [[nodiscard]] bool busy() const {
-    return m_delivered != m_latest.load() || m_galleryDelivered != m_galleryLatest.load();
-  }
+  // Queues the grid's corpus report (EditSession::corpusReport).
+  void requestCorpusReport(grids::Grid grid);
+  // Queues the picture of a finding (EditSession::findingPicture).
+  void requestFindingPicture(grids::Grid grid, validation::Finding finding);
+  // True until the newest request of every kind has been delivered.
+  [[nodiscard]] bool busy() const;
   // Processes events until the newest result is delivered or `timeoutMs`
   // passes; false on timeout. For --screenshot and the tests.
   bool waitIdle(int timeoutMs);
@@ -44,6 +46,8 @@ class RefreshWorker : public QObject {
  signals:
   void refreshed(std::shared_ptr<const RefreshResult> result);
   void galleryReady(std::shared_ptr<const GalleryPage> page);
+  void corpusReportReady(std::shared_ptr<const CorpusReport> report);
+  void findingPictureReady(std::shared_ptr<const FindingPicture> picture);
 
  private:
   QThread m_thread;
@@ -51,8 +55,15 @@ class RefreshWorker : public QObject {
   std::unique_ptr<EditSession> m_session;  // used on m_thread only
   std::atomic<std::uint64_t> m_latest{0};
   std::uint64_t m_delivered = 0;
-  std::atomic<std::uint64_t> m_galleryLatest{0};
-  std::uint64_t m_galleryDelivered = 0;
+  // One channel per kind of side request: only its newest is computed and
+  // delivered.
+  struct Channel {
+    std::atomic<std::uint64_t> latest{0};
+    std::uint64_t delivered = 0;
+  };
+  template <typename Result, typename Job, typename Deliver>
+  void post(Channel& channel, Job job, Deliver deliver);
+  Channel m_gallery, m_corpus, m_finding;
 };
 
 }  // namespace bifa::workbench

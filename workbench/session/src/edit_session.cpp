@@ -1,5 +1,8 @@
 #include "bifa/workbench/edit_session.h"
 
+#include "bifa/brush/layout.h"
+#include "bifa/validation/witness_drawing.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -155,6 +158,60 @@ GalleryPage EditSession::gallery(const grids::Grid& grid, const std::string& row
   for (std::size_t k = first; k < std::min(firings.size(), first + std::size_t(perPage)) && m_pipeline; ++k)
     out.tiles.push_back(drawTile(*m_pipeline, m_profiles, index, firings[k], out.style, m_font ? &*m_font : nullptr, size));
   out.milliseconds = msSince(start);
+  return out;
+}
+
+CorpusReport EditSession::corpusReport(const grids::Grid& grid) {
+  const CorpusIndex& index = corpus();
+  if (!m_vectors) m_vectors = corpusVectors(index);
+  return workbench::corpusReport(index, *m_vectors, grid);
+}
+
+FindingPicture EditSession::findingPicture(const grids::Grid& grid, const validation::Finding& finding, int size) {
+  FindingPicture out;
+  if (!m_lastGrid || *m_lastGrid != grid || !m_pipeline) (void)refresh(grid, {});
+  const std::string base(engine::name(finding.group));
+  if (finding.witness) {
+    // The witness as the brush draws a segment of its type, in each style
+    // in dispute (or the base code of a gap), on a nine-grid.
+    std::vector<std::string> styles = finding.styles.empty() ? std::vector<std::string>{base} : finding.styles;
+    for (const std::string& style : styles) {
+      pipeline::StyledCharacter witness;
+      witness.trajectories = 1;
+      pipeline::StyledSegment segment;
+      segment.type = base;
+      segment.style = style;
+      segment.points = validation::witnessTrajectory(*finding.witness);
+      witness.segments.push_back(std::move(segment));
+      geometry::GreyImage image = pipeline::renderStyled(witness, m_profiles, size, /*withSvg=*/false).image;
+      brush::overlayGuide(image, brush::Guide::Jiu);
+      out.witnesses.emplace_back(style, std::move(image));
+    }
+  }
+  if (finding.corpus.examples.empty() || !m_pipeline) return out;
+  // "永#3": the character and its 1-based segment (corpusVectors).
+  out.exampleLabel = finding.corpus.examples.front();
+  const std::size_t hash = out.exampleLabel.rfind('#');
+  if (hash == std::string::npos) return out;
+  const std::string text = out.exampleLabel.substr(0, hash);
+  const int segment = std::atoi(out.exampleLabel.c_str() + hash + 1) - 1;
+  const CorpusIndex& index = corpus();
+  for (std::size_t c = 0; c < index.size(); ++c) {
+    if (index.text(c) != text || segment < 0 || segment >= int(index.analysis(c).segments.size())) continue;
+    RowFiring firing;
+    firing.character = c;
+    firing.segment = segment;
+    const grids::SegmentMatch match = grids::evaluate(grid, {index.analysis(c).segments[std::size_t(segment)].attributes})[0];
+    firing.rules = match.ruleIds;
+    firing.styles = match.styles;
+    if (!m_fontTried) {
+      m_fontTried = true;
+      m_font = brush::openDefaultKaiFont();
+    }
+    out.example = drawTile(*m_pipeline, m_profiles, index, firing, finding.styles.empty() ? base : finding.styles[0],
+                           m_font ? &*m_font : nullptr, size);
+    break;
+  }
   return out;
 }
 

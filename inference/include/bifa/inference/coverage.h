@@ -43,6 +43,10 @@ struct CorpusCoverage {
   // Counts one character's result. With `checker`, also compares every
   // segment with checker->reference (the differential check).
   void add(const std::string& label, const CharacterInference& result, const Inferencer* checker = nullptr);
+  // The same for styles already computed (e.g. by referenceStyles):
+  // `codes[i]` is segment i's phase-1 code, `styles[i]` its outcome.
+  void add(const std::string& label, const std::vector<engine::SegmentCode>& codes,
+           const std::vector<SegmentStyle>& styles, bool complete = true);
 
   // Percent of all segments; 0 when there are none.
   [[nodiscard]] double percent(long n) const { return segments ? 100.0 * double(n) / double(segments) : 0.0; }

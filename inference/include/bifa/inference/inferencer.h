@@ -97,6 +97,12 @@ struct InferencerBuild {
   Diagnostics diagnostics;               // compile.* and rules.* (load) diagnostics
 };
 
+// The grids reference evaluator's styles for `segments` under `grid`, as
+// Inferencer::reference gives them (`rules` in row order), without a CLIPS
+// session: for front-ends that style many segments under a grid being edited.
+[[nodiscard]] std::vector<SegmentStyle> referenceStyles(const grids::Grid& grid,
+                                                        std::span<const engine::SegmentAttributes> segments);
+
 // The attributes of every segment of an analysis, in order.
 [[nodiscard]] std::vector<engine::SegmentAttributes> segmentAttributes(const engine::CharacterAnalysis& analysis);
 

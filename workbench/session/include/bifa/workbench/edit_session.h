@@ -9,6 +9,7 @@
 // session). refresh() may be cancelled from another thread through `latest`.
 #include "bifa/grids/evaluator.h"
 #include "bifa/inference/style_pack.h"
+#include "bifa/workbench/corpus_report.h"
 #include "bifa/workbench/gallery.h"
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/validation/validate.h"
@@ -72,6 +73,12 @@ class EditSession {
   // first if it changed. The first call analyses the corpus (seconds).
   [[nodiscard]] GalleryPage gallery(const grids::Grid& grid, const std::string& rowId, int page, int perPage = 12,
                                     int size = 160);
+  // The grid against the whole corpus (corpusReport); the first call
+  // analyses the corpus.
+  [[nodiscard]] CorpusReport corpusReport(const grids::Grid& grid);
+  // Finding `finding` of a report of `grid` drawn at `size` px a pane.
+  [[nodiscard]] FindingPicture findingPicture(const grids::Grid& grid, const validation::Finding& finding, int size = 160);
+
   // The corpus index, built on first use; empty without a corpus.
   [[nodiscard]] const CorpusIndex& corpus();
 
@@ -88,6 +95,7 @@ class EditSession {
   validation::ValidationReport m_report;
   std::filesystem::path m_corpusDir;
   std::optional<CorpusIndex> m_corpus;
+  std::optional<std::vector<validation::LabeledVector>> m_vectors;
   Diagnostics m_corpusDiagnostics;
   std::optional<brush::Font> m_font;  // the gallery's copybook glyphs
   bool m_fontTried = false;
