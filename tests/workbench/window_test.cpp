@@ -8,6 +8,7 @@
 #include "validation_panel.h"
 #include "gallery_panel.h"
 #include "grid_table_model.h"
+#include "profile_panel.h"
 #include "tracing_panel.h"
 #include "log_panel.h"
 #include "main_window.h"
@@ -219,11 +220,15 @@ TEST_F(WindowTest, AProjectKeepsEveryCommittedEdit) {
   ASSERT_TRUE(window->setCell("r74", "STYLE", "E1a"));
   ASSERT_TRUE(window->setCell("r3", "HEADX", ">=10"));
   window->undoStack()->undo();  // an undo is committed too
+  brush::ProfileSet profiles = window->profiles();
+  profiles.profiles.at("B1g").ranges[0].major = 20;
+  window->editProfiles(profiles, "B1g wider");
   MainWindow other(paths());
   ASSERT_TRUE(other.openProject(QString::fromStdString(path), &error)) << error.toStdString();
   EXPECT_EQ(cell(other, "r74", "STYLE"), "E1a");
   EXPECT_EQ(cell(other, "r3", "HEADX"), "");
   EXPECT_EQ(other.model()->grid(), window->model()->grid());
+  EXPECT_EQ(other.profiles().find("B1g")->ranges[0].major, 20);  // the profiles, too
   // Starting from another pack leaves the project as it was.
   const grids::Grid saved = other.model()->grid();
   ASSERT_TRUE(window->openPack("liu", &error)) << error.toStdString();
@@ -421,4 +426,38 @@ TEST_F(WindowTest, TheCorpusReportRanksFindingsAndFillsTheCharts) {
   for (int y = 0; y < picture.height(); ++y)
     for (int x = 0; x < 160; ++x) dark += qGray(picture.pixel(x, y)) < 60;
   EXPECT_GT(dark, 100);  // the witness stroke is drawn
+}
+
+// Dragging a point of the profile editor up widens that range of the code;
+// the edit is one undoable command, reaches the result pane (永's 竖 takes
+// B1g) and the fidelity figure, and undo brings back the very pixels.
+TEST_F(WindowTest, DraggingAProfilePointIsAnUndoableEdit) {
+  ASSERT_TRUE(window->showPanel("profile"));
+  QCoreApplication::processEvents();
+  workbench::ProfilePanel& editor = *window->profileEditor();
+  ASSERT_TRUE(editor.showCode("B1g"));
+  ASSERT_TRUE(window->settle(60000));
+  EXPECT_TRUE(editor.fidelityText().contains("B1g fidelity over")) << editor.fidelityText().toStdString();
+  EXPECT_FALSE(editor.previewImage().isNull());
+  const geometry::GreyImage before = window->resultImage();
+  const brush::ProfileSet shipped = window->profiles();
+  const double major = shipped.find("B1g")->ranges[3].major;
+  workbench::ProfileChart& widths = *editor.chart(0);
+  const QPoint at = widths.pointPosition(workbench::ProfileField::Major, 3).toPoint();
+  ASSERT_GT(at.x(), 0);
+  const int commands = window->undoStack()->count();
+  QTest::mousePress(widths.surface(), Qt::LeftButton, {}, at);
+  QTest::mouseMove(widths.surface(), at - QPoint(0, 20));
+  QTest::mouseRelease(widths.surface(), Qt::LeftButton, {}, at - QPoint(0, 20));
+  EXPECT_EQ(window->undoStack()->count(), commands + 1);
+  const double widened = window->profiles().find("B1g")->ranges[3].major;
+  EXPECT_GT(widened, major + 0.5);
+  EXPECT_NEAR(widths.value(workbench::ProfileField::Major, 3), widened, 1e-9);
+  ASSERT_TRUE(window->settle(60000));
+  EXPECT_NE(window->resultImage().pixels, before.pixels);
+  EXPECT_TRUE(editor.fidelityText().contains("as edited")) << editor.fidelityText().toStdString();
+  window->undoStack()->undo();
+  ASSERT_TRUE(window->settle(60000));
+  EXPECT_EQ(window->profiles().find("B1g")->ranges[3].major, major);
+  EXPECT_EQ(window->resultImage().pixels, before.pixels);
 }

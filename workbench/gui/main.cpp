@@ -34,7 +34,7 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
-  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, validation, charts, log or history", "name"});
+  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, profile, validation, charts, log or history", "name"});
   parser.addOption({"explain", "explain segment K (1-based) of the character shown, as a click on it does", "K"});
   parser.addOption({"finding", "select finding K (1-based) of the validation list, and draw its witness", "K"});
   parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
-    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, validation, charts, log or history, got '%s'\n",
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, profile, validation, charts, log or history, got '%s'\n",
                  parser.value("panel").toLocal8Bit().constData());
     return 2;
   }

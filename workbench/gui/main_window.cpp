@@ -6,6 +6,7 @@
 #include "grid_table_model.h"
 #include "log_panel.h"
 #include "refresh_worker.h"
+#include "profile_panel.h"
 #include "tracing_panel.h"
 #include "validation_panel.h"
 #include "charts_panel.h"
@@ -33,6 +34,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableView>
+#include <QUndoCommand>
 #include <QUndoStack>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -41,6 +43,29 @@
 
 namespace bifa::workbench {
 namespace {
+
+// A profile edit, on the same undo stack as the grid's (issue 14).
+class ProfilesCommand : public QUndoCommand {
+ public:
+  ProfilesCommand(MainWindow* window, brush::ProfileSet before, brush::ProfileSet after, const QString& what)
+      : m_window(window), m_before(std::move(before)), m_after(std::move(after)) { setText(what); }
+  void redo() override { m_window->applyProfiles(m_after); }
+  void undo() override { m_window->applyProfiles(m_before); }
+
+ private:
+  MainWindow* m_window;
+  brush::ProfileSet m_before, m_after;
+};
+
+const char* fieldName(ProfileField f) {
+  switch (f) {
+    case ProfileField::Major: return "major";
+    case ProfileField::Minor: return "minor";
+    case ProfileField::Deviation: return "offset";
+    case ProfileField::Angle: return "angle";
+  }
+  return "";
+}
 
 QString joined(const Diagnostics& diagnostics) {
   QStringList lines;
@@ -85,6 +110,8 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   tabifyDockWidget(resultDock, m_galleryDock);
   m_tracing = new TracingPanel;
   tabifyDockWidget(resultDock, addPanel(tr("Tracing"), QStringLiteral("tracing"), m_tracing, Qt::RightDockWidgetArea));
+  m_profileEditor = new ProfilePanel;
+  tabifyDockWidget(resultDock, addPanel(tr("Profile"), QStringLiteral("profile"), m_profileEditor, Qt::RightDockWidgetArea));
   resultDock->raise();
 
   m_validation = new ValidationPanel;
@@ -126,6 +153,7 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   connect(m_validation, &ValidationPanel::fixRequested, this, &MainWindow::applyFixes);
   // The gallery follows the selected row while it is on screen.
   connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
+    if (current.isValid()) m_profileEditor->showCode(QString::fromStdString(m_model->grid().rows[std::size_t(current.row())].style));
     if (current.isValid() && m_galleryDock->isVisible() && !m_gallery->visibleRegion().isEmpty())
       showGallery(QString::fromStdString(m_model->grid().rows[std::size_t(current.row())].id));
   });
@@ -146,6 +174,19 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
     m_copybook = copybook;
     requestRefresh();
   });
+  // A dropped point is one undoable edit of the profiles.
+  connect(m_profileEditor, &ProfilePanel::rangeEdited, this,
+          [this](const QString& code, int range, ProfileField field, double value) {
+            brush::ProfileSet edited = m_profiles;
+            auto at = edited.profiles.find(code.toStdString());
+            if (at == edited.profiles.end() || range < 0 || range >= int(at->second.ranges.size())) return;
+            brush::ProfileRange& r = at->second.ranges[std::size_t(range)];
+            double& target = field == ProfileField::Major ? r.major : field == ProfileField::Minor ? r.minor
+                           : field == ProfileField::Deviation ? r.deviation : r.angle;
+            target = value;
+            editProfiles(std::move(edited), tr("%1 range %2 %3 = %4").arg(code).arg(range + 1).arg(fieldName(field)).arg(value, 0, 'f', 2));
+          });
+  connect(m_profileEditor, &ProfilePanel::codeShown, this, &MainWindow::requestProfileViews);
   connect(m_panel, &CharacterPanel::ruleChosen, this, [this](const QString& rowId) { selectRow(rowId); });
 
   Diagnostics diags;
@@ -255,7 +296,8 @@ bool MainWindow::openPack(const QString& nameOrDir, QString* error) {
   return true;
 }
 
-bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QString* error) {
+bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QString* error,
+                           std::optional<brush::ProfileSet> edited) {
   brush::ProfileSet profiles;
   if (!load.pack.profilesPath.empty()) {
     brush::StylePackParseResult parsed = brush::loadStylePack(load.pack.profilesPath.string());
@@ -270,7 +312,12 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   m_pack = std::move(load.pack);
   // A new worker (and CLIPS session) per pack; the old one finishes first.
   m_worker = std::make_unique<RefreshWorker>(
-      EditSession(*m_pack, std::move(profiles), engine::Analyzer(m_phase1), m_paths.dataDir));
+      EditSession(*m_pack, profiles, engine::Analyzer(m_phase1), m_paths.dataDir));
+  // The project's edited profiles, if it has them; the pack's own stay the
+  // "shipped" ones the fidelity compares with.
+  m_profiles = edited ? std::move(*edited) : std::move(profiles);
+  m_worker->setProfiles(m_profiles);
+  m_profileEditor->setProfiles(m_profiles);
   connect(m_worker.get(), &RefreshWorker::refreshed, this, &MainWindow::onRefreshed);
   connect(m_worker.get(), &RefreshWorker::corpusReportReady, this, [this](const std::shared_ptr<const CorpusReport>& report) {
     showFindings(report->report);
@@ -278,6 +325,10 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   });
   connect(m_worker.get(), &RefreshWorker::findingPictureReady, this,
           [this](const std::shared_ptr<const FindingPicture>& picture) { m_validation->showPicture(*picture); });
+  connect(m_worker.get(), &RefreshWorker::profilePreviewReady, this,
+          [this](const std::shared_ptr<const ProfilePreview>& p) { m_profileEditor->showPreview(*p); });
+  connect(m_worker.get(), &RefreshWorker::codeFidelityReady, this,
+          [this](const std::shared_ptr<const CodeFidelity>& f) { m_profileEditor->showFidelity(*f); });
   connect(m_worker.get(), &RefreshWorker::galleryReady, this, [this](const std::shared_ptr<const GalleryPage>& page) {
     m_gallery->show(*page);
     m_log->add(page->diagnostics, tr("gallery"));
@@ -299,10 +350,18 @@ bool MainWindow::openProject(const QString& path, QString* error) {
   if (!stored) return fail(error, joined(d));
   const grids::CsvImport parsed = project::toGrid(*stored, path.toStdString() + ":" + names.front());
   const std::string packName = stored->stylePack.empty() ? "yan" : stored->stylePack;
+  std::optional<brush::ProfileSet> edited;
+  if (const std::optional<project::Blob> blob = p->blob(project::BlobKind::Profile, "profiles.json")) {
+    brush::StylePackParseResult profileBlob =
+        brush::parseStylePack(std::string_view(reinterpret_cast<const char*>(blob->data.data()), blob->data.size()),
+                              path.toStdString() + ":profiles.json");
+    if (!profileBlob.ok()) return fail(error, joined(profileBlob.diagnostics));
+    edited = std::move(profileBlob.pack);
+  }
   inference::StylePackLoad load = inference::loadStylePack(packName, m_paths.stylesDir);
   if (!load.ok()) return fail(error, tr("%1 names the style pack '%2', which does not load:\n%3")
                                          .arg(path, QString::fromStdString(packName), joined(load.diagnostics)));
-  if (!startPack(std::move(load), parsed.grid, error)) return false;
+  if (!startPack(std::move(load), parsed.grid, error, std::move(edited))) return false;
   m_log->add(parsed.diagnostics, tr("project"));
   m_project = std::move(p);
   m_projectPath = path;
@@ -321,6 +380,9 @@ bool MainWindow::saveProjectAs(const QString& path, QString* error) {
   if (m_pack && !p->saveStylePack({m_pack->name, m_pack->description, m_pack->version}, d))
     return fail(error, joined(d));
   if (!p->saveGrid(stored, d)) return fail(error, joined(d));
+  const std::string json = brush::toJson(m_profiles);
+  if (!p->saveBlob(project::BlobKind::Profile, {"profiles.json", "application/json", {json.begin(), json.end()}}, d))
+    return fail(error, joined(d));
   m_project = std::move(p);
   m_projectPath = path;
   m_projectGrid = stored.name;
@@ -340,7 +402,9 @@ void MainWindow::autosave() {
     project::Grid stored = project::fromGrid(m_model->grid());
     stored.name = m_projectGrid;
     stored.stylePack = m_pack ? m_pack->name : std::string();
-    if (m_project->saveGrid(stored, d)) m_undo->setClean();
+    const std::string json = brush::toJson(m_profiles);
+    const project::Blob profiles{"profiles.json", "application/json", std::vector<std::uint8_t>(json.begin(), json.end())};
+    if (m_project->saveGrid(stored, d) && m_project->saveBlob(project::BlobKind::Profile, profiles, d)) m_undo->setClean();
     else m_log->add(d, tr("autosave"));
     return;
   }
@@ -416,6 +480,25 @@ bool MainWindow::setCell(const QString& rowId, const QString& column, const QStr
     if (r >= 0 && m_model->headerData(c, Qt::Horizontal).toString() == column)
       return m_model->setData(m_model->index(r, c), text);
   return false;
+}
+
+void MainWindow::editProfiles(brush::ProfileSet profiles, const QString& what) {
+  m_undo->push(new ProfilesCommand(this, m_profiles, std::move(profiles), what));
+}
+
+void MainWindow::applyProfiles(brush::ProfileSet profiles) {
+  m_profiles = std::move(profiles);
+  m_profileEditor->setProfiles(m_profiles);
+  if (!m_worker) return;
+  m_worker->setProfiles(m_profiles);
+  requestRefresh();
+  requestProfileViews(m_profileEditor->code());
+}
+
+void MainWindow::requestProfileViews(const QString& code) {
+  if (!m_worker || code.isEmpty()) return;
+  m_worker->requestProfilePreview(m_model->grid(), code.toStdString());
+  m_worker->requestCodeFidelity(m_model->grid(), code.toStdString());
 }
 
 bool MainWindow::selectRow(const QString& rowId) {

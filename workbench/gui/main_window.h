@@ -32,6 +32,7 @@ class CharacterPanel;
 class ChartsPanel;
 class ValidationPanel;
 class GalleryPanel;
+class ProfilePanel;
 class TracingPanel;
 class GridTableModel;
 class LogPanel;
@@ -76,7 +77,7 @@ class MainWindow : public QMainWindow {
   bool selectRow(const QString& rowId);
   // Shows the gallery of row `rowId`, page `page` (0-based).
   void showGallery(const QString& rowId, int page = 0);
-  // Raises a panel: grid, result, gallery, tracing, validation, charts, log or history.
+  // Raises a panel: grid, result, gallery, tracing, profile, validation, charts, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.
   bool settle(int timeoutMs = 20000);
@@ -89,6 +90,13 @@ class MainWindow : public QMainWindow {
   GalleryPanel* gallery() const { return m_gallery; }
   TracingPanel* tracing() const { return m_tracing; }
   CharacterPanel* characterPanel() const { return m_panel; }
+  ProfilePanel* profileEditor() const { return m_profileEditor; }
+  // The brush profiles as edited (the profile editor's undoable edits).
+  const brush::ProfileSet& profiles() const { return m_profiles; }
+  // Replaces the profiles as one undoable edit named `what`.
+  void editProfiles(brush::ProfileSet profiles, const QString& what);
+  // Applies `profiles` without the undo stack (the commands call it).
+  void applyProfiles(brush::ProfileSet profiles);
   QListWidget* findings() const;
   ValidationPanel* validation() const { return m_validation; }
   ChartsPanel* charts() const { return m_charts; }
@@ -108,7 +116,9 @@ class MainWindow : public QMainWindow {
   QDockWidget* addPanel(const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area);
   void buildMenus();
   void buildGridMenu(QMenu* rules);
-  bool startPack(inference::StylePackLoad load, grids::Grid grid, QString* error);
+  bool startPack(inference::StylePackLoad load, grids::Grid grid, QString* error,
+                 std::optional<brush::ProfileSet> edited = std::nullopt);
+  void requestProfileViews(const QString& code);
   void requestRefresh();
   void onRefreshed(const std::shared_ptr<const RefreshResult>& result);
   void showFindings(const validation::ValidationReport& report);
@@ -130,6 +140,8 @@ class MainWindow : public QMainWindow {
   LogPanel* m_log;
   GalleryPanel* m_gallery;
   TracingPanel* m_tracing;
+  ProfilePanel* m_profileEditor;
+  brush::ProfileSet m_profiles;  // as edited; saved to the project as the blob "profiles.json"
   QDockWidget* m_galleryDock;
   QLineEdit* m_character;
   QMenu* m_recent = nullptr;

@@ -15,7 +15,7 @@ RefreshWorker::RefreshWorker(EditSession session, QObject* parent)
 
 RefreshWorker::~RefreshWorker() {
   m_latest.store(~std::uint64_t(0));  // cancels the refresh under way at its next stage
-  for (Channel* c : {&m_gallery, &m_corpus, &m_finding}) c->latest.store(~std::uint64_t(0));
+  for (Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity}) c->latest.store(~std::uint64_t(0));
   m_thread.quit();
   m_thread.wait();
 }
@@ -84,8 +84,26 @@ void RefreshWorker::requestFindingPicture(grids::Grid grid, validation::Finding 
       [this](std::shared_ptr<const FindingPicture> r) { emit findingPictureReady(std::move(r)); });
 }
 
+void RefreshWorker::setProfiles(brush::ProfileSet profiles) {
+  QMetaObject::invokeMethod(
+      m_context, [this, profiles = std::move(profiles)]() mutable { m_session->setProfiles(std::move(profiles)); },
+      Qt::QueuedConnection);
+}
+
+void RefreshWorker::requestProfilePreview(grids::Grid grid, std::string code) {
+  post<ProfilePreview>(
+      m_preview, [grid = std::move(grid), code = std::move(code)](EditSession& s) { return s.profilePreview(grid, code); },
+      [this](std::shared_ptr<const ProfilePreview> r) { emit profilePreviewReady(std::move(r)); });
+}
+
+void RefreshWorker::requestCodeFidelity(grids::Grid grid, std::string code) {
+  post<CodeFidelity>(
+      m_fidelity, [grid = std::move(grid), code = std::move(code)](EditSession& s) { return s.codeFidelity(grid, code); },
+      [this](std::shared_ptr<const CodeFidelity> r) { emit codeFidelityReady(std::move(r)); });
+}
+
 bool RefreshWorker::busy() const {
-  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding})
+  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity})
     if (c->delivered != c->latest.load()) return true;
   return m_delivered != m_latest.load();
 }

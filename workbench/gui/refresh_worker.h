@@ -37,6 +37,11 @@ class RefreshWorker : public QObject {
   void requestCorpusReport(grids::Grid grid);
   // Queues the picture of a finding (EditSession::findingPicture).
   void requestFindingPicture(grids::Grid grid, validation::Finding finding);
+  // The profiles every later request draws with (queued in order).
+  void setProfiles(brush::ProfileSet profiles);
+  // Queues a style code's preview and its fidelity (EditSession).
+  void requestProfilePreview(grids::Grid grid, std::string code);
+  void requestCodeFidelity(grids::Grid grid, std::string code);
   // True until the newest request of every kind has been delivered.
   [[nodiscard]] bool busy() const;
   // Processes events until the newest result is delivered or `timeoutMs`
@@ -48,6 +53,8 @@ class RefreshWorker : public QObject {
   void galleryReady(std::shared_ptr<const GalleryPage> page);
   void corpusReportReady(std::shared_ptr<const CorpusReport> report);
   void findingPictureReady(std::shared_ptr<const FindingPicture> picture);
+  void profilePreviewReady(std::shared_ptr<const ProfilePreview> preview);
+  void codeFidelityReady(std::shared_ptr<const CodeFidelity> fidelity);
 
  private:
   QThread m_thread;
@@ -63,7 +70,7 @@ class RefreshWorker : public QObject {
   };
   template <typename Result, typename Job, typename Deliver>
   void post(Channel& channel, Job job, Deliver deliver);
-  Channel m_gallery, m_corpus, m_finding;
+  Channel m_gallery, m_corpus, m_finding, m_preview, m_fidelity;
 };
 
 }  // namespace bifa::workbench

@@ -1,6 +1,7 @@
 #include "bifa/workbench/edit_session.h"
 
 #include "bifa/brush/layout.h"
+#include "bifa/pipeline/fidelity.h"
 #include "bifa/validation/witness_drawing.h"
 
 #include <algorithm>
@@ -22,7 +23,8 @@ bool superseded(std::uint64_t generation, const std::atomic<std::uint64_t>* late
 EditSession::EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer,
                          std::filesystem::path corpusDir)
     : m_rules(std::move(rules)),
-      m_profiles(std::move(profiles)),
+      m_profiles(profiles),
+      m_shippedProfiles(std::move(profiles)),
       m_analyzer(std::move(analyzer)),
       m_corpusDir(std::move(corpusDir)) {}
 
@@ -212,6 +214,79 @@ FindingPicture EditSession::findingPicture(const grids::Grid& grid, const valida
                            m_font ? &*m_font : nullptr, size);
     break;
   }
+  return out;
+}
+
+namespace {
+
+// The TEST segments the grid styles with `code`, as (character, segment),
+// in corpus order.
+std::vector<std::pair<std::size_t, int>> testSegmentsOf(const CorpusIndex& index, const grids::Grid& grid,
+                                                        const std::string& code) {
+  std::vector<std::pair<std::size_t, int>> out;
+  for (std::size_t c = 0; c < index.size(); ++c) {
+    if (index.character(c).split() != corpus::Split::Test) continue;
+    const std::vector<inference::SegmentStyle> styles =
+        inference::referenceStyles(grid, inference::segmentAttributes(index.analysis(c)));
+    for (int k = 0; k < int(styles.size()); ++k)
+      if (styles[std::size_t(k)].style == code) out.emplace_back(c, k);
+  }
+  return out;
+}
+
+}  // namespace
+
+CodeFidelity EditSession::codeFidelity(const grids::Grid& grid, const std::string& code, int maxStrokes, int size) {
+  CodeFidelity out;
+  out.code = code;
+  if (!m_lastGrid || *m_lastGrid != grid || !m_pipeline) (void)refresh(grid, {});
+  if (!m_pipeline) return out;
+  const CorpusIndex& index = corpus();
+  // One entry per stroke (a stroke may hold several segments of the code).
+  std::vector<std::pair<std::size_t, int>> strokes;
+  for (const auto& [c, k] : testSegmentsOf(index, grid, code)) {
+    const std::pair<std::size_t, int> stroke{c, index.analysis(c).segments[std::size_t(k)].stroke};
+    if (strokes.empty() || strokes.back() != stroke) strokes.push_back(stroke);
+  }
+  const std::size_t stride = std::max<std::size_t>(1, (strokes.size() + std::size_t(maxStrokes) - 1) / std::size_t(std::max(1, maxStrokes)));
+  double shipped = 0, edited = 0;
+  for (std::size_t i = 0; i < strokes.size(); i += stride) {
+    const auto [c, stroke] = strokes[i];
+    const corpus::CorpusCharacter& character = index.character(c);
+    std::vector<pipeline::Outline> outlines;
+    for (const corpus::CorpusStroke& s : character.strokes) outlines.push_back(corpus::outlinePolygons(s));
+    const pipeline::StyledCharacter styled = m_pipeline->style(index.traces(c));
+    const pipeline::CharacterScore a = pipeline::scoreCharacter(styled, m_shippedProfiles, outlines, size, true);
+    const pipeline::CharacterScore b = pipeline::scoreCharacter(styled, m_profiles, outlines, size, true);
+    if (stroke >= int(a.strokeIou.size()) || stroke >= int(b.strokeIou.size())) continue;
+    shipped += a.strokeIou[std::size_t(stroke)];
+    edited += b.strokeIou[std::size_t(stroke)];
+    ++out.strokes;
+  }
+  if (out.strokes > 0) {
+    out.shipped = shipped / out.strokes;
+    out.edited = edited / out.strokes;
+  }
+  return out;
+}
+
+ProfilePreview EditSession::profilePreview(const grids::Grid& grid, const std::string& code, int size) {
+  ProfilePreview out;
+  out.code = code;
+  if (!m_lastGrid || *m_lastGrid != grid || !m_pipeline) (void)refresh(grid, {});
+  if (!m_pipeline) return out;
+  const CorpusIndex& index = corpus();
+  const std::vector<std::pair<std::size_t, int>> segments = testSegmentsOf(index, grid, code);
+  if (segments.empty()) return out;
+  RowFiring firing;
+  firing.character = segments.front().first;
+  firing.segment = segments.front().second;
+  if (!m_fontTried) {
+    m_fontTried = true;
+    m_font = brush::openDefaultKaiFont();
+  }
+  out.tile = drawTile(*m_pipeline, m_profiles, index, firing, code, m_font ? &*m_font : nullptr, size);
+  out.found = true;
   return out;
 }
 

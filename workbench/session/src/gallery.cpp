@@ -30,6 +30,7 @@ CorpusIndex CorpusIndex::build(const std::filesystem::path& dataDir, const engin
     index.m_analyses.push_back(analyzer.analyze(index.m_traces.back()));
     index.m_segments += long(index.m_analyses.back().segments.size());
   }
+  index.m_characters = std::move(load.characters);
   return index;
 }
 

@@ -51,6 +51,24 @@ struct Refresh {
   RefreshTimes times;
 };
 
+// One style code's fidelity over TEST strokes (issue 14, "Profile editor"):
+// the mean IoU of each stroke that holds a segment of that code, rendered as
+// the grid styles its character, against its reference outline.
+struct CodeFidelity {
+  std::string code;
+  int strokes = 0;    // TEST strokes scored (at most the cap asked for)
+  double shipped = 0;  // mean IoU with the profiles the pack shipped
+  double edited = 0;   // mean IoU with the profiles as edited
+};
+
+// A style code's stroke drawn on a corpus example: the first TEST segment,
+// in corpus order, that the grid styles with the code.
+struct ProfilePreview {
+  std::string code;
+  bool found = false;
+  GalleryTile tile;  // as in the gallery: copybook | the character, that segment in black
+};
+
 class EditSession {
  public:
   // `rules` gives the pack's metadata; its grid is replaced by each
@@ -79,6 +97,16 @@ class EditSession {
   // Finding `finding` of a report of `grid` drawn at `size` px a pane.
   [[nodiscard]] FindingPicture findingPicture(const grids::Grid& grid, const validation::Finding& finding, int size = 160);
 
+  // The brush profiles that refresh, the gallery and the previews draw
+  // with (the profile editor's edits); the pack's own stay the "shipped" ones.
+  void setProfiles(brush::ProfileSet profiles) { m_profiles = std::move(profiles); }
+  [[nodiscard]] const brush::ProfileSet& profiles() const { return m_profiles; }
+  // The fidelity of `code` over at most `maxStrokes` TEST strokes (a fixed
+  // stride over all of them), shipped and edited, at `size` px.
+  [[nodiscard]] CodeFidelity codeFidelity(const grids::Grid& grid, const std::string& code, int maxStrokes = 60,
+                                          int size = 128);
+  [[nodiscard]] ProfilePreview profilePreview(const grids::Grid& grid, const std::string& code, int size = 200);
+
   // The corpus index, built on first use; empty without a corpus.
   [[nodiscard]] const CorpusIndex& corpus();
 
@@ -88,6 +116,7 @@ class EditSession {
  private:
   inference::RulePack m_rules;
   brush::ProfileSet m_profiles;
+  brush::ProfileSet m_shippedProfiles;
   engine::Analyzer m_analyzer;
   std::optional<grids::Grid> m_lastGrid;
   std::optional<pipeline::Pipeline> m_pipeline;

@@ -33,10 +33,13 @@ class CorpusIndex {
   [[nodiscard]] const engine::CharacterTraces& traces(std::size_t i) const { return m_traces[i]; }
   [[nodiscard]] const engine::CharacterAnalysis& analysis(std::size_t i) const { return m_analyses[i]; }
   [[nodiscard]] const std::string& text(std::size_t i) const { return m_texts[i]; }
+  // The corpus character, with its reference outlines (for scoring only).
+  [[nodiscard]] const corpus::CorpusCharacter& character(std::size_t i) const { return m_characters[i]; }
   [[nodiscard]] long segments() const { return m_segments; }
 
  private:
   std::vector<std::string> m_texts;
+  std::vector<corpus::CorpusCharacter> m_characters;
   std::vector<engine::CharacterTraces> m_traces;
   std::vector<engine::CharacterAnalysis> m_analyses;
   long m_segments = 0;
