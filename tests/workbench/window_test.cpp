@@ -13,6 +13,9 @@
 #include "log_panel.h"
 #include "main_window.h"
 
+#include "bifa/brush/image_io.h"
+#include "bifa/grids/csv.h"
+#include "bifa/inference/style_pack.h"
 #include "bifa/project/grid_rows.h"
 #include "bifa/project/project.h"
 #include "test_files.h"
@@ -460,4 +463,42 @@ TEST_F(WindowTest, DraggingAProfilePointIsAnUndoableEdit) {
   ASSERT_TRUE(window->settle(60000));
   EXPECT_EQ(window->profiles().find("B1g")->ranges[3].major, major);
   EXPECT_EQ(window->resultImage().pixels, before.pixels);
+}
+
+// The result as PNG (the very pixels), SVG (a path per segment) and PDF; the
+// sheet; and the rule pack as a folder that loads back with the grid and the
+// profiles as edited.
+TEST_F(WindowTest, ExportsTheResultTheSheetAndTheRulePack) {
+  const std::string dir = ::testing::TempDir() + "/window_exports";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  QString error;
+  ASSERT_TRUE(window->exportResult(QString::fromStdString(dir + "/r.png"), &error)) << error.toStdString();
+  geometry::GreyImage png;
+  ASSERT_FALSE(hasErrors(brush::readPng(dir + "/r.png", png)));
+  EXPECT_EQ(png.pixels, window->resultImage().pixels);
+  ASSERT_TRUE(window->exportResult(QString::fromStdString(dir + "/r.svg"), &error)) << error.toStdString();
+  const std::string svg = test::readBytes(dir + "/r.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  std::size_t paths = 0;
+  for (std::size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1)) ++paths;
+  EXPECT_EQ(paths, 8u);  // 永: 8 segments
+  ASSERT_TRUE(window->exportResult(QString::fromStdString(dir + "/r.pdf"), &error)) << error.toStdString();
+  EXPECT_EQ(test::readBytes(dir + "/r.pdf").rfind("%PDF", 0), 0u);
+  ASSERT_TRUE(window->exportSheet(QString::fromStdString(dir + "/sheet.png"), &error)) << error.toStdString();
+  geometry::GreyImage sheet;
+  ASSERT_FALSE(hasErrors(brush::readPng(dir + "/sheet.png", sheet)));
+  EXPECT_GE(sheet.width, 1200);  // three 400 px panes
+
+  ASSERT_TRUE(window->setCell("r74", "STYLE", "E1a"));
+  brush::ProfileSet profiles = window->profiles();
+  profiles.profiles.at("E1a").ranges[0].major = 17;
+  window->editProfiles(profiles, "E1a");
+  ASSERT_TRUE(window->exportPack(QString::fromStdString(dir + "/pack"), &error)) << error.toStdString();
+  const inference::StylePackLoad load = inference::loadStylePack(dir + "/pack");
+  ASSERT_TRUE(load.ok());
+  EXPECT_EQ(grids::exportCsv(load.pack.grid), grids::exportCsv(window->model()->grid()));  // the grid as edited
+  const brush::StylePackParseResult exported = brush::loadStylePack(load.pack.profilesPath.string());
+  ASSERT_TRUE(exported.ok());
+  EXPECT_EQ(exported.pack.find("E1a")->ranges[0].major, 17);
 }

@@ -11,6 +11,7 @@
 #include "validation_panel.h"
 #include "charts_panel.h"
 
+#include "bifa/brush/image_io.h"
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/stroke_model.h"
 #include "bifa/geometry/file_io.h"
@@ -29,6 +30,8 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPdfWriter>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -229,6 +232,22 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("&Import grid CSV…"), this, &MainWindow::importGrid);
   file->addAction(tr("&Export grid CSV…"), this, &MainWindow::exportGrid);
+  const auto exporter = [this](const QString& title, const QString& filter, auto how) {
+    return [this, title, filter, how] {
+      const QString path = QFileDialog::getSaveFileName(this, title, QString(), filter);
+      QString error;
+      if (!path.isEmpty() && !(this->*how)(path, &error)) QMessageBox::warning(this, title, error);
+    };
+  };
+  file->addAction(tr("Export the &result…"), this,
+                  exporter(tr("Export the result"), tr("PNG, SVG or PDF (*.png *.svg *.pdf)"), &MainWindow::exportResult));
+  file->addAction(tr("Export the &sheet…"), this,
+                  exporter(tr("Export the sheet"), tr("PNG or PDF (*.png *.pdf)"), &MainWindow::exportSheet));
+  file->addAction(tr("Export the rule &pack…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the rule pack into"));
+    QString error;
+    if (!dir.isEmpty() && !exportPack(dir, &error)) QMessageBox::warning(this, tr("Export the rule pack"), error);
+  });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -454,6 +473,63 @@ void MainWindow::exportGrid() {
   if (path.isEmpty()) return;
   const Diagnostics d = geometry::writeFileAtomic(path.toStdString(), grids::exportCsv(m_model->grid()));
   if (hasErrors(d)) QMessageBox::warning(this, tr("Export grid"), joined(d));
+}
+
+namespace {
+
+// A grey image on a PDF page of its own size (72 dpi: one pixel a point).
+bool writePdf(const QString& path, const QImage& image, QString* error) {
+  QPdfWriter pdf(path);
+  pdf.setResolution(72);
+  pdf.setPageSize(QPageSize(QSizeF(image.width(), image.height()), QPageSize::Point));
+  pdf.setPageMargins({0, 0, 0, 0});
+  QPainter painter;
+  if (!painter.begin(&pdf)) return fail(error, QObject::tr("%1: cannot write a PDF there").arg(path));
+  painter.drawImage(QRectF(0, 0, image.width(), image.height()), image);
+  return painter.end() || fail(error, QObject::tr("%1: the PDF was not finished").arg(path));
+}
+
+bool writeImage(const QString& path, const geometry::GreyImage& image, QString* error) {
+  if (path.endsWith(QStringLiteral(".pdf"), Qt::CaseInsensitive)) return writePdf(path, toQImage(image), error);
+  const Diagnostics d = brush::writePng(path.toStdString(), image);
+  return !hasErrors(d) || fail(error, joined(d));
+}
+
+}  // namespace
+
+bool MainWindow::exportResult(const QString& path, QString* error) {
+  if (!m_shown || !m_shown->refresh.styled) return fail(error, tr("no character is shown"));
+  if (path.endsWith(QStringLiteral(".svg"), Qt::CaseInsensitive)) {
+    const pipeline::Rendered svg = pipeline::renderStyled(*m_shown->refresh.styled, m_profiles, 400, /*withSvg=*/true);
+    const Diagnostics d = geometry::writeFileAtomic(path.toStdString(), svg.svg);
+    return !hasErrors(d) || fail(error, joined(d));
+  }
+  return writeImage(path, m_shown->refresh.result, error);
+}
+
+bool MainWindow::exportSheet(const QString& path, QString* error) {
+  if (!m_shown || !m_shown->refresh.styled) return fail(error, tr("no character is shown"));
+  Diagnostics d;
+  const geometry::GreyImage sheet = pipeline::characterSheet(
+      *m_shown->refresh.styled, m_shown->traces, m_copybook, m_shown->refresh.result, m_font.isOpen() ? &m_font : nullptr,
+      m_pack ? m_pack->name : std::string(), "copybook", d);
+  if (hasErrors(d)) return fail(error, joined(d));
+  return writeImage(path, sheet, error);
+}
+
+bool MainWindow::exportPack(const QString& dir, QString* error) {
+  if (!m_pack) return fail(error, tr("no pack is open"));
+  inference::RulePack pack = *m_pack;
+  pack.grid = m_model->grid();
+  pack.gridCsv = grids::exportCsv(pack.grid);
+  Diagnostics d = inference::exportFolder(pack, dir.toStdString());
+  if (hasErrors(d)) return fail(error, joined(d));
+  // The profiles as edited replace the pack's own file.
+  if (!pack.profilesPath.empty()) {
+    d = geometry::writeFileAtomic(std::filesystem::path(dir.toStdString()) / "profiles.json", brush::toJson(m_profiles));
+    if (hasErrors(d)) return fail(error, joined(d));
+  }
+  return true;
 }
 
 void MainWindow::applyFixes(bool selectedOnly) {

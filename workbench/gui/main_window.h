@@ -77,6 +77,14 @@ class MainWindow : public QMainWindow {
   bool selectRow(const QString& rowId);
   // Shows the gallery of row `rowId`, page `page` (0-based).
   void showGallery(const QString& rowId, int page = 0);
+  // Exports the character shown: the result pane as PNG, SVG (per-segment
+  // metadata, as `bifa render` writes it) or PDF by the file's suffix; the
+  // sheet (copybook | result | trajectories, seed Figure 5.1) as PNG or PDF;
+  // the rule pack as a folder (pack.json, grid.csv, the compiled rules and
+  // the profiles as edited). False with `error` set on failure.
+  bool exportResult(const QString& path, QString* error = nullptr);
+  bool exportSheet(const QString& path, QString* error = nullptr);
+  bool exportPack(const QString& dir, QString* error = nullptr);
   // Raises a panel: grid, result, gallery, tracing, profile, validation, charts, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.
