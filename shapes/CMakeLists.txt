@@ -1,0 +1,6 @@
+# bifa::shapes — seed 001's shape stack, the stroke-transfer half: skeletal
+# strokes and their deformation (§3.4).
+# Qt-free; links geometry only (brush is allowed, not needed yet).
+bifa_add_library(shapes
+  SOURCES src/skeleton.cpp src/deform.cpp
+  PUBLIC_DEPS bifa::geometry)
