@@ -78,7 +78,9 @@ Polyline stretchLength(const Skeleton& sk, const Polyline& nx, const Polyline& c
     const Point a = axv / alen;
     const Point b = sk.outline[std::size_t(x)] - ax[i];
     const double l = glm::dot(a, b);
-    if (l < 0.0 || l > alen) return;
+    // A hair of slack, so that a point square to an axis end is stretched
+    // whichever way rounding falls.
+    if (l < -1e-9 * alen || l > alen * (1 + 1e-9)) return;
     const double h = cross(a, b);  // signed distance to the left of axv
     const Point np = nx[i] + nxv * (l / alen) + perp(nxv / nlen) * h;
     n[std::size_t(x)] = (1.0 - blend) * n[std::size_t(x)] + blend * np;
