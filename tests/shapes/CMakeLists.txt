@@ -1,3 +1,5 @@
+# transfer_corpus_test.cpp reads the real data (BIFA_DATA_DIR) through
+# bifa::corpus; the library itself does not link it (the honesty rule).
 bifa_add_test(shapes_test
-  SOURCES skeleton_test.cpp deform_test.cpp correspondence_test.cpp transfer_synthetic_test.cpp
-  DEPS bifa::shapes)
+  SOURCES skeleton_test.cpp deform_test.cpp correspondence_test.cpp transfer_synthetic_test.cpp transfer_corpus_test.cpp
+  DEPS bifa::shapes bifa::corpus)

@@ -24,8 +24,10 @@ struct SimplifyOptions {
   double angleThreshold = std::numbers::pi / 4;
   // Corner merging joins two neighbouring kept points that turn the same
   // way and lie closer than this fraction of the curve's length (a "butt
-  // corner", Figure 27). 0 turns merging off.
-  double cornerMergeFraction = 0.08;
+  // corner", Figure 27). 0 turns merging off. The seed gives no distance;
+  // 0.04 is measured on TRAIN stroke pairs (transfer_corpus_test: mean IoU
+  // 0.831 at 0.04, 0.829 with no merging, 0.822 at 0.08).
+  double cornerMergeFraction = 0.04;
 };
 
 // Lower sampling: indices into `curve` of the kept points, ascending, the
@@ -36,7 +38,7 @@ struct SimplifyOptions {
 // Corner merging on lowerSample's output: each qualifying pair becomes the
 // one curve point nearest their arc-length midpoint. The ends never merge.
 [[nodiscard]] std::vector<int> mergeCorners(const Polyline& curve, const std::vector<int>& kept,
-                                            double mergeFraction = 0.08);
+                                            double mergeFraction = 0.04);
 // Both passes: the characteristic polyline, as indices into `curve`.
 [[nodiscard]] std::vector<int> simplify(const Polyline& curve, const SimplifyOptions& options = {});
 
