@@ -133,7 +133,7 @@ TEST(JsonReader, IsTheOnlyCallerOfTheParser) {
                                            "::from_msgpack(", "::from_bson(", "::from_ubjson(", "::from_bjdata("};
   std::size_t files = 0;
   for (const char* top : {"geometry", "engine", "grids", "validation", "inference", "project", "brush", "corpus",
-                          "pipeline", "workbench", "bench", "tests", "grids/fuzz"}) {
+                          "pipeline", "shapes", "workbench", "bench", "tests", "grids/fuzz"}) {
     const fs::path dir = root / top;
     if (!fs::is_directory(dir)) continue;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
