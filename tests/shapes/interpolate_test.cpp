@@ -56,6 +56,29 @@ TEST(Interpolate, SharpestTurnFindsTheCornerAndIgnoresStraightRuns) {
   EXPECT_EQ(sharpestTurn(straight({0, 0}, {4, 0}, 1), 5).angle, 0);  // shorter than two windows
 }
 
+TEST(Interpolate, HalfwayBetweenAThinAndAThickBarIsTheMeanBar) {
+  // [0,100] x [-5,5] and [-5,105] x [-10,10], both with the axis (5,0)-(95,0):
+  // halfway is [-2.5,102.5] x [-7.5,7.5].
+  const SampleStroke thin{test::barOutline(100, 5), {{5, 0}, {95, 0}}};
+  SampleStroke thick{test::barOutline(110, 10), {{5, 0}, {95, 0}}};
+  for (Point& p : thick.outline) p.x -= 5;
+  const StrokeInterpolation mid = interpolateStrokes(thin, thick, 0.5);
+  ASSERT_TRUE(mid.ok());
+  ASSERT_EQ(mid.outline.size(), 256u);
+  const geometry::Box b = geometry::bounds(mid.outline);
+  EXPECT_NEAR(b.min.x, -2.5, 0.5);
+  EXPECT_NEAR(b.max.x, 102.5, 0.5);
+  EXPECT_NEAR(b.min.y, -7.5, 0.5);
+  EXPECT_NEAR(b.max.y, 7.5, 0.5);
+  EXPECT_NEAR(test::ringArea(mid.outline), 105 * 15, 0.02 * 105 * 15);
+  // At t = 0 the stroke is the first sample again.
+  const StrokeInterpolation start = interpolateStrokes(thin, thick, 0.0);
+  ASSERT_TRUE(start.ok());
+  const auto got = test::rasterise({start.outline}, 240, 60, 2.0, {10, 30});
+  const auto want = test::rasterise({thin.outline}, 240, 60, 2.0, {10, 30});
+  EXPECT_GT(geometry::iou(got, want), 0.99);
+}
+
 TEST(Interpolate, BadInputGivesAClearError) {
   const Polyline a = ell(10, 10);
   EXPECT_EQ(interpolateCurves(a, a, 1.5).diagnostics.at(0).code, "shapes.bad-option");
@@ -63,6 +86,12 @@ TEST(Interpolate, BadInputGivesAClearError) {
   EXPECT_EQ(interpolateCurves(a, {{1, 1}}, 0.5).diagnostics.at(0).code, "shapes.degenerate-curve");
   EXPECT_TRUE(interpolateCurves(a, {{1, 1}}, 0.5).curve.empty());
   EXPECT_EQ(interpolateCurvesNaive({}, a, 0.5).diagnostics.at(0).code, "shapes.degenerate-curve");
+  const SampleStroke bar{test::barOutline(100, 5), {{5, 0}, {95, 0}}};
+  const SampleStroke flat{{{0, 0}, {100, 0}}, {{5, 0}, {95, 0}}};
+  const StrokeInterpolation bad = interpolateStrokes(bar, flat, 0.5);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_TRUE(bad.outline.empty());
+  EXPECT_EQ(interpolateStrokes(bar, bar, 2.0).diagnostics.at(0).code, "shapes.bad-option");
 }
 
 // Issue 17's measurement, on TRAIN medians of the types with one corner:

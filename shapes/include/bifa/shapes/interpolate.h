@@ -5,6 +5,7 @@
 // Curves are open polylines in writing order, in any plane frame.
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/shapes/correspondence.h"
+#include "bifa/shapes/transfer.h"
 
 namespace bifa::shapes {
 
@@ -25,6 +26,24 @@ struct Interpolation {
                                               const CorrespondenceOptions& options = {});
 // The same by naive path-length correspondence (correspondNaive).
 [[nodiscard]] Interpolation interpolateCurvesNaive(const Polyline& a, const Polyline& b, double t, int samples = 64);
+
+// Stroke interpolation (seed 001 §6.4, Figure 40: "combining curve
+// interpolation and stroke deformation"). The axis at t is
+// interpolateCurves(a.axis, b.axis, t); both samples are transferred onto
+// it, so both outlines hug one backbone; each is then resampled to
+// `outlinePoints` points by arc length, counter-clockwise (positive signed
+// area), from its point furthest behind the axis's start (the tip of the
+// starting cap), and the two are blended point by point. Errors: those of
+// interpolateCurves and transferStroke. outlinePoints is clamped to
+// [16, 100000].
+struct StrokeInterpolation {
+  Polyline outline;  // closed, the closing edge implied; empty on errors
+  Polyline axis;     // the interpolated axis
+  Diagnostics diagnostics;
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
+};
+[[nodiscard]] StrokeInterpolation interpolateStrokes(const SampleStroke& a, const SampleStroke& b, double t,
+                                                     int outlinePoints = 256, const TransferOptions& options = {});
 
 struct Turn {
   double angle = 0.0;  // radians, [0, π]: how far the direction turns across the window
