@@ -155,3 +155,25 @@ TEST(Cli, StatedNamesAreUsedAndMarked) {
   EXPECT_NE(first, std::string::npos);
   EXPECT_EQ(text.find("data-named-by", first + 1), std::string::npos) << "only the stated stroke";
 }
+
+TEST(Cli, InterpolateWritesFramesAndTheCornerMeasure) {
+  const std::string svg = ::testing::TempDir() + "/ren-ba.svg";
+  const RunResult r = runBifa("interpolate 人 八 --frames 3 -o " + svg);
+  ASSERT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("halfway corr."), std::string::npos);
+  EXPECT_NE(r.out.find("kept"), std::string::npos);
+  const std::string doc = readAll(svg);
+  std::size_t frames = 0, strokes = 0;
+  for (auto at = doc.find("class=\"character\""); at != std::string::npos; at = doc.find("class=\"character\"", at + 1)) ++frames;
+  for (auto at = doc.find("class=\"stroke\""); at != std::string::npos; at = doc.find("class=\"stroke\"", at + 1)) ++strokes;
+  EXPECT_EQ(frames, 3u);
+  EXPECT_EQ(strokes, 6u);  // two strokes a frame
+  EXPECT_EQ(runBifa("interpolate 口:2 日:2 --t 0.25 -o " + ::testing::TempDir() + "/hz.png").exitCode, 0);
+  // Different stroke counts and unknown characters are bad input; bad options are usage errors.
+  EXPECT_EQ(runBifa("interpolate 口 日 -o " + svg).exitCode, 1);
+  EXPECT_EQ(runBifa("interpolate 口:9 日:2 -o " + svg).exitCode, 1);
+  EXPECT_EQ(runBifa("interpolate A 日 -o " + svg).exitCode, 1);
+  EXPECT_EQ(runBifa("interpolate 口 山 --t 1.5 -o " + svg).exitCode, 2);
+  EXPECT_EQ(runBifa("interpolate 口 山 --frames 1 -o " + svg).exitCode, 2);
+  EXPECT_EQ(runBifa("interpolate 口 山 -o out.gif").exitCode, 2);
+}
