@@ -44,12 +44,14 @@ struct SamplesDocument {
   std::vector<SampleEntry> samples; // in file order, the dropped ones left out
 };
 
-// Defaults, and why: a pack keeps a few samples per code (issue 17: <= 8)
-// and a traced sample has a few hundred outline points.
+// Defaults, and why: a pack keeps a few samples per code (issue 17: <= 8);
+// a corpus sample has 35 outline points on average and a traced one a few
+// hundred, while checking a sample and building its skeleton cost O(T²) in
+// its T outline points (measured: 20,800 points 2.3 s, so 10,000 about 0.5 s).
 struct SamplesLimits {
   std::size_t maxBytes = std::size_t(64) << 20;  // 64 MiB
   std::size_t maxSamples = 10'000;
-  std::size_t maxPoints = 100'000;  // per outline and per axis
+  std::size_t maxPoints = 10'000;  // per outline and per axis
 };
 
 struct SamplesLoad {

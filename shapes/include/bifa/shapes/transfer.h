@@ -58,7 +58,9 @@ struct Transfer {
 // thicknessScale out of range). On error the outline is empty. Any length
 // of trajectory is accepted: the correspondence resamples it to
 // options.correspondence.samples points, so a 10,000-point trajectory costs
-// a linear pass more than a 10-point one.
+// a linear pass more than a 10-point one. The sample's outline costs O(T²)
+// in its T points (the self-intersection check and the visibility tests);
+// a TRAIN stroke of the corpus (35 points) transfers in about 0.06 ms.
 [[nodiscard]] Transfer transferStroke(const SampleStroke& sample, const Polyline& trajectory,
                                       const TransferOptions& options = {});
 
