@@ -2,5 +2,5 @@
 # bifa::corpus; the library itself does not link it (the honesty rule).
 bifa_add_test(shapes_test
   SOURCES skeleton_test.cpp deform_test.cpp correspondence_test.cpp transfer_synthetic_test.cpp transfer_corpus_test.cpp
-          interpolate_test.cpp samples_test.cpp
+          interpolate_test.cpp samples_test.cpp transfer_random_test.cpp
   DEPS bifa::shapes bifa::corpus)
