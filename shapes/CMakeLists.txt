@@ -5,6 +5,6 @@
 # (brush is allowed, not needed yet).
 bifa_add_library(shapes
   SOURCES src/skeleton.cpp src/deform.cpp src/correspondence.cpp src/transfer.cpp src/interpolate.cpp
-          src/samples.cpp src/json_locate.cpp
+          src/samples.cpp src/json_locate.cpp src/sample_choice.cpp
   PUBLIC_DEPS bifa::geometry
   PRIVATE_DEPS bifa::json)

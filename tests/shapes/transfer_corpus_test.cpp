@@ -5,6 +5,7 @@
 // sample and the trajectory; the corpus is read here, in the test, to pick
 // pairs and to score (the honesty rule).
 #include "bifa/corpus/corpus.h"
+#include "bifa/shapes/sample_choice.h"
 #include "bifa/shapes/transfer.h"
 
 #include "shape_fixtures.h"
@@ -119,4 +120,53 @@ TEST_F(TransferCorpus, AStrokeTransferredOntoAnotherOfItsTypeOverlapsThatStrokes
   EXPECT_EQ(failed, 0);
   EXPECT_GT(sumTransfer / n, kMeanFloor);
   EXPECT_GT(sumTransfer / n, sumBaseline / n + 0.3);
+}
+
+// Choosing the sample by shape: a library of the first 8 TRAIN strokes of a
+// type, and the next 30 of that type as targets. Each target gets the
+// library's sample whose axis is nearest its median (sample_choice.h); that
+// is compared with always taking the library's first sample, and with the
+// oracle that knows the target's outline (reference only). Measured over
+// 10 types × 30 targets: chosen 0.857, first 0.815, oracle 0.893 (撇 and
+// 竖钩 are the two types where the choice does no better than the first).
+TEST_F(TransferCorpus, ChoosingTheSampleByShapeBeatsAFixedOne) {
+  ASSERT_TRUE(s_load->ok());
+  using engine::StrokeClass;
+  constexpr std::size_t kLibrary = 8, kTargets = 30;
+  double sumChosen = 0, sumFixed = 0, sumOracle = 0;
+  int n = 0;
+  std::printf("%-24s %8s %8s %8s\n", "type", "chosen", "first", "oracle");
+  for (StrokeClass type : {StrokeClass::Heng, StrokeClass::Shu, StrokeClass::Pie, StrokeClass::Na, StrokeClass::Dian,
+                           StrokeClass::HengZhe, StrokeClass::ShuGou, StrokeClass::HengZheGou, StrokeClass::WanGou,
+                           StrokeClass::XieGouWoGou}) {
+    const std::vector<Stroke> strokes = strokesOf(*s_load, type, kLibrary + kTargets);
+    ASSERT_EQ(strokes.size(), kLibrary + kTargets);
+    std::vector<SampleStroke> library;
+    for (std::size_t i = 0; i < kLibrary; ++i) library.push_back(strokes[i].sample);
+    double chosen = 0, fixed = 0, oracle = 0;
+    for (std::size_t k = kLibrary; k < strokes.size(); ++k) {
+      const SampleStroke& target = strokes[k].sample;
+      const SampleChoice pick = chooseSample(library, target.axis);
+      ASSERT_GE(pick.index, 0);
+      double best = 0;
+      for (std::size_t i = 0; i < kLibrary; ++i) {
+        const Transfer t = transferStroke(library[i], target.axis);
+        ASSERT_TRUE(t.ok());
+        const double v = overlap({t.outline}, {target.outline});
+        best = std::max(best, v);
+        if (int(i) == pick.index) chosen += v;
+        if (i == 0) fixed += v;
+      }
+      oracle += best;
+    }
+    std::printf("%-24s %8.4f %8.4f %8.4f\n", std::string(engine::name(type)).c_str(), chosen / kTargets,
+                fixed / kTargets, oracle / kTargets);
+    sumChosen += chosen;
+    sumFixed += fixed;
+    sumOracle += oracle;
+    n += int(kTargets);
+  }
+  std::printf("%-24s %8.4f %8.4f %8.4f\n", "all", sumChosen / n, sumFixed / n, sumOracle / n);
+  EXPECT_GT(sumChosen / n, 0.83);
+  EXPECT_GT(sumChosen / n, sumFixed / n + 0.02);
 }
