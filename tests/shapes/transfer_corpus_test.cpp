@@ -170,3 +170,56 @@ TEST_F(TransferCorpus, ChoosingTheSampleByShapeBeatsAFixedOne) {
   EXPECT_GT(sumChosen / n, 0.83);
   EXPECT_GT(sumChosen / n, sumFixed / n + 0.02);
 }
+
+// A first look at the sample brush on TEST (measured only; nothing is
+// chosen or tuned on TEST): every stroke of the first 200 TEST characters
+// gets, by shape alone (chooseSample, no stroke type), one of a library of up
+// to 8 TRAIN strokes per type (201 samples), transferred onto its median.
+// Character IoU at 256 px against the reference outlines, as bifa eval
+// fidelity measures it. Measured: 0.834 (kai-ref's fitted profiles: 0.9014
+// on all of TEST), about 12 ms per character, most of it in choosing.
+TEST_F(TransferCorpus, ShapeChosenSamplesOnTestCharacters) {
+  ASSERT_TRUE(s_load->ok());
+  std::vector<SampleStroke> library;
+  std::map<int, std::size_t> perType;
+  for (const auto& ch : s_load->characters)
+    for (const auto& s : ch.strokes) {
+      if (!s.type || perType[int(*s.type)] >= 8) continue;
+      const auto polys = corpus::outlinePolygons(s);
+      if (polys.size() != 1) continue;
+      const SampleStroke sample{polys[0], s.median};
+      if (hasErrors(checkSample(sample))) continue;
+      library.push_back(sample);
+      ++perType[int(*s.type)];
+    }
+  corpus::CorpusOptions o;
+  o.split = corpus::Split::Test;
+  const corpus::CorpusLoad test = corpus::loadCorpus(BIFA_DATA_DIR, o);
+  ASSERT_TRUE(test.ok());
+  auto raster = [](std::vector<Polyline> polys) {
+    for (auto& p : polys)
+      for (auto& q : p) q *= 256.0 / 400.0;
+    geometry::GreyImage img(256, 256);
+    geometry::fillPolygons(img, polys);
+    return img;
+  };
+  double sum = 0;
+  int n = 0, failed = 0;
+  for (const auto& ch : test.characters) {
+    if (n >= 200) break;
+    std::vector<Polyline> reference, drawn;
+    for (const auto& s : ch.strokes) {
+      const auto polys = corpus::outlinePolygons(s);
+      reference.insert(reference.end(), polys.begin(), polys.end());
+      const SampleChoice pick = chooseSample(library, s.median);
+      const Transfer t = pick.index >= 0 ? transferStroke(library[std::size_t(pick.index)], s.median) : Transfer{};
+      if (t.outline.empty()) ++failed;
+      else drawn.push_back(t.outline);
+    }
+    sum += geometry::iou(raster(drawn), raster(reference));
+    ++n;
+  }
+  std::printf("library %zu TRAIN samples; %d TEST characters: mean character IoU %.4f\n", library.size(), n, sum / n);
+  EXPECT_EQ(failed, 0);
+  EXPECT_GT(sum / n, 0.80);
+}
