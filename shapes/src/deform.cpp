@@ -98,7 +98,8 @@ namespace {
 // index 0; returns the number of cuts.
 int cutLoops(Polyline& ring, std::size_t maxLoop) {
   int cuts = 0;
-  for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+  std::size_t i = 0;
+  while (i + 1 < ring.size()) {
     const std::size_t n = ring.size();
     bool cut = false;
     // Edge i is ring[i]→ring[i+1]; try the edges that close a loop of at
@@ -115,7 +116,8 @@ int cutLoops(Polyline& ring, std::size_t maxLoop) {
       cut = true;
       break;
     }
-    if (cut && i > 0) --i;  // the new edge may cross again
+    // After a cut, edge i ends at the crossing point and may cross again.
+    if (!cut) ++i;
   }
   return cuts;
 }

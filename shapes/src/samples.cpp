@@ -215,7 +215,8 @@ void appendPoints(std::string& out, const Polyline& points) {
   out += ']';
 }
 
-std::string quoted(const std::string& s) { return Value(s).dump(); }
+// Invalid UTF-8 in a label becomes U+FFFD instead of throwing.
+std::string quoted(const std::string& s) { return Value(s).dump(-1, ' ', false, Value::error_handler_t::replace); }
 
 }  // namespace
 

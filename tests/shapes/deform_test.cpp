@@ -147,6 +147,13 @@ TEST(Deform, RectifyCutsTheSmallLoopOfCrossedLeaves) {
   EXPECT_EQ(r.loopsCut, 1);
   EXPECT_FALSE(bifa::test::ringSelfIntersects(r.outline));
   EXPECT_LT(r.outline.size(), looped.size());
+  // Two loops, one of them on the first edge and one across the ring's seam
+  // (the last edges and the first): both are cut.
+  const Polyline twice{{0, 0}, {4, 0}, {3, -2}, {2, 1}, {10, 0}, {10, 10}, {0, 10}, {2, -1}};
+  ASSERT_TRUE(bifa::test::ringSelfIntersects(twice));
+  const Rectified r2 = rectify(twice);
+  EXPECT_EQ(r2.loopsCut, 2);
+  EXPECT_FALSE(bifa::test::ringSelfIntersects(r2.outline));
   // A simple contour comes back unchanged.
   const Polyline square = barOutline(10, 5);
   const Rectified same = rectify(square);

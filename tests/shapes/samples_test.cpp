@@ -56,6 +56,14 @@ TEST(Samples, WritesWhatItReads) {
   EXPECT_EQ(back.document.samples[0].stroke.axis[1].y, 0.0);
   EXPECT_EQ(back.document.samples[1].stroke.outline, doc.samples[1].stroke.outline);
   EXPECT_EQ(writeSamples(back.document), text);
+  // A label that is not UTF-8 is written replaced, not thrown.
+  SamplesDocument odd;
+  odd.samples.push_back({"A\xff", "", doc.samples[1].stroke});
+  std::string oddText;
+  EXPECT_NO_THROW(oddText = writeSamples(odd));
+  const SamplesLoad oddBack = parseSamples(oddText);
+  ASSERT_TRUE(oddBack.ok());
+  EXPECT_EQ(oddBack.document.samples.at(0).code, "A\xEF\xBF\xBD");
 }
 
 TEST(Samples, ASampleWithAnErrorIsDroppedAndTheOthersKept) {

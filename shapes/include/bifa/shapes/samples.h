@@ -66,7 +66,8 @@ struct SamplesLoad {
 [[nodiscard]] SamplesLoad readSamples(const std::filesystem::path& file, const SamplesLimits& limits = {});
 
 // The document as `bifa-samples/1` text (frame 400x400, points rounded to
-// 0.01), which parseSamples reads back.
+// 0.01), which parseSamples reads back. Never throws (std::bad_alloc
+// aside): invalid UTF-8 in a code, id or source is written as U+FFFD.
 [[nodiscard]] std::string writeSamples(const SamplesDocument& document);
 
 }  // namespace bifa::shapes
