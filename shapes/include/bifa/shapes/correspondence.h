@@ -66,7 +66,7 @@ struct MatchPair {
 struct CorrespondenceOptions {
   SimplifyOptions simplify;
   // Points of each resampled curve (>= 2; raised to one more than the number
-  // of sections if that is larger).
+  // of pieces, see correspond(), if that is larger).
   int samples = 64;
 };
 

@@ -54,8 +54,8 @@ struct SkeletonBuild {
 // shapes.degenerate-outline (zero area), shapes.degenerate-axis (fewer than
 // 2 distinct points). Warning: shapes.occluded-contour (some contour points
 // see no axis point and fall back to the nearest one; the message counts them).
-// Cost: O(T·K·log K + T·T·k) for T contour points, K axis points and k the
-// axis points tried before a visible one is found (usually 1 or 2).
+// Cost: O(T·K·k + T·T·k) for T contour points, K axis points and k the
+// axis points tried before a visible one is found (usually 1).
 [[nodiscard]] SkeletonBuild buildSkeleton(const Polyline& outline, const Polyline& axis);
 
 // True when the segment from contour point `index` to `target` crosses no
