@@ -74,7 +74,7 @@ bool readSample(const Value& js, const std::string& base, double sx, double sy, 
     report.error("samples.sample", "a sample must be an object with \"outline\" and \"axis\"", base);
     return false;
   }
-  static constexpr const char* kKeys[] = {"code", "id", "outline", "axis"};
+  constexpr const char* kKeys[] = {"code", "id", "outline", "axis"};
   for (const auto& item : js.items()) {
     bool known = false;
     for (const char* k : kKeys) known |= item.key() == k;
