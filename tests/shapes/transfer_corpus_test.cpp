@@ -78,7 +78,8 @@ TEST_F(TransferCorpus, AStrokeTransferredOntoAnotherOfItsTypeOverlapsThatStrokes
   constexpr std::size_t kPerType = 30;
   // Floors, measured on this set (30 pairs per type, stroke k onto stroke k+1
   // in code-point order): mean 0.831 over all 390 pairs, the worst type
-  // 撇 at 0.78; the sample merely shifted onto the target scores 0.43.
+  // 横撇|横钩 at 0.76, then 撇 at 0.78; the sample merely shifted onto the
+  // target scores 0.43.
   constexpr double kMeanFloor = 0.80, kTypeFloor = 0.70;
   double sumTransfer = 0, sumBaseline = 0, sumSelf = 0;
   int n = 0, failed = 0;
