@@ -51,6 +51,7 @@ add_subdirectory(validation)
 add_subdirectory(inference)
 add_subdirectory(project)
 add_subdirectory(corpus)
+add_subdirectory(shapes)
 add_subdirectory(pipeline)
 add_subdirectory(workbench)
 # One folder of libFuzzer targets per reader's module (bifa_add_fuzzer).

@@ -1,0 +1,24 @@
+# bifa::shapes — seed 001's shape stack, stage A (§2.3): a copybook scan
+# becomes contours (potrace), strokes (decomposition, §3.2) and central axes
+# (thinning, §3.3). Qt-free; links PUBLIC only bifa::geometry.
+#
+# libpotrace (Debian libpotrace-dev) ships no CMake config; its pkg-config
+# file is optional, so find_path / find_library do the work and pkg-config
+# only adds hints where it exists.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(PC_POTRACE QUIET potrace)
+endif()
+find_path(POTRACE_INCLUDE_DIR potracelib.h HINTS ${PC_POTRACE_INCLUDE_DIRS})
+find_library(POTRACE_LIBRARY NAMES potrace HINTS ${PC_POTRACE_LIBRARY_DIRS})
+if(NOT POTRACE_INCLUDE_DIR OR NOT POTRACE_LIBRARY)
+  message(FATAL_ERROR "libpotrace not found: install Debian's libpotrace-dev (scripts/setup does)")
+endif()
+add_library(bifa_potrace INTERFACE)
+target_include_directories(bifa_potrace SYSTEM INTERFACE ${POTRACE_INCLUDE_DIR})
+target_link_libraries(bifa_potrace INTERFACE ${POTRACE_LIBRARY})
+
+bifa_add_library(shapes
+  SOURCES src/vectorize.cpp
+  PUBLIC_DEPS bifa::geometry
+  PRIVATE_DEPS bifa_potrace)

@@ -1,0 +1,3 @@
+bifa_add_test(shapes_trace_test
+  SOURCES vectorize_test.cpp
+  DEPS bifa::shapes bifa::brush)
