@@ -1,0 +1,114 @@
+#pragma once
+// Stage A, step 3 of seed 001 §2.3: shape decomposition (§3.2). A traced
+// shape, the union of overlapping strokes, is cut at its junctions into
+// strokes:
+//   1. inward corners: where the contour turns away from the ink;
+//   2. junction search: for each corner, its 7 nearest corners, and every
+//      2, 3 or 4 of them with it, tested as a T, K or X junction with the
+//      seed's criteria (X before K before T: an X is also a T);
+//   3. the contour is cut a little before and after each corner (welding
+//      artifacts), and the sections are joined by cubic Bézier bridges or,
+//      for a branch, a closing line;
+//   4. hollow shapes: a junction's corners may lie on the outer contour and
+//      on holes; the sections are joined across contours and the result
+//      sorted again into outers and holes, so one cut can open a hole;
+//   5. recurse on each piece until no junction is left.
+// Every cut, and every piece that is kept because no junction was found,
+// is a DecompositionStep that says why.
+//
+// Frame and orientation as in vectorize.h: pixels, y down, outer contours
+// clockwise, holes anticlockwise, ink on the right of the running sense.
+// The decomposition sees only the contours (the honesty rule of issue 16).
+#include "bifa/geometry/diagnostic.h"
+#include "bifa/geometry/polyline.h"
+#include "bifa/shapes/vectorize.h"
+
+#include <string>
+#include <vector>
+
+namespace bifa::shapes {
+
+enum class JunctionKind { None, X, K, T };
+[[nodiscard]] const char* junctionName(JunctionKind kind);
+
+// Parameters, with their defaults. Lengths marked "x thickness" scale with
+// the shape's stroke thickness (strokeThickness() below), so one set of
+// parameters serves any resolution.
+//   spacing          1.0   contour resampling step, px
+//   cornerAngle      35    least inward turn of a corner, degrees
+//   cornerWindow     0.35  the turn is measured over +-(this x thickness) (>= 2 samples)
+//   nearestCorners   7     corners searched around each corner (seed 001 §3.2)
+//   maxBridgeAngle   40    largest angle between a bridge and the contour's
+//                          velocity before or after it, degrees
+//   maxBranchAngle   50    a branch's two sides: largest deviation from
+//                          anti-parallel, and of the closing line from
+//                          perpendicular to them, degrees
+//   maxGap           2.5   longest bridge or closing line, x thickness
+//   retreat          0.15  a bridge starts and ends this far from its corners,
+//                          x thickness (seed 001 §3.2, segmentation: welding artifacts)
+//   xAngleRange      45    an X's four corners: every internal angle within
+//                          90 +- this, degrees ("rectangular looking")
+//   kSideRatio       0.5   a K's two short sides: shorter / longer at least this
+//   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
+struct DecomposeOptions {
+  double spacing = 1.0;
+  double cornerAngle = 35.0;
+  double cornerWindow = 0.35;
+  int nearestCorners = 7;
+  double maxBridgeAngle = 40.0;
+  double maxBranchAngle = 50.0;
+  double maxGap = 2.5;
+  double retreat = 0.15;
+  double xAngleRange = 45.0;
+  double kSideRatio = 0.5;
+  int maxCuts = 1000;
+};
+
+// An inward corner (seed 001 §3.2): a local extreme of the turn where the
+// contour turns away from the ink by at least cornerAngle.
+struct InwardCorner {
+  int contour = 0;        // 0 = the outer contour, 1.. = holes in order
+  int index = 0;          // sample index on the resampled contour
+  geometry::Point at{};   // position, px
+  double turn = 0.0;      // inward turn, degrees (> 0)
+};
+
+// Why one piece was cut (or kept). `corners` are in the junction's cycle
+// order; `why` gives the criteria it passed, with their limits.
+struct DecompositionStep {
+  int depth = 0;           // recursion depth of the piece (0 = the input shape)
+  JunctionKind kind = JunctionKind::None;  // None: kept, no junction found
+  std::vector<geometry::Point> corners;
+  double cost = 0.0;       // the junction's score, lower is better (radians)
+  int pieces = 0;          // pieces the cut produced (1 for a kept piece)
+  std::string why;
+};
+
+struct Decomposition {
+  std::vector<Shape> strokes;  // each normally without holes; sorted by the top-left of their bounds
+  std::vector<DecompositionStep> steps;  // in the order the pieces were processed
+  double thickness = 0.0;      // the stroke thickness used, px
+  Diagnostics diagnostics;
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
+};
+
+// Mean stroke thickness of a shape, 2 x area / perimeter (exact for a long
+// bar, whose ends do not count). 0 for a degenerate shape.
+[[nodiscard]] double strokeThickness(const Shape& shape);
+
+// The inward corners of every contour of `shape`, resampled at
+// options.spacing, with the turn window tied to `thickness`.
+[[nodiscard]] std::vector<InwardCorner> inwardCorners(const Shape& shape, double thickness,
+                                                      const DecomposeOptions& options = {});
+
+// Decomposes one shape, or every shape of a vectorization (their strokes
+// and steps concatenated). Errors: "decompose.bad-option",
+// "decompose.degenerate" (a contour with fewer than 3 points or no area;
+// the shape is then skipped). Graceful results, each with a Warning:
+// "decompose.cut-limit" (maxCuts reached: the pieces not yet processed are
+// returned as they are), "decompose.hollow-stroke" (a stroke still has a
+// hole: a ring with no junction, such as a traced O, is one hollow stroke).
+[[nodiscard]] Decomposition decompose(const Shape& shape, const DecomposeOptions& options = {});
+[[nodiscard]] Decomposition decompose(const std::vector<Shape>& shapes, const DecomposeOptions& options = {});
+
+}  // namespace bifa::shapes

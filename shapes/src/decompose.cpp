@@ -1,0 +1,678 @@
+#include "bifa/shapes/decompose.h"
+
+#include "bifa/geometry/raster.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <set>
+#include <utility>
+
+namespace bifa::shapes {
+namespace {
+
+using geometry::Point;
+using geometry::Polyline;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+Diagnostic makeDiagnostic(Severity severity, std::string code, std::string message) {
+  Diagnostic d;
+  d.severity = severity;
+  d.code = std::move(code);
+  d.message = std::move(message);
+  return d;
+}
+
+double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+
+// Unsigned angle between two vectors, radians in [0, pi].
+double angleBetween(Point a, Point b) {
+  const double la = glm::length(a), lb = glm::length(b);
+  if (la <= 0.0 || lb <= 0.0) return kPi;
+  return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0));
+}
+
+// Signed turn from a to b, radians in (-pi, pi]; > 0 turns clockwise on
+// screen (y down), which for a contour with the ink on its right is a turn
+// towards the ink, a convex corner.
+double signedTurn(Point a, Point b) { return std::atan2(cross(a, b), glm::dot(a, b)); }
+
+Point unit(Point v) {
+  const double l = glm::length(v);
+  return l > 0.0 ? v / l : Point{0.0, 0.0};
+}
+
+std::string fmt(double v, int decimals = 1) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+std::string fmtPoint(Point p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
+
+double perimeter(const Polyline& c) {
+  double l = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) l += glm::length(c[(i + 1) % c.size()] - c[i]);
+  return l;
+}
+
+// A closed contour resampled at a uniform step (no repeated end point).
+Polyline resampleClosed(const Polyline& contour, double spacing) {
+  Polyline open = contour;
+  open.push_back(contour.front());
+  const double len = geometry::length(open);
+  const int n = std::max(8, int(std::lround(len / spacing)));
+  Polyline out = geometry::resample(open, n + 1);
+  out.pop_back();
+  return out;
+}
+
+// A piece in work: contour 0 the outer, the rest holes, all resampled.
+struct Piece {
+  std::vector<Polyline> contours;
+  int depth = 0;
+};
+
+Shape toShape(const Piece& piece) {
+  Shape s;
+  s.outer = piece.contours.front();
+  s.holes.assign(piece.contours.begin() + 1, piece.contours.end());
+  return s;
+}
+
+Piece toPiece(const Shape& shape, double spacing, int depth) {
+  Piece p;
+  p.depth = depth;
+  p.contours.push_back(resampleClosed(shape.outer, spacing));
+  for (const Polyline& h : shape.holes)
+    if (h.size() >= 3) p.contours.push_back(resampleClosed(h, spacing));
+  return p;
+}
+
+// Scales derived from the thickness, in samples.
+struct Scales {
+  double thickness = 0.0;
+  int window = 2;   // corner turn window
+  int retreat = 1;  // bridge retreat
+  int reach = 2;    // velocity estimate length
+  double maxGap = 0.0;
+};
+
+Scales scalesFor(double thickness, const DecomposeOptions& o) {
+  Scales s;
+  s.thickness = thickness;
+  s.window = std::max(2, int(std::lround(o.cornerWindow * thickness / o.spacing)));
+  s.retreat = std::max(1, int(std::lround(o.retreat * thickness / o.spacing)));
+  s.reach = std::max(2, int(std::lround(0.5 * thickness / o.spacing)));
+  s.maxGap = o.maxGap * thickness;
+  return s;
+}
+
+int wrap(int i, int n) { return ((i % n) + n) % n; }
+
+std::vector<InwardCorner> findCorners(const Piece& piece, const Scales& s, const DecomposeOptions& o) {
+  std::vector<InwardCorner> corners;
+  for (int c = 0; c < int(piece.contours.size()); ++c) {
+    const Polyline& p = piece.contours[c];
+    const int n = int(p.size());
+    const int k = s.window;
+    if (n < 4 * k + 1) continue;
+    // The turn over a window of +-k samples, seed 001 §3.1's discrete
+    // curvature taken at the scale of the stroke so that potrace's rounding
+    // of a corner does not hide it.
+    std::vector<double> turn(n);
+    for (int i = 0; i < n; ++i)
+      turn[i] = signedTurn(p[i] - p[wrap(i - k, n)], p[wrap(i + k, n)] - p[i]);
+    const double limit = -o.cornerAngle * kDeg;
+    for (int i = 0; i < n; ++i) {
+      if (turn[i] > limit) continue;
+      // Inward corners are the negative impulses (seed 001 §3.2): keep a
+      // sample only if it is the strict minimum of its +-k neighbourhood
+      // (ties go to the first sample).
+      bool best = true;
+      for (int j = -k; j <= k && best; ++j) {
+        if (j == 0) continue;
+        const double t = turn[wrap(i + j, n)];
+        if (t < turn[i] || (t == turn[i] && j < 0)) best = false;
+      }
+      if (best) corners.push_back({c, i, p[i], -turn[i] / kDeg});
+    }
+  }
+  return corners;
+}
+
+// A corner with the velocities a junction needs: u_in arriving at the
+// bridge's start (retreat samples before the corner), u_out leaving the
+// bridge's end (retreat samples after), and at the corner itself for lines.
+struct CornerInfo {
+  InwardCorner corner;
+  Point bridgeFrom{}, bridgeTo{};   // the retreated cut points
+  Point inBridge{}, outBridge{};    // velocities there
+  Point inLine{}, outLine{};        // velocities at the corner
+};
+
+CornerInfo cornerInfo(const Piece& piece, const InwardCorner& c, const Scales& s) {
+  const Polyline& p = piece.contours[c.contour];
+  const int n = int(p.size());
+  auto at = [&](int i) { return p[wrap(i, n)]; };
+  const int i = c.index, r = s.retreat, m = s.reach;
+  CornerInfo info;
+  info.corner = c;
+  info.bridgeFrom = at(i - r);
+  info.bridgeTo = at(i + r);
+  info.inBridge = unit(at(i - r) - at(i - r - m));
+  info.outBridge = unit(at(i + r + m) - at(i + r));
+  info.inLine = unit(at(i - r) - at(i - r - m));
+  info.outLine = unit(at(i + r + m) - at(i + r));
+  return info;
+}
+
+bool inside(const Piece& piece, Point q) { return geometry::windingNumber(q, piece.contours) != 0; }
+
+// One link of a junction's cycle: from a corner (arriving) to the next
+// corner (departing), either a bridge or a branch's closing line.
+struct LinkScore {
+  bool valid = false;
+  double cost = 0.0;
+  std::string why;
+};
+
+// Seed 001 §3.2, bridge: the bridge runs near parallel to the sections it
+// joins, so its chord deviates little from the velocity before (v_a) and
+// after (v_b) it; it must be short (the gap is a stroke crossing) and lie
+// in the ink.
+LinkScore scoreBridge(const Piece& piece, const CornerInfo& a, const CornerInfo& b, const Scales& s,
+                      const DecomposeOptions& o) {
+  LinkScore r;
+  const Point d = b.bridgeTo - a.bridgeFrom;
+  const double gap = glm::length(d);
+  if (gap > s.maxGap || gap < 0.5 * o.spacing) return r;
+  const double aa = angleBetween(a.inBridge, d), ab = angleBetween(d, b.outBridge);
+  if (aa > o.maxBridgeAngle * kDeg || ab > o.maxBridgeAngle * kDeg) return r;
+  for (double t : {0.25, 0.5, 0.75})
+    if (!inside(piece, a.bridgeFrom + t * d)) return r;
+  r.valid = true;
+  r.cost = 0.5 * (aa + ab);
+  r.why = "bridge " + fmtPoint(a.corner.at) + "->" + fmtPoint(b.corner.at) + " gap " + fmt(gap) + " px, deviates " +
+          fmt(aa / kDeg, 0) + "/" + fmt(ab / kDeg, 0) + " deg";
+  return r;
+}
+
+// Seed 001 §3.2, branch: the two sides of a branch run anti-parallel, and
+// the line that closes it crosses them at about a right angle, turning
+// towards the ink (a convex end).
+LinkScore scoreLine(const Piece& piece, const CornerInfo& a, const CornerInfo& b, const Scales& s,
+                    const DecomposeOptions& o) {
+  LinkScore r;
+  const Point d = b.corner.at - a.corner.at;
+  const double gap = glm::length(d);
+  if (gap > s.maxGap || gap < 0.5 * o.spacing) return r;
+  const double anti = angleBetween(a.inLine, -b.outLine);
+  const double turnIn = signedTurn(a.inLine, d), turnOut = signedTurn(d, b.outLine);
+  const double perp = std::max(std::abs(turnIn - kPi / 2), std::abs(turnOut - kPi / 2));
+  if (anti > o.maxBranchAngle * kDeg || perp > o.maxBranchAngle * kDeg) return r;
+  if (!inside(piece, a.corner.at + 0.5 * d)) return r;
+  r.valid = true;
+  r.cost = 0.5 * (anti + perp);
+  r.why = "branch closed " + fmtPoint(a.corner.at) + "->" + fmtPoint(b.corner.at) + " width " + fmt(gap) +
+          " px, sides " + fmt(anti / kDeg, 0) + " deg off anti-parallel";
+  return r;
+}
+
+struct Junction {
+  JunctionKind kind = JunctionKind::None;
+  std::vector<int> corners;   // indices into the piece's CornerInfo, in cycle order
+  std::vector<bool> bridged;  // link i: corners[i] -> corners[i+1], bridge or line
+  double cost = 0.0;
+  std::string why;
+};
+
+// Scores a cycle of links; false if any link fails.
+bool scoreJunction(const Piece& piece, const std::vector<CornerInfo>& info, Junction& j, const Scales& s,
+                   const DecomposeOptions& o) {
+  const std::size_t m = j.corners.size();
+  double cost = 0.0;
+  std::string why;
+  for (std::size_t i = 0; i < m; ++i) {
+    const CornerInfo& a = info[j.corners[i]];
+    const CornerInfo& b = info[j.corners[(i + 1) % m]];
+    const LinkScore link = j.bridged[i] ? scoreBridge(piece, a, b, s, o) : scoreLine(piece, a, b, s, o);
+    if (!link.valid) return false;
+    cost += link.cost;
+    why += (why.empty() ? "" : "; ") + link.why;
+  }
+  j.cost += cost / double(m);
+  j.why = why;
+  return true;
+}
+
+// The seed's cut: sections between the junction's cut points, joined
+// through the links. Works across contours (hollow shapes, §3.2): each
+// cycle of sections and links is a new contour, and the new contours are
+// sorted by orientation into outers and holes.
+struct CutResult {
+  bool valid = false;
+  std::vector<Piece> pieces;
+  std::string reason;
+};
+
+void appendBezier(Polyline& out, Point p0, Point u0, Point p3, Point u3, double spacing) {
+  // Seed 001 §3.2, interpolation: the velocities before and after the gap,
+  // scaled to half the gap, are the cubic's control handles.
+  const double g = glm::length(p3 - p0);
+  const Point p1 = p0 + u0 * (0.5 * g), p2 = p3 - u3 * (0.5 * g);
+  const int n = std::max(2, int(std::ceil(g / spacing)));
+  for (int i = 1; i < n; ++i) {
+    const double t = double(i) / n, u = 1.0 - t;
+    out.push_back(u * u * u * p0 + 3 * u * u * t * p1 + 3 * u * t * t * p2 + t * t * t * p3);
+  }
+}
+
+void appendLine(Polyline& out, Point p0, Point p1, double spacing) {
+  const int n = std::max(2, int(std::ceil(glm::length(p1 - p0) / spacing)));
+  for (int i = 1; i < n; ++i) out.push_back(p0 + (p1 - p0) * (double(i) / n));
+}
+
+double netArea(const Piece& p) {
+  double a = 0.0;
+  for (const Polyline& c : p.contours) a += signedArea(c);
+  return a;
+}
+
+CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Junction& j, const Scales& s,
+              const DecomposeOptions& o) {
+  CutResult result;
+  const int m = int(j.corners.size());
+  // Cut indices: a corner whose outgoing link is a bridge is left
+  // `retreat` samples early; one entered by a bridge is re-entered
+  // `retreat` samples late (seed 001 §3.2, segmentation).
+  std::vector<int> arrive(m), depart(m);
+  for (int k = 0; k < m; ++k) {
+    const InwardCorner& c = info[j.corners[k]].corner;
+    arrive[k] = c.index - (j.bridged[k] ? s.retreat : 0);
+    depart[k] = c.index + (j.bridged[(k + m - 1) % m] ? s.retreat : 0);
+  }
+  // Per contour, the junction's corners in index order.
+  const int nc = int(piece.contours.size());
+  std::vector<std::vector<int>> onContour(nc);
+  for (int k = 0; k < m; ++k) onContour[info[j.corners[k]].corner.contour].push_back(k);
+  // Section starting at corner k (departing) runs to the next corner on its
+  // contour (arriving); sectionEnd[k] names that corner.
+  std::vector<int> sectionEnd(m, -1), sectionSpan(m, 0);
+  for (int c = 0; c < nc; ++c) {
+    auto& ks = onContour[c];
+    std::sort(ks.begin(), ks.end(), [&](int a, int b) {
+      return info[j.corners[a]].corner.index < info[j.corners[b]].corner.index;
+    });
+    const int n = int(piece.contours[c].size());
+    for (std::size_t q = 0; q < ks.size(); ++q) {
+      const int from = ks[q], to = ks[(q + 1) % ks.size()];
+      const int iFrom = info[j.corners[from]].corner.index, iTo = info[j.corners[to]].corner.index;
+      const int base = ks.size() == 1 ? n : wrap(iTo - iFrom, n);
+      const int span = base - (depart[from] - iFrom) - (iTo - arrive[to]);
+      if (span < 2) {
+        result.reason = "corners too close on one contour";
+        return result;
+      }
+      sectionEnd[from] = to;
+      sectionSpan[from] = span;
+    }
+  }
+  // Trace the cycles: section from k, its end corner e, the link e -> next(e).
+  std::vector<Polyline> cycles;
+  std::vector<bool> used(m, false);
+  for (int start = 0; start < m; ++start) {
+    if (used[start]) continue;
+    Polyline cycle;
+    int k = start;
+    int guard = 0;
+    while (!used[k]) {
+      used[k] = true;
+      const int c = info[j.corners[k]].corner.contour;
+      const Polyline& p = piece.contours[c];
+      const int n = int(p.size());
+      const int e = sectionEnd[k];
+      const int span = sectionSpan[k];
+      for (int t = 0; t <= span; ++t) cycle.push_back(p[wrap(depart[k] + t, n)]);
+      const int next = (e + 1) % m;  // the junction's cycle: e links to the next corner
+      const CornerInfo& a = info[j.corners[e]];
+      const CornerInfo& b = info[j.corners[next]];
+      if (j.bridged[e]) {
+        appendBezier(cycle, a.bridgeFrom, a.inBridge, b.bridgeTo, b.outBridge, o.spacing);
+      } else {
+        appendLine(cycle, a.corner.at, b.corner.at, o.spacing);
+      }
+      k = next;
+      if (++guard > m + 1) break;
+    }
+    cycles.push_back(std::move(cycle));
+  }
+  // Contours the junction does not touch are kept whole.
+  for (int c = 0; c < nc; ++c)
+    if (onContour[c].empty()) cycles.push_back(piece.contours[c]);
+
+  // Sort into outers (clockwise) and holes; a hole goes to the smallest
+  // outer around it.
+  std::vector<Polyline> outers, holes;
+  for (Polyline& cy : cycles) {
+    cy = geometry::dedupe(cy, 1e-9);
+    if (cy.size() < 3) continue;
+    (signedArea(cy) > 0 ? outers : holes).push_back(std::move(cy));
+  }
+  const double minArea = 0.5 * s.thickness * s.thickness;
+  for (const Polyline& outer : outers) {
+    if (signedArea(outer) < minArea) {
+      result.reason = "a piece would be a sliver of " + fmt(signedArea(outer)) + " px2";
+      return result;
+    }
+  }
+  std::vector<Piece> pieces(outers.size());
+  for (std::size_t i = 0; i < outers.size(); ++i) {
+    pieces[i].contours.push_back(outers[i]);
+    pieces[i].depth = piece.depth + 1;
+  }
+  for (Polyline& h : holes) {
+    int best = -1;
+    double bestArea = 0.0;
+    for (std::size_t i = 0; i < outers.size(); ++i) {
+      if (geometry::windingNumber(h.front(), {outers[i]}) == 0) continue;
+      const double a = signedArea(outers[i]);
+      if (best < 0 || a < bestArea) {
+        best = int(i);
+        bestArea = a;
+      }
+    }
+    if (best < 0) {
+      if (-signedArea(h) < minArea) continue;  // a sliver of a hole left by the bridges
+      result.reason = "a hole would lie outside every piece";
+      return result;
+    }
+    pieces[best].contours.push_back(std::move(h));
+  }
+  if (pieces.size() < 2 && (pieces.empty() || pieces[0].contours.size() >= piece.contours.size())) {
+    result.reason = "the cut separates nothing";
+    return result;
+  }
+  // Strokes overlap in the junction, so their areas add up to at least the
+  // shape's; much less means the cycles crossed themselves.
+  double total = 0.0;
+  for (const Piece& p : pieces) total += netArea(p);
+  if (total < 0.9 * netArea(piece)) {
+    result.reason = "the pieces lose area (" + fmt(total) + " of " + fmt(netArea(piece)) + " px2)";
+    return result;
+  }
+  for (Piece& p : pieces)
+    for (Polyline& c : p.contours) c = resampleClosed(c, o.spacing);
+  result.valid = true;
+  result.pieces = std::move(pieces);
+  return result;
+}
+
+// The nearest `count` other corners to corner i, by distance (ties by index).
+std::vector<int> nearest(const std::vector<CornerInfo>& info, int i, int count) {
+  std::vector<int> others;
+  for (int k = 0; k < int(info.size()); ++k)
+    if (k != i) others.push_back(k);
+  std::stable_sort(others.begin(), others.end(), [&](int a, int b) {
+    return glm::length(info[a].corner.at - info[i].corner.at) < glm::length(info[b].corner.at - info[i].corner.at);
+  });
+  if (int(others.size()) > count) others.resize(count);
+  return others;
+}
+
+double interiorAngle(Point prev, Point at, Point next) { return angleBetween(prev - at, next - at); }
+
+// Seed 001 §3.2, junction search. X: four corners "rectangular looking",
+// every internal angle near 90 degrees, with four bridges around the
+// quadrilateral in the contour's running sense (clockwise on screen).
+std::vector<Junction> xCandidates(const Piece& piece, const std::vector<CornerInfo>& info, const Scales& s,
+                                  const DecomposeOptions& o) {
+  std::vector<Junction> out;
+  std::set<std::vector<int>> seen;
+  for (int i = 0; i < int(info.size()); ++i) {
+    const std::vector<int> near = nearest(info, i, o.nearestCorners);
+    const int n = int(near.size());
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+        for (int c = b + 1; c < n; ++c) {
+          std::vector<int> q{i, near[a], near[b], near[c]};
+          std::vector<int> key = q;
+          std::sort(key.begin(), key.end());
+          if (!seen.insert(key).second) continue;
+          Point centre{0.0, 0.0};
+          for (int k : q) centre += info[k].corner.at / 4.0;
+          // atan2 grows clockwise on screen in the y-down frame.
+          std::sort(q.begin(), q.end(), [&](int u, int v) {
+            const Point du = info[u].corner.at - centre, dv = info[v].corner.at - centre;
+            return std::atan2(du.y, du.x) < std::atan2(dv.y, dv.x);
+          });
+          double worst = 0.0;
+          for (int k = 0; k < 4; ++k) {
+            const double ang = interiorAngle(info[q[(k + 3) % 4]].corner.at, info[q[k]].corner.at,
+                                             info[q[(k + 1) % 4]].corner.at);
+            worst = std::max(worst, std::abs(ang - kPi / 2));
+          }
+          if (worst > o.xAngleRange * kDeg) continue;
+          Junction j;
+          j.kind = JunctionKind::X;
+          j.corners = q;
+          j.bridged.assign(4, true);
+          j.cost = 0.25 * worst;
+          if (!scoreJunction(piece, info, j, s, o)) continue;
+          j.why = "X: internal angles within " + fmt(worst / kDeg, 0) + " deg of 90 (limit " +
+                  fmt(o.xAngleRange, 0) + "); " + j.why;
+          out.push_back(std::move(j));
+        }
+  }
+  return out;
+}
+
+// K: three corners, a "short isosceles triangle": the longest side is the
+// trunk's bridge, the two shorter sides (of similar length) close the two
+// branches.
+std::vector<Junction> kCandidates(const Piece& piece, const std::vector<CornerInfo>& info, const Scales& s,
+                                  const DecomposeOptions& o) {
+  std::vector<Junction> out;
+  std::set<std::vector<int>> seen;
+  for (int i = 0; i < int(info.size()); ++i) {
+    const std::vector<int> near = nearest(info, i, o.nearestCorners);
+    for (int a = 0; a < int(near.size()); ++a)
+      for (int b = a + 1; b < int(near.size()); ++b) {
+        std::vector<int> t{i, near[a], near[b]};
+        std::vector<int> key = t;
+        std::sort(key.begin(), key.end());
+        if (!seen.insert(key).second) continue;
+        // Find the apex: the corner opposite the longest side.
+        int apex = 0;
+        double longest = -1.0;
+        for (int k = 0; k < 3; ++k) {
+          const double side = glm::length(info[t[(k + 1) % 3]].corner.at - info[t[(k + 2) % 3]].corner.at);
+          if (side > longest) {
+            longest = side;
+            apex = k;
+          }
+        }
+        const int m = t[apex], p = t[(apex + 1) % 3], q = t[(apex + 2) % 3];
+        const double s1 = glm::length(info[m].corner.at - info[p].corner.at);
+        const double s2 = glm::length(info[m].corner.at - info[q].corner.at);
+        if (std::min(s1, s2) < o.kSideRatio * std::max(s1, s2)) continue;
+        // "short": the apex sits low over the trunk.
+        const Point base = info[q].corner.at - info[p].corner.at;
+        const double height = std::abs(cross(base, info[m].corner.at - info[p].corner.at)) / std::max(longest, 1e-9);
+        if (height > 0.6 * longest) continue;
+        for (int flip = 0; flip < 2; ++flip) {
+          Junction j;
+          j.kind = JunctionKind::K;
+          j.corners = flip ? std::vector<int>{q, p, m} : std::vector<int>{p, q, m};
+          j.bridged = {true, false, false};
+          if (!scoreJunction(piece, info, j, s, o)) continue;
+          j.why = "K: short sides " + fmt(s1) + "/" + fmt(s2) + " px under trunk " + fmt(longest) + " px; " + j.why;
+          out.push_back(std::move(j));
+        }
+      }
+  }
+  return out;
+}
+
+// T: two corners, one bridge across the trunk and one closing line for the branch.
+std::vector<Junction> tCandidates(const Piece& piece, const std::vector<CornerInfo>& info, const Scales& s,
+                                  const DecomposeOptions& o) {
+  std::vector<Junction> out;
+  for (int i = 0; i < int(info.size()); ++i) {
+    for (int k : nearest(info, i, o.nearestCorners)) {
+      Junction j;
+      j.kind = JunctionKind::T;
+      j.corners = {i, k};
+      j.bridged = {true, false};
+      if (!scoreJunction(piece, info, j, s, o)) continue;
+      j.why = "T: " + j.why;
+      out.push_back(std::move(j));
+    }
+  }
+  return out;
+}
+
+void sortStrokes(std::vector<Shape>& strokes) {
+  std::stable_sort(strokes.begin(), strokes.end(), [](const Shape& a, const Shape& b) {
+    const geometry::Box ba = geometry::bounds(a.outer), bb = geometry::bounds(b.outer);
+    if (ba.min.y != bb.min.y) return ba.min.y < bb.min.y;
+    return ba.min.x < bb.min.x;
+  });
+}
+
+bool validOptions(const DecomposeOptions& o) {
+  return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.cornerWindow > 0.0 &&
+         o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
+         o.maxGap > 0.0 && o.retreat >= 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
+         o.maxCuts >= 0;
+}
+
+void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition& out, int& cutsLeft) {
+  const double thickness = strokeThickness(shape);
+  if (!(thickness > 0.0) || shape.outer.size() < 3) {
+    out.diagnostics.push_back(makeDiagnostic(Severity::Error, "decompose.degenerate",
+                                             "a shape with fewer than 3 points or no area was skipped"));
+    return;
+  }
+  out.thickness = std::max(out.thickness, thickness);
+  const Scales s = scalesFor(thickness, o);
+  std::vector<Piece> work{toPiece(shape, o.spacing, 0)};
+  bool limitHit = false;
+  while (!work.empty()) {
+    Piece piece = std::move(work.back());
+    work.pop_back();
+    DecompositionStep step;
+    step.depth = piece.depth;
+    if (cutsLeft <= 0) {
+      limitHit = true;
+      step.pieces = 1;
+      step.why = "kept uncut: the cut limit was reached";
+      out.steps.push_back(step);
+      out.strokes.push_back(toShape(piece));
+      continue;
+    }
+    const std::vector<InwardCorner> corners = findCorners(piece, s, o);
+    std::vector<CornerInfo> info;
+    for (const InwardCorner& c : corners) info.push_back(cornerInfo(piece, c, s));
+    bool done = false;
+    int tried = 0;
+    std::string lastReason;
+    // Seed 001 §3.2, detection order: X before T (an X is also a T); K,
+    // with three corners, between them.
+    using Finder = std::vector<Junction> (*)(const Piece&, const std::vector<CornerInfo>&, const Scales&,
+                                             const DecomposeOptions&);
+    for (Finder find : {Finder(xCandidates), Finder(kCandidates), Finder(tCandidates)}) {
+      if (done || info.size() < 2) break;
+      std::vector<Junction> candidates = find(piece, info, s, o);
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const Junction& a, const Junction& b) { return a.cost < b.cost; });
+      for (const Junction& j : candidates) {
+        if (++tried > 64) break;
+        CutResult r = cut(piece, info, j, s, o);
+        if (!r.valid) {
+          lastReason = std::string(junctionName(j.kind)) + " candidate refused: " + r.reason;
+          continue;
+        }
+        step.kind = j.kind;
+        for (int k : j.corners) step.corners.push_back(info[k].corner.at);
+        step.cost = j.cost;
+        step.pieces = int(r.pieces.size());
+        step.why = j.why + " -> " + std::to_string(r.pieces.size()) + " piece(s), best of " +
+                   std::to_string(candidates.size()) + " " + junctionName(j.kind) + " candidate(s)";
+        out.steps.push_back(step);
+        --cutsLeft;
+        for (Piece& p : r.pieces) work.push_back(std::move(p));
+        done = true;
+        break;
+      }
+    }
+    if (done) continue;
+    step.pieces = 1;
+    step.why = "kept: no X, K or T junction among " + std::to_string(corners.size()) + " inward corner(s)" +
+               (lastReason.empty() ? "" : " (" + lastReason + ")");
+    out.steps.push_back(step);
+    if (piece.contours.size() > 1) {
+      out.diagnostics.push_back(makeDiagnostic(
+          Severity::Warning, "decompose.hollow-stroke",
+          "a stroke still has " + std::to_string(piece.contours.size() - 1) +
+              " hole(s): no junction opens it, so it is kept as one hollow stroke"));
+    }
+    out.strokes.push_back(toShape(piece));
+  }
+  if (limitHit) {
+    out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.cut-limit",
+                                             "the cut limit (" + std::to_string(o.maxCuts) +
+                                                 ") was reached: the remaining pieces are kept uncut"));
+  }
+}
+
+}  // namespace
+
+const char* junctionName(JunctionKind kind) {
+  switch (kind) {
+    case JunctionKind::X: return "X";
+    case JunctionKind::K: return "K";
+    case JunctionKind::T: return "T";
+    case JunctionKind::None: break;
+  }
+  return "none";
+}
+
+double strokeThickness(const Shape& shape) {
+  if (shape.outer.size() < 3) return 0.0;
+  double area = signedArea(shape.outer), length = perimeter(shape.outer);
+  for (const Polyline& h : shape.holes) {
+    area += signedArea(h);
+    length += perimeter(h);
+  }
+  if (!(area > 0.0) || !(length > 0.0)) return 0.0;
+  return 2.0 * area / length;
+}
+
+std::vector<InwardCorner> inwardCorners(const Shape& shape, double thickness, const DecomposeOptions& options) {
+  if (shape.outer.size() < 3 || !(thickness > 0.0) || !validOptions(options)) return {};
+  return findCorners(toPiece(shape, options.spacing, 0), scalesFor(thickness, options), options);
+}
+
+Decomposition decompose(const std::vector<Shape>& shapes, const DecomposeOptions& options) {
+  Decomposition out;
+  if (!validOptions(options)) {
+    out.diagnostics.push_back(makeDiagnostic(Severity::Error, "decompose.bad-option",
+                                             "a decomposition option is out of its range (decompose.h)"));
+    return out;
+  }
+  int cutsLeft = options.maxCuts;
+  for (const Shape& shape : shapes) decomposeInto(shape, options, out, cutsLeft);
+  sortStrokes(out.strokes);
+  return out;
+}
+
+Decomposition decompose(const Shape& shape, const DecomposeOptions& options) {
+  return decompose(std::vector<Shape>{shape}, options);
+}
+
+}  // namespace bifa::shapes

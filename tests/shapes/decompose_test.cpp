@@ -1,0 +1,181 @@
+// bifa::shapes decompose: seed 001 §3.2 on synthetic shapes.
+#include "bifa/shapes/decompose.h"
+#include "bifa/shapes/vectorize.h"
+#include "trace_images.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace {
+
+using bifa::geometry::GreyImage;
+using bifa::shapes::decompose;
+using bifa::shapes::Decomposition;
+using bifa::shapes::JunctionKind;
+using bifa::shapes::signedArea;
+using bifa::shapes::vectorize;
+using bifa::test::drawRectangles;
+using bifa::test::rectangle;
+
+Decomposition decomposeImage(const GreyImage& image) {
+  const auto v = vectorize(image);
+  EXPECT_TRUE(v.ok());
+  return decompose(v.shapes);
+}
+
+std::string describe(const Decomposition& d) {
+  std::string s;
+  for (const auto& step : d.steps)
+    s += "  depth " + std::to_string(step.depth) + " " + bifa::shapes::junctionName(step.kind) + ": " + step.why + "\n";
+  for (const auto& diag : d.diagnostics) s += "  " + bifa::format(diag) + "\n";
+  return s;
+}
+
+bool hasCode(const bifa::Diagnostics& diagnostics, const std::string& code) {
+  return std::any_of(diagnostics.begin(), diagnostics.end(),
+                     [&](const bifa::Diagnostic& d) { return d.code == code; });
+}
+
+int countKind(const Decomposition& d, JunctionKind kind) {
+  return int(std::count_if(d.steps.begin(), d.steps.end(), [&](const auto& s) { return s.kind == kind; }));
+}
+
+TEST(Decompose, BarIsOneStrokeWithNoCut) {
+  const auto d = decomposeImage(drawRectangles(100, 40, {rectangle(10, 15, 90, 27)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+  ASSERT_EQ(d.steps.size(), 1u);
+  EXPECT_EQ(d.steps[0].kind, JunctionKind::None);
+  EXPECT_NEAR(d.thickness, 12.0 * 80.0 * 2.0 / (2 * 80 + 2 * 12), 1.0);
+}
+
+TEST(Decompose, PlusSplitsAtAnXJunctionIntoTwoBars) {
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(10, 44, 90, 56), rectangle(44, 10, 56, 90)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  ASSERT_EQ(d.strokes.size(), 2u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::X), 1) << describe(d);
+  // One horizontal and one vertical bar, each about 80 x 12.
+  int horizontal = 0, vertical = 0;
+  for (const auto& s : d.strokes) {
+    const auto b = bifa::geometry::bounds(s.outer);
+    EXPECT_TRUE(s.holes.empty());
+    EXPECT_GT(signedArea(s.outer), 0.0);
+    EXPECT_NEAR(signedArea(s.outer), 80.0 * 12.0, 60.0) << describe(d);
+    if (b.width() > 70 && b.height() < 16) ++horizontal;
+    if (b.height() > 70 && b.width() < 16) ++vertical;
+  }
+  EXPECT_EQ(horizontal, 1) << describe(d);
+  EXPECT_EQ(vertical, 1) << describe(d);
+  // The log says where and why it cut.
+  ASSERT_FALSE(d.steps.empty());
+  EXPECT_EQ(d.steps[0].corners.size(), 4u);
+  EXPECT_NE(d.steps[0].why.find("bridge"), std::string::npos);
+}
+
+TEST(Decompose, TShapeSplitsIntoTwo) {
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(10, 10, 90, 22), rectangle(44, 22, 56, 90)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  ASSERT_EQ(d.strokes.size(), 2u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::T), 1) << describe(d);
+  // The bar keeps its full length: the bridge closes it under the stem.
+  double widest = 0.0;
+  for (const auto& s : d.strokes) widest = std::max(widest, bifa::geometry::bounds(s.outer).width());
+  EXPECT_NEAR(widest, 80.0, 1.0);
+}
+
+TEST(Decompose, LShapeIsOneStroke) {
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(20, 10, 32, 80), rectangle(20, 68, 85, 80)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+}
+
+TEST(Decompose, HashSignSplitsIntoFourBars) {
+  const auto d = decomposeImage(drawRectangles(
+      140, 140,
+      {rectangle(10, 45, 130, 57), rectangle(10, 83, 130, 95), rectangle(45, 10, 57, 130), rectangle(83, 10, 95, 130)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 4u) << describe(d);
+  for (const auto& s : d.strokes) EXPECT_TRUE(s.holes.empty()) << describe(d);
+}
+
+TEST(Decompose, IsDeterministic) {
+  const GreyImage image = drawRectangles(100, 100, {rectangle(10, 10, 90, 22), rectangle(44, 10, 56, 90),
+                                                    rectangle(20, 60, 80, 70)});
+  const auto a = decomposeImage(image), b = decomposeImage(image);
+  ASSERT_EQ(a.strokes.size(), b.strokes.size());
+  for (std::size_t i = 0; i < a.strokes.size(); ++i) EXPECT_EQ(a.strokes[i].outer, b.strokes[i].outer);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) EXPECT_EQ(a.steps[i].why, b.steps[i].why);
+}
+
+// Bad and awkward input.
+TEST(DecomposeBadInput, NoShapesGiveNoStrokes) {
+  const auto d = decompose(std::vector<bifa::shapes::Shape>{});
+  EXPECT_TRUE(d.ok());
+  EXPECT_TRUE(d.strokes.empty());
+}
+
+TEST(DecomposeBadInput, DegenerateShapeIsAnError) {
+  bifa::shapes::Shape line;
+  line.outer = {{0, 0}, {10, 0}, {20, 0}};
+  const auto d = decompose(line);
+  EXPECT_TRUE(hasCode(d.diagnostics, "decompose.degenerate"));
+  EXPECT_TRUE(d.strokes.empty());
+}
+
+TEST(DecomposeBadInput, BadOptionIsAnError) {
+  bifa::shapes::DecomposeOptions o;
+  o.spacing = 0.0;
+  EXPECT_TRUE(hasCode(decompose(bifa::shapes::Shape{}, o).diagnostics, "decompose.bad-option"));
+}
+
+TEST(DecomposeBadInput, RingIsOneHollowStrokeWithAWarning) {
+  const auto d = decomposeImage(bifa::test::drawRing(80, 80, 40, 40, 18, 30));
+  EXPECT_TRUE(d.ok()) << describe(d);
+  ASSERT_EQ(d.strokes.size(), 1u) << describe(d);
+  EXPECT_EQ(d.strokes[0].holes.size(), 1u);
+  EXPECT_TRUE(hasCode(d.diagnostics, "decompose.hollow-stroke"));
+}
+
+TEST(DecomposeBadInput, SpiralIsOneStroke) {
+  // A square spiral of 12 px wide arms: many convex corners and four
+  // inward ones, none of which forms a junction.
+  const auto d = decomposeImage(drawRectangles(
+      160, 160,
+      {rectangle(10, 10, 150, 22), rectangle(138, 10, 150, 150), rectangle(10, 138, 150, 150), rectangle(10, 40, 22, 150),
+       rectangle(10, 40, 120, 52), rectangle(108, 40, 120, 120), rectangle(40, 108, 120, 120)}));
+  EXPECT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+}
+
+TEST(DecomposeBadInput, SelfTouchingContourIsHandled) {
+  // Two squares touching at one corner: potrace's turn policy decides
+  // whether this is one contour pinched at the corner or two shapes; either
+  // way each square comes out as one stroke.
+  const auto d = decomposeImage(drawRectangles(80, 80, {rectangle(10, 10, 40, 40), rectangle(40, 40, 70, 70)}));
+  EXPECT_TRUE(d.ok()) << describe(d);
+  EXPECT_GE(d.strokes.size(), 1u);
+  EXPECT_LE(d.strokes.size(), 2u) << describe(d);
+  for (const auto& s : d.strokes) EXPECT_GT(signedArea(s.outer), 0.0);
+}
+
+TEST(DecomposeBadInput, ManyJunctionsStopAtTheCutLimit) {
+  // A comb of 40 teeth on a bar: 40 T junctions.
+  std::vector<bifa::geometry::Polyline> rects{rectangle(0, 10, 820, 22)};
+  for (int i = 0; i < 40; ++i) rects.push_back(rectangle(15 + 20.0 * i, 22, 23 + 20.0 * i, 60));
+  const GreyImage comb = drawRectangles(830, 70, rects);
+  const auto all = decomposeImage(comb);
+  EXPECT_TRUE(all.ok()) << describe(all);
+  EXPECT_EQ(all.strokes.size(), 41u) << describe(all);
+  bifa::shapes::DecomposeOptions few;
+  few.maxCuts = 5;
+  const auto v = vectorize(comb);
+  const auto limited = decompose(v.shapes, few);
+  EXPECT_TRUE(hasCode(limited.diagnostics, "decompose.cut-limit"));
+  EXPECT_EQ(limited.strokes.size(), 6u);
+}
+
+}  // namespace
