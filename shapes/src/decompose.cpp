@@ -107,7 +107,7 @@ Scales scalesFor(double thickness, const DecomposeOptions& o) {
   s.thickness = thickness;
   s.window = std::max(2, int(std::lround(o.cornerWindow * thickness / o.spacing)));
   s.retreat = std::max(1, int(std::lround(o.retreat * thickness / o.spacing)));
-  s.reach = std::max(2, int(std::lround(0.5 * thickness / o.spacing)));
+  s.reach = std::max(2, int(std::lround(o.velocityReach * thickness / o.spacing)));
   s.maxGap = o.maxGap * thickness;
   return s;
 }
@@ -547,7 +547,7 @@ void sortStrokes(std::vector<Shape>& strokes) {
 bool validOptions(const DecomposeOptions& o) {
   return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
-         o.maxGap > 0.0 && o.retreat >= 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
+         o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
          o.maxCuts >= 0;
 }
 

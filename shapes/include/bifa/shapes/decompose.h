@@ -31,34 +31,38 @@ namespace bifa::shapes {
 enum class JunctionKind { None, X, K, T };
 [[nodiscard]] const char* junctionName(JunctionKind kind);
 
-// Parameters, with their defaults. Lengths marked "x thickness" scale with
+// Parameters, with their defaults (the angles and scales chosen on TRAIN
+// characters, see docs/tracing.md; never on TEST). Lengths marked "x thickness" scale with
 // the shape's stroke thickness (strokeThickness() below), so one set of
 // parameters serves any resolution.
 //   spacing          1.0   contour resampling step, px
-//   cornerAngle      35    least inward turn of a corner, degrees
-//   cornerWindow     0.35  the turn is measured over +-(this x thickness) (>= 2 samples)
+//   cornerAngle      20    least inward turn of a corner, degrees
+//   cornerWindow     0.5   the turn is measured over +-(this x thickness) (>= 2 samples)
 //   nearestCorners   7     corners searched around each corner (seed 001 §3.2)
-//   maxBridgeAngle   40    largest angle between a bridge and the contour's
+//   maxBridgeAngle   80    largest angle between a bridge and the contour's
 //                          velocity before or after it, degrees
-//   maxBranchAngle   50    a branch's two sides: largest deviation from
+//   maxBranchAngle   85    a branch's two sides: largest deviation from
 //                          anti-parallel, and of the closing line from
 //                          perpendicular to them, degrees
-//   maxGap           2.5   longest bridge or closing line, x thickness
+//   maxGap           3.0   longest bridge or closing line, x thickness
 //   retreat          0.15  a bridge starts and ends this far from its corners,
 //                          x thickness (seed 001 §3.2, segmentation: welding artifacts)
+//   velocityReach    0.5   the contour's velocity at a cut is measured over
+//                          this length, x thickness
 //   xAngleRange      45    an X's four corners: every internal angle within
 //                          90 +- this, degrees ("rectangular looking")
 //   kSideRatio       0.5   a K's two short sides: shorter / longer at least this
 //   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
 struct DecomposeOptions {
   double spacing = 1.0;
-  double cornerAngle = 35.0;
-  double cornerWindow = 0.35;
+  double cornerAngle = 20.0;
+  double cornerWindow = 0.5;
   int nearestCorners = 7;
-  double maxBridgeAngle = 40.0;
-  double maxBranchAngle = 50.0;
-  double maxGap = 2.5;
+  double maxBridgeAngle = 80.0;
+  double maxBranchAngle = 85.0;
+  double maxGap = 3.0;
   double retreat = 0.15;
+  double velocityReach = 0.5;
   double xAngleRange = 45.0;
   double kSideRatio = 0.5;
   int maxCuts = 1000;
