@@ -127,7 +127,7 @@ std::vector<InwardCorner> findCorners(const Piece& piece, const Scales& s, const
     std::vector<double> turn(n);
     for (int i = 0; i < n; ++i)
       turn[i] = signedTurn(p[i] - p[wrap(i - k, n)], p[wrap(i + k, n)] - p[i]);
-    const double limit = -o.cornerAngle * kDeg;
+    const double limit = -std::min(o.cornerAngle, o.partnerAngle) * kDeg;
     for (int i = 0; i < n; ++i) {
       if (turn[i] > limit) continue;
       // Inward corners are the negative impulses (seed 001 §3.2): keep a
@@ -150,18 +150,20 @@ std::vector<InwardCorner> findCorners(const Piece& piece, const Scales& s, const
 // bridge's end (retreat samples after), and at the corner itself for lines.
 struct CornerInfo {
   InwardCorner corner;
+  bool strong = true;  // turns by cornerAngle or more: may start a junction search
   Point bridgeFrom{}, bridgeTo{};   // the retreated cut points
   Point inBridge{}, outBridge{};    // velocities there
   Point inLine{}, outLine{};        // velocities at the corner
 };
 
-CornerInfo cornerInfo(const Piece& piece, const InwardCorner& c, const Scales& s) {
+CornerInfo cornerInfo(const Piece& piece, const InwardCorner& c, const Scales& s, const DecomposeOptions& o) {
   const Polyline& p = piece.contours[c.contour];
   const int n = int(p.size());
   auto at = [&](int i) { return p[wrap(i, n)]; };
   const int i = c.index, r = s.retreat, m = s.reach;
   CornerInfo info;
   info.corner = c;
+  info.strong = c.turn >= o.cornerAngle;
   info.bridgeFrom = at(i - r);
   info.bridgeTo = at(i + r);
   info.inBridge = unit(at(i - r) - at(i - r - m));
@@ -434,6 +436,7 @@ std::vector<Junction> xCandidates(const Piece& piece, const std::vector<CornerIn
   std::vector<Junction> out;
   std::set<std::vector<int>> seen;
   for (int i = 0; i < int(info.size()); ++i) {
+    if (!info[i].strong) continue;
     const std::vector<int> near = nearest(info, i, o.nearestCorners);
     const int n = int(near.size());
     for (int a = 0; a < n; ++a)
@@ -479,6 +482,7 @@ std::vector<Junction> kCandidates(const Piece& piece, const std::vector<CornerIn
   std::vector<Junction> out;
   std::set<std::vector<int>> seen;
   for (int i = 0; i < int(info.size()); ++i) {
+    if (!info[i].strong) continue;
     const std::vector<int> near = nearest(info, i, o.nearestCorners);
     for (int a = 0; a < int(near.size()); ++a)
       for (int b = a + 1; b < int(near.size()); ++b) {
@@ -523,6 +527,7 @@ std::vector<Junction> tCandidates(const Piece& piece, const std::vector<CornerIn
                                   const DecomposeOptions& o) {
   std::vector<Junction> out;
   for (int i = 0; i < int(info.size()); ++i) {
+    if (!info[i].strong) continue;
     for (int k : nearest(info, i, o.nearestCorners)) {
       Junction j;
       j.kind = JunctionKind::T;
@@ -545,7 +550,7 @@ void sortStrokes(std::vector<Shape>& strokes) {
 }
 
 bool validOptions(const DecomposeOptions& o) {
-  return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.cornerWindow > 0.0 &&
+  return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.partnerAngle > 0.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
          o.maxCuts >= 0;
@@ -577,7 +582,7 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
     }
     const std::vector<InwardCorner> corners = findCorners(piece, s, o);
     std::vector<CornerInfo> info;
-    for (const InwardCorner& c : corners) info.push_back(cornerInfo(piece, c, s));
+    for (const InwardCorner& c : corners) info.push_back(cornerInfo(piece, c, s, o));
     bool done = false;
     int tried = 0;
     std::string lastReason;
@@ -612,7 +617,7 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
     }
     if (done) continue;
     step.pieces = 1;
-    step.why = "kept: no X, K or T junction among " + std::to_string(corners.size()) + " inward corner(s)" +
+    step.why = "kept: no X, K or T junction among " + std::to_string(corners.size()) + " inward corner(s), soft ones included" +
                (lastReason.empty() ? "" : " (" + lastReason + ")");
     out.steps.push_back(step);
     if (piece.contours.size() > 1) {
@@ -655,7 +660,9 @@ double strokeThickness(const Shape& shape) {
 
 std::vector<InwardCorner> inwardCorners(const Shape& shape, double thickness, const DecomposeOptions& options) {
   if (shape.outer.size() < 3 || !(thickness > 0.0) || !validOptions(options)) return {};
-  return findCorners(toPiece(shape, options.spacing, 0), scalesFor(thickness, options), options);
+  std::vector<InwardCorner> all = findCorners(toPiece(shape, options.spacing, 0), scalesFor(thickness, options), options);
+  std::erase_if(all, [&](const InwardCorner& c) { return c.turn < options.cornerAngle; });
+  return all;
 }
 
 Decomposition decompose(const std::vector<Shape>& shapes, const DecomposeOptions& options) {

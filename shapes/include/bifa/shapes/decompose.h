@@ -36,7 +36,10 @@ enum class JunctionKind { None, X, K, T };
 // the shape's stroke thickness (strokeThickness() below), so one set of
 // parameters serves any resolution.
 //   spacing          1.0   contour resampling step, px
-//   cornerAngle      20    least inward turn of a corner, degrees
+//   cornerAngle      15    least inward turn of a corner, degrees
+//   partnerAngle     10    least inward turn of a corner that may join a
+//                          junction found from another corner, degrees (a
+//                          soft corner: Kai strokes blend into each other)
 //   cornerWindow     0.5   the turn is measured over +-(this x thickness) (>= 2 samples)
 //   nearestCorners   7     corners searched around each corner (seed 001 §3.2)
 //   maxBridgeAngle   80    largest angle between a bridge and the contour's
@@ -55,7 +58,8 @@ enum class JunctionKind { None, X, K, T };
 //   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
 struct DecomposeOptions {
   double spacing = 1.0;
-  double cornerAngle = 20.0;
+  double cornerAngle = 15.0;
+  double partnerAngle = 10.0;
   double cornerWindow = 0.5;
   int nearestCorners = 7;
   double maxBridgeAngle = 80.0;
