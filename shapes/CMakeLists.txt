@@ -19,6 +19,6 @@ target_include_directories(bifa_potrace SYSTEM INTERFACE ${POTRACE_INCLUDE_DIR})
 target_link_libraries(bifa_potrace INTERFACE ${POTRACE_LIBRARY})
 
 bifa_add_library(shapes
-  SOURCES src/vectorize.cpp src/decompose.cpp src/thin.cpp
+  SOURCES src/vectorize.cpp src/decompose.cpp src/thin.cpp src/trace.cpp
   PUBLIC_DEPS bifa::geometry
   PRIVATE_DEPS bifa_potrace)
