@@ -155,3 +155,30 @@ TEST(Cli, StatedNamesAreUsedAndMarked) {
   EXPECT_NE(first, std::string::npos);
   EXPECT_EQ(text.find("data-named-by", first + 1), std::string::npos) << "only the stated stroke";
 }
+
+TEST(Cli, TraceWritesTracesThatClassifyReads) {
+  const std::string out = ::testing::TempDir() + "/cli_trace_plus.json";
+  const std::string err = ::testing::TempDir() + "/cli_trace_err.txt";
+  const RunResult t = runBifa("trace " + kData + "/shapes/trace/plus.png -o " + out + " --explain", err);
+  ASSERT_EQ(t.exitCode, 0) << readAll(err);
+  EXPECT_NE(readAll(err).find("X"), std::string::npos) << "--explain names the junction";
+  const auto traces = ::bifa::json::parse(readAll(out)).value;
+  EXPECT_EQ(traces["format"], "bifa-traces/1");
+  ASSERT_EQ(traces["characters"][0]["strokes"].size(), 2u);
+  // The traced plus goes through phase 1 like a tablet's traces: 横 then 竖.
+  const RunResult c = runBifa("classify " + out + " --json");
+  ASSERT_EQ(c.exitCode, 0);
+  const auto j = ::bifa::json::parse(c.out).value;
+  EXPECT_EQ(j["characters"][0]["strokes"][0]["name"], "横");
+  EXPECT_EQ(j["characters"][0]["strokes"][1]["name"], "竖");
+}
+
+TEST(Cli, TraceRefusesBadImagesWithADiagnostic) {
+  const std::string err = ::testing::TempDir() + "/cli_trace_bad.txt";
+  for (const char* file : {"truncated.png", "not-a-jpeg.jpg", "huge.pgm"}) {
+    const RunResult r = runBifa("trace " + kData + "/shapes/trace/bad/" + file, err);
+    EXPECT_EQ(r.exitCode, 1) << file;
+    EXPECT_NE(readAll(err).find("error"), std::string::npos) << file;
+  }
+  EXPECT_EQ(runBifa("trace /nonexistent/none.png", err).exitCode, 1);
+}

@@ -21,5 +21,6 @@ void addGridCommands(CLI::App& app, Context& ctx);    // grid import|export|show
 void addInferCommands(CLI::App& app, Context& ctx);   // infer, pack export
 void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
+void addTraceCommands(CLI::App& app, Context& ctx);     // trace
 
 }  // namespace bifa::cli
