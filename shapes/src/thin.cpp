@@ -92,21 +92,30 @@ std::vector<std::pair<int, int>> walk(const Contour& c, int a, int b, int direct
     const int reach = std::clamp(int(std::ceil(o.reach * len / o.spacing)), 1, std::max(1, gap / 2));
     double best = std::numeric_limits<double>::infinity();
     int bestA = -1, bestB = -1, bestStep = 0;
-    for (int da = 0; da <= reach; ++da) {
-      for (int db = 0; db <= reach; ++db) {
-        if (da == 0 && db == 0) continue;  // at least one must advance
-        if (da + db >= gap) continue;      // A and B may not pass each other
-        if (da + db > reach) break;        // the seed's bound: at most reach x |D| of contour in all
-        const int na = wrap(a + direction * da, n), nb = wrap(b - direction * db, n);
-        const double cost = pairCost(c, na, nb, thickness, o);
-        // Ties go to the smaller step, so that the pairs stay dense.
-        if (cost < best || (cost == best && da + db < bestStep)) {
-          best = cost;
-          bestA = na;
-          bestB = nb;
-          bestStep = da + db;
+    // Searched first within a short window (a quarter of |D|, at least 2
+    // samples), where the next pair of a straight or gently curved stroke
+    // lies, and over the seed's full reach only when that window has no
+    // valid pair (a sharp turn, Figure 16). The full search every step made
+    // thinning the slowest stage of tracing.
+    const int shortReach = std::min(reach, std::max(2, int(std::ceil(0.25 * len / o.spacing))));
+    for (int window : {shortReach, reach}) {
+      for (int da = 0; da <= window; ++da) {
+        for (int db = 0; db <= window; ++db) {
+          if (da == 0 && db == 0) continue;  // at least one must advance
+          if (da + db >= gap) continue;      // A and B may not pass each other
+          if (da + db > window) break;       // the seed's bound: at most reach x |D| of contour in all
+          const int na = wrap(a + direction * da, n), nb = wrap(b - direction * db, n);
+          const double cost = pairCost(c, na, nb, thickness, o);
+          // Ties go to the smaller step, so that the pairs stay dense.
+          if (cost < best || (cost == best && da + db < bestStep)) {
+            best = cost;
+            bestA = na;
+            bestB = nb;
+            bestStep = da + db;
+          }
         }
       }
+      if (bestA >= 0 || window == reach) break;
     }
     if (bestA < 0 || !std::isfinite(best)) break;
     a = bestA;
@@ -135,13 +144,15 @@ CentralAxis centralAxis(const Shape& stroke, const ThinOptions& o) {
   const Contour c = prepare(stroke.outer, o.spacing);
   const int n = c.n;
 
-  // The initial pair: the best over the whole contour (seed 001 §3.3). For
-  // each A the partner is searched over the whole contour too; this is the
-  // one quadratic step, n^2 / 2 costs for a contour of n samples.
+  // The initial pair: the best over the whole contour (seed 001 §3.3). It
+  // is searched on a coarse grid of every `step`-th sample first and then
+  // refined around the best coarse pair: the plain search, every A against
+  // every B, costs n^2 / 2 and was most of the tracing time of a character.
+  const int step = std::max(1, int(std::lround(0.25 * thickness / o.spacing)));
   double best = std::numeric_limits<double>::infinity();
   int a0 = -1, b0 = -1;
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 3; j < n; ++j) {
+  for (int i = 0; i < n; i += step) {
+    for (int j = i + 3; j < n; j += step) {
       const double cost = pairCost(c, i, j, thickness, o);
       if (cost < best) {
         best = cost;
@@ -149,6 +160,22 @@ CentralAxis centralAxis(const Shape& stroke, const ThinOptions& o) {
         b0 = j;
       }
     }
+  }
+  if (a0 >= 0) {
+    const int ca = a0, cb = b0;
+    for (int da = -step; da <= step; ++da)
+      for (int db = -step; db <= step; ++db) {
+        const int i = wrap(ca + da, n), j = wrap(cb + db, n);
+        if (i == j) continue;
+        const double cost = pairCost(c, i, j, thickness, o);
+        if (cost < best) {
+          best = cost;
+          a0 = i;
+          b0 = j;
+        }
+      }
+    // The walks below take a0 as the point whose advance runs towards b0.
+    if (a0 > b0) std::swap(a0, b0);
   }
   if (a0 < 0) {
     Point centre{0.0, 0.0};

@@ -13,7 +13,9 @@
 // walks towards both ends of the stroke, each next pair searched within
 // reach x |D| along the contour ahead of A and behind B (the seed's πD for a
 // round joint), at least one of them advancing, until no valid pair is
-// left. Each end of the axis is then carried to the middle of the contour
+// left. (The search looks within a quarter of |D| first and over the full
+// reach only when that finds no valid pair; the first pair is found on a
+// grid of a quarter thickness, then refined.) Each end of the axis is then carried to the middle of the contour
 // left between the last pair's points, the stroke's tip.
 //
 // Frame as in vectorize.h (pixels, y down, outer contour clockwise).
