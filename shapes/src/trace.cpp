@@ -49,7 +49,7 @@ std::vector<int> writingOrder(const std::vector<TracedStroke>& strokes) {
   std::iota(order.begin(), order.end(), 0);
   auto key = [&](int i) {
     const Polyline& a = strokes[i].axis;
-    return a.empty() ? 0.0 : a.front().y + 0.5 * a.front().x;
+    return a.empty() ? 0.0 : a.front().y + 1.0 * a.front().x;
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
   // 横 before a crossing 竖: move each horizontal stroke just before the

@@ -3,8 +3,10 @@
 // count is compared with hanzi-writer-data's. The corpus is used only to
 // pick the characters and to score: the tracer gets the pixels alone.
 //
-// The figure is printed; run it with
+// The figures are printed; run it with
 //   build/tests/shapes_trace_test --gtest_filter='TraceKai.*'
+// (BIFA_TRACE_SPLIT=train for the TRAIN characters the parameters were
+// chosen on).
 // The assertion is a floor just under the measured figure, so that a
 // change that makes decomposition worse fails here.
 #include "bifa/brush/copybook.h"
@@ -19,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -162,10 +165,19 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
   if (!std::filesystem::exists(data / "hanzi-writer-data")) GTEST_SKIP() << "no corpus data (run scripts/setup)";
   auto font = kaitiFont();
   if (!font) GTEST_SKIP() << "no Kai font installed";
+  // BIFA_TRACE_SPLIT=train measures every fourth TRAIN character instead,
+  // the set the parameters were chosen on (docs/tracing.md).
+  const char* splitName = std::getenv("BIFA_TRACE_SPLIT");
+  const bool train = splitName && std::string(splitName) == "train";
   bifa::corpus::CorpusOptions options;
-  options.split = bifa::corpus::Split::Test;
-  const auto corpus = bifa::corpus::loadCorpus(data, options);
+  options.split = train ? bifa::corpus::Split::Train : bifa::corpus::Split::Test;
+  auto corpus = bifa::corpus::loadCorpus(data, options);
   ASSERT_TRUE(corpus.ok());
+  if (train) {
+    std::vector<bifa::corpus::CorpusCharacter> every4th;
+    for (std::size_t i = 0; i < corpus.characters.size(); i += 4) every4th.push_back(corpus.characters[i]);
+    corpus.characters = std::move(every4th);
+  }
   ASSERT_FALSE(corpus.characters.empty());
 
   constexpr int kSize = 256;
@@ -177,6 +189,7 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
   std::vector<double> times;
   double chamferSum = 0.0, iouSum = 0.0;
   int pairs = 0;
+  long orderPairs = 0, orderPairsRight = 0;
   for (const auto& character : corpus.characters) {
     bifa::geometry::GreyImage image;
     if (!font->renderGlyph(character.codePoint, image, glyph).empty()) continue;
@@ -222,11 +235,21 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
     // Writing order: with the counts equal, the matched reference strokes
     // come in the reference order.
     if (diff == 0 && std::is_sorted(refOfTraced.begin(), refOfTraced.end())) ++inOrder;
+    // And pair by pair over every matched stroke: the share of pairs that
+    // come in the reference's order.
+    std::vector<int> refs;
+    for (int r : refOfTraced)
+      if (r >= 0) refs.push_back(r);
+    for (std::size_t x = 0; x < refs.size(); ++x)
+      for (std::size_t y = x + 1; y < refs.size(); ++y) {
+        ++orderPairs;
+        if (refs[x] < refs[y]) ++orderPairsRight;
+      }
   }
   ASSERT_GT(traced, 0);
   std::sort(times.begin(), times.end());
   const double share = double(equal) / traced;
-  std::printf("trace, Kai (gkai00mp) at %d px, TEST split, %d characters:\n", kSize, traced);
+  std::printf("trace, Kai (gkai00mp) at %d px, %s, %d characters:\n", kSize, train ? "every 4th TRAIN character" : "TEST split", traced);
   std::printf("  stroke count equal to the reference: %d (%.1f%%), fewer %d, more %d\n", equal, 100.0 * share, fewer,
               more);
   std::printf("  traced - reference (clamped to +-5):");
@@ -236,6 +259,8 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
   std::printf("  writing order: %d of the %d characters with the right count have every stroke in the reference order "
               "(%.1f%%)\n",
               inOrder, equal, 100.0 * inOrder / std::max(equal, 1));
+  std::printf("  writing order, pair by pair over the matched strokes: %.1f%% of %ld pairs in the reference order\n",
+              100.0 * double(orderPairsRight) / double(std::max(orderPairs, 1L)), orderPairs);
   std::printf("  traceImage (vectorize + decompose + thin + order) per character: median %.2f ms, 95th percentile "
               "%.2f ms (this build, one core)\n",
               1000.0 * times[times.size() / 2], 1000.0 * times[std::min(times.size() - 1, times.size() * 95 / 100)]);

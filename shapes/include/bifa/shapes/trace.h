@@ -9,12 +9,14 @@
 //              runs left to right (横, 提, 捺); any other runs top to
 //              bottom (竖, 撇, 点);
 //   order      top to bottom, then left to right, by the axis's start
-//              (the key is start.y + 0.5 start.x, so a stroke starting
-//              well to the right may follow one starting a little lower);
+//              (the key is start.y + start.x, the weight of x chosen on
+//              TRAIN among 0.5, 1 and 1.5: a stroke starting well to the
+//              right may follow one starting a little lower);
 //              then a horizontal stroke whose axis crosses a vertical one
 //              is moved just before it (横 before a crossing 竖, as in 十).
 // Enclosures (口: the closing bottom stroke last) come out of the first
-// rule. The rules were written down, not fitted, and are not yet measured.
+// rule. Apart from that weight the rules were written down, not fitted;
+// docs/tracing.md gives what they score.
 //
 // Frame as in vectorize.h: pixels, y down.
 #include "bifa/geometry/diagnostic.h"
