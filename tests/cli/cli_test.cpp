@@ -159,8 +159,17 @@ TEST(Cli, StatedNamesAreUsedAndMarked) {
 TEST(Cli, TraceWritesTracesThatClassifyReads) {
   const std::string out = ::testing::TempDir() + "/cli_trace_plus.json";
   const std::string err = ::testing::TempDir() + "/cli_trace_err.txt";
-  const RunResult t = runBifa("trace " + kData + "/shapes/trace/plus.png -o " + out + " --explain", err);
+  const std::string svg = ::testing::TempDir() + "/cli_trace_plus.svg";
+  const RunResult t = runBifa("trace " + kData + "/shapes/trace/plus.png -o " + out + " --explain --svg " + svg, err);
   ASSERT_EQ(t.exitCode, 0) << readAll(err);
+  // The overlay: two strokes, each an outline and an axis, numbered.
+  const std::string overlay = readAll(svg);
+  EXPECT_EQ(overlay.rfind("<svg", 0), 0u);
+  std::size_t outlines = 0;
+  for (std::size_t at = overlay.find("fill-opacity"); at != std::string::npos; at = overlay.find("fill-opacity", at + 1))
+    ++outlines;
+  EXPECT_EQ(outlines, 2u);
+  EXPECT_NE(overlay.find(">2</text>"), std::string::npos);
   EXPECT_NE(readAll(err).find("X"), std::string::npos) << "--explain names the junction";
   const auto traces = ::bifa::json::parse(readAll(out)).value;
   EXPECT_EQ(traces["format"], "bifa-traces/1");

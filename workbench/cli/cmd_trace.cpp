@@ -20,10 +20,63 @@ namespace fs = std::filesystem;
 struct TraceArgs {
   std::string input;
   std::string output;
+  std::string svg;
   int level = -1;
   int minSpeck = 8;
   bool explain = false;
 };
+
+constexpr const char* kColours[] = {"#e41a1c", "#377eb8", "#4daf4a", "#984ea3",
+                                    "#ff7f00", "#a65628", "#f781bf", "#17becf"};
+
+// The overlay (issue 16, step 5): the strokes in colour over a grey copy
+// of the traced shapes, each axis with its start marked and its number in
+// writing order, and the corners of every cut the decomposition made.
+std::string overlaySvg(const shapes::Trace& trace) {
+  std::string out;
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\">\n",
+                trace.width, trace.height, trace.width, trace.height);
+  out += buffer;
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  auto path = [&](const geometry::Polyline& p) {
+    std::string d;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      std::snprintf(buffer, sizeof buffer, "%s%.2f %.2f", i ? " L" : "M", p[i].x, p[i].y);
+      d += buffer;
+    }
+    return d;
+  };
+  for (std::size_t i = 0; i < trace.strokes.size(); ++i) {
+    const shapes::TracedStroke& s = trace.strokes[i];
+    const char* colour = kColours[i % 8];
+    std::string d = path(s.outline.outer) + " Z";
+    for (const auto& h : s.outline.holes) d += " " + path(h) + " Z";
+    out += "<path d=\"" + d + "\" fill=\"" + colour + "\" fill-opacity=\"0.35\" fill-rule=\"evenodd\" stroke=\"" +
+           colour + "\" stroke-width=\"0.5\"/>\n";
+    if (s.axis.size() >= 2) {
+      out += "<path d=\"" + path(s.axis) + "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"1.2\"/>\n";
+      std::snprintf(buffer, sizeof buffer, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"2\" fill=\"%s\"/>\n", s.axis.front().x,
+                    s.axis.front().y, colour);
+      out += buffer;
+      std::snprintf(buffer, sizeof buffer,
+                    "<text x=\"%.2f\" y=\"%.2f\" font-size=\"10\" font-family=\"sans-serif\" fill=\"black\">%zu</text>\n",
+                    s.axis.front().x + 3, s.axis.front().y - 3, i + 1);
+      out += buffer;
+    }
+  }
+  for (const shapes::DecompositionStep& step : trace.steps) {
+    for (const geometry::Point& c : step.corners) {
+      std::snprintf(buffer, sizeof buffer,
+                    "<rect x=\"%.2f\" y=\"%.2f\" width=\"3\" height=\"3\" fill=\"black\"><title>%s</title></rect>\n",
+                    c.x - 1.5, c.y - 1.5, shapes::junctionName(step.kind));
+      out += buffer;
+    }
+  }
+  out += "</svg>\n";
+  return out;
+}
 
 bool isImageName(const fs::path& p) {
   std::string ext = p.extension().string();
@@ -71,6 +124,12 @@ int runTrace(const TraceArgs& a) {
         std::cerr << "bifa: " << id << ": depth " << step.depth << " " << shapes::junctionName(step.kind) << ": "
                   << step.why << "\n";
     }
+    if (!a.svg.empty()) {
+      const bool toDir = files.size() > 1 || fs::is_directory(a.svg, ec);
+      const fs::path target = toDir ? fs::path(a.svg) / (id + ".svg") : fs::path(a.svg);
+      if (toDir) fs::create_directories(a.svg, ec);
+      if (!writeOutput(target, overlaySvg(trace))) failed = true;
+    }
     // bifa-traces/1 is written in the 400 frame: the image's longer side
     // maps to 400 (engine/traces_io.h).
     const double scale = 400.0 / double(std::max(trace.width, trace.height));
@@ -112,6 +171,8 @@ void addTraceCommands(CLI::App& app, Context& ctx) {
   trace->add_option("--min-speck", ta->minSpeck, "ink specks and holes under this many px are removed")
       ->capture_default_str();
   trace->add_flag("--explain", ta->explain, "print why the decomposition cut where it did");
+  trace->add_option("--svg", ta->svg,
+                    "overlay.svg: strokes in colour, axes, order and cut corners (a folder for a folder of images)");
   trace->callback([&ctx, ta] { ctx.exitCode = runTrace(*ta); });
 }
 
