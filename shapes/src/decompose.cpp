@@ -553,7 +553,7 @@ bool validOptions(const DecomposeOptions& o) {
   return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.partnerAngle > 0.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
-         o.maxCuts >= 0;
+         o.maxCuts >= 0 && o.maxCorners >= 0;
 }
 
 void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition& out, int& cutsLeft) {
@@ -581,6 +581,15 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
       continue;
     }
     const std::vector<InwardCorner> corners = findCorners(piece, s, o);
+    if (int(corners.size()) > o.maxCorners) {
+      step.pieces = 1;
+      step.why = "kept uncut: " + std::to_string(corners.size()) + " inward corners, over the limit of " +
+                 std::to_string(o.maxCorners);
+      out.steps.push_back(step);
+      out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.too-many-corners", step.why));
+      out.strokes.push_back(toShape(piece));
+      continue;
+    }
     std::vector<CornerInfo> info;
     for (const InwardCorner& c : corners) info.push_back(cornerInfo(piece, c, s, o));
     bool done = false;

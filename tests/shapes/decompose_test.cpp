@@ -178,4 +178,19 @@ TEST(DecomposeBadInput, ManyJunctionsStopAtTheCutLimit) {
   EXPECT_EQ(limited.strokes.size(), 6u);
 }
 
+TEST(DecomposeBadInput, AGridOfFiveHundredCrossingsIsKeptUncutWithAWarning) {
+  // 23 x 23 bars, 529 X junctions and over 2000 inward corners: over
+  // maxCorners, so the shape comes back whole, quickly.
+  std::vector<bifa::geometry::Polyline> bars;
+  for (int i = 0; i < 23; ++i) {
+    const double a = 20 + 20.0 * i;
+    bars.push_back(rectangle(10, a, 480, a + 8));
+    bars.push_back(rectangle(a, 10, a + 8, 480));
+  }
+  const auto d = decomposeImage(drawRectangles(490, 490, bars));
+  EXPECT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u);
+  EXPECT_TRUE(hasCode(d.diagnostics, "decompose.too-many-corners"));
+}
+
 }  // namespace

@@ -56,6 +56,11 @@ enum class JunctionKind { None, X, K, T };
 //                          90 +- this, degrees ("rectangular looking")
 //   kSideRatio       0.5   a K's two short sides: shorter / longer at least this
 //   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
+//   maxCorners       256   a piece with more inward corners is kept uncut
+//                          ("decompose.too-many-corners"): the search grows
+//                          with corners x contour length, and a character
+//                          has far fewer (a 10 x 10 grid of bars, 400
+//                          corners, took 7 s)
 struct DecomposeOptions {
   double spacing = 1.0;
   double cornerAngle = 15.0;
@@ -70,6 +75,7 @@ struct DecomposeOptions {
   double xAngleRange = 45.0;
   double kSideRatio = 0.5;
   int maxCuts = 1000;
+  int maxCorners = 256;
 };
 
 // An inward corner (seed 001 §3.2): a local extreme of the turn where the
@@ -114,7 +120,8 @@ struct Decomposition {
 // "decompose.degenerate" (a contour with fewer than 3 points or no area;
 // the shape is then skipped). Graceful results, each with a Warning:
 // "decompose.cut-limit" (maxCuts reached: the pieces not yet processed are
-// returned as they are), "decompose.hollow-stroke" (a stroke still has a
+// returned as they are), "decompose.too-many-corners" (a piece with over
+// maxCorners inward corners is returned uncut), "decompose.hollow-stroke" (a stroke still has a
 // hole: a ring with no junction, such as a traced O, is one hollow stroke).
 [[nodiscard]] Decomposition decompose(const Shape& shape, const DecomposeOptions& options = {});
 [[nodiscard]] Decomposition decompose(const std::vector<Shape>& shapes, const DecomposeOptions& options = {});
