@@ -22,5 +22,6 @@ void addInferCommands(CLI::App& app, Context& ctx);   // infer, pack export
 void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
 void addShapesCommands(CLI::App& app, Context& ctx);    // interpolate
+void addTraceCommands(CLI::App& app, Context& ctx);     // trace
 
 }  // namespace bifa::cli

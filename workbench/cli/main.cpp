@@ -28,6 +28,7 @@ int run(int argc, char** argv) {
   bifa::cli::addValidateCommands(app, ctx);
   bifa::cli::addRenderCommands(app, ctx);
   bifa::cli::addShapesCommands(app, ctx);
+  bifa::cli::addTraceCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
