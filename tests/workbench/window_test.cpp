@@ -163,6 +163,11 @@ TEST_F(WindowTest, SelectingAFindingSelectsItsRows) {
   for (const QModelIndex& row : window->table()->selectionModel()->selectedRows())
     selected << QString::fromStdString(window->model()->grid().rows[std::size_t(row.row())].id);
   selected.sort();
+  // The row context menu's "show its overlaps" finds the same finding by row.
+  window->findings()->setCurrentRow(-1);
+  ASSERT_TRUE(window->validation()->selectFindingOf(ids.front()));
+  EXPECT_GE(window->validation()->currentFinding(), 0);
+  EXPECT_FALSE(window->validation()->selectFindingOf("r999"));
   QStringList expected = ids;
   expected.sort();
   EXPECT_EQ(selected, expected);
@@ -402,6 +407,10 @@ TEST_F(WindowTest, ASegmentChosenIsHighlightedAndExplained) {
   EXPECT_TRUE(text.contains("Why not:")) << text.toStdString();
   EXPECT_EQ(window->table()->currentIndex().row(), window->model()->rowOf("r29"));
   EXPECT_EQ(panel.segmentAt({5, 5}), -1);  // far from every stroke
+  // The row context menu's "why not": a near miss, the rule that fired, a rule of another code.
+  EXPECT_TRUE(panel.whyNot("r30").startsWith(QString::fromUtf8("Why not r30 → B1f for segment 3: ✗ LENGY"))) << panel.whyNot("r30").toStdString();
+  EXPECT_EQ(panel.whyNot("r29"), "r29 fires on segment 3.");
+  EXPECT_TRUE(panel.whyNot("r74").contains("another phase-1 code")) << panel.whyNot("r74").toStdString();
 }
 
 // Once the corpus report is in, the findings carry their corpus counts, the

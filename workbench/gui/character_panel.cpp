@@ -203,6 +203,31 @@ void CharacterPanel::chooseSegment(int k) {
   if (!seg.rule.empty()) emit ruleChosen(QString::fromStdString(seg.rule).section('+', 0, 0));
 }
 
+QString CharacterPanel::whyNot(const QString& rowId) {
+  const int k = m_highlight;
+  if (k < 0 || k >= int(m_explanations.size())) return {};
+  const SegmentExplanation& e = m_explanations[std::size_t(k)];
+  const std::string id = rowId.toStdString();
+  QString text;
+  for (const grids::RowExplanation& row : e.fired)
+    if (row.ruleId == id) text = tr("%1 fires on segment %2.").arg(rowId).arg(k + 1);
+  for (const grids::NearMiss& m : e.nearMisses)
+    if (m.ruleId == id)
+      text = tr("Why not %1 → %2 for segment %3: %4%5%6")
+                 .arg(rowId, QString::fromStdString(m.style))
+                 .arg(k + 1)
+                 .arg(cellText(m.firstFailure))
+                 .arg(m.distance ? tr(", %1 away").arg(*m.distance, 0, 'f', 1) : QString())
+                 .arg(m.failingCells > 1 ? tr(" (and %1 more cells fail)").arg(m.failingCells - 1) : QString());
+  if (text.isEmpty())
+    text = tr("%1 is a rule for another phase-1 code than segment %2's %3.")
+               .arg(rowId)
+               .arg(k + 1)
+               .arg(QString::fromStdString(m_segments[std::size_t(k)].type));
+  m_details->setPlainText(text + QStringLiteral("\n\n") + m_details->toPlainText());
+  return text;
+}
+
 QString CharacterPanel::explanation() const { return m_details->toPlainText(); }
 
 void CharacterPanel::showStrokes(const pipeline::StyledCharacter& styled) {

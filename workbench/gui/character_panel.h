@@ -39,6 +39,10 @@ class CharacterPanel : public QWidget {
   [[nodiscard]] int highlighted() const { return m_highlight; }
   // The segment nearest to `at` (400 frame) within `reach` px, or -1.
   [[nodiscard]] int segmentAt(geometry::Point at, double reach = 12) const;
+  // Why row `rowId` does (or does not) fire on the segment chosen: its
+  // failing cell and distance, from the segment's near misses; empty when
+  // no segment is chosen. Shown in the explanation pane as well.
+  QString whyNot(const QString& rowId);
   // The explanation shown (plain text).
   [[nodiscard]] QString explanation() const;
   // The three panes as shown (with any highlight), 400 x 400 each.

@@ -295,6 +295,15 @@ void MainWindow::buildGridMenu(QMenu* rules) {
         showPanel(QStringLiteral("gallery"));
         showGallery(id);
       });
+      menu.addAction(tr("Show the overlaps and gaps of %1").arg(id), this, [this, id] {
+        showPanel(QStringLiteral("validation"));
+        if (!m_validation->selectFindingOf(id)) statusBar()->showMessage(tr("%1 is in no finding").arg(id));
+      });
+      QAction* why = menu.addAction(tr("Why not %1, for the segment chosen?").arg(id), this, [this, id] {
+        showPanel(QStringLiteral("result"));
+        statusBar()->showMessage(m_panel->whyNot(id));
+      });
+      why->setEnabled(m_panel->highlighted() >= 0);
       menu.addSeparator();
     }
     menu.addActions({add, duplicate, remove, up, down});

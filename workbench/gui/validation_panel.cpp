@@ -90,6 +90,16 @@ int ValidationPanel::currentFinding() const {
   return row >= 0 && row < int(m_report.findings.size()) ? row : -1;
 }
 
+bool ValidationPanel::selectFindingOf(const QString& rowId) {
+  for (int i = 0; i < int(m_report.findings.size()); ++i)
+    for (const std::string& id : m_report.findings[std::size_t(i)].ruleIds)
+      if (QString::fromStdString(id) == rowId) {
+        m_list->setCurrentRow(i);
+        return true;
+      }
+  return false;
+}
+
 void ValidationPanel::showPicture(const FindingPicture& picture) {
   // The witness panes, then the example tile (copybook | rendered).
   const int pane = picture.witnesses.empty() ? 160 : picture.witnesses.front().second.width;

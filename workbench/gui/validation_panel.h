@@ -30,6 +30,8 @@ class ValidationPanel : public QWidget {
   [[nodiscard]] const validation::ValidationReport& report() const { return m_report; }
   // The finding selected, or -1 (a cell problem or nothing).
   [[nodiscard]] int currentFinding() const;
+  // Selects the first finding that names row `rowId`; false if none does.
+  bool selectFindingOf(const QString& rowId);
   void showPicture(const FindingPicture& picture);
   [[nodiscard]] QImage picture() const;
   QListWidget* list() const { return m_list; }
