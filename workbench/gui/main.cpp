@@ -41,6 +41,7 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"export-grid", "save the grid as edited as CSV and quit", "file"});
   parser.addOption({"char", "character to show", "char", QString::fromUtf8("永")});
   parser.addOption({"screenshot", "save a screenshot and quit", "file"});
+  parser.addOption({"screenshot-width", "scale the screenshot to this width (px)", "px"});
   parser.addOption({"result-png", "save the result pane's image (400 x 400, as bifa render draws it) and quit", "file"});
   parser.addOption({"state-name", "state stroke N's standard name (1-based), as the strokes table does; repeatable",
                     "N=NAME"});
@@ -163,7 +164,8 @@ int main(int argc, char** argv) {
   if (parser.isSet("screenshot")) {
     const QString file = parser.value("screenshot");
     const QString panel = parser.value("panel");
-    QTimer::singleShot(300, &window, [&window, file, panel] {
+    const int width = parser.value("screenshot-width").toInt();
+    QTimer::singleShot(300, &window, [&window, file, panel, width] {
       window.settle();
       // Raised again once the window is laid out: a tabbed dock raised
       // before that keeps its tab hidden.
@@ -174,7 +176,9 @@ int main(int argc, char** argv) {
       QElapsedTimer laidOut;
       laidOut.start();
       while (laidOut.elapsed() < 200) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-      window.grab().save(file);
+      const QPixmap shot = window.grab();
+      const bool saved = (width > 0 ? shot.scaledToWidth(width, Qt::SmoothTransformation) : shot).save(file);
+      if (!saved) std::fprintf(stderr, "bifa-workbench: error: cannot write %s\n", file.toLocal8Bit().constData());
       QApplication::quit();
     });
   }

@@ -63,11 +63,11 @@ void ValidationPanel::showReport(const validation::ValidationReport& report, con
   for (const validation::Finding& f : report.findings) {
     QStringList ids;
     for (const std::string& id : f.ruleIds) ids << QString::fromStdString(id);
-    QString text = QStringLiteral("%1 %2 [%3] %4 — %5")
+    QString text = QStringLiteral("%1 %2 [%3]%4 — %5")
                        .arg(QString::fromUtf8(severityName(f.severity)))
                        .arg(QString::fromUtf8(engine::name(f.group).data(), 2))
                        .arg(QString::fromStdString(f.code))
-                       .arg(ids.join(' '))
+                       .arg(ids.isEmpty() ? QString() : QStringLiteral(" ") + ids.join(' '))
                        .arg(QString::fromStdString(f.regionText));
     if (report.ranked) text += tr(" · %1 corpus strokes").arg(f.corpus.count);
     auto* item = new QListWidgetItem(text);
