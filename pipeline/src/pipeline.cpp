@@ -209,4 +209,35 @@ geometry::GreyImage characterSheet(const StyledCharacter& styled, const engine::
   return brush::composeSheet(sheet, font, diagnostics);
 }
 
+geometry::GreyImage copybookPage(Pipeline& pipeline, const brush::ProfileSet& profiles,
+                                 const std::vector<engine::CharacterTraces>& characters, const PageOptions& options,
+                                 const brush::Font* font, Diagnostics& diagnostics) {
+  int cell = options.cellSize;
+  if (!checkSize(cell, diagnostics)) return {};
+  const auto located = [&diagnostics](const Diagnostics& from, std::size_t i) {
+    for (Diagnostic d : from) {
+      if (d.where.path.empty()) d.where.path = "characters[" + std::to_string(i) + "]";
+      diagnostics.push_back(std::move(d));
+    }
+  };
+  std::vector<geometry::GreyImage> cells, copy;
+  for (std::size_t i = 0; i < characters.size(); ++i) {
+    const StyledCharacter styled = pipeline.style(characters[i]);
+    located(styled.diagnostics, i);
+    Rendered r = renderStyled(styled, profiles, cell, /*withSvg=*/false);
+    located(r.diagnostics, i);
+    cells.push_back(std::move(r.image));
+    if (options.withCopybook) copy.push_back(brush::copybookGlyph(characters[i].id, font, cell));
+  }
+  brush::PageLayout layout;
+  layout.cellSize = cell;
+  layout.flow = brush::PageFlow::ColumnsRightToLeft;
+  layout.perLine = brush::perLineFor(int(cells.size()), std::max(1, options.columns));
+  layout.guide = options.guide;
+  geometry::GreyImage page = brush::composePage(cells, layout, diagnostics);
+  // Seed Figure 5.5: the original page on the left, the result on the right.
+  if (options.withCopybook) page = brush::sideBySide(brush::composePage(copy, layout, diagnostics), page);
+  return page;
+}
+
 }  // namespace bifa::pipeline

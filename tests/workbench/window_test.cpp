@@ -499,6 +499,16 @@ TEST_F(WindowTest, ExportsTheResultTheSheetAndTheRulePack) {
   ASSERT_FALSE(hasErrors(brush::readPng(dir + "/sheet.png", sheet)));
   EXPECT_GE(sheet.width, 1200);  // three 400 px panes
 
+  // A page: four characters in two columns, beside their copybook.
+  ASSERT_TRUE(window->exportPage(QString::fromUtf8("永字八法"), QString::fromStdString(dir + "/page.png"), 2, true, &error))
+      << error.toStdString();
+  geometry::GreyImage page;
+  ASSERT_FALSE(hasErrors(brush::readPng(dir + "/page.png", page)));
+  EXPECT_EQ(page.width, 1832);  // as `bifa page 永字八法 --columns 2 --with-copybook` draws it
+  EXPECT_EQ(page.height, 896);
+  EXPECT_FALSE(window->exportPage(QString::fromUtf8("永A"), QString::fromStdString(dir + "/bad.png"), 2, false, &error));
+  EXPECT_TRUE(error.contains("A")) << error.toStdString();
+
   ASSERT_TRUE(window->setCell("r74", "STYLE", "E1a"));
   brush::ProfileSet profiles = window->profiles();
   profiles.profiles.at("E1a").ranges[0].major = 17;

@@ -237,29 +237,15 @@ int runPage(const Context& ctx, const PageArgs& a) {
   int styleFailed = 0;
   auto pipe = makePipeline(ctx, a.style, styleFailed);
   if (!pipe) return styleFailed;
-  std::vector<GreyImage> cells, copy;
-  const std::optional<brush::Font> font = brush::openDefaultKaiFont();
-  for (const engine::CharacterTraces& t : traces) {
-    const pipeline::StyledCharacter styled = pipe->style(t);
-    printRenderDiagnostics(styled.diagnostics, t.id);
-    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo().profiles, cell, false);
-    printRenderDiagnostics(r.diagnostics, t.id);
-    cells.push_back(std::move(r.image));
-    if (a.copybook) copy.push_back(brush::copybookGlyph(t.id, font ? &*font : nullptr, cell));
-  }
-  brush::PageLayout layout;
-  layout.cellSize = cell;
-  layout.flow = brush::PageFlow::ColumnsRightToLeft;
-  layout.perLine = brush::perLineFor(int(cells.size()), a.columns);
-  layout.guide = *guide;
+  const std::optional<brush::Font> font = a.copybook ? brush::openDefaultKaiFont() : std::nullopt;
+  pipeline::PageOptions options;
+  options.columns = a.columns;
+  options.cellSize = cell;
+  options.guide = *guide;
+  options.withCopybook = a.copybook;
   Diagnostics ds;
-  GreyImage page = brush::composePage(cells, layout, ds);
-  if (a.copybook) {
-    // Seed Figure 5.5: the original page on the left, the result on the right.
-    GreyImage original = brush::composePage(copy, layout, ds);
-    page = brush::sideBySide(original, page);
-  }
-  printDiagnostics(ds);
+  const GreyImage page = pipeline::copybookPage(*pipe, pipe->styleInfo().profiles, traces, options, font ? &*font : nullptr, ds);
+  printDiagnostics(ds, true);
   if (hasErrors(ds)) return 1;
   return writeImage(a.output, page) ? 0 : 1;
 }

@@ -25,6 +25,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -243,6 +244,14 @@ void MainWindow::buildMenus() {
                   exporter(tr("Export the result"), tr("PNG, SVG or PDF (*.png *.svg *.pdf)"), &MainWindow::exportResult));
   file->addAction(tr("Export the &sheet…"), this,
                   exporter(tr("Export the sheet"), tr("PNG or PDF (*.png *.pdf)"), &MainWindow::exportSheet));
+  file->addAction(tr("Export a &page…"), this, [this] {
+    const QString text = QInputDialog::getText(this, tr("Export a page"), tr("Characters, in reading order:"),
+                                               QLineEdit::Normal, m_shownText);
+    if (text.isEmpty()) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export a page"), QString(), tr("PNG or PDF (*.png *.pdf)"));
+    QString error;
+    if (!path.isEmpty() && !exportPage(text, path, 3, true, &error)) QMessageBox::warning(this, tr("Export a page"), error);
+  });
   file->addAction(tr("Export the rule &pack…"), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the rule pack into"));
     QString error;
@@ -524,6 +533,25 @@ bool MainWindow::exportSheet(const QString& path, QString* error) {
       m_pack ? m_pack->name : std::string(), "copybook", d);
   if (hasErrors(d)) return fail(error, joined(d));
   return writeImage(path, sheet, error);
+}
+
+bool MainWindow::exportPage(const QString& text, const QString& path, int columns, bool withCopybook, QString* error) {
+  if (!m_worker) return fail(error, tr("no pack is open"));
+  if (text.isEmpty()) return fail(error, tr("the page has no characters"));
+  pipeline::PageOptions options;
+  options.columns = columns;
+  options.withCopybook = withCopybook;
+  options.guide = brush::Guide::Mi;
+  std::shared_ptr<const PageResult> page;
+  const QMetaObject::Connection once =
+      connect(m_worker.get(), &RefreshWorker::pageReady, this, [&page](std::shared_ptr<const PageResult> p) { page = std::move(p); });
+  m_worker->requestPage(m_model->grid(), text.toStdString(), options);
+  const bool done = settle(120000);
+  disconnect(once);
+  if (!done || !page) return fail(error, tr("the page was not drawn in time"));
+  m_log->add(page->diagnostics, tr("page"));
+  if (hasErrors(page->diagnostics) || page->image.width == 0) return fail(error, joined(page->diagnostics));
+  return writeImage(path, page->image, error);
 }
 
 bool MainWindow::exportPack(const QString& dir, QString* error) {

@@ -85,6 +85,9 @@ class MainWindow : public QMainWindow {
   bool exportResult(const QString& path, QString* error = nullptr);
   bool exportSheet(const QString& path, QString* error = nullptr);
   bool exportPack(const QString& dir, QString* error = nullptr);
+  // A copybook page of `text` (seed Figure 5.5) as PNG or PDF, drawn on the
+  // worker with the grid and profiles as edited; waits for it.
+  bool exportPage(const QString& text, const QString& path, int columns, bool withCopybook, QString* error = nullptr);
   // Raises a panel: grid, result, gallery, tracing, profile, validation, charts, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.

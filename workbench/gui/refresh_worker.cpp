@@ -15,7 +15,7 @@ RefreshWorker::RefreshWorker(EditSession session, QObject* parent)
 
 RefreshWorker::~RefreshWorker() {
   m_latest.store(~std::uint64_t(0));  // cancels the refresh under way at its next stage
-  for (Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity}) c->latest.store(~std::uint64_t(0));
+  for (Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity, &m_page}) c->latest.store(~std::uint64_t(0));
   m_thread.quit();
   m_thread.wait();
 }
@@ -102,8 +102,15 @@ void RefreshWorker::requestCodeFidelity(grids::Grid grid, std::string code) {
       [this](std::shared_ptr<const CodeFidelity> r) { emit codeFidelityReady(std::move(r)); });
 }
 
+void RefreshWorker::requestPage(grids::Grid grid, std::string text, pipeline::PageOptions options) {
+  post<PageResult>(
+      m_page,
+      [grid = std::move(grid), text = std::move(text), options](EditSession& s) { return s.page(grid, text, options); },
+      [this](std::shared_ptr<const PageResult> r) { emit pageReady(std::move(r)); });
+}
+
 bool RefreshWorker::busy() const {
-  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity})
+  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity, &m_page})
     if (c->delivered != c->latest.load()) return true;
   return m_delivered != m_latest.load();
 }

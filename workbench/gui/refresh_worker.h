@@ -42,6 +42,7 @@ class RefreshWorker : public QObject {
   // Queues a style code's preview and its fidelity (EditSession).
   void requestProfilePreview(grids::Grid grid, std::string code);
   void requestCodeFidelity(grids::Grid grid, std::string code);
+  void requestPage(grids::Grid grid, std::string text, pipeline::PageOptions options);
   // True until the newest request of every kind has been delivered.
   [[nodiscard]] bool busy() const;
   // Processes events until the newest result is delivered or `timeoutMs`
@@ -55,6 +56,7 @@ class RefreshWorker : public QObject {
   void findingPictureReady(std::shared_ptr<const FindingPicture> picture);
   void profilePreviewReady(std::shared_ptr<const ProfilePreview> preview);
   void codeFidelityReady(std::shared_ptr<const CodeFidelity> fidelity);
+  void pageReady(std::shared_ptr<const PageResult> page);
 
  private:
   QThread m_thread;
@@ -70,7 +72,7 @@ class RefreshWorker : public QObject {
   };
   template <typename Result, typename Job, typename Deliver>
   void post(Channel& channel, Job job, Deliver deliver);
-  Channel m_gallery, m_corpus, m_finding, m_preview, m_fidelity;
+  Channel m_gallery, m_corpus, m_finding, m_preview, m_fidelity, m_page;
 };
 
 }  // namespace bifa::workbench

@@ -290,4 +290,30 @@ ProfilePreview EditSession::profilePreview(const grids::Grid& grid, const std::s
   return out;
 }
 
+PageResult EditSession::page(const grids::Grid& grid, const std::string& text, const pipeline::PageOptions& options) {
+  PageResult out;
+  if (!m_lastGrid || *m_lastGrid != grid || !m_pipeline) (void)refresh(grid, {});
+  if (!m_pipeline) return out;
+  // One lookup per UTF-8 character (its lead byte gives its length).
+  std::vector<std::string> texts;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t n = lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4;
+    texts.push_back(text.substr(i, n));
+    i += n;
+  }
+  std::vector<engine::CharacterTraces> characters;
+  for (corpus::CharacterLoad& load : corpus::loadCharacters(m_corpusDir, texts)) {
+    out.diagnostics.insert(out.diagnostics.end(), load.diagnostics.begin(), load.diagnostics.end());
+    if (load.character) characters.push_back(corpus::tracesOf(*load.character));
+  }
+  if (!m_fontTried) {
+    m_fontTried = true;
+    m_font = brush::openDefaultKaiFont();
+  }
+  out.image = pipeline::copybookPage(*m_pipeline, m_profiles, characters, options, m_font ? &*m_font : nullptr,
+                                     out.diagnostics);
+  return out;
+}
+
 }  // namespace bifa::workbench

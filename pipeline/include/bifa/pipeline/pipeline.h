@@ -131,4 +131,20 @@ struct Rendered {
                                                  const brush::Font* font, const std::string& resultTitle,
                                                  const std::string& copybookTitle, Diagnostics& diagnostics);
 
+// A copybook page (seed Figure 5.5): each character styled and rendered in
+// a cell of `cellSize` px, columns right to left, `columns` of them, with
+// `guide` in each cell; with `withCopybook`, the Kai copybook page (glyphs of
+// the characters' ids from `font`) on the left. Diagnostics: each
+// character's styling and rendering (path "characters[i]"), the layout's.
+struct PageOptions {
+  int columns = 3;
+  int cellSize = 400;
+  brush::Guide guide = brush::Guide::None;
+  bool withCopybook = false;
+};
+[[nodiscard]] geometry::GreyImage copybookPage(Pipeline& pipeline, const brush::ProfileSet& profiles,
+                                               const std::vector<engine::CharacterTraces>& characters,
+                                               const PageOptions& options, const brush::Font* font,
+                                               Diagnostics& diagnostics);
+
 }  // namespace bifa::pipeline

@@ -69,6 +69,12 @@ struct ProfilePreview {
   GalleryTile tile;  // as in the gallery: copybook | the character, that segment in black
 };
 
+// A copybook page of the session's style (pipeline::copybookPage).
+struct PageResult {
+  geometry::GreyImage image;
+  Diagnostics diagnostics;  // characters the corpus lacks, styling, layout
+};
+
 class EditSession {
  public:
   // `rules` gives the pack's metadata; its grid is replaced by each
@@ -106,6 +112,10 @@ class EditSession {
   [[nodiscard]] CodeFidelity codeFidelity(const grids::Grid& grid, const std::string& code, int maxStrokes = 60,
                                           int size = 128);
   [[nodiscard]] ProfilePreview profilePreview(const grids::Grid& grid, const std::string& code, int size = 200);
+
+  // The page of `text` (UTF-8; each character looked up in the corpus) under
+  // `grid`, drawn with the profiles as edited.
+  [[nodiscard]] PageResult page(const grids::Grid& grid, const std::string& text, const pipeline::PageOptions& options);
 
   // The corpus index, built on first use; empty without a corpus.
   [[nodiscard]] const CorpusIndex& corpus();
