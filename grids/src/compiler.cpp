@@ -224,6 +224,9 @@ CompileResult compileToClips(const Grid& grid, const CompileOptions& options) {
     pattern += ")";
     s += "\n; " + oneLine(row.id) + ": grid " + oneLine(grid.name) + ", row " + std::to_string(r + 1) + " -> " +
          row.style + "\n";
+    // The expert's note, as a CLIPS comment: oneLine keeps it on its line,
+    // so no text in it can reach the rule.
+    if (!row.comment.empty()) s += "; " + oneLine(row.comment) + "\n";
     s += "(defrule " + clipsRuleName(grid, row) + "\n  " + pattern + "\n";
     if (!tests.empty()) s += "  (test " + andOf(tests) + ")\n";
     s += "  =>\n  (assert (conclusion (segment ?id) (style " + row.style + ") (rule " + clipsString(row.id) +

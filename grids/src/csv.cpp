@@ -239,6 +239,49 @@ CsvTable readCsv(std::string_view text, std::string_view fileName) {
   return out;
 }
 
+namespace {
+
+// Header: exactly the schema's column names, in order, then optionally
+// COMMENT as the last column. Order is checked only when every name is
+// known and present, so one missing or misspelt column does not also report
+// every column after it as misplaced.
+bool checkHeader(const CsvRecord& header, const LineIndex& lines, std::string_view fileName, Diagnostics& diagnostics) {
+  bool ok = true;
+  std::vector<int> found(header.fields.size(), -1);
+  for (std::size_t i = 0; i < header.fields.size(); ++i) {
+    const CsvField& f = header.fields[i];
+    for (int c = 0; c < kColumnCount; ++c)
+      if (columnName(c) == f.text) found[i] = c;
+    if (f.text == kCommentColumnName) found[i] = kColumnCount;
+    if (found[i] < 0) {
+      diagnostics.push_back(make(Severity::Error, "csv.unknown-column", "unknown column '" + f.text + "' in the header",
+                                 lines.locate(f.offset, fileName)));
+      ok = false;
+    }
+  }
+  for (int c = 0; c < kColumnCount; ++c) {
+    if (std::find(found.begin(), found.end(), c) == found.end()) {
+      diagnostics.push_back(make(Severity::Error, "csv.missing-column",
+                                 "the header lacks column '" + std::string(columnName(c)) + "'",
+                                 lines.locate(header.fields.front().offset, fileName)));
+      ok = false;
+    }
+  }
+  if (!ok) return false;
+  for (std::size_t i = 0; i < header.fields.size(); ++i)
+    if (found[i] != int(i)) {
+      const std::string place = found[i] == kColumnCount ? "the last column" : "column " + std::to_string(found[i] + 1);
+      diagnostics.push_back(make(Severity::Error, "csv.column-order",
+                                 "column '" + header.fields[i].text + "' must be " + place + ", not column " +
+                                     std::to_string(i + 1),
+                                 lines.locate(header.fields[i].offset, fileName)));
+      ok = false;
+    }
+  return ok;
+}
+
+}  // namespace
+
 CsvImport importCsv(std::string_view text, std::string_view fileName, std::string_view gridName) {
   CsvImport out;
   if (!gridName.empty()) out.grid.name = std::string(gridName);
@@ -260,50 +303,19 @@ CsvImport importCsv(std::string_view text, std::string_view fileName, std::strin
     return out;
   }
 
-  // Header: exactly the schema's column names, in order. Order is checked
-  // only when every name is known and present, so one missing or misspelt
-  // column does not also report every column after it as misplaced.
   const CsvRecord& header = table.records.front();
-  bool headerOk = true;
-  std::vector<int> found(header.fields.size(), -1);
-  for (std::size_t i = 0; i < header.fields.size(); ++i) {
-    const CsvField& f = header.fields[i];
-    for (int c = 0; c < kColumnCount; ++c)
-      if (columnName(c) == f.text) found[i] = c;
-    if (found[i] < 0) {
-      out.diagnostics.push_back(make(Severity::Error, "csv.unknown-column",
-                                     "unknown column '" + f.text + "' in the header",
-                                     lines.locate(f.offset, fileName)));
-      headerOk = false;
-    }
-  }
-  for (int c = 0; c < kColumnCount; ++c) {
-    if (std::find(found.begin(), found.end(), c) == found.end()) {
-      out.diagnostics.push_back(make(Severity::Error, "csv.missing-column",
-                                     "the header lacks column '" + std::string(columnName(c)) + "'",
-                                     lines.locate(header.fields.front().offset, fileName)));
-      headerOk = false;
-    }
-  }
-  if (headerOk)
-    for (std::size_t i = 0; i < header.fields.size(); ++i)
-      if (found[i] != int(i)) {
-        out.diagnostics.push_back(make(Severity::Error, "csv.column-order",
-                                       "column '" + header.fields[i].text + "' must be column " +
-                                           std::to_string(found[i] + 1) + ", not " + std::to_string(i + 1),
-                                       lines.locate(header.fields[i].offset, fileName)));
-        headerOk = false;
-      }
-  if (!headerOk) return out;
+  if (!checkHeader(header, lines, fileName, out.diagnostics)) return out;
+  out.grid.commentColumn = header.fields.size() == std::size_t(kColumnCount) + 1;
+  const std::size_t fields = header.fields.size();
 
   for (std::size_t r = 1; r < table.records.size(); ++r) {
     const CsvRecord& rec = table.records[r];
     const int rowNumber = int(r);
-    if (rec.fields.size() != std::size_t(kColumnCount)) {
+    if (rec.fields.size() != fields) {
       out.diagnostics.push_back(make(Severity::Error, "csv.field-count",
                                      "row " + std::to_string(rowNumber) + " has " +
                                          std::to_string(rec.fields.size()) + " fields, expected " +
-                                         std::to_string(kColumnCount),
+                                         std::to_string(fields),
                                      lines.locate(rec.fields.front().offset, fileName)));
       continue;
     }
@@ -329,6 +341,7 @@ CsvImport importCsv(std::string_view text, std::string_view fileName, std::strin
     }
     const CsvField& style = rec.fields[std::size_t(kStyleColumn)];
     row.style = style.text;
+    if (out.grid.commentColumn) row.comment = rec.fields[std::size_t(kColumnCount)].text;
     if (!isStyleCode(style.text)) {
       Location where = lines.locate(style.offset, fileName);
       where.path = row.id + ".STYLE[0]";
@@ -374,6 +387,9 @@ std::string exportCsv(const Grid& grid) {
     if (c) out += ',';
     out += columnName(c);
   }
+  const bool comments = grid.commentColumn || std::any_of(grid.rows.begin(), grid.rows.end(),
+                                                         [](const Row& r) { return !r.comment.empty(); });
+  if (comments) out += "," + std::string(kCommentColumnName);
   out += '\n';
   for (const Row& row : grid.rows) {
     for (const Cell& cell : row.cells) {
@@ -381,6 +397,7 @@ std::string exportCsv(const Grid& grid) {
       out += ',';
     }
     out += csvField(row.style);
+    if (comments) out += "," + csvField(row.comment);
     out += '\n';
   }
   return out;

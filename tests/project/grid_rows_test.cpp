@@ -32,6 +32,20 @@ TEST(GridRows, ShippedGridsRoundTripThroughStoredRows) {
   }
 }
 
+// A row's comment is stored as a cell of the COMMENT column, and comes back.
+TEST(GridRows, CommentsAreStoredAndComeBack) {
+  grids::CsvImport yan = grids::importCsv(readGrid("grid.csv"), "grid.csv", "yan");
+  ASSERT_TRUE(yan.ok());
+  yan.grid.rows[4].comment = "Yan's heavy head, as in 三";
+  const Grid stored = fromGrid(yan.grid);
+  EXPECT_EQ(stored.columns.back(), "COMMENT");
+  EXPECT_EQ(stored.rows[4].cells.back().column, "COMMENT");
+  const grids::CsvImport back = toGrid(stored, "p.bifa:yan");
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.grid.rows[4].comment, "Yan's heavy head, as in 三");
+  EXPECT_EQ(grids::exportCsv(back.grid), grids::exportCsv(yan.grid));
+}
+
 TEST(GridRows, DontCareCellsAreNotStored) {
   const grids::CsvImport g = grids::importCsv(
       "INPUT,HEADX,HEADY,TAILX,TAILY,STRKN,MAXX,MAXY,NTH,LENGX,LENGY,HEAD,TAIL,BEFORE1,NEXT1,BEFORE2,NEXT2,STYLE\n"

@@ -45,7 +45,8 @@ TEST_F(GridModelTest, PassesTheModelTesterThroughEdits) {
   ASSERT_FALSE(grid.rows.empty());
   model.setGrid(grid);
   EXPECT_EQ(model.rowCount(), int(grid.rows.size()));
-  EXPECT_EQ(model.columnCount(), grids::kColumnCount);
+  EXPECT_EQ(model.columnCount(), grids::kColumnCount + 1);  // and the comment
+  EXPECT_EQ(model.headerData(workbench::GridTableModel::kCommentColumn, Qt::Horizontal).toString(), "COMMENT");
   EXPECT_EQ(model.headerData(0, Qt::Horizontal).toString(), "INPUT");
   EXPECT_EQ(model.headerData(grids::kStyleColumn, Qt::Horizontal).toString(), "STYLE");
   EXPECT_EQ(model.headerData(0, Qt::Vertical).toString(), "r1");

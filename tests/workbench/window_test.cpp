@@ -123,6 +123,11 @@ TEST_F(WindowTest, TypingInOneCellMergesIntoOneUndoStep) {
   window->undoStack()->undo();
   EXPECT_EQ(cell(*window, "r2", "STRKN"), "<4");
   EXPECT_EQ(cell(*window, "r3", "HEADX"), "");
+  // A row's comment is a cell like the others: undoable, and no rule changes.
+  ASSERT_TRUE(window->setCell("r2", "COMMENT", "short bars"));
+  EXPECT_EQ(window->model()->grid().rows[1].comment, "short bars");
+  window->undoStack()->undo();
+  EXPECT_EQ(window->model()->grid().rows[1].comment, "");
   EXPECT_FALSE(window->setCell("r999", "STRKN", "<5"));
   EXPECT_FALSE(window->setCell("r2", "NOSUCH", "<5"));
 }

@@ -19,12 +19,15 @@ QString styleProblem(const std::string& style) {
 }
 
 QString columnText(int column) {
-  const std::string_view name = grids::columnName(column);
+  const std::string_view name =
+      column == GridTableModel::kCommentColumn ? grids::kCommentColumnName : grids::columnName(column);
   return QString::fromUtf8(name.data(), qsizetype(name.size()));
 }
 
 // The schema's description of a column, for its header's tool tip.
 QString columnHelp(int column) {
+  if (column == GridTableModel::kCommentColumn)
+    return QStringLiteral("COMMENT: the expert's note on the row, free text; the compiled rules carry it as a comment");
   if (column == grids::kStyleColumn) return QStringLiteral("STYLE: the conclusion, a style code of seed Figure 4.5 (A1a … H1b)");
   const engine::AttributeSpec& s = engine::spec(engine::Attr(column));
   const auto text = [](std::string_view v) { return QString::fromUtf8(v.data(), qsizetype(v.size())); };
@@ -139,7 +142,7 @@ void GridTableModel::reparseRow(int r) {
 }
 
 QString GridTableModel::cellProblem(int row, int column) const {
-  if (row < 0 || row >= int(m_problems.size()) || column < 0 || column >= grids::kColumnCount) return {};
+  if (row < 0 || row >= int(m_problems.size()) || column < 0 || column >= kColumns) return {};
   return m_problems[std::size_t(row)][std::size_t(column)];
 }
 
@@ -153,7 +156,7 @@ int GridTableModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() ? 0 : int(m_grid.rows.size());
 }
 
-int GridTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : grids::kColumnCount; }
+int GridTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
 
 QVariant GridTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid)) return {};
@@ -164,7 +167,9 @@ QVariant GridTableModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole:
     case Qt::EditRole:
-      return QString::fromStdString(isStyle ? row.style : row.cells[std::size_t(c)].text);
+      return QString::fromStdString(c == kCommentColumn ? row.comment
+                                    : isStyle           ? row.style
+                                                        : row.cells[std::size_t(c)].text);
     case Qt::ToolTipRole:
       return problem.isEmpty() ? QVariant() : QVariant(problem);
     case Qt::BackgroundRole:
@@ -177,7 +182,7 @@ QVariant GridTableModel::data(const QModelIndex& index, int role) const {
 QVariant GridTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
   if (orientation == Qt::Horizontal) {
-    if (section < 0 || section >= grids::kColumnCount) return {};
+    if (section < 0 || section >= kColumns) return {};
     return role == Qt::DisplayRole ? columnText(section) : columnHelp(section);
   }
   if (section < 0 || section >= int(m_grid.rows.size()) || role != Qt::DisplayRole) return {};
@@ -261,7 +266,9 @@ void GridTableModel::replaceGrid(grids::Grid grid, const QString& what) {
 void GridTableModel::applyCell(int row, int column, const QString& text) {
   grids::Row& r = m_grid.rows[std::size_t(row)];
   const std::string value = text.toStdString();
-  if (column == grids::kStyleColumn) {
+  if (column == kCommentColumn) {
+    r.comment = value;
+  } else if (column == grids::kStyleColumn) {
     r.style = value;
     m_problems[std::size_t(row)][std::size_t(column)] = styleProblem(value);
   } else {
@@ -278,7 +285,7 @@ void GridTableModel::applyInsert(int row, const std::vector<grids::Row>& rows) {
   if (rows.empty()) return;
   beginInsertRows({}, row, row + int(rows.size()) - 1);
   m_grid.rows.insert(m_grid.rows.begin() + row, rows.begin(), rows.end());
-  m_problems.insert(m_problems.begin() + row, rows.size(), std::vector<QString>(grids::kColumnCount));
+  m_problems.insert(m_problems.begin() + row, rows.size(), std::vector<QString>(kColumns));
   for (int r = row; r < row + int(rows.size()); ++r) reparseRow(r);
   endInsertRows();
   emit gridEdited();
@@ -312,7 +319,7 @@ void GridTableModel::applyMove(int from, int to) {
 void GridTableModel::applyGrid(grids::Grid grid) {
   beginResetModel();
   m_grid = std::move(grid);
-  m_problems.assign(m_grid.rows.size(), std::vector<QString>(grids::kColumnCount));
+  m_problems.assign(m_grid.rows.size(), std::vector<QString>(kColumns));
   for (int r = 0; r < int(m_grid.rows.size()); ++r) reparseRow(r);
   endResetModel();
   emit gridEdited();

@@ -25,6 +25,11 @@ class GridTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
+  // The table's columns: the grid's (attributes, STYLE), then the row's
+  // comment (grids::kCommentColumnName), free text.
+  static constexpr int kCommentColumn = grids::kColumnCount;
+  static constexpr int kColumns = grids::kColumnCount + 1;
+
   explicit GridTableModel(QObject* parent = nullptr);
 
   // Replaces the grid and clears nothing on the undo stack: opening a new

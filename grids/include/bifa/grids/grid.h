@@ -14,6 +14,10 @@ namespace bifa::grids {
 inline constexpr int kColumnCount = engine::kAttributeCount + 1;  // attributes + STYLE
 inline constexpr int kStyleColumn = engine::kAttributeCount;      // 0-based index of STYLE
 inline constexpr std::string_view kStyleColumnName = "STYLE";
+// An optional last CSV column after STYLE: the expert's note on a row. It
+// is free text, never a condition; the compiler writes it as a CLIPS
+// comment above the row's rule.
+inline constexpr std::string_view kCommentColumnName = "COMMENT";
 
 // Name of a 0-based column: the schema's names, then "STYLE".
 // Precondition: 0 <= column < kColumnCount.
@@ -43,6 +47,7 @@ struct Row {
   std::string id;
   std::array<Cell, engine::kAttributeCount> cells;  // indexed by engine::Attr
   std::string style;
+  std::string comment;  // the COMMENT column; "" when none
   const Cell& cell(engine::Attr a) const { return cells[std::size_t(a)]; }
   Cell& cell(engine::Attr a) { return cells[std::size_t(a)]; }
   bool operator==(const Row&) const = default;
@@ -51,6 +56,10 @@ struct Row {
 struct Grid {
   std::string name;        // e.g. "yan"; used to name compiled rules
   std::vector<Row> rows;   // rule order = row order
+  // The CSV has a COMMENT column (kept so that a file whose comments are
+  // all empty still round-trips byte for byte). exportCsv writes the column
+  // when this is set or any row has a comment.
+  bool commentColumn = false;
   bool operator==(const Grid&) const = default;
 };
 
