@@ -45,8 +45,15 @@ void LogPanel::add(const Diagnostics& diagnostics, const QString& source) {
     m_table->setItem(row, 1, new QTableWidgetItem(QString::fromUtf8(severityName(d.severity))));
     m_table->setItem(row, 2, new QTableWidgetItem(source));
     m_table->setItem(row, 3, new QTableWidgetItem(QString::fromStdString(d.code)));
-    auto* message = new QTableWidgetItem(QString::fromStdString(format(d)));
-    message->setToolTip(message->text());
+    // Severity and code have columns of their own: the message and where.
+    QString text = QString::fromStdString(d.message);
+    QStringList where;
+    if (!d.where.file.empty()) where << QString::fromStdString(d.where.file);
+    if (d.where.line > 0) where << QStringLiteral("line %1, column %2").arg(d.where.line).arg(d.where.column);
+    if (!d.where.path.empty()) where << QString::fromStdString(d.where.path);
+    if (!where.isEmpty()) text += QStringLiteral(" (%1)").arg(where.join(QStringLiteral(", ")));
+    auto* message = new QTableWidgetItem(text);
+    message->setToolTip(QString::fromStdString(format(d)));
     m_table->setItem(row, 4, message);
     if (d.severity == Severity::Error)
       for (int c = 0; c < 5; ++c) m_table->item(row, c)->setForeground(Qt::darkRed);

@@ -48,6 +48,16 @@
 namespace bifa::workbench {
 namespace {
 
+// An event for the log (as the seed's inference log records the session's
+// steps, not only its problems).
+Diagnostics logEvent(const std::string& code, const QString& message) {
+  Diagnostic d;
+  d.severity = Severity::Info;
+  d.code = code;
+  d.message = message.toStdString();
+  return {d};
+}
+
 // A profile edit, on the same undo stack as the grid's (issue 14).
 class ProfilesCommand : public QUndoCommand {
  public:
@@ -329,6 +339,10 @@ bool MainWindow::openPack(const QString& nameOrDir, QString* error) {
   if (!load.ok()) return fail(error, joined(load.diagnostics));
   grids::Grid grid = load.pack.grid;
   if (!startPack(std::move(load), std::move(grid), error)) return false;
+  m_log->add(logEvent("workbench.opened", tr("started from pack %1 (%2 rules), no project")
+                                           .arg(QString::fromStdString(m_pack->name))
+                                           .arg(m_model->rowCount())),
+             tr("pack"));
   setWindowTitle(tr("Bifa workbench — %1 (no project)").arg(QString::fromStdString(m_pack->name)));
   return true;
 }
@@ -359,6 +373,16 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   connect(m_worker.get(), &RefreshWorker::corpusReportReady, this, [this](const std::shared_ptr<const CorpusReport>& report) {
     showFindings(report->report);
     m_charts->showCorpus(*report);
+    const inference::CorpusCoverage& c = report->coverage;
+    m_log->add(logEvent("workbench.corpus-report",
+                     tr("over %1 corpus characters, %2 segments: %3% one style, %4% none, %5% conflicting (%6 ms)")
+                         .arg(c.characters)
+                         .arg(c.segments)
+                         .arg(c.percent(c.single + c.agreeing), 0, 'f', 2)
+                         .arg(c.percent(c.none), 0, 'f', 2)
+                         .arg(c.percent(c.conflicting), 0, 'f', 2)
+                         .arg(report->milliseconds, 0, 'f', 0)),
+               tr("corpus"));
   });
   connect(m_worker.get(), &RefreshWorker::findingPictureReady, this,
           [this](const std::shared_ptr<const FindingPicture>& picture) { m_validation->showPicture(*picture); });
@@ -403,6 +427,12 @@ bool MainWindow::openProject(const QString& path, QString* error) {
   m_project = std::move(p);
   m_projectPath = path;
   m_projectGrid = names.front();
+  m_log->add(logEvent("workbench.opened", tr("opened project %1: grid %2 (%3 rules), pack %4%5")
+                                           .arg(path, QString::fromStdString(m_projectGrid))
+                                           .arg(m_model->rowCount())
+                                           .arg(QString::fromStdString(m_pack->name))
+                                           .arg(edited ? tr(", with its edited profiles") : QString())),
+             tr("project"));
   rememberProject(path);
   setWindowTitle(tr("Bifa workbench — %1 (%2)").arg(QFileInfo(path).fileName(), QString::fromStdString(m_projectGrid)));
   return true;
@@ -427,6 +457,8 @@ bool MainWindow::saveProjectAs(const QString& path, QString* error) {
   rememberProject(path);
   setWindowTitle(tr("Bifa workbench — %1 (%2)").arg(QFileInfo(path).fileName(), QString::fromStdString(m_projectGrid)));
   statusBar()->showMessage(tr("saved to %1").arg(path));
+  m_log->add(logEvent("workbench.saved", tr("saved the grid and profiles to %1; every edit is saved there from now on").arg(path)),
+             tr("project"));
   return true;
 }
 
@@ -696,6 +728,14 @@ void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result)
   if (!m_reportedGrid || *m_reportedGrid != m_model->grid()) {
     m_reportedGrid = m_model->grid();
     m_log->add(r.diagnostics, tr("compile"));
+    m_log->add(logEvent("workbench.compiled",
+                     r.compiled ? tr("%1 rules compiled; validation: %2 errors, %3 warnings, %4 notes")
+                                      .arg(m_model->rowCount())
+                                      .arg(r.report.count(Severity::Error))
+                                      .arg(r.report.count(Severity::Warning))
+                                      .arg(r.report.count(Severity::Info))
+                                : tr("the grid does not compile: every segment takes its base code")),
+               tr("compile"));
     // The exact findings at once; ranked by the corpus when its report is in.
     showFindings(r.report);
     if (m_worker) m_worker->requestCorpusReport(m_model->grid());
