@@ -24,7 +24,7 @@ target_include_directories(bifa_potrace SYSTEM INTERFACE ${POTRACE_INCLUDE_DIR})
 target_link_libraries(bifa_potrace INTERFACE ${POTRACE_LIBRARY})
 
 bifa_add_library(shapes
-  SOURCES src/vectorize.cpp src/decompose.cpp src/thin.cpp src/trace.cpp
+  SOURCES src/vectorize.cpp src/decompose.cpp src/thin.cpp src/trace.cpp src/trace_eval.cpp
           src/skeleton.cpp src/deform.cpp src/correspondence.cpp src/transfer.cpp src/interpolate.cpp
           src/samples.cpp src/json_locate.cpp src/sample_choice.cpp
   PUBLIC_DEPS bifa::geometry

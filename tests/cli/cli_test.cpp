@@ -204,6 +204,15 @@ TEST(Cli, TraceWritesTracesThatClassifyReads) {
   EXPECT_EQ(j["characters"][0]["strokes"][1]["name"], "竖");
 }
 
+TEST(Cli, EvalTracePrintsTheFiveFiguresCleanAndDegraded) {
+  const RunResult r = runBifa("eval trace --split test --limit 3 --degrade");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  for (const char* figure : {"stroke count equal to the reference", "mean Chamfer, traced axis", "Zhang-Suen",
+                             "mean outline IoU", "writing order", "phase 1 on traced axes", "degraded scans"})
+    EXPECT_NE(r.out.find(figure), std::string::npos) << figure;
+  EXPECT_EQ(runBifa("eval trace --split all").exitCode, 2);
+}
+
 TEST(Cli, TraceRefusesBadImagesWithADiagnostic) {
   const std::string err = ::testing::TempDir() + "/cli_trace_bad.txt";
   for (const char* file : {"truncated.png", "not-a-jpeg.jpg", "huge.pgm"}) {

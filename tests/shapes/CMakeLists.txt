@@ -5,5 +5,5 @@ bifa_add_test(shapes_test
           interpolate_test.cpp samples_test.cpp transfer_random_test.cpp
   DEPS bifa::shapes bifa::corpus)
 bifa_add_test(shapes_trace_test
-  SOURCES vectorize_test.cpp decompose_test.cpp trace_thin_test.cpp trace_order_test.cpp trace_kai_test.cpp
+  SOURCES vectorize_test.cpp decompose_test.cpp trace_thin_test.cpp trace_order_test.cpp trace_kai_test.cpp trace_eval_test.cpp
   DEPS bifa::shapes bifa::brush bifa::corpus)

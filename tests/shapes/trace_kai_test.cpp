@@ -13,6 +13,7 @@
 #include "bifa/corpus/corpus.h"
 #include "bifa/shapes/decompose.h"
 #include "bifa/shapes/trace.h"
+#include "bifa/shapes/trace_eval.h"
 #include "bifa/shapes/vectorize.h"
 
 #include <gtest/gtest.h>
@@ -53,9 +54,9 @@ Frame frameFor(int size, double emFill = 0.95) {
   return {0.5 * (size - em), em / 400.0};
 }
 
-bifa::geometry::GreyImage rasterOf(const std::vector<bifa::geometry::Polyline>& polygons, int size) {
+bifa::geometry::GreyImage rasterOf(const std::vector<bifa::geometry::Polyline>& polygons, int size, int samples = 2) {
   bifa::geometry::GreyImage image(size, size, 0);
-  bifa::geometry::fillPolygons(image, polygons, 2);
+  bifa::geometry::fillPolygons(image, polygons, samples);
   return image;
 }
 
@@ -66,9 +67,22 @@ std::vector<bifa::geometry::Polyline> referenceOutline(const bifa::corpus::Corpu
   return polygons;
 }
 
-// Mean symmetric distance between two polylines, each resampled to 32 points.
-double chamfer(const bifa::geometry::Polyline& a, const bifa::geometry::Polyline& b) {
-  if (a.size() < 2 || b.size() < 2) return 1e9;
+std::vector<bifa::shapes::ReferenceStroke> referenceStrokes(const bifa::corpus::CorpusCharacter& character,
+                                                           const Frame& frame) {
+  std::vector<bifa::shapes::ReferenceStroke> out;
+  for (const auto& stroke : character.strokes) {
+    bifa::shapes::ReferenceStroke r;
+    for (const auto& p : stroke.median) r.median.push_back(frame.toPixels(p));
+    r.outline = referenceOutline(stroke, frame);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// The plain recomputation for the differential test: the Chamfer distance
+// written out, and the best one-to-one matching by trying every injection
+// (only for a few strokes).
+double plainChamfer(const bifa::geometry::Polyline& a, const bifa::geometry::Polyline& b) {
   const auto ra = bifa::geometry::resample(a, 32), rb = bifa::geometry::resample(b, 32);
   double sum = 0.0;
   for (const auto& p : ra) sum += bifa::geometry::distanceToPolyline(p, b);
@@ -76,62 +90,19 @@ double chamfer(const bifa::geometry::Polyline& a, const bifa::geometry::Polyline
   return sum / 64.0;
 }
 
-// Optimal assignment (Hungarian method, Kuhn-Munkres with potentials) of
-// rows to columns minimising the total cost; cost is rows x cols with
-// rows <= cols. Returns the column of each row.
-std::vector<int> hungarian(const std::vector<std::vector<double>>& cost) {
-  const int n = int(cost.size()), m = n ? int(cost[0].size()) : 0;
-  std::vector<double> u(n + 1, 0.0), v(m + 1, 0.0);
-  std::vector<int> p(m + 1, 0), way(m + 1, 0);
-  for (int i = 1; i <= n; ++i) {
-    p[0] = i;
-    int j0 = 0;
-    std::vector<double> minv(m + 1, 1e18);
-    std::vector<bool> used(m + 1, false);
-    do {
-      used[j0] = true;
-      const int i0 = p[j0];
-      double delta = 1e18;
-      int j1 = 0;
-      for (int j = 1; j <= m; ++j) {
-        if (used[j]) continue;
-        const double cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
-        if (cur < minv[j]) {
-          minv[j] = cur;
-          way[j] = j0;
-        }
-        if (minv[j] < delta) {
-          delta = minv[j];
-          j1 = j;
-        }
-      }
-      for (int j = 0; j <= m; ++j) {
-        if (used[j]) {
-          u[p[j]] += delta;
-          v[j] -= delta;
-        } else {
-          minv[j] -= delta;
-        }
-      }
-      j0 = j1;
-    } while (p[j0] != 0);
-    do {
-      const int j1 = way[j0];
-      p[j0] = p[j1];
-      j0 = j1;
-    } while (j0);
+void bestInjection(const std::vector<std::vector<double>>& cost, std::size_t row, std::vector<bool>& used,
+                   double sum, double& best) {
+  if (sum >= best) return;
+  if (row == cost.size()) {
+    best = sum;
+    return;
   }
-  std::vector<int> column(n, -1);
-  for (int j = 1; j <= m; ++j)
-    if (p[j] > 0) column[p[j] - 1] = j - 1;
-  return column;
-}
-
-TEST(TraceKai, HungarianFindsTheCheapestAssignment) {
-  const auto c = hungarian({{4, 1, 3}, {2, 0, 5}, {3, 2, 2}});
-  EXPECT_EQ(c, (std::vector<int>{1, 0, 2}));
-  const auto wide = hungarian({{9, 1, 9, 9}, {9, 9, 9, 2}});
-  EXPECT_EQ(wide, (std::vector<int>{1, 3}));
+  for (std::size_t c = 0; c < cost[row].size(); ++c) {
+    if (used[c]) continue;
+    used[c] = true;
+    bestInjection(cost, row + 1, used, sum + cost[row][c], best);
+    used[c] = false;
+  }
 }
 
 TEST(TraceKai, TheCorpusFrameLiesOnTheGlyph) {
@@ -160,6 +131,62 @@ TEST(TraceKai, TheCorpusFrameLiesOnTheGlyph) {
   EXPECT_GT(sum / n, 0.85);
 }
 
+TEST(TraceKai, TheScorerAgreesWithAPlainRecomputation) {
+  const std::filesystem::path data(BIFA_DATA_DIR);
+  if (!std::filesystem::exists(data / "hanzi-writer-data")) GTEST_SKIP() << "no corpus data (run scripts/setup)";
+  auto font = kaitiFont();
+  if (!font) GTEST_SKIP() << "no Kai font installed";
+  const Frame frame = frameFor(256);
+  bifa::brush::GlyphOptions glyph;
+  glyph.size = 256;
+  int checked = 0;
+  for (const char* text : {"口", "中", "大", "人", "木", "日", "十", "山"}) {
+    const auto load = bifa::corpus::loadCharacter(data, text);
+    ASSERT_TRUE(load.character.has_value()) << text;
+    bifa::geometry::GreyImage image;
+    ASSERT_TRUE(font->renderGlyph(load.character->codePoint, image, glyph).empty());
+    const bifa::shapes::Trace trace = bifa::shapes::traceImage(image);
+    const auto reference = referenceStrokes(*load.character, frame);
+    if (trace.strokes.empty() || trace.strokes.size() > 7 || reference.size() > 7) continue;
+    bifa::shapes::TraceScoreOptions options;
+    options.morphologicalBaseline = false;
+    const auto score = bifa::shapes::scoreTrace(trace.strokes, reference, 256, 256, options);
+
+    // Rows: the smaller side, so every row is matched.
+    const bool tracedRows = trace.strokes.size() <= reference.size();
+    const std::size_t rows = std::min(trace.strokes.size(), reference.size());
+    const std::size_t cols = std::max(trace.strokes.size(), reference.size());
+    std::vector<std::vector<double>> cost(rows, std::vector<double>(cols));
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t c = 0; c < cols; ++c)
+        cost[r][c] = tracedRows ? plainChamfer(trace.strokes[r].axis, reference[c].median)
+                                : plainChamfer(trace.strokes[c].axis, reference[r].median);
+    std::vector<bool> used(cols, false);
+    double best = 1e300;
+    bestInjection(cost, 0, used, 0.0, best);
+
+    double total = 0.0;
+    std::size_t matched = 0;
+    for (std::size_t t = 0; t < trace.strokes.size(); ++t) {
+      const int r = score.referenceOf[t];
+      if (r < 0) continue;
+      ++matched;
+      const double plain = plainChamfer(trace.strokes[t].axis, reference[std::size_t(r)].median);
+      EXPECT_NEAR(score.chamfer[t], plain, 1e-9) << text;
+      total += plain;
+      std::vector<bifa::geometry::Polyline> mine{trace.strokes[t].outline.outer};
+      for (const auto& h : trace.strokes[t].outline.holes) mine.push_back(h);
+      EXPECT_NEAR(score.iou[t],
+                  bifa::geometry::iou(rasterOf(mine, 256, 4), rasterOf(reference[std::size_t(r)].outline, 256, 4)), 1e-12)
+          << text;
+    }
+    EXPECT_EQ(matched, rows) << text;
+    EXPECT_NEAR(total, best, 1e-6) << text;  // the Hungarian matching is optimal
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
 TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
   const std::filesystem::path data(BIFA_DATA_DIR);
   if (!std::filesystem::exists(data / "hanzi-writer-data")) GTEST_SKIP() << "no corpus data (run scripts/setup)";
@@ -184,12 +211,10 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
   const Frame frame = frameFor(kSize);
   bifa::brush::GlyphOptions glyph;
   glyph.size = kSize;
-  int traced = 0, equal = 0, fewer = 0, more = 0, inOrder = 0;
+  int traced = 0, equal = 0, fewer = 0, more = 0;
   std::map<int, int> errorHistogram;  // traced - reference
   std::vector<double> times;
-  double chamferSum = 0.0, iouSum = 0.0;
-  int pairs = 0;
-  long orderPairs = 0, orderPairsRight = 0;
+  bifa::shapes::TraceEvaluation evaluation;
   for (const auto& character : corpus.characters) {
     bifa::geometry::GreyImage image;
     if (!font->renderGlyph(character.codePoint, image, glyph).empty()) continue;
@@ -203,48 +228,12 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
     if (diff == 0) ++equal;
     if (diff < 0) ++fewer;
     if (diff > 0) ++more;
-    if (trace.strokes.empty()) continue;
 
-    // Scoring: match traced strokes to reference strokes one to one by the
-    // Chamfer distance of axis and median (Hungarian), rows the smaller side.
-    std::vector<bifa::geometry::Polyline> medians;
-    for (const auto& stroke : character.strokes) {
-      bifa::geometry::Polyline m;
-      for (const auto& p : stroke.median) m.push_back(frame.toPixels(p));
-      medians.push_back(std::move(m));
-    }
-    const bool tracedRows = trace.strokes.size() <= medians.size();
-    const std::size_t rows = tracedRows ? trace.strokes.size() : medians.size();
-    const std::size_t cols = tracedRows ? medians.size() : trace.strokes.size();
-    std::vector<std::vector<double>> cost(rows, std::vector<double>(cols));
-    for (std::size_t r = 0; r < rows; ++r)
-      for (std::size_t c = 0; c < cols; ++c)
-        cost[r][c] = tracedRows ? chamfer(trace.strokes[r].axis, medians[c]) : chamfer(trace.strokes[c].axis, medians[r]);
-    const std::vector<int> match = hungarian(cost);
-    std::vector<int> refOfTraced(trace.strokes.size(), -1);
-    for (std::size_t r = 0; r < rows; ++r) {
-      const std::size_t t = tracedRows ? r : std::size_t(match[r]);
-      const std::size_t ref = tracedRows ? std::size_t(match[r]) : r;
-      refOfTraced[t] = int(ref);
-      chamferSum += cost[r][std::size_t(match[r])];
-      std::vector<bifa::geometry::Polyline> mine{trace.strokes[t].outline.outer};
-      for (const auto& h : trace.strokes[t].outline.holes) mine.push_back(h);
-      iouSum += bifa::geometry::iou(rasterOf(mine, kSize), rasterOf(referenceOutline(character.strokes[ref], frame), kSize));
-      ++pairs;
-    }
-    // Writing order: with the counts equal, the matched reference strokes
-    // come in the reference order.
-    if (diff == 0 && std::is_sorted(refOfTraced.begin(), refOfTraced.end())) ++inOrder;
-    // And pair by pair over every matched stroke: the share of pairs that
-    // come in the reference's order.
-    std::vector<int> refs;
-    for (int r : refOfTraced)
-      if (r >= 0) refs.push_back(r);
-    for (std::size_t x = 0; x < refs.size(); ++x)
-      for (std::size_t y = x + 1; y < refs.size(); ++y) {
-        ++orderPairs;
-        if (refs[x] < refs[y]) ++orderPairsRight;
-      }
+    // Scoring (shapes/trace_eval.h): the Hungarian matching of axes to
+    // medians, Chamfer, outline IoU and order.
+    bifa::shapes::TraceScoreOptions scoreOptions;
+    scoreOptions.morphologicalBaseline = false;
+    evaluation.add(bifa::shapes::scoreTrace(trace.strokes, referenceStrokes(character, frame), kSize, kSize, scoreOptions));
   }
   ASSERT_GT(traced, 0);
   std::sort(times.begin(), times.end());
@@ -254,13 +243,13 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
               more);
   std::printf("  traced - reference (clamped to +-5):");
   for (const auto& [d, count] : errorHistogram) std::printf(" %+d:%d", d, count);
-  std::printf("\n  matched strokes (Hungarian on axis-median Chamfer): %d; mean Chamfer %.2f px; mean outline IoU %.3f\n",
-              pairs, chamferSum / std::max(pairs, 1), iouSum / std::max(pairs, 1));
+  std::printf("\n  matched strokes (Hungarian on axis-median Chamfer): %ld; mean Chamfer %.2f px; mean outline IoU %.3f\n",
+              evaluation.pairs, evaluation.meanChamfer(), evaluation.meanIou());
   std::printf("  writing order: %d of the %d characters with the right count have every stroke in the reference order "
               "(%.1f%%)\n",
-              inOrder, equal, 100.0 * inOrder / std::max(equal, 1));
+              int(evaluation.inOrder), equal, 100.0 * evaluation.orderShare());
   std::printf("  writing order, pair by pair over the matched strokes: %.1f%% of %ld pairs in the reference order\n",
-              100.0 * double(orderPairsRight) / double(std::max(orderPairs, 1L)), orderPairs);
+              100.0 * evaluation.pairOrderShare(), evaluation.orderPairs);
   std::printf("  traceImage (vectorize + decompose + thin + order) per character: median %.2f ms, 95th percentile "
               "%.2f ms (this build, one core)\n",
               1000.0 * times[times.size() / 2], 1000.0 * times[std::min(times.size() - 1, times.size() * 95 / 100)]);

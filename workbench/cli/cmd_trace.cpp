@@ -3,12 +3,17 @@
 #include "commands.h"
 #include "support.h"
 
+#include "bifa/brush/copybook.h"
 #include "bifa/brush/image_io.h"
+#include "bifa/engine/evaluation.h"
 #include "bifa/engine/traces_io.h"
 #include "bifa/shapes/trace.h"
+#include "bifa/shapes/trace_eval.h"
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -159,6 +164,190 @@ int runTrace(const TraceArgs& a) {
   return failed ? 1 : 0;
 }
 
+
+// ---- bifa eval trace ------------------------------------------------------
+// The corpus end of the measurement (issue 16, "Measured on real data"):
+// render a split's characters from the Kai font, trace the pixels, and
+// score against hanzi-writer-data with shapes/trace_eval.h. The corpus picks
+// and scores the characters; the tracer gets the pixels alone.
+
+struct EvalTraceArgs {
+  std::string split = "test";
+  int size = 256;
+  int limit = 0;      // 0: all; else the first N of the split (by code point)
+  int every = 1;      // every k-th character of the split
+  bool degrade = false;
+  shapes::DegradeOptions degradeOptions;
+  bool zhangSuen = true;
+};
+
+// hanzi-writer-data's outlines come from AR PL KaitiM GB (gkai00mp); use it
+// when it is installed, else the default Kai font.
+std::optional<brush::Font> kaitiFont() {
+  for (const std::string& path : brush::defaultKaiFonts()) {
+    if (path.find("gkai00mp") == std::string::npos) continue;
+    brush::Font f;
+    if (f.open(path).empty()) return f;
+  }
+  return brush::openDefaultKaiFont();
+}
+
+// The corpus's 400 frame in the glyph image: Font::renderGlyph centres the
+// em box (emFill of the side) and hanzi-writer-data's frame is that em box.
+// One fixed map for every character (checked by TraceKai.TheCorpusFrameLiesOnTheGlyph).
+struct GlyphFrame {
+  double origin = 0.0;  // px of the 400 frame's (0, 0)
+  double scale = 1.0;   // px per 400-frame unit
+  geometry::Point toPixels(geometry::Point p) const { return {origin + scale * p.x, origin + scale * p.y}; }
+  geometry::Point toFrame(geometry::Point p) const { return {(p.x - origin) / scale, (p.y - origin) / scale}; }
+};
+GlyphFrame glyphFrame(int size, double emFill = 0.95) {
+  const double em = double(std::lround(size * emFill));
+  return {0.5 * (size - em), em / 400.0};
+}
+
+struct EvalRun {
+  shapes::TraceEvaluation figures;
+  std::vector<engine::LabelledCharacter> tracedPhase1, medianPhase1;  // matched strokes only
+  std::vector<double> times;
+};
+
+void scoreOne(const corpus::CorpusCharacter& character, const geometry::GreyImage& image, const GlyphFrame& frame,
+              const shapes::DegradeOptions* degrade, bool zhangSuen, EvalRun& run) {
+  const auto start = std::chrono::steady_clock::now();
+  const shapes::Trace trace = shapes::traceImage(image);  // the pixels only
+  run.times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  // The reference in the image's frame (for a degraded scan, rotated as the
+  // scan was, so the scoring undoes the rotation).
+  auto place = [&](geometry::Point p) {
+    const geometry::Point q = frame.toPixels(p);
+    return degrade ? shapes::degradedPoint(q, image.width, image.height, *degrade) : q;
+  };
+  std::vector<shapes::ReferenceStroke> reference;
+  for (const corpus::CorpusStroke& s : character.strokes) {
+    shapes::ReferenceStroke r;
+    for (const geometry::Point& p : s.median) r.median.push_back(place(p));
+    r.outline = corpus::outlinePolygons(s, 400.0);
+    for (auto& polygon : r.outline)
+      for (auto& p : polygon) p = place(p);
+    reference.push_back(std::move(r));
+  }
+  shapes::TraceScoreOptions so;
+  so.morphologicalBaseline = zhangSuen;
+  const shapes::CharacterTraceScore score = shapes::scoreTrace(trace.strokes, reference, image.width, image.height, so);
+  run.figures.add(score);
+
+  // Phase 1 on the traced axes (back in the clean 400 frame), labelled with
+  // the matched reference strokes' cnchar names; beside it, the same
+  // reference strokes' medians, the baseline in the same run.
+  if (!character.labelled()) return;
+  engine::LabelledCharacter traced, medians;
+  traced.text = medians.text = character.text;
+  traced.key = medians.key = character.codePoint;
+  traced.traces.id = medians.traces.id = character.text;
+  shapes::DegradeOptions undo;
+  if (degrade) undo.rotationDegrees = -degrade->rotationDegrees;
+  for (std::size_t t = 0; t < trace.strokes.size(); ++t) {
+    const int r = score.referenceOf[t];
+    if (r < 0 || trace.strokes[t].axis.size() < 2) continue;
+    engine::Trajectory a, m;
+    for (const geometry::Point& p : trace.strokes[t].axis)
+      a.points.push_back(frame.toFrame(degrade ? shapes::degradedPoint(p, image.width, image.height, undo) : p));
+    m.points = character.strokes[std::size_t(r)].median;
+    traced.traces.strokes.push_back(std::move(a));
+    medians.traces.strokes.push_back(std::move(m));
+    traced.labels.push_back(*character.strokes[std::size_t(r)].type);
+    medians.labels.push_back(*character.strokes[std::size_t(r)].type);
+  }
+  if (traced.labels.empty()) return;
+  run.tracedPhase1.push_back(std::move(traced));
+  run.medianPhase1.push_back(std::move(medians));
+}
+
+void printRun(const char* title, const EvalRun& run, const engine::Analyzer& analyzer) {
+  const shapes::TraceEvaluation& e = run.figures;
+  std::printf("%s: %ld characters\n", title, e.characters);
+  std::printf("  stroke count equal to the reference: %.1f%% (%ld; fewer %ld, more %ld); traced - reference:",
+              100.0 * e.countShare(), e.equal, e.fewer, e.more);
+  for (const auto& [d, n] : e.countError) std::printf(" %+d:%ld", d, n);
+  std::printf("\n  mean Chamfer, traced axis to reference median: %.2f px over %ld matched strokes\n", e.meanChamfer(),
+              e.pairs);
+  if (e.zhangSuenPairs)
+    std::printf("  mean Chamfer, Zhang-Suen skeleton of the same strokes to the median: %.2f px over %ld strokes\n",
+                e.meanZhangSuen(), e.zhangSuenPairs);
+  std::printf("  mean outline IoU, decomposed stroke to reference stroke: %.3f\n", e.meanIou());
+  std::printf("  writing order: %.1f%% of the %ld characters with the right count (%ld); pairs in order %.1f%% of %ld\n",
+              100.0 * e.orderShare(), e.equal, e.inOrder, 100.0 * e.pairOrderShare(), e.orderPairs);
+  const engine::Phase1Evaluation traced = engine::evaluatePhase1(analyzer, run.tracedPhase1);
+  const engine::Phase1Evaluation medians = engine::evaluatePhase1(analyzer, run.medianPhase1);
+  std::printf("  phase 1 on traced axes: %.2f%% (%ld/%ld) of matched labelled strokes; on their reference medians "
+              "%.2f%% (%ld/%ld)\n",
+              100.0 * traced.accuracy(), traced.right, traced.total, 100.0 * medians.accuracy(), medians.right,
+              medians.total);
+  std::vector<double> t = run.times;
+  std::sort(t.begin(), t.end());
+  if (!t.empty())
+    std::printf("  traceImage per character: median %.2f ms, p95 %.2f ms (this machine, shared)\n",
+                1000.0 * t[t.size() / 2], 1000.0 * t[std::min(t.size() - 1, t.size() * 95 / 100)]);
+}
+
+int runEvalTrace(const Context& ctx, const EvalTraceArgs& a) {
+  if (a.split != "test" && a.split != "train") {
+    std::cerr << "bifa: error: --split must be train or test\n";
+    return 2;
+  }
+  if (a.size < 32 || a.size > 2048) {
+    std::cerr << "bifa: error: --size must be 32..2048\n";
+    return 2;
+  }
+  corpus::CorpusOptions co;
+  co.split = a.split == "test" ? corpus::Split::Test : corpus::Split::Train;
+  corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
+  printDiagnostics(load.diagnostics, true);
+  if (!load.ok()) return 1;
+  auto font = kaitiFont();
+  if (!font) {
+    std::cerr << "bifa: error: no Kai font installed (fonts-arphic-gkai00mp)\n";
+    return 1;
+  }
+  const GlyphFrame frame = glyphFrame(a.size);
+  brush::GlyphOptions glyph;
+  glyph.size = a.size;
+  const engine::Analyzer analyzer = makeAnalyzer();
+  EvalRun clean, degraded;
+  long used = 0;
+  for (std::size_t i = 0; i < load.characters.size(); i += std::size_t(std::max(a.every, 1))) {
+    if (a.limit > 0 && used >= a.limit) break;
+    const corpus::CorpusCharacter& character = load.characters[i];
+    geometry::GreyImage image;
+    if (!font->renderGlyph(character.codePoint, image, glyph).empty()) continue;
+    ++used;
+    scoreOne(character, image, frame, nullptr, a.zhangSuen, clean);
+    if (a.degrade) {
+      shapes::DegradeOptions d = a.degradeOptions;
+      d.seed = a.degradeOptions.seed * 1000003u + character.codePoint;  // per character, reproducible
+      scoreOne(character, shapes::degradeScan(image, d), frame, &d, a.zhangSuen, degraded);
+    }
+  }
+  if (used == 0) {
+    std::cerr << "bifa: error: no character rendered\n";
+    return 1;
+  }
+  std::printf("bifa eval trace: %s split%s, Kai glyphs at %d px\n", a.split.c_str(),
+              a.every > 1 ? (", every " + std::to_string(a.every) + "th character").c_str() : "", a.size);
+  printRun("clean glyphs", clean, analyzer);
+  if (a.degrade) {
+    const shapes::DegradeOptions& d = a.degradeOptions;
+    char title[200];
+    std::snprintf(title, sizeof title,
+                  "degraded scans (rotation %.1f deg, blur sigma %.1f px, noise sigma %.0f, JPEG-like quality %d, "
+                  "seed %llu)",
+                  d.rotationDegrees, d.blurSigma, d.noiseSigma, d.jpegQuality, (unsigned long long)d.seed);
+    printRun(title, degraded, analyzer);
+  }
+  return 0;
+}
+
 }  // namespace
 
 void addTraceCommands(CLI::App& app, Context& ctx) {
@@ -174,6 +363,30 @@ void addTraceCommands(CLI::App& app, Context& ctx) {
   trace->add_option("--svg", ta->svg,
                     "overlay.svg: strokes in colour, axes, order and cut corners (a folder for a folder of images)");
   trace->callback([&ctx, ta] { ctx.exitCode = runTrace(*ta); });
+
+  CLI::App* eval = nullptr;
+  try {
+    eval = app.get_subcommand("eval");
+  } catch (const CLI::OptionNotFound&) {
+    eval = app.add_subcommand("eval", "measure a module on the corpus");
+    eval->require_subcommand(1);
+  }
+  auto ea = std::make_shared<EvalTraceArgs>();
+  auto* et = eval->add_subcommand("trace", "trace Kai glyphs of a split and score them against hanzi-writer-data "
+                                           "(stroke count, Chamfer, outline IoU, order, phase 1)");
+  et->add_option("--split", ea->split, "test or train")->capture_default_str();
+  et->add_option("--size", ea->size, "glyph side, px")->capture_default_str();
+  et->add_option("--limit", ea->limit, "at most this many characters (0: all)")->capture_default_str();
+  et->add_option("--every", ea->every, "every k-th character of the split")->capture_default_str();
+  et->add_flag("!--no-zhang-suen", ea->zhangSuen, "leave out the Zhang-Suen baseline");
+  et->add_flag("--degrade", ea->degrade, "also score degraded scans of the same glyphs");
+  et->add_option("--rotate", ea->degradeOptions.rotationDegrees, "degrade: rotation, degrees")->capture_default_str();
+  et->add_option("--blur", ea->degradeOptions.blurSigma, "degrade: Gaussian blur sigma, px")->capture_default_str();
+  et->add_option("--noise", ea->degradeOptions.noiseSigma, "degrade: noise sigma, grey levels")->capture_default_str();
+  et->add_option("--jpeg-quality", ea->degradeOptions.jpegQuality, "degrade: JPEG-like quality 1..100 (0: none)")
+      ->capture_default_str();
+  et->add_option("--seed", ea->degradeOptions.seed, "degrade: noise seed")->capture_default_str();
+  et->callback([&ctx, ea] { ctx.exitCode = runEvalTrace(ctx, *ea); });
 }
 
 }  // namespace bifa::cli
