@@ -213,6 +213,22 @@ TEST(Cli, EvalTracePrintsTheFiveFiguresCleanAndDegraded) {
   EXPECT_EQ(runBifa("eval trace --split all").exitCode, 2);
 }
 
+TEST(Cli, TraceStepsWritesOnePicturePerStage) {
+  const std::string dir = ::testing::TempDir() + "/cli_trace_steps";
+  std::filesystem::remove_all(dir);
+  const RunResult r = runBifa("trace " + kData + "/shapes/trace/plus.png --steps " + dir + " -o /dev/null");
+  ASSERT_EQ(r.exitCode, 0);
+  for (const char* file : {"1-binary.png", "2-contours.svg", "3-corners.svg", "4-cuts.svg", "5-strokes.svg",
+                           "6-axes.svg", "7-order.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  // The plus is cut once at its X: the cuts picture names the junction, the
+  // order picture numbers both strokes.
+  EXPECT_NE(readAll(dir + "/4-cuts.svg").find(">X</text>"), std::string::npos);
+  const std::string order = readAll(dir + "/7-order.svg");
+  EXPECT_NE(order.find(">1</text>"), std::string::npos);
+  EXPECT_NE(order.find(">2</text>"), std::string::npos);
+}
+
 TEST(Cli, TraceRefusesBadImagesWithADiagnostic) {
   const std::string err = ::testing::TempDir() + "/cli_trace_bad.txt";
   for (const char* file : {"truncated.png", "not-a-jpeg.jpg", "huge.pgm"}) {

@@ -26,6 +26,7 @@ struct TraceArgs {
   std::string input;
   std::string output;
   std::string svg;
+  std::string steps;
   int level = -1;
   int minSpeck = 8;
   bool explain = false;
@@ -83,6 +84,117 @@ std::string overlaySvg(const shapes::Trace& trace) {
   return out;
 }
 
+// --steps (issue 16, step 5): one picture per stage, as the seed's figures
+// show the chain: 1-binary.png (the thresholded ink), 2-contours.svg (the
+// potrace contours, holes in blue), 3-corners.svg (every inward corner),
+// 4-cuts.svg (the corners each cut joined, by junction type),
+// 5-strokes.svg (the decomposed strokes in colour), 6-axes.svg (their
+// central axes) and 7-order.svg (axes numbered in writing order, start
+// dot, end arrow). The contours and corners are recomputed here with the
+// trace's own options; the picture is of the same pixels.
+std::string svgPath(const geometry::Polyline& p, bool closed) {
+  std::string d;
+  char buffer[64];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, "%s%.2f %.2f", i ? " L" : "M", p[i].x, p[i].y);
+    d += buffer;
+  }
+  return closed ? d + " Z" : d;
+}
+
+std::string svgOpen(int w, int h) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\">\n"
+                "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                w, h, w, h);
+  return buffer;
+}
+
+std::string shapeSvg(const shapes::Shape& shape, const char* fill, const char* stroke) {
+  std::string d = svgPath(shape.outer, true);
+  for (const auto& h : shape.holes) d += " " + svgPath(h, true);
+  return "<path d=\"" + d + "\" fill=\"" + fill + "\" fill-rule=\"evenodd\" stroke=\"" + stroke +
+         "\" stroke-width=\"0.6\"/>\n";
+}
+
+bool writeSteps(const fs::path& dir, const geometry::GreyImage& image, const shapes::TraceOptions& options,
+                const shapes::Trace& trace) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  bool ok = true;
+  char buffer[240];
+  geometry::GreyImage binary(image.width, image.height, 0);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) binary.pixels[i] = image.pixels[i] >= trace.level ? 255 : 0;
+  const Diagnostics png = brush::writePng((dir / "1-binary.png").string(), binary);
+  printDiagnostics(png);
+  ok = ok && !hasErrors(png);
+
+  shapes::VectorizeOptions vo = options.vectorize;
+  vo.level = trace.level;
+  const shapes::Vectorization v = shapes::vectorize(image, vo);
+  std::string contours = svgOpen(trace.width, trace.height), corners = contours;
+  for (const shapes::Shape& shape : v.shapes) {
+    contours += "<path d=\"" + svgPath(shape.outer, true) + "\" fill=\"#eeeeee\" stroke=\"black\" stroke-width=\"0.8\"/>\n";
+    for (const auto& h : shape.holes)
+      contours += "<path d=\"" + svgPath(h, true) + "\" fill=\"white\" stroke=\"#1f5fbf\" stroke-width=\"0.8\"/>\n";
+    corners += shapeSvg(shape, "#eeeeee", "black");
+    for (const shapes::InwardCorner& c : shapes::inwardCorners(shape, shapes::strokeThickness(shape), options.decompose)) {
+      std::snprintf(buffer, sizeof buffer,
+                    "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"2\" fill=\"#e41a1c\"><title>turn %.0f deg</title></circle>\n",
+                    c.at.x, c.at.y, c.turn);
+      corners += buffer;
+    }
+  }
+  ok = writeOutput(dir / "2-contours.svg", contours + "</svg>\n") && ok;
+  ok = writeOutput(dir / "3-corners.svg", corners + "</svg>\n") && ok;
+
+  std::string cuts = svgOpen(trace.width, trace.height);
+  for (const shapes::Shape& shape : v.shapes) cuts += shapeSvg(shape, "#eeeeee", "black");
+  for (const shapes::DecompositionStep& step : trace.steps) {
+    if (step.kind == shapes::JunctionKind::None || step.corners.empty()) continue;
+    geometry::Polyline ring = step.corners;
+    cuts += "<path d=\"" + svgPath(ring, ring.size() > 2) +
+            "\" fill=\"none\" stroke=\"#e41a1c\" stroke-width=\"1\" stroke-dasharray=\"3 2\"><title>" +
+            shapes::junctionName(step.kind) + ": " + step.why + "</title></path>\n";
+    for (const geometry::Point& c : step.corners) {
+      std::snprintf(buffer, sizeof buffer, "<rect x=\"%.2f\" y=\"%.2f\" width=\"4\" height=\"4\" fill=\"black\"/>\n",
+                    c.x - 2, c.y - 2);
+      cuts += buffer;
+    }
+    std::snprintf(buffer, sizeof buffer,
+                  "<text x=\"%.2f\" y=\"%.2f\" font-size=\"10\" font-family=\"sans-serif\" fill=\"#e41a1c\">%s</text>\n",
+                  step.corners.front().x + 4, step.corners.front().y - 4, shapes::junctionName(step.kind));
+    cuts += buffer;
+  }
+  ok = writeOutput(dir / "4-cuts.svg", cuts + "</svg>\n") && ok;
+
+  std::string strokes = svgOpen(trace.width, trace.height), axes = strokes, order = strokes;
+  order += "<defs><marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"5\" "
+           "markerHeight=\"5\" orient=\"auto\"><path d=\"M0 0 L10 5 L0 10 Z\"/></marker></defs>\n";
+  for (std::size_t i = 0; i < trace.strokes.size(); ++i) {
+    const shapes::TracedStroke& s = trace.strokes[i];
+    const char* colour = kColours[i % 8];
+    strokes += shapeSvg(s.outline, colour, "black");
+    axes += shapeSvg(s.outline, "#e6e6e6", "#bbbbbb");
+    order += shapeSvg(s.outline, "#f2f2f2", "#dddddd");
+    if (s.axis.size() < 2) continue;
+    axes += "<path d=\"" + svgPath(s.axis, false) + "\" fill=\"none\" stroke=\"" + colour +
+            "\" stroke-width=\"1.5\"/>\n";
+    order += "<path d=\"" + svgPath(s.axis, false) + "\" fill=\"none\" stroke=\"" + colour +
+             "\" stroke-width=\"1.5\" marker-end=\"url(#arrow)\"/>\n";
+    std::snprintf(buffer, sizeof buffer,
+                  "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"2.5\" fill=\"%s\"/>\n<text x=\"%.2f\" y=\"%.2f\" "
+                  "font-size=\"11\" font-family=\"sans-serif\" fill=\"black\">%zu</text>\n",
+                  s.axis.front().x, s.axis.front().y, colour, s.axis.front().x + 3, s.axis.front().y - 3, i + 1);
+    order += buffer;
+  }
+  ok = writeOutput(dir / "5-strokes.svg", strokes + "</svg>\n") && ok;
+  ok = writeOutput(dir / "6-axes.svg", axes + "</svg>\n") && ok;
+  ok = writeOutput(dir / "7-order.svg", order + "</svg>\n") && ok;
+  return ok;
+}
+
 bool isImageName(const fs::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -134,6 +246,10 @@ int runTrace(const TraceArgs& a) {
       const fs::path target = toDir ? fs::path(a.svg) / (id + ".svg") : fs::path(a.svg);
       if (toDir) fs::create_directories(a.svg, ec);
       if (!writeOutput(target, overlaySvg(trace))) failed = true;
+    }
+    if (!a.steps.empty()) {
+      const fs::path target = files.size() > 1 ? fs::path(a.steps) / id : fs::path(a.steps);
+      if (!writeSteps(target, image, options, trace)) failed = true;
     }
     // bifa-traces/1 is written in the 400 frame: the image's longer side
     // maps to 400 (engine/traces_io.h).
@@ -362,6 +478,9 @@ void addTraceCommands(CLI::App& app, Context& ctx) {
   trace->add_flag("--explain", ta->explain, "print why the decomposition cut where it did");
   trace->add_option("--svg", ta->svg,
                     "overlay.svg: strokes in colour, axes, order and cut corners (a folder for a folder of images)");
+  trace->add_option("--steps", ta->steps,
+                    "DIR: one picture per stage (binary image, contours, inward corners, cuts, strokes, axes, "
+                    "order); a folder per image for a folder of images");
   trace->callback([&ctx, ta] { ctx.exitCode = runTrace(*ta); });
 
   CLI::App* eval = nullptr;
