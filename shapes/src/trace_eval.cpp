@@ -288,7 +288,10 @@ CharacterTraceScore scoreTrace(const std::vector<TracedStroke>& strokes, const s
   score.referenceOf.assign(strokes.size(), -1);
   score.chamfer.assign(strokes.size(), kNoDistance);
   score.iou.assign(strokes.size(), 0.0);
-  if (options.morphologicalBaseline) score.zhangSuen.assign(strokes.size(), kNoDistance);
+  if (options.morphologicalBaseline) {
+    score.zhangSuen.assign(strokes.size(), kNoDistance);
+    score.axisPoints.assign(strokes.size(), kNoDistance);
+  }
   if (!strokes.empty() && !reference.empty()) {
     std::vector<std::vector<double>> cost(strokes.size(), std::vector<double>(reference.size()));
     for (std::size_t t = 0; t < strokes.size(); ++t)
@@ -304,9 +307,15 @@ CharacterTraceScore scoreTrace(const std::vector<TracedStroke>& strokes, const s
       mine.insert(mine.end(), strokes[t].outline.holes.begin(), strokes[t].outline.holes.end());
       const GreyImage mask = filled(mine, width, height);
       score.iou[t] = geometry::iou(mask, filled(reference[std::size_t(r)].outline, width, height));
-      if (options.morphologicalBaseline)
+      if (options.morphologicalBaseline) {
         score.zhangSuen[t] = pointSetChamferDistance(pixelCentres(zhangSuenThinning(mask)),
                                                      reference[std::size_t(r)].median, options.samples);
+        if (strokes[t].axis.size() >= 2) {
+          const int n = std::max(2, int(std::lround(geometry::length(strokes[t].axis))) + 1);
+          score.axisPoints[t] = pointSetChamferDistance(geometry::resample(strokes[t].axis, n),
+                                                        reference[std::size_t(r)].median, options.samples);
+        }
+      }
     }
   }
   std::vector<int> refs;
@@ -335,9 +344,10 @@ void TraceEvaluation::add(const CharacterTraceScore& score) {
     ++pairs;
     chamferSum += score.chamfer[t];
     iouSum += score.iou[t];
-    if (t < score.zhangSuen.size() && score.zhangSuen[t] < kNoDistance) {
+    if (t < score.zhangSuen.size() && score.zhangSuen[t] < kNoDistance && score.axisPoints[t] < kNoDistance) {
       ++zhangSuenPairs;
       zhangSuenSum += score.zhangSuen[t];
+      axisPointsSum += score.axisPoints[t];
     }
   }
   orderPairs += score.orderPairs;

@@ -207,7 +207,7 @@ TEST(Cli, TraceWritesTracesThatClassifyReads) {
 TEST(Cli, EvalTracePrintsTheFiveFiguresCleanAndDegraded) {
   const RunResult r = runBifa("eval trace --split test --limit 3 --degrade");
   ASSERT_EQ(r.exitCode, 0) << r.out;
-  for (const char* figure : {"stroke count equal to the reference", "mean Chamfer, traced axis", "Zhang-Suen",
+  for (const char* figure : {"stroke count equal to the reference", "mean Chamfer, traced axis", "Zhang-Suen skeleton",
                              "mean outline IoU", "writing order", "phase 1 on traced axes", "degraded scans"})
     EXPECT_NE(r.out.find(figure), std::string::npos) << figure;
   EXPECT_EQ(runBifa("eval trace --split all").exitCode, 2);

@@ -81,6 +81,8 @@ TEST(TraceEval, ScoresAKnownTwoStrokeCase) {
   EXPECT_EQ(s.orderPairsRight, 0);
   ASSERT_EQ(s.zhangSuen.size(), 2u);
   EXPECT_LT(s.zhangSuen[1], 1.5);  // the bar's skeleton lies on the median, bar ends aside
+  ASSERT_EQ(s.axisPoints.size(), 2u);
+  EXPECT_NEAR(s.axisPoints[0], 2.0, 0.05);  // the axis as points 1 px apart: 2 px off, as before
 
   shapes::TraceEvaluation e;
   e.add(s);

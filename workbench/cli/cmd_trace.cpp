@@ -389,8 +389,9 @@ void printRun(const char* title, const EvalRun& run, const engine::Analyzer& ana
   std::printf("\n  mean Chamfer, traced axis to reference median: %.2f px over %ld matched strokes\n", e.meanChamfer(),
               e.pairs);
   if (e.zhangSuenPairs)
-    std::printf("  mean Chamfer, Zhang-Suen skeleton of the same strokes to the median: %.2f px over %ld strokes\n",
-                e.meanZhangSuen(), e.zhangSuenPairs);
+    std::printf("  mean point-set Chamfer to the median over %ld strokes: Zhang-Suen skeleton of the stroke %.2f px, "
+                "its contour-pair axis %.2f px\n",
+                e.zhangSuenPairs, e.meanZhangSuen(), e.meanAxisPoints());
   std::printf("  mean outline IoU, decomposed stroke to reference stroke: %.3f\n", e.meanIou());
   std::printf("  writing order: %.1f%% of the %ld characters with the right count (%ld); pairs in order %.1f%% of %ld\n",
               100.0 * e.orderShare(), e.equal, e.inOrder, 100.0 * e.pairOrderShare(), e.orderPairs);

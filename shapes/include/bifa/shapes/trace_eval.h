@@ -21,6 +21,8 @@
 //               its skeleton pixels to the matched median: the seed's
 //               morphological comparison (Figures 14, 19, 20, 37). It is a
 //               reference implementation for the evaluation, not a tracer.
+//               For a like-for-like figure the traced axis is also scored
+//               that way, as its points one px apart.
 //   degrade     a "scan" made from a clean glyph: a slight rotation, a
 //               Gaussian blur, seeded noise and JPEG-like 8x8 DCT
 //               quantisation, in that order; deterministic for a seed.
@@ -80,6 +82,7 @@ struct CharacterTraceScore {
   std::vector<double> chamfer;        // axis to median, px
   std::vector<double> iou;            // outline to reference outline
   std::vector<double> zhangSuen;      // Zhang-Suen skeleton to median, px (empty without the baseline)
+  std::vector<double> axisPoints;     // the axis sampled every px, scored as the skeleton is (likewise)
   bool inOrder = false;               // counts equal and referenceOf rising
   long orderPairs = 0, orderPairsRight = 0;
 };
@@ -96,7 +99,7 @@ struct CharacterTraceScore {
 struct TraceEvaluation {
   long characters = 0, equal = 0, fewer = 0, more = 0, inOrder = 0;
   long pairs = 0, zhangSuenPairs = 0;
-  double chamferSum = 0.0, iouSum = 0.0, zhangSuenSum = 0.0;
+  double chamferSum = 0.0, iouSum = 0.0, zhangSuenSum = 0.0, axisPointsSum = 0.0;
   long orderPairs = 0, orderPairsRight = 0;
   std::map<int, long> countError;  // traced - reference, clamped to +-5
 
@@ -105,6 +108,8 @@ struct TraceEvaluation {
   [[nodiscard]] double meanChamfer() const { return pairs ? chamferSum / double(pairs) : 0.0; }
   [[nodiscard]] double meanIou() const { return pairs ? iouSum / double(pairs) : 0.0; }
   [[nodiscard]] double meanZhangSuen() const { return zhangSuenPairs ? zhangSuenSum / double(zhangSuenPairs) : 0.0; }
+  // The contour-pair axes under the skeleton's measure, over the same strokes.
+  [[nodiscard]] double meanAxisPoints() const { return zhangSuenPairs ? axisPointsSum / double(zhangSuenPairs) : 0.0; }
   [[nodiscard]] double orderShare() const { return equal ? double(inOrder) / double(equal) : 0.0; }
   [[nodiscard]] double pairOrderShare() const {
     return orderPairs ? double(orderPairsRight) / double(orderPairs) : 0.0;
