@@ -1,7 +1,7 @@
 // bifa-bench [group] [--benchmark_* flags]
 // Groups map to benchmark name prefixes: phase1, brush, infer, validate, io.
-// `edit-loop` is its own timed loop (percentiles, which Google Benchmark does
-// not give): edit_loop_bench.cpp.
+// `edit-loop` and `trace` are their own timed loops (percentiles, which
+// Google Benchmark does not give): edit_loop_bench.cpp, trace_bench.cpp.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -13,11 +13,13 @@ void registerPhase1Benchmarks();  // phase1_bench.cpp
 void registerBrushBenchmarks();   // brush_bench.cpp
 void registerIoBenchmarks();      // io_bench.cpp
 int runEditLoop();                // edit_loop_bench.cpp
+int runTraceBench();              // trace_bench.cpp
 
 namespace {
 
 int run(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "edit-loop") return runEditLoop();
+  if (argc > 1 && std::string(argv[1]) == "trace") return runTraceBench();
   registerPhase1Benchmarks();
   registerBrushBenchmarks();
   registerIoBenchmarks();

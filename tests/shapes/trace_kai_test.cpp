@@ -3,7 +3,9 @@
 // count is compared with hanzi-writer-data's. The corpus is used only to
 // pick the characters and to score: the tracer gets the pixels alone.
 //
-// The figures are printed; run it with
+// The scoring is shapes/trace_eval.h's, checked here against a plain
+// recomputation on a few characters; `bifa eval trace` prints the figures
+// of docs/tracing.md. This test prints the main ones too; run it with
 //   build/tests/shapes_trace_test --gtest_filter='TraceKai.*'
 // (BIFA_TRACE_SPLIT=train for the TRAIN characters the parameters were
 // chosen on).
