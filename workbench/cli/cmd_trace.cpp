@@ -102,6 +102,18 @@ std::string svgPath(const geometry::Polyline& p, bool closed) {
   return closed ? d + " Z" : d;
 }
 
+// Text for an SVG element: <, > and & escaped (the steps' `why` has "->").
+std::string xmlText(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
 std::string svgOpen(int w, int h) {
   char buffer[200];
   std::snprintf(buffer, sizeof buffer,
@@ -156,7 +168,7 @@ bool writeSteps(const fs::path& dir, const geometry::GreyImage& image, const sha
     geometry::Polyline ring = step.corners;
     cuts += "<path d=\"" + svgPath(ring, ring.size() > 2) +
             "\" fill=\"none\" stroke=\"#e41a1c\" stroke-width=\"1\" stroke-dasharray=\"3 2\"><title>" +
-            shapes::junctionName(step.kind) + ": " + step.why + "</title></path>\n";
+            shapes::junctionName(step.kind) + ": " + xmlText(step.why) + "</title></path>\n";
     for (const geometry::Point& c : step.corners) {
       std::snprintf(buffer, sizeof buffer, "<rect x=\"%.2f\" y=\"%.2f\" width=\"4\" height=\"4\" fill=\"black\"/>\n",
                     c.x - 2, c.y - 2);
