@@ -59,6 +59,8 @@ constexpr std::size_t kMaxMetadataBytes = std::size_t(1) << 20;
 struct Metadata {
   std::string gridFile = "grid.csv";
   std::string profilesFile = "profiles.json";
+  std::string samplesFile = "samples/samples.json";
+  bool samplesStated = false;  // "samples" is in pack.json: the file must exist
   bool ok = true;
 };
 
@@ -85,13 +87,15 @@ Metadata readMetadata(const bifa::json::Parsed& parsed, const fs::path& file, Ru
   for (const auto& [key, value] : j.items()) {
     bool known = key == "format";
     for (std::string_view f : kTextFields) known = known || key == f;
-    if (key == "grid" || key == "profiles") {
+    if (key == "grid" || key == "profiles" || key == "samples") {
       known = true;
       if (!value.is_string() || value.get<std::string>().empty()) {
         bad(key, "\"" + key + "\" must be a non-empty string (a path relative to the pack folder)");
         continue;
       }
-      (key == "grid" ? meta.gridFile : meta.profilesFile) = value.get<std::string>();
+      (key == "grid" ? meta.gridFile : key == "profiles" ? meta.profilesFile : meta.samplesFile) =
+          value.get<std::string>();
+      if (key == "samples") meta.samplesStated = true;
       continue;
     }
     if (!known) {
@@ -137,6 +141,7 @@ PackMetadataParse parsePackMetadata(std::string_view text, const std::string& fi
                                      fileName, out.pack, out.diagnostics);
   out.gridFile = meta.gridFile;
   out.profilesFile = meta.profilesFile;
+  out.samplesFile = meta.samplesStated ? meta.samplesFile : "";
   return out;
 }
 
@@ -252,6 +257,15 @@ StylePackLoad loadStylePack(const fs::path& dir) {
       fs::path(meta.profilesFile).is_absolute() ? fs::path(meta.profilesFile) : dir / meta.profilesFile;
   if (fs::is_regular_file(profiles, ec)) pack.profilesPath = profiles;
   else diags.push_back(make(Severity::Warning, "pack.no-profiles", "the pack has no profiles file", profiles));
+
+  // Sample strokes (issue 17): optional. Stated in pack.json, the file must
+  // exist; not stated, samples/samples.json is used when it exists.
+  const fs::path samples =
+      fs::path(meta.samplesFile).is_absolute() ? fs::path(meta.samplesFile) : dir / meta.samplesFile;
+  if (fs::is_regular_file(samples, ec)) pack.samplesPath = samples;
+  else if (meta.samplesStated)
+    diags.push_back(make(Severity::Error, "pack.missing-samples",
+                         "pack.json names a samples file that is missing or not a file", samples, "/samples"));
   return out;
 }
 

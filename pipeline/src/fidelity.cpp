@@ -30,10 +30,13 @@ geometry::GreyImage outlineRaster(const std::vector<Outline>& outlines, int size
   return image;
 }
 
-CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::ProfileSet& profiles,
-                              const std::vector<Outline>& outlines, int size, bool perStroke) {
+namespace {
+
+template <typename Render>
+CharacterScore score(const StyledCharacter& styled, const std::vector<Outline>& outlines, int size, bool perStroke,
+                     const Render& render) {
   CharacterScore out;
-  Rendered r = renderStyled(styled, profiles, size, false);
+  Rendered r = render(styled);
   out.rendered = std::move(r.image);
   out.reference = outlineRaster(outlines, size);
   if (out.rendered.width != out.reference.width) return out;
@@ -45,10 +48,24 @@ CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::Profil
     one.trajectories = styled.trajectories;  // the press law counts the whole character
     for (const StyledSegment& s : styled.segments)
       if (s.stroke == int(i)) one.segments.push_back(s);
-    const geometry::GreyImage mine = renderStyled(one, profiles, size, false).image;
+    const geometry::GreyImage mine = render(one).image;
     out.strokeIou[i] = geometry::iou(mine, outlineRaster({outlines[i]}, size));
   }
   return out;
+}
+
+}  // namespace
+
+CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::ProfileSet& profiles,
+                              const std::vector<Outline>& outlines, int size, bool perStroke) {
+  return score(styled, outlines, size, perStroke,
+               [&](const StyledCharacter& c) { return renderStyled(c, profiles, size, false); });
+}
+
+CharacterScore scoreCharacter(const StyledCharacter& styled, const Style& style, const std::vector<Outline>& outlines,
+                              int size, bool perStroke) {
+  return score(styled, outlines, size, perStroke,
+               [&](const StyledCharacter& c) { return renderStyled(c, style, size, false); });
 }
 
 Summary summarize(std::vector<double> values) {

@@ -3,6 +3,8 @@
 #include "bifa/brush/svg.h"
 #include "bifa/engine/codes.h"
 #include "bifa/inference/inferencer.h"
+#include "bifa/shapes/sample_choice.h"
+#include "bifa/shapes/samples.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -40,7 +42,27 @@ StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& s
   brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string());
   append(out.diagnostics, profiles.diagnostics);
   if (!profiles.ok()) return out;
+  SampleLibrary samples;
+  if (!rules.pack.samplesPath.empty()) {
+    // The sample brush (issue 17): any error in the samples file fails the
+    // style, as a bad profiles file does.
+    shapes::SamplesLoad read = shapes::readSamples(rules.pack.samplesPath);
+    append(out.diagnostics, read.diagnostics);
+    if (!read.ok()) return out;
+    for (shapes::SampleEntry& e : read.document.samples) {
+      if (e.code.empty()) {
+        Diagnostic d = error("pipeline.sample-without-code",
+                             "a sample in " + rules.pack.samplesPath.string() + " names no style code; ignored");
+        d.severity = Severity::Warning;
+        d.where.file = rules.pack.samplesPath.string();
+        out.diagnostics.push_back(std::move(d));
+        continue;
+      }
+      samples[e.code].push_back(std::move(e.stroke));
+    }
+  }
   Style s;
+  s.samples = std::move(samples);
   s.name = rules.pack.name;
   s.rules = std::move(rules.pack);
   s.profiles = std::move(profiles.pack);
@@ -147,8 +169,54 @@ bool checkSize(int& size, Diagnostics& diagnostics) {
   return ok;
 }
 
-Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size, bool withSvg) {
+namespace {
+
+// The sample brush in front of any sink: the profile brush sweeps every
+// segment; a segment whose style code has samples has its outline replaced
+// by the transferred sample's before the sink sees it.
+struct SampleSink : brush::StrokeSink {
+  brush::StrokeSink& target;
+  const StyledCharacter& styled;
+  const SampleLibrary& samples;
+  double scale;
+  std::vector<int>* used;
+  Diagnostics& diagnostics;
+  SampleSink(brush::StrokeSink& t, const StyledCharacter& c, const SampleLibrary& s, double k, std::vector<int>* u,
+             Diagnostics& d)
+      : target(t), styled(c), samples(s), scale(k), used(u), diagnostics(d) {}
+  void beginCharacter(const brush::CharacterMeta& c) override { target.beginCharacter(c); }
+  void stroke(const brush::StrokeMeta& m, const std::vector<brush::Polyline>& o) override {
+    const std::vector<brush::Polyline> t = transferred(m);
+    target.stroke(m, t.empty() ? o : t);
+  }
+  void endCharacter() override { target.endCharacter(); }
+  // The sample brush's outline for segment m.index, or {} for the profile's.
+  std::vector<brush::Polyline> transferred(const brush::StrokeMeta& m) const {
+    if (samples.empty() || m.index < 0 || std::size_t(m.index) >= styled.segments.size()) return {};
+    const auto it = samples.find(m.style);
+    if (it == samples.end() || it->second.empty()) return {};
+    const geometry::Polyline& points = styled.segments[std::size_t(m.index)].points;
+    const shapes::SampleChoice pick = shapes::chooseSample(it->second, points);
+    shapes::Transfer t;
+    if (pick.index >= 0) t = shapes::transferStroke(it->second[std::size_t(pick.index)], points);
+    if (pick.index < 0 || t.outline.size() < 3) {
+      Diagnostic d = error("pipeline.sample-fallback", "segment " + std::to_string(m.index + 1) + " (" + m.style +
+                                                           "): no sample transfers onto it; drawn by its profile");
+      d.severity = Severity::Warning;
+      diagnostics.push_back(std::move(d));
+      return {};
+    }
+    if (used && std::size_t(m.index) < used->size()) (*used)[std::size_t(m.index)] = pick.index;
+    geometry::Polyline outline = std::move(t.outline);
+    for (geometry::Point& p : outline) p *= scale;
+    return {std::move(outline)};
+  }
+};
+
+Rendered renderWith(const StyledCharacter& styled, const brush::ProfileSet& profiles, const SampleLibrary* samples,
+                    int size, bool withSvg, std::vector<int>* samplesUsed) {
   Rendered out;
+  if (samplesUsed) samplesUsed->assign(styled.segments.size(), -1);
   if (!checkSize(size, out.diagnostics)) return out;
   const brush::CharacterInput input = brushInput(styled);
   brush::RenderOptions options;
@@ -172,10 +240,35 @@ Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& pr
       if (withSvg) svg.endCharacter();
     }
   } tee(size, withSvg);
-  append(out.diagnostics, brush::renderCharacter(input, profiles, options, tee));
+  if (samples && !samples->empty()) {
+    SampleSink sink(tee, styled, *samples, size / 400.0, samplesUsed, out.diagnostics);
+    append(out.diagnostics, brush::renderCharacter(input, profiles, options, sink));
+  } else {
+    append(out.diagnostics, brush::renderCharacter(input, profiles, options, tee));
+  }
   out.image = tee.raster.takeImage();
   if (withSvg) out.svg = tee.svg.document();
   return out;
+}
+
+}  // namespace
+
+Diagnostics drawStyled(const StyledCharacter& styled, const Style& style, const brush::RenderOptions& options,
+                       brush::StrokeSink& sink, const std::string& text) {
+  Diagnostics out;
+  const brush::CharacterInput input = brushInput(styled, text);
+  SampleSink wrap(sink, styled, style.samples, options.width / 400.0, nullptr, out);
+  append(out, brush::renderCharacter(input, style.profiles, options, wrap));
+  return out;
+}
+
+Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size, bool withSvg) {
+  return renderWith(styled, profiles, nullptr, size, withSvg, nullptr);
+}
+
+Rendered renderStyled(const StyledCharacter& styled, const Style& style, int size, bool withSvg,
+                      std::vector<int>* samplesUsed) {
+  return renderWith(styled, style.profiles, &style.samples, size, withSvg, samplesUsed);
 }
 
 std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size) {

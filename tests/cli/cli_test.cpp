@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -212,4 +213,35 @@ TEST(Cli, TraceRefusesBadImagesWithADiagnostic) {
     EXPECT_NE(readAll(err).find("error"), std::string::npos) << file;
   }
   EXPECT_EQ(runBifa("trace /nonexistent/none.png", err).exitCode, 1);
+}
+
+// Issue 17: build-samples reads TRAIN strokes only and writes the same bytes
+// twice; the pack it writes loads and draws like any pack.
+TEST(Cli, BuildSamplesIsDeterministicAndItsPackDraws) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "cli_build_samples";
+  std::filesystem::remove_all(dir);
+  const std::string a = (dir / "a" / "kai-samples").string(), b = (dir / "b" / "kai-samples").string();
+  const std::string err = (dir.parent_path() / "cli_build_samples_err.txt").string();
+  const RunResult ra = runBifa("build-samples --limit 40 --per-code 3 -o " + a, err);
+  ASSERT_EQ(ra.exitCode, 0) << readAll(err);
+  ASSERT_EQ(runBifa("build-samples --limit 40 --per-code 3 -o " + b).exitCode, 0);
+  const std::string sa = readAll(a + "/samples/samples.json");
+  ASSERT_FALSE(sa.empty());
+  EXPECT_NE(sa.find("\"bifa-samples/1\""), std::string::npos);
+  EXPECT_EQ(sa, readAll(b + "/samples/samples.json"));
+  EXPECT_EQ(readAll(a + "/pack.json"), readAll(b + "/pack.json"));
+  EXPECT_NE(readAll(a + "/pack.json").find("\"samples\": \"samples/samples.json\""), std::string::npos);
+  EXPECT_NE(readAll(a + "/LICENSE.md").find("Arphic Public License"), std::string::npos);
+  // At most 3 samples per code: no code is named more than 3 times.
+  std::map<std::string, int> perCode;
+  for (std::size_t at = sa.find("\"code\": \""); at != std::string::npos; at = sa.find("\"code\": \"", at + 1)) {
+    const std::size_t start = at + 9;
+    ++perCode[sa.substr(start, sa.find('"', start) - start)];
+  }
+  ASSERT_FALSE(perCode.empty());
+  for (const auto& [code, n] : perCode) EXPECT_LE(n, 3) << code;
+  const std::string png = (dir / "yong.png").string();
+  EXPECT_EQ(runBifa("render 永 --style " + a + " -o " + png, err).exitCode, 0) << readAll(err);
+  EXPECT_TRUE(std::filesystem::is_regular_file(png));
+  EXPECT_EQ(runBifa("build-samples --per-code 0 -o " + a).exitCode, 2);
 }

@@ -10,6 +10,7 @@
 #include "bifa/pipeline/fidelity.h"
 #include "bifa/pipeline/fit.h"
 #include "bifa/pipeline/pipeline.h"
+#include "bifa/shapes/samples.h"
 
 #include <algorithm>
 #include <chrono>
@@ -139,13 +140,12 @@ int runRender(const Context& ctx, const RenderArgs& a) {
     printRenderDiagnostics(styled.diagnostics, traces[i].id);
     if (svg && !a.sheet) {
       doc.setOffset({double(i) * size, 0.0});
-      brush::CharacterInput in = pipeline::brushInput(styled, traces[i].id);
-      const Diagnostics ds = brush::renderCharacter(in, pipe->styleInfo().profiles, ro, doc);
+      const Diagnostics ds = pipeline::drawStyled(styled, pipe->styleInfo(), ro, doc, traces[i].id);
       printRenderDiagnostics(ds, traces[i].id);
       failed = failed || hasErrors(ds);
       continue;
     }
-    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo().profiles, a.sheet ? 400 : size, false);
+    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo(), a.sheet ? 400 : size, false);
     printRenderDiagnostics(r.diagnostics, traces[i].id);
     failed = failed || hasErrors(r.diagnostics);
     GreyImage img = std::move(r.image);
@@ -242,7 +242,7 @@ int runPage(const Context& ctx, const PageArgs& a) {
   for (const engine::CharacterTraces& t : traces) {
     const pipeline::StyledCharacter styled = pipe->style(t);
     printRenderDiagnostics(styled.diagnostics, t.id);
-    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo().profiles, cell, false);
+    pipeline::Rendered r = pipeline::renderStyled(styled, pipe->styleInfo(), cell, false);
     printRenderDiagnostics(r.diagnostics, t.id);
     cells.push_back(std::move(r.image));
     if (a.copybook) copy.push_back(brush::copybookGlyph(t.id, font ? &*font : nullptr, cell));
@@ -338,6 +338,115 @@ int runFit(const Context& ctx, const FitArgs& a) {
   return writeOutput(out / "pack.json", inference::packMetadataJson(meta, grid.generic_string(), "profiles.json")) ? 0 : 1;
 }
 
+struct BuildSamplesArgs {
+  std::string rules = "yan";
+  std::string profiles = "kai-ref";
+  std::string output = "styles/kai-samples";
+  int perCode = 8;
+  int limit = 0;  // the first N TRAIN characters only (0: all); for tests
+};
+
+// `bifa build-samples` (issue 17, docs/shapes.md "The sample brush"): the
+// sample brush's pack from TRAIN strokes only. A stroke is a sample when
+// phase 1 leaves it one segment and its outline is one simple polygon that
+// checkSample accepts; the rules' style code of that segment is the code it
+// serves, the segment's points its axis. Per code, at most `perCode` of the
+// candidates (in corpus order) are kept, evenly spread: candidate
+// floor((2j+1)·n / (2k)) for j < k = min(perCode, n).
+int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
+  if (a.perCode < 1 || a.perCode > 1000) {
+    std::cerr << "bifa: error: --per-code must be in 1..1000\n";
+    return 2;
+  }
+  int styleFailed = 0;
+  auto pipe = makePipeline(ctx, a.rules, styleFailed);
+  if (!pipe) return styleFailed;
+  const inference::StylePackLoad fallback = inference::loadStylePack(a.profiles, ctx.stylesDir);
+  printDiagnostics(fallback.diagnostics);
+  if (!fallback.ok() || fallback.pack.profilesPath.empty()) {
+    std::cerr << "bifa: error: the pack '" << a.profiles << "' gives no profiles for the fallback\n";
+    return fallback.ok() ? 1 : 2;
+  }
+  corpus::CorpusOptions co;
+  co.split = corpus::Split::Train;  // never TEST: the samples are scored on TEST
+  corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
+  printDiagnostics(load.diagnostics);
+  if (load.characters.empty()) {
+    std::cerr << "bifa: error: no TRAIN characters in " << ctx.dataDir.string() << " (run scripts/setup)\n";
+    return 1;
+  }
+  std::map<std::string, std::vector<shapes::SampleEntry>> candidates;
+  std::size_t used = 0, strokes = 0;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    if (a.limit > 0 && used >= std::size_t(a.limit)) break;
+    ++used;
+    const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
+    for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
+      ++strokes;
+      const pipeline::StyledSegment* only = nullptr;
+      int count = 0;
+      for (const pipeline::StyledSegment& seg : styled.segments)
+        if (seg.stroke == int(i)) {
+          only = &seg;
+          ++count;
+        }
+      if (count != 1 || only->style.empty()) continue;
+      const std::vector<geometry::Polyline> polys = corpus::outlinePolygons(ch.strokes[i], 400.0);
+      if (polys.size() != 1) continue;
+      shapes::SampleEntry e;
+      e.code = only->style;
+      e.stroke = {polys[0], only->points};
+      if (hasErrors(shapes::checkSample(e.stroke))) continue;
+      char id[32];
+      std::snprintf(id, sizeof id, "U+%04X:%zu", unsigned(ch.codePoint), i + 1);
+      e.id = id;
+      candidates[e.code].push_back(std::move(e));
+    }
+  }
+  shapes::SamplesDocument doc;
+  doc.source = "hanzi-writer-data (outlines and medians from the AR PL KaitiM GB / Big5 fonts, Arphic Public "
+               "License; see LICENSE.md): TRAIN strokes only, one segment each, coded by the rules of '" +
+               a.rules + "'; built by bifa build-samples --per-code " + std::to_string(a.perCode) +
+               (a.limit > 0 ? " --limit " + std::to_string(a.limit) : "");
+  std::printf("%-6s %10s %6s\n", "code", "candidates", "kept");
+  for (auto& [code, list] : candidates) {
+    const std::size_t n = list.size(), k = std::min(n, std::size_t(a.perCode));
+    for (std::size_t j = 0; j < k; ++j) doc.samples.push_back(list[(2 * j + 1) * n / (2 * k)]);
+    std::printf("%-6s %10zu %6zu\n", code.c_str(), n, k);
+  }
+  std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes; %zu samples for %zu style codes\n", used, strokes,
+               doc.samples.size(), candidates.size());
+  const fs::path out(a.output);
+  fs::create_directories(out / "samples");
+  if (!writeOutput(out / "samples" / "samples.json", shapes::writeSamples(doc))) return 1;
+  inference::RulePack meta;
+  meta.name = out.filename().string().empty() ? "kai-samples" : out.filename().string();
+  meta.description = "Kai sample brush: per style code up to " + std::to_string(a.perCode) +
+                     " sample strokes of the TRAIN corpus (hanzi-writer-data), drawn by stroke transfer; codes "
+                     "without samples use the profiles of " + fallback.pack.name + "; rules from " + a.rules +
+                     ". Built by `bifa build-samples`.";
+  meta.version = "1.0.0";
+  meta.master = "AR PL Kai (reference outlines)";
+  const auto rel = [&](const fs::path& p) { return fs::relative(fs::absolute(p), fs::absolute(out)).generic_string(); };
+  std::string json = inference::packMetadataJson(meta, rel(pipe->styleInfo().rules.gridPath),
+                                                 rel(fallback.pack.profilesPath));
+  // pack.json's "samples" key (docs/style-pack.md), before the closing brace.
+  const std::size_t close = json.rfind('}');
+  const std::size_t last = json.find_last_not_of(" \n", close - 1);
+  json = json.substr(0, last + 1) + ",\n \"samples\": \"samples/samples.json\"\n}\n";
+  if (!writeOutput(out / "pack.json", json)) return 1;
+  const std::string license =
+      "# Licence of the samples\n\n"
+      "`samples/samples.json` holds stroke outlines and medians taken from\n"
+      "[hanzi-writer-data](https://github.com/chanind/hanzi-writer-data), which derives\n"
+      "them from the AR PL KaitiM GB and AR PL KaitiM Big5 fonts by Arphic Technology.\n"
+      "They are distributed under the Arphic Public License\n"
+      "(https://www.freedesktop.org/wiki/Arphic_Public_License/; Debian ships it as\n"
+      "/usr/share/doc/fonts-arphic-ukai/copyright), as modified data of those fonts.\n"
+      "The rest of this folder (pack.json) is Bifa's own.\n";
+  return writeOutput(out / "LICENSE.md", license) ? 0 : 1;
+}
+
 struct FidelityArgs {
   std::string split = "test";
   std::string style = "kai-ref";
@@ -375,7 +484,7 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
   for (const corpus::CorpusCharacter& ch : load.characters) {
     std::vector<std::string> types;
     for (const corpus::CorpusStroke& s : ch.strokes) types.push_back(s.type ? std::string(engine::name(*s.type)) : "?");
-    tally.add(pipeline::scoreCharacter(pipe->style(tracesOf(ch)), pipe->styleInfo().profiles, outlinesOf(ch), size,
+    tally.add(pipeline::scoreCharacter(pipe->style(tracesOf(ch)), pipe->styleInfo(), outlinesOf(ch), size,
                                        a.perType),
               types);
   }
@@ -402,7 +511,7 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
       const corpus::CorpusCharacter& ch = load.characters[worstOnes[std::size_t(k)]];
       const engine::CharacterTraces t = tracesOf(ch);
       const pipeline::StyledCharacter styled = pipe->style(t);
-      const pipeline::CharacterScore s = pipeline::scoreCharacter(styled, pipe->styleInfo().profiles, outlinesOf(ch), 400);
+      const pipeline::CharacterScore s = pipeline::scoreCharacter(styled, pipe->styleInfo(), outlinesOf(ch), 400);
       char title[96];
       std::snprintf(title, sizeof title, "result (%s) IoU %.3f", pipe->styleInfo().name.c_str(), tally.characterIou[worstOnes[std::size_t(k)]]);
       const GreyImage sheet = makeSheet(styled, t, s.reference, s.rendered, font ? &*font : nullptr, title,
@@ -452,6 +561,17 @@ void addRenderCommands(CLI::App& app, Context& ctx) {
       ->capture_default_str()
       ->check(CLI::Range(0, 10));
   fit->callback([&ctx, fa] { ctx.exitCode = runFit(ctx, *fa); });
+
+  auto ba = std::make_shared<BuildSamplesArgs>();
+  auto* bs = app.add_subcommand("build-samples", "build a sample-brush pack from TRAIN strokes (deterministic)");
+  bs->add_option("--style-rules", ba->rules, "the pack whose rules assign the style codes")->capture_default_str();
+  bs->add_option("--profiles-from", ba->profiles, "the pack whose profiles draw codes without samples")
+      ->capture_default_str();
+  bs->add_option("-o,--output", ba->output, "pack folder to write (pack.json, samples/samples.json, LICENSE.md)")
+      ->capture_default_str();
+  bs->add_option("--per-code", ba->perCode, "samples kept per style code")->capture_default_str();
+  bs->add_option("--limit", ba->limit, "use only the first N TRAIN characters (0: all)")->capture_default_str();
+  bs->callback([&ctx, ba] { ctx.exitCode = runBuildSamples(ctx, *ba); });
 
   CLI::App* eval = nullptr;
   try {

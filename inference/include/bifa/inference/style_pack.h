@@ -4,6 +4,9 @@
 //   grid.csv       the repertory grid (required; see grids/csv.h)
 //   profiles.json  the brush profiles (optional here; only its path is kept,
 //                  bifa::brush reads it)
+//   samples/samples.json  optional sample strokes per style code
+//                  (bifa-samples/1, docs/formats.md; only its path is kept,
+//                  bifa::pipeline reads it with bifa::shapes)
 //   pack.json      optional metadata, schema "bifa-style-pack/1" in
 //                  docs/style-pack.md; it may point the grid elsewhere
 //                  ("grid": "../yan/grid.csv"), relative to the pack folder.
@@ -34,6 +37,7 @@ struct RulePack {
   std::filesystem::path directory;     // the pack folder as given (not canonicalised)
   std::filesystem::path gridPath;      // the grid file actually read
   std::filesystem::path profilesPath;  // empty when the pack has no profiles file
+  std::filesystem::path samplesPath;   // bifa-samples/1 sample strokes (issue 17); empty when none
   std::string gridCsv;      // the grid file's bytes, verbatim
   grids::Grid grid;         // parsed from gridCsv; grid.name == name
 };
@@ -52,6 +56,7 @@ struct StylePackLoad {
 //   pack.bad-field        pack.json is not an object, "format" is not
 //                         "bifa-style-pack/1", or a field has the wrong type
 //   pack.missing-grid     the grid file does not exist or cannot be read
+//   pack.missing-samples  pack.json names a "samples" file that does not exist
 //   csv.* / condition.* / grid.*  errors of grids::importCsv on the grid
 // Tolerable (Warning / Info, ok() true):
 //   pack.unknown-field    a key pack.json does not define (Warning)
@@ -73,6 +78,7 @@ struct PackMetadataParse {
   RulePack pack;
   std::string gridFile = "grid.csv";
   std::string profilesFile = "profiles.json";
+  std::string samplesFile;  // "" when pack.json names none
   Diagnostics diagnostics;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };

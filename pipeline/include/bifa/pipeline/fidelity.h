@@ -35,6 +35,10 @@ struct CharacterScore {
 // `perStroke`: also fill strokeIou (one more render per stroke).
 [[nodiscard]] CharacterScore scoreCharacter(const StyledCharacter& styled, const brush::ProfileSet& profiles,
                               const std::vector<Outline>& outlines, int size = 256, bool perStroke = false);
+// The same drawn with the style's sample brush (renderStyled's Style overload).
+[[nodiscard]] CharacterScore scoreCharacter(const StyledCharacter& styled, const Style& style,
+                                            const std::vector<Outline>& outlines, int size = 256,
+                                            bool perStroke = false);
 
 struct Summary {
   std::size_t count = 0;

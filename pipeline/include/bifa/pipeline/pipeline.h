@@ -16,8 +16,10 @@
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/raster.h"
 #include "bifa/inference/style_pack.h"
+#include "bifa/shapes/transfer.h"
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,21 +53,35 @@ struct StyledCharacter {
   std::vector<engine::StrokeResult> strokes;  // phase 1's name of each trajectory, in input order
 };
 
-// A loaded style: the rules (inference pack: grid) and the brush profiles.
+// The sample brush (issue 17): sample strokes per style code, in the 400
+// frame, from the pack's bifa-samples/1 file. A style code with samples is
+// drawn by stroke transfer (shapes::transferStroke) of the sample chosen by
+// the segment's shape (shapes::chooseSample); a code without falls back to
+// its profile.
+using SampleLibrary = std::map<std::string, std::vector<shapes::SampleStroke>>;
+
+// A loaded style: the rules (inference pack: grid), the brush profiles and
+// the sample strokes (empty for a pack without samples).
 struct Style {
   std::string name;
   inference::RulePack rules;   // grid and paths
   brush::ProfileSet profiles;    // profiles.json of the pack
+  SampleLibrary samples;         // samples/samples.json of the pack, by style code
 };
 
 struct StyleLoad {
   std::optional<Style> style;
-  Diagnostics diagnostics;  // pack.* (rules), profile.* (brush); Error "pipeline.no-profiles"
+  // pack.* (rules), profile.* (brush), samples.* / shapes.* / json.* (the
+  // samples file); Error "pipeline.no-profiles"; Warning
+  // "pipeline.sample-without-code" (a sample serving no code, ignored)
+  Diagnostics diagnostics;
 };
 
 // `nameOrDir`: a pack name under stylesDir ("yan", "liu", "kai-ref") or a
-// folder. Fails (nullopt) on a pack or profile error, or when the pack has no
-// profiles file. Unknown names give pack.not-found.
+// folder. Fails (nullopt) on a pack or profile error, when the pack has no
+// profiles file, or on any error in its samples file (a pack loads whole or
+// not at all; the diagnostic names the file, line and column). Unknown names
+// give pack.not-found.
 [[nodiscard]] StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& stylesDir);
 
 struct PipelineBuild;
@@ -117,6 +133,26 @@ struct Rendered {
 // character at `size` px. `withSvg` false skips the SVG text.
 [[nodiscard]] Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size = 400,
                       bool withSvg = true);
+
+// The same with the style's sample brush: a segment whose style code has
+// samples gets the outline of shapes::transferStroke of the sample chosen
+// by shapes::chooseSample on the segment's points, filled like the
+// profile's outlines; every other segment is drawn by its profile exactly as
+// the overload above draws it. When a transfer fails the profile's outline
+// stands (Warning "pipeline.sample-fallback"). Transfer sees the segment's
+// points and the samples only (the honesty rule). `samplesUsed`, when not
+// null, gets per segment the index of the sample drawn (into
+// style.samples[segment.style]) or -1 for the profile.
+[[nodiscard]] Rendered renderStyled(const StyledCharacter& styled, const Style& style, int size = 400,
+                                    bool withSvg = true, std::vector<int>* samplesUsed = nullptr);
+
+// brush::renderCharacter of brushInput(styled, text) with the style's sample
+// brush in front of `sink` (as renderStyled above), for sinks of one's own
+// (a multi-character SVG). Outlines reach the sink in the output frame
+// (scaled by options.width / 400).
+[[nodiscard]] Diagnostics drawStyled(const StyledCharacter& styled, const Style& style,
+                                     const brush::RenderOptions& options, brush::StrokeSink& sink,
+                                     const std::string& text = "");
 
 // Ink image -> its text label positions for sheets: each segment's label
 // "A1b r12" at its midpoint, in px of a `size` pane.
