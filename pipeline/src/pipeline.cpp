@@ -195,7 +195,12 @@ struct SampleSink : brush::StrokeSink {
     if (samples.empty() || m.index < 0 || std::size_t(m.index) >= styled.segments.size()) return {};
     const auto it = samples.find(m.style);
     if (it == samples.end() || it->second.empty()) return {};
-    const geometry::Polyline& points = styled.segments[std::size_t(m.index)].points;
+    const StyledSegment& segment = styled.segments[std::size_t(m.index)];
+    // A sample is a whole stroke, caps at both ends: it goes on a segment that
+    // is a whole trajectory; the pieces of a compound stroke keep their
+    // profiles and joins (docs/shapes.md, "The sample brush").
+    if (segment.start.joined || segment.end.joined) return {};
+    const geometry::Polyline& points = segment.points;
     const shapes::SampleChoice pick = shapes::chooseSample(it->second, points);
     shapes::Transfer t;
     if (pick.index >= 0) t = shapes::transferStroke(it->second[std::size_t(pick.index)], points);

@@ -147,5 +147,24 @@ TEST(SampleBrush, MixedCharacterTransfersOnlyTheCodesWithSamples) {
   EXPECT_GT(inkPixels(r.image), 0);
 }
 
+TEST(SampleBrush, PiecesOfACompoundStrokeKeepTheirProfiles) {
+  auto pipe = makePipeline("kai-ref");
+  ASSERT_TRUE(pipe);
+  engine::CharacterTraces t;
+  t.id = "hz";
+  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}, {}});  // a 横折
+  const StyledCharacter styled = pipe->style(t);
+  ASSERT_EQ(styled.segments.size(), 2u);
+  ASSERT_TRUE(styled.segments[0].end.joined);
+  Style style = pipe->styleInfo();
+  shapes::SampleStroke lens{{{100, 200}, {150, 190}, {250, 190}, {300, 200}, {250, 210}, {150, 210}},
+                            {{102, 200}, {200, 200}, {298, 200}}};
+  for (const StyledSegment& s : styled.segments) style.samples[s.style] = {lens};
+  std::vector<int> used;
+  const Rendered bySample = renderStyled(styled, style, 200, false, &used);
+  EXPECT_EQ(used, (std::vector<int>{-1, -1}));
+  EXPECT_EQ(bySample.image.pixels, renderStyled(styled, style.profiles, 200, false).image.pixels);
+}
+
 }  // namespace
 }  // namespace bifa::pipeline::test

@@ -134,10 +134,12 @@ struct Rendered {
 [[nodiscard]] Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size = 400,
                       bool withSvg = true);
 
-// The same with the style's sample brush: a segment whose style code has
-// samples gets the outline of shapes::transferStroke of the sample chosen
-// by shapes::chooseSample on the segment's points, filled like the
-// profile's outlines; every other segment is drawn by its profile exactly as
+// The same with the style's sample brush: a segment that is a whole
+// trajectory (no joined end) and whose style code has samples gets the
+// outline of shapes::transferStroke of the sample chosen by
+// shapes::chooseSample on the segment's points, filled like the profile's
+// outlines; every other segment (the pieces of a compound stroke among
+// them) is drawn by its profile exactly as
 // the overload above draws it. When a transfer fails the profile's outline
 // stands (Warning "pipeline.sample-fallback"). Transfer sees the segment's
 // points and the samples only (the honesty rule). `samplesUsed`, when not
