@@ -351,8 +351,10 @@ struct BuildSamplesArgs {
 // phase 1 leaves it one segment and its outline is one simple polygon that
 // checkSample accepts; the rules' style code of that segment is the code it
 // serves, the segment's points its axis. Per code, at most `perCode` of the
-// candidates (in corpus order) are kept, evenly spread: candidate
-// floor((2j+1)·n / (2k)) for j < k = min(perCode, n).
+// candidates (in corpus order) are chosen, evenly spread: candidate
+// floor((2j+1)·n / (2k)) for j < k = min(perCode, n); a code keeps them only
+// when they beat the fallback's profile on up to 24 of its other TRAIN
+// candidates (mean stroke IoU at 256 px).
 int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
   if (a.perCode < 1 || a.perCode > 1000) {
     std::cerr << "bifa: error: --per-code must be in 1..1000\n";
@@ -375,7 +377,17 @@ int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
     std::cerr << "bifa: error: no TRAIN characters in " << ctx.dataDir.string() << " (run scripts/setup)\n";
     return 1;
   }
-  std::map<std::string, std::vector<shapes::SampleEntry>> candidates;
+  // The check on TRAIN (below) draws the fallback's profiles.
+  pipeline::StyleLoad check = pipeline::loadStyle(a.profiles, ctx.stylesDir);
+  printDiagnostics(check.diagnostics);
+  if (!check.style) return 1;
+  struct Candidate {
+    shapes::SampleEntry entry;
+    pipeline::StyledSegment segment;
+    int trajectories = 0;
+    geometry::Polyline outline;
+  };
+  std::map<std::string, std::vector<Candidate>> candidates;
   std::size_t used = 0, strokes = 0;
   for (const corpus::CorpusCharacter& ch : load.characters) {
     if (a.limit > 0 && used >= std::size_t(a.limit)) break;
@@ -400,7 +412,8 @@ int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
       char id[32];
       std::snprintf(id, sizeof id, "U+%04X:%zu", unsigned(ch.codePoint), i + 1);
       e.id = id;
-      candidates[e.code].push_back(std::move(e));
+      Candidate c{e, *only, styled.trajectories, polys[0]};
+      candidates[e.code].push_back(std::move(c));
     }
   }
   shapes::SamplesDocument doc;
@@ -408,14 +421,43 @@ int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
                "License; see LICENSE.md): TRAIN strokes only, one segment each, coded by the rules of '" +
                a.rules + "'; built by bifa build-samples --per-code " + std::to_string(a.perCode) +
                (a.limit > 0 ? " --limit " + std::to_string(a.limit) : "");
-  std::printf("%-6s %10s %6s\n", "code", "candidates", "kept");
+  // Per code: k samples evenly spread; then up to 24 of the other
+  // candidates, evenly spread, are drawn both ways at 256 px (the sample
+  // brush, the fallback's profile) against their outlines. The code keeps
+  // its samples only when they score higher there; with no other candidate
+  // there is no evidence and the profile stays.
+  std::printf("%-6s %10s %6s %8s %8s  %s\n", "code", "candidates", "chosen", "sample", "profile", "kept");
+  std::size_t codesKept = 0;
   for (auto& [code, list] : candidates) {
     const std::size_t n = list.size(), k = std::min(n, std::size_t(a.perCode));
-    for (std::size_t j = 0; j < k; ++j) doc.samples.push_back(list[(2 * j + 1) * n / (2 * k)]);
-    std::printf("%-6s %10zu %6zu\n", code.c_str(), n, k);
+    std::vector<std::size_t> chosen;
+    for (std::size_t j = 0; j < k; ++j) chosen.push_back((2 * j + 1) * n / (2 * k));
+    std::vector<std::size_t> others;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::find(chosen.begin(), chosen.end(), i) == chosen.end()) others.push_back(i);
+    const std::size_t h = std::min<std::size_t>(others.size(), 24);
+    pipeline::Style& style = *check.style;
+    style.samples.clear();
+    for (std::size_t i : chosen) style.samples[code].push_back(list[i].entry.stroke);
+    double bySample = 0, byProfile = 0;
+    for (std::size_t j = 0; j < h; ++j) {
+      const Candidate& c = list[others[(2 * j + 1) * others.size() / (2 * h)]];
+      pipeline::StyledCharacter one;
+      one.trajectories = c.trajectories;
+      one.segments.push_back(c.segment);
+      bySample += pipeline::scoreCharacter(one, style, {{c.outline}}, 256).iou;
+      byProfile += pipeline::scoreCharacter(one, style.profiles, {{c.outline}}, 256).iou;
+    }
+    const bool keep = h > 0 && bySample > byProfile;
+    if (keep) {
+      ++codesKept;
+      for (std::size_t i : chosen) doc.samples.push_back(list[i].entry);
+    }
+    std::printf("%-6s %10zu %6zu %8.4f %8.4f  %s\n", code.c_str(), n, k, h ? bySample / double(h) : 0.0,
+                h ? byProfile / double(h) : 0.0, keep ? "samples" : "profile");
   }
-  std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes; %zu samples for %zu style codes\n", used, strokes,
-               doc.samples.size(), candidates.size());
+  std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes; %zu samples for %zu of %zu style codes\n", used,
+               strokes, doc.samples.size(), codesKept, candidates.size());
   const fs::path out(a.output);
   fs::create_directories(out / "samples");
   if (!writeOutput(out / "samples" / "samples.json", shapes::writeSamples(doc))) return 1;
