@@ -94,10 +94,10 @@ TEST(Pipeline, DeterministicOutput) {
 }
 
 TEST(Pipeline, EveryShippedPackLoadsAndDraws) {
-  for (const char* name : {"yan", "liu", "kai-ref"}) {
+  for (const char* name : {"yan", "liu", "kai-ref", "kai-samples"}) {
     auto pipe = makePipeline(name);
     ASSERT_TRUE(pipe) << name;
-    const Rendered r = renderStyled(pipe->style(sampleTraces()), pipe->styleInfo().profiles, 128, false);
+    const Rendered r = renderStyled(pipe->style(sampleTraces()), pipe->styleInfo(), 128, false);
     EXPECT_EQ(r.image.width, 128) << name;
     EXPECT_FALSE(hasErrors(r.diagnostics)) << name;
   }

@@ -482,10 +482,11 @@ int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
       "`samples/samples.json` holds stroke outlines and medians taken from\n"
       "[hanzi-writer-data](https://github.com/chanind/hanzi-writer-data), which derives\n"
       "them from the AR PL KaitiM GB and AR PL KaitiM Big5 fonts by Arphic Technology.\n"
-      "They are distributed under the Arphic Public License\n"
-      "(https://www.freedesktop.org/wiki/Arphic_Public_License/; Debian ships it as\n"
-      "/usr/share/doc/fonts-arphic-ukai/copyright), as modified data of those fonts.\n"
-      "The rest of this folder (pack.json) is Bifa's own.\n";
+      "They are distributed, as modified data of those fonts, under the\n"
+      "Arphic Public License: its text is ARPHICPL.TXT beside this file in the\n"
+      "shipped styles/kai-samples (Debian ships it in fonts-arphic-ukai, under\n"
+      "/usr/share/doc/fonts-arphic-ukai/license/). The rest of this folder\n"
+      "(pack.json, BUILD.txt) is Bifa's own.\n";
   return writeOutput(out / "LICENSE.md", license) ? 0 : 1;
 }
 
