@@ -7,6 +7,7 @@
 #include "bifa/shapes/samples.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace bifa::pipeline {
@@ -186,10 +187,34 @@ struct SampleSink : brush::StrokeSink {
       : target(t), styled(c), samples(s), scale(k), used(u), diagnostics(d) {}
   void beginCharacter(const brush::CharacterMeta& c) override { target.beginCharacter(c); }
   void stroke(const brush::StrokeMeta& m, const std::vector<brush::Polyline>& o) override {
-    const std::vector<brush::Polyline> t = transferred(m);
+    std::vector<brush::Polyline> t = transferred(m);
+    // The raster fills one character's outlines together with the non-zero
+    // rule: a transferred outline wound against the profile brush's would
+    // cancel it where they overlap (a hole at the crossing), so it takes the
+    // winding of the profile's outline for the same segment.
+    if (!t.empty() && (signedArea(t[0]) > 0) != (windingOf(o) > 0)) std::reverse(t[0].begin(), t[0].end());
     target.stroke(m, t.empty() ? o : t);
   }
   void endCharacter() override { target.endCharacter(); }
+  static double signedArea(const geometry::Polyline& p) {
+    double a = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const geometry::Point& u = p[i];
+      const geometry::Point& v = p[(i + 1) % p.size()];
+      a += u.x * v.y - v.x * u.y;
+    }
+    return 0.5 * a;
+  }
+  // The profile brush's winding for this stroke: the sign of its largest
+  // polygon's area (positive when it drew nothing).
+  static double windingOf(const std::vector<brush::Polyline>& o) {
+    double best = 0;
+    for (const geometry::Polyline& p : o) {
+      const double a = signedArea(p);
+      if (std::abs(a) > std::abs(best)) best = a;
+    }
+    return best == 0 ? 1.0 : best;
+  }
   // The sample brush's outline for segment m.index, or {} for the profile's.
   std::vector<brush::Polyline> transferred(const brush::StrokeMeta& m) const {
     if (samples.empty() || m.index < 0 || std::size_t(m.index) >= styled.segments.size()) return {};

@@ -6,6 +6,7 @@
 
 #include "bifa/geometry/polyline.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bifa::pipeline::test {
@@ -145,6 +146,28 @@ TEST(SampleBrush, MixedCharacterTransfersOnlyTheCodesWithSamples) {
   // Per stroke scoring sees the same brush: the sampled stroke alone differs
   // from its profile, the other is the profile's.
   EXPECT_GT(inkPixels(r.image), 0);
+}
+
+TEST(SampleBrush, ASampledStrokeCrossingAProfileStrokeLeavesNoHole) {
+  auto pipe = makePipeline("kai-ref");
+  ASSERT_TRUE(pipe);
+  engine::CharacterTraces t = oneHorizontal();
+  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}});  // a vertical through it
+  const StyledCharacter styled = pipe->style(t);
+  ASSERT_EQ(styled.segments.size(), 2u);
+  Style style = pipe->styleInfo();
+  shapes::SampleStroke lens{{{100, 200}, {150, 190}, {250, 190}, {300, 200}, {250, 210}, {150, 210}},
+                            {{102, 200}, {200, 200}, {298, 200}}};
+  shapes::SampleStroke reversed = lens;  // the other winding
+  std::reverse(reversed.outline.begin(), reversed.outline.end());
+  for (const shapes::SampleStroke& sample : {lens, reversed}) {
+    style.samples[styled.segments[0].style] = {sample};
+    std::vector<int> used;
+    const Rendered r = renderStyled(styled, style, 400, false, &used);
+    ASSERT_EQ(used[0], 0);
+    // Where the two cross, both are ink: the crossing is ink too.
+    EXPECT_GE(r.image.at(201, 200), 128);
+  }
 }
 
 TEST(SampleBrush, PiecesOfACompoundStrokeKeepTheirProfiles) {
