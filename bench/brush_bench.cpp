@@ -149,9 +149,61 @@ void runCorpus(benchmark::State& state, const CorpusFixture& fixture, bool stamp
   state.SetLabel(std::to_string(d.characters.size()) + " TEST chars, 400x400, yan");
 }
 
+// The sample brush (issue 17): the same TEST characters through phases 1-2
+// with kai-samples' rules, drawn by renderStyled with the pack's samples
+// (stroke transfer for the codes that have them) or with its profiles alone.
+struct SampleBrushData {
+  std::vector<bifa::pipeline::StyledCharacter> characters;
+  std::optional<bifa::pipeline::Style> style;
+};
+using SampleFixture = std::shared_ptr<std::optional<SampleBrushData>>;
+
+const SampleBrushData& sampleData(const SampleFixture& fixture) {
+  if (!*fixture) {
+    SampleBrushData out;
+    bifa::pipeline::StyleLoad load =
+        bifa::pipeline::loadStyle("kai-samples", std::string(BIFA_SOURCE_DIR) + "/styles");
+    if (load.style) {
+      out.style = *load.style;
+      bifa::pipeline::PipelineBuild build = bifa::pipeline::Pipeline::create(*load.style, bifa::engine::Analyzer());
+      bifa::corpus::CorpusOptions o;
+      o.split = bifa::corpus::Split::Test;
+      const auto corpus = bifa::corpus::loadCorpus(BIFA_DATA_DIR, o);
+      for (std::size_t i = 0; build.pipeline && i < corpus.characters.size(); i += 34)
+        out.characters.push_back(build.pipeline->style(bifa::corpus::tracesOf(corpus.characters[i])));
+    }
+    *fixture = std::move(out);
+  }
+  return **fixture;
+}
+
+void runSamples(benchmark::State& state, const SampleFixture& fixture, bool withSamples) {
+  const SampleBrushData& d = sampleData(fixture);
+  if (d.characters.empty() || !d.style) {
+    state.SkipWithError("no corpus characters or no kai-samples pack (run scripts/setup)");
+    return;
+  }
+  for (auto _ : state)
+    for (const bifa::pipeline::StyledCharacter& c : d.characters) {
+      const bifa::pipeline::Rendered r = withSamples ? bifa::pipeline::renderStyled(c, *d.style, 400, false)
+                                                     : bifa::pipeline::renderStyled(c, d.style->profiles, 400, false);
+      benchmark::DoNotOptimize(r.image.pixels.data());
+    }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(d.characters.size()));
+  state.SetLabel(std::to_string(d.characters.size()) + " TEST chars, 400x400, kai-samples" +
+                 (withSamples ? "" : " profiles only"));
+}
+
 }  // namespace
 
 void registerBrushBenchmarks() {
+  const SampleFixture samples = std::make_shared<std::optional<SampleBrushData>>();
+  benchmark::RegisterBenchmark("brush/corpus_samples", [samples](benchmark::State& state) {
+    runSamples(state, samples, true);
+  })->Unit(benchmark::kMillisecond)->MinTime(2.0);
+  benchmark::RegisterBenchmark("brush/corpus_samples_profiles_only", [samples](benchmark::State& state) {
+    runSamples(state, samples, false);
+  })->Unit(benchmark::kMillisecond)->MinTime(2.0);
   const CorpusFixture fixture = std::make_shared<std::optional<CorpusBrushData>>();
   benchmark::RegisterBenchmark("brush/corpus_fast", [fixture](benchmark::State& state) {
     runCorpus(state, fixture, false);

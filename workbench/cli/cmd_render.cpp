@@ -557,7 +557,14 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
       const pipeline::CharacterScore s = pipeline::scoreCharacter(styled, pipe->styleInfo(), outlinesOf(ch), 400);
       char title[96];
       std::snprintf(title, sizeof title, "result (%s) IoU %.3f", pipe->styleInfo().name.c_str(), tally.characterIou[worstOnes[std::size_t(k)]]);
-      const GreyImage sheet = makeSheet(styled, t, s.reference, s.rendered, font ? &*font : nullptr, title,
+      // With a sample brush, each sampled segment's label names the sample
+      // drawn: "sN" is the Nth sample of its code in the pack's file order.
+      std::vector<int> used;
+      (void)pipeline::renderStyled(styled, pipe->styleInfo(), 400, false, &used);
+      pipeline::StyledCharacter shown = styled;
+      for (std::size_t j = 0; j < used.size() && j < shown.segments.size(); ++j)
+        if (used[j] >= 0) shown.segments[j].rule += " s" + std::to_string(used[j] + 1);
+      const GreyImage sheet = makeSheet(shown, t, s.reference, s.rendered, font ? &*font : nullptr, title,
                                         "reference outlines");
       char file[64];
       std::snprintf(file, sizeof file, "%02d_U+%04X.png", k + 1, unsigned(ch.codePoint));
