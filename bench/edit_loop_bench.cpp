@@ -8,6 +8,7 @@
 // unchanged (style and render only) as the baseline of the same run; then
 //   gallery page p50 X ms p95 Y ms
 // for the first gallery page of every 4th row (EditSession::gallery).
+#include "bench_stats.h"
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/analysis.h"
 #include "bifa/workbench/edit_session.h"
@@ -22,12 +23,7 @@ namespace {
 
 using namespace bifa;
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
-  return v[k];
-}
+using bench::percentile;
 
 // A real edit of a cell's text: its first number moved by one (">=100 <150"
 // becomes ">=101 <150"), so the condition changes and the grid recompiles.

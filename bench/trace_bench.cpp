@@ -6,6 +6,7 @@
 // (threshold, specks, potrace: what decomposition and thinning add to) and
 // Zhang-Suen thinning of the whole glyph (the morphological reference of
 // shapes/trace_eval.h). The glyphs are rendered before the clock starts.
+#include "bench_stats.h"
 #include "bifa/brush/copybook.h"
 #include "bifa/corpus/corpus.h"
 #include "bifa/shapes/trace.h"
@@ -23,12 +24,7 @@ namespace {
 
 using namespace bifa;
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
-  return v[k];
-}
+using bench::percentile;
 
 std::optional<brush::Font> kaitiFont() {
   for (const std::string& path : brush::defaultKaiFonts()) {

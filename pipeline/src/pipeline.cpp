@@ -3,8 +3,11 @@
 #include "bifa/brush/svg.h"
 #include "bifa/engine/codes.h"
 #include "bifa/inference/inferencer.h"
+#include "bifa/shapes/sample_choice.h"
+#include "bifa/shapes/samples.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace bifa::pipeline {
@@ -40,7 +43,27 @@ StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& s
   brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string());
   append(out.diagnostics, profiles.diagnostics);
   if (!profiles.ok()) return out;
+  SampleLibrary samples;
+  if (!rules.pack.samplesPath.empty()) {
+    // The sample brush (issue 17): any error in the samples file fails the
+    // style, as a bad profiles file does.
+    shapes::SamplesLoad read = shapes::readSamples(rules.pack.samplesPath);
+    append(out.diagnostics, read.diagnostics);
+    if (!read.ok()) return out;
+    for (shapes::SampleEntry& e : read.document.samples) {
+      if (e.code.empty()) {
+        Diagnostic d = error("pipeline.sample-without-code",
+                             "a sample in " + rules.pack.samplesPath.string() + " names no style code; ignored");
+        d.severity = Severity::Warning;
+        d.where.file = rules.pack.samplesPath.string();
+        out.diagnostics.push_back(std::move(d));
+        continue;
+      }
+      samples[e.code].push_back(std::move(e.stroke));
+    }
+  }
   Style s;
+  s.samples = std::move(samples);
   s.name = rules.pack.name;
   s.rules = std::move(rules.pack);
   s.profiles = std::move(profiles.pack);
@@ -147,8 +170,83 @@ bool checkSize(int& size, Diagnostics& diagnostics) {
   return ok;
 }
 
-Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size, bool withSvg) {
+namespace {
+
+// The sample brush in front of any sink: the profile brush sweeps every
+// segment; a segment whose style code has samples has its outline replaced
+// by the transferred sample's before the sink sees it.
+struct SampleSink : brush::StrokeSink {
+  brush::StrokeSink& target;
+  const StyledCharacter& styled;
+  const SampleLibrary& samples;
+  double scale;
+  std::vector<int>* used;
+  Diagnostics& diagnostics;
+  SampleSink(brush::StrokeSink& t, const StyledCharacter& c, const SampleLibrary& s, double k, std::vector<int>* u,
+             Diagnostics& d)
+      : target(t), styled(c), samples(s), scale(k), used(u), diagnostics(d) {}
+  void beginCharacter(const brush::CharacterMeta& c) override { target.beginCharacter(c); }
+  void stroke(const brush::StrokeMeta& m, const std::vector<brush::Polyline>& o) override {
+    std::vector<brush::Polyline> t = transferred(m);
+    // The raster fills one character's outlines together with the non-zero
+    // rule: a transferred outline wound against the profile brush's would
+    // cancel it where they overlap (a hole at the crossing), so it takes the
+    // winding of the profile's outline for the same segment.
+    if (!t.empty() && (signedArea(t[0]) > 0) != (windingOf(o) > 0)) std::reverse(t[0].begin(), t[0].end());
+    target.stroke(m, t.empty() ? o : t);
+  }
+  void endCharacter() override { target.endCharacter(); }
+  static double signedArea(const geometry::Polyline& p) {
+    double a = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const geometry::Point& u = p[i];
+      const geometry::Point& v = p[(i + 1) % p.size()];
+      a += u.x * v.y - v.x * u.y;
+    }
+    return 0.5 * a;
+  }
+  // The profile brush's winding for this stroke: the sign of its largest
+  // polygon's area (positive when it drew nothing).
+  static double windingOf(const std::vector<brush::Polyline>& o) {
+    double best = 0;
+    for (const geometry::Polyline& p : o) {
+      const double a = signedArea(p);
+      if (std::abs(a) > std::abs(best)) best = a;
+    }
+    return best == 0 ? 1.0 : best;
+  }
+  // The sample brush's outline for segment m.index, or {} for the profile's.
+  std::vector<brush::Polyline> transferred(const brush::StrokeMeta& m) const {
+    if (samples.empty() || m.index < 0 || std::size_t(m.index) >= styled.segments.size()) return {};
+    const auto it = samples.find(m.style);
+    if (it == samples.end() || it->second.empty()) return {};
+    const StyledSegment& segment = styled.segments[std::size_t(m.index)];
+    // A sample is a whole stroke, caps at both ends: it goes on a segment that
+    // is a whole trajectory; the pieces of a compound stroke keep their
+    // profiles and joins (docs/shapes.md, "The sample brush").
+    if (segment.start.joined || segment.end.joined) return {};
+    const geometry::Polyline& points = segment.points;
+    const shapes::SampleChoice pick = shapes::chooseSample(it->second, points);
+    shapes::Transfer t;
+    if (pick.index >= 0) t = shapes::transferStroke(it->second[std::size_t(pick.index)], points);
+    if (pick.index < 0 || t.outline.size() < 3) {
+      Diagnostic d = error("pipeline.sample-fallback", "segment " + std::to_string(m.index + 1) + " (" + m.style +
+                                                           "): no sample transfers onto it; drawn by its profile");
+      d.severity = Severity::Warning;
+      diagnostics.push_back(std::move(d));
+      return {};
+    }
+    if (used && std::size_t(m.index) < used->size()) (*used)[std::size_t(m.index)] = pick.index;
+    geometry::Polyline outline = std::move(t.outline);
+    for (geometry::Point& p : outline) p *= scale;
+    return {std::move(outline)};
+  }
+};
+
+Rendered renderWith(const StyledCharacter& styled, const brush::ProfileSet& profiles, const SampleLibrary* samples,
+                    int size, bool withSvg, std::vector<int>* samplesUsed) {
   Rendered out;
+  if (samplesUsed) samplesUsed->assign(styled.segments.size(), -1);
   if (!checkSize(size, out.diagnostics)) return out;
   const brush::CharacterInput input = brushInput(styled);
   brush::RenderOptions options;
@@ -172,10 +270,35 @@ Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& pr
       if (withSvg) svg.endCharacter();
     }
   } tee(size, withSvg);
-  append(out.diagnostics, brush::renderCharacter(input, profiles, options, tee));
+  if (samples && !samples->empty()) {
+    SampleSink sink(tee, styled, *samples, size / 400.0, samplesUsed, out.diagnostics);
+    append(out.diagnostics, brush::renderCharacter(input, profiles, options, sink));
+  } else {
+    append(out.diagnostics, brush::renderCharacter(input, profiles, options, tee));
+  }
   out.image = tee.raster.takeImage();
   if (withSvg) out.svg = tee.svg.document();
   return out;
+}
+
+}  // namespace
+
+Diagnostics drawStyled(const StyledCharacter& styled, const Style& style, const brush::RenderOptions& options,
+                       brush::StrokeSink& sink, const std::string& text) {
+  Diagnostics out;
+  const brush::CharacterInput input = brushInput(styled, text);
+  SampleSink wrap(sink, styled, style.samples, options.width / 400.0, nullptr, out);
+  append(out, brush::renderCharacter(input, style.profiles, options, wrap));
+  return out;
+}
+
+Rendered renderStyled(const StyledCharacter& styled, const brush::ProfileSet& profiles, int size, bool withSvg) {
+  return renderWith(styled, profiles, nullptr, size, withSvg, nullptr);
+}
+
+Rendered renderStyled(const StyledCharacter& styled, const Style& style, int size, bool withSvg,
+                      std::vector<int>* samplesUsed) {
+  return renderWith(styled, style.profiles, &style.samples, size, withSvg, samplesUsed);
 }
 
 std::vector<brush::SheetLabel> segmentLabels(const StyledCharacter& styled, int size) {
@@ -209,7 +332,7 @@ geometry::GreyImage characterSheet(const StyledCharacter& styled, const engine::
   return brush::composeSheet(sheet, font, diagnostics);
 }
 
-geometry::GreyImage copybookPage(Pipeline& pipeline, const brush::ProfileSet& profiles,
+geometry::GreyImage copybookPage(Pipeline& pipeline, const Style& style,
                                  const std::vector<engine::CharacterTraces>& characters, const PageOptions& options,
                                  const brush::Font* font, Diagnostics& diagnostics) {
   int cell = options.cellSize;
@@ -224,7 +347,7 @@ geometry::GreyImage copybookPage(Pipeline& pipeline, const brush::ProfileSet& pr
   for (std::size_t i = 0; i < characters.size(); ++i) {
     const StyledCharacter styled = pipeline.style(characters[i]);
     located(styled.diagnostics, i);
-    Rendered r = renderStyled(styled, profiles, cell, /*withSvg=*/false);
+    Rendered r = renderStyled(styled, style, cell, /*withSvg=*/false);
     located(r.diagnostics, i);
     cells.push_back(std::move(r.image));
     if (options.withCopybook) copy.push_back(brush::copybookGlyph(characters[i].id, font, cell));

@@ -1,5 +1,7 @@
 #include "bifa/shapes/decompose.h"
 
+#include "shapes_common_p.h"
+
 #include "bifa/geometry/raster.h"
 
 #include <glm/geometric.hpp>
@@ -17,18 +19,12 @@ namespace {
 using geometry::Point;
 using geometry::Polyline;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using detail::kDeg;
+using detail::kPi;
 
-Diagnostic makeDiagnostic(Severity severity, std::string code, std::string message) {
-  Diagnostic d;
-  d.severity = severity;
-  d.code = std::move(code);
-  d.message = std::move(message);
-  return d;
-}
+using detail::makeDiagnostic;
 
-double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+using detail::cross;
 
 // Unsigned angle between two vectors, radians in [0, pi].
 double angleBetween(Point a, Point b) {
@@ -40,7 +36,7 @@ double angleBetween(Point a, Point b) {
 // Signed turn from a to b, radians in (-pi, pi]; > 0 turns clockwise on
 // screen (y down), which for a contour with the ink on its right is a turn
 // towards the ink, a convex corner.
-double signedTurn(Point a, Point b) { return std::atan2(cross(a, b), glm::dot(a, b)); }
+using detail::signedTurn;
 
 Point unit(Point v) {
   const double l = glm::length(v);

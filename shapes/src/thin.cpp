@@ -1,5 +1,7 @@
 #include "bifa/shapes/thin.h"
 
+#include "shapes_common_p.h"
+
 #include "bifa/shapes/decompose.h"
 
 #include <glm/geometric.hpp>
@@ -14,19 +16,13 @@ namespace {
 using geometry::Point;
 using geometry::Polyline;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using detail::kDeg;
+using detail::kPi;
 
-Diagnostic makeDiagnostic(Severity severity, std::string code, std::string message) {
-  Diagnostic d;
-  d.severity = severity;
-  d.code = std::move(code);
-  d.message = std::move(message);
-  return d;
-}
+using detail::makeDiagnostic;
 
-double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
-double signedTurn(Point a, Point b) { return std::atan2(cross(a, b), glm::dot(a, b)); }
+using detail::cross;
+using detail::signedTurn;
 Point unit(Point v) {
   const double l = glm::length(v);
   return l > 0.0 ? v / l : Point{0.0, 0.0};

@@ -1,5 +1,7 @@
 #include "bifa/shapes/trace.h"
 
+#include "shapes_common_p.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -17,7 +19,7 @@ bool isHorizontal(const Polyline& axis) {
   return std::abs(d.x) >= std::abs(d.y);
 }
 
-double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+using detail::cross;
 
 // Proper crossing of segments [p, q] and [r, s].
 bool segmentsCross(Point p, Point q, Point r, Point s) {

@@ -1,5 +1,7 @@
 #include "bifa/shapes/vectorize.h"
 
+#include "shapes_common_p.h"
+
 #include "bifa/geometry/path.h"
 
 #include <glm/geometric.hpp>
@@ -15,13 +17,7 @@
 namespace bifa::shapes {
 namespace {
 
-Diagnostic makeDiagnostic(Severity severity, std::string code, std::string message) {
-  Diagnostic d;
-  d.severity = severity;
-  d.code = std::move(code);
-  d.message = std::move(message);
-  return d;
-}
+using detail::makeDiagnostic;
 
 // A binary mask, 1 = ink, row-major like GreyImage.
 struct Mask {

@@ -362,8 +362,15 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   m_log->add(load.diagnostics, tr("pack"));
   m_pack = std::move(load.pack);
   // A new worker (and CLIPS session) per pack; the old one finishes first.
+  // The pack's sample strokes, read as `bifa render` reads them.
+  m_samples = {};
+  if (!m_pack->directory.empty()) {
+    pipeline::StyleLoad style = pipeline::loadStyle(m_pack->directory.string(), m_paths.stylesDir);
+    if (style.style) m_samples = std::move(style.style->samples);
+    else m_log->add(style.diagnostics, tr("pack"));
+  }
   m_worker = std::make_unique<RefreshWorker>(
-      EditSession(*m_pack, profiles, engine::Analyzer(m_phase1), m_paths.dataDir));
+      EditSession(*m_pack, profiles, engine::Analyzer(m_phase1), m_paths.dataDir, m_samples));
   // The project's edited profiles, if it has them; the pack's own stay the
   // "shipped" ones the fidelity compares with.
   m_profiles = edited ? std::move(*edited) : std::move(profiles);
@@ -550,7 +557,11 @@ bool writeImage(const QString& path, const geometry::GreyImage& image, QString* 
 bool MainWindow::exportResult(const QString& path, QString* error) {
   if (!m_shown || !m_shown->refresh.styled) return fail(error, tr("no character is shown"));
   if (path.endsWith(QStringLiteral(".svg"), Qt::CaseInsensitive)) {
-    const pipeline::Rendered svg = pipeline::renderStyled(*m_shown->refresh.styled, m_profiles, 400, /*withSvg=*/true);
+    pipeline::Style draw;
+    draw.name = m_pack ? m_pack->name : std::string();
+    draw.profiles = m_profiles;
+    draw.samples = m_samples;
+    const pipeline::Rendered svg = pipeline::renderStyled(*m_shown->refresh.styled, draw, 400, /*withSvg=*/true);
     const Diagnostics d = geometry::writeFileAtomic(path.toStdString(), svg.svg);
     return !hasErrors(d) || fail(error, joined(d));
   }

@@ -153,6 +153,7 @@ class MainWindow : public QMainWindow {
   TracingPanel* m_tracing;
   ProfilePanel* m_profileEditor;
   brush::ProfileSet m_profiles;  // as edited; saved to the project as the blob "profiles.json"
+  pipeline::SampleLibrary m_samples;  // the pack's sample strokes (the sample brush)
   QDockWidget* m_galleryDock;
   QLineEdit* m_character;
   QMenu* m_recent = nullptr;

@@ -21,12 +21,17 @@ bool superseded(std::uint64_t generation, const std::atomic<std::uint64_t>* late
 }  // namespace
 
 EditSession::EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer,
-                         std::filesystem::path corpusDir)
+                         std::filesystem::path corpusDir, pipeline::SampleLibrary samples)
     : m_rules(std::move(rules)),
       m_profiles(profiles),
       m_shippedProfiles(std::move(profiles)),
       m_analyzer(std::move(analyzer)),
-      m_corpusDir(std::move(corpusDir)) {}
+      m_corpusDir(std::move(corpusDir)) {
+  m_draw.name = m_rules.name;
+  m_draw.rules = m_rules;
+  m_draw.profiles = m_profiles;
+  m_draw.samples = std::move(samples);
+}
 
 Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTraces& traces,
                              std::uint64_t generation, const std::atomic<std::uint64_t>* latest) {
@@ -73,7 +78,7 @@ Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTra
     return out;
   }
   start = std::chrono::steady_clock::now();
-  pipeline::Rendered rendered = pipeline::renderStyled(*out.styled, m_profiles, 400, /*withSvg=*/false);
+  pipeline::Rendered rendered = pipeline::renderStyled(*out.styled, m_draw, 400, /*withSvg=*/false);
   out.times.render = msSince(start);
   out.result = std::move(rendered.image);
   // The explanations use the reference evaluator, whose firings equal the
@@ -107,7 +112,7 @@ namespace {
 // firing's segment forced to the row's style (so a conflicting segment is
 // still drawn as this row would draw it), and that segment alone for the
 // highlight.
-GalleryTile drawTile(pipeline::Pipeline& pipeline, const brush::ProfileSet& profiles, const CorpusIndex& index,
+GalleryTile drawTile(pipeline::Pipeline& pipeline, const pipeline::Style& draw, const CorpusIndex& index,
                      const RowFiring& firing, const std::string& style, const brush::Font* font, int size) {
   GalleryTile tile;
   tile.firing = firing;
@@ -124,10 +129,10 @@ GalleryTile drawTile(pipeline::Pipeline& pipeline, const brush::ProfileSet& prof
   pipeline::StyledSegment& own = styled.segments[std::size_t(firing.segment)];
   own.style = style;
   own.fallback = false;
-  tile.rendered = pipeline::renderStyled(styled, profiles, size, /*withSvg=*/false).image;
+  tile.rendered = pipeline::renderStyled(styled, draw, size, /*withSvg=*/false).image;
   pipeline::StyledCharacter alone = styled;
   alone.segments = {own};
-  tile.segmentInk = pipeline::renderStyled(alone, profiles, size, /*withSvg=*/false).image;
+  tile.segmentInk = pipeline::renderStyled(alone, draw, size, /*withSvg=*/false).image;
   return tile;
 }
 
@@ -158,7 +163,7 @@ GalleryPage EditSession::gallery(const grids::Grid& grid, const std::string& row
   out.page = std::clamp(page, 0, std::max(0, out.pages - 1));
   const std::size_t first = std::size_t(out.page) * std::size_t(perPage);
   for (std::size_t k = first; k < std::min(firings.size(), first + std::size_t(perPage)) && m_pipeline; ++k)
-    out.tiles.push_back(drawTile(*m_pipeline, m_profiles, index, firings[k], out.style, m_font ? &*m_font : nullptr, size));
+    out.tiles.push_back(drawTile(*m_pipeline, m_draw, index, firings[k], out.style, m_font ? &*m_font : nullptr, size));
   out.milliseconds = msSince(start);
   return out;
 }
@@ -185,7 +190,7 @@ FindingPicture EditSession::findingPicture(const grids::Grid& grid, const valida
       segment.style = style;
       segment.points = validation::witnessTrajectory(*finding.witness);
       witness.segments.push_back(std::move(segment));
-      geometry::GreyImage image = pipeline::renderStyled(witness, m_profiles, size, /*withSvg=*/false).image;
+      geometry::GreyImage image = pipeline::renderStyled(witness, m_draw, size, /*withSvg=*/false).image;
       brush::overlayGuide(image, brush::Guide::Jiu);
       out.witnesses.emplace_back(style, std::move(image));
     }
@@ -210,7 +215,7 @@ FindingPicture EditSession::findingPicture(const grids::Grid& grid, const valida
       m_fontTried = true;
       m_font = brush::openDefaultKaiFont();
     }
-    out.example = drawTile(*m_pipeline, m_profiles, index, firing, finding.styles.empty() ? base : finding.styles[0],
+    out.example = drawTile(*m_pipeline, m_draw, index, firing, finding.styles.empty() ? base : finding.styles[0],
                            m_font ? &*m_font : nullptr, size);
     break;
   }
@@ -285,7 +290,7 @@ ProfilePreview EditSession::profilePreview(const grids::Grid& grid, const std::s
     m_fontTried = true;
     m_font = brush::openDefaultKaiFont();
   }
-  out.tile = drawTile(*m_pipeline, m_profiles, index, firing, code, m_font ? &*m_font : nullptr, size);
+  out.tile = drawTile(*m_pipeline, m_draw, index, firing, code, m_font ? &*m_font : nullptr, size);
   out.found = true;
   return out;
 }
@@ -311,7 +316,7 @@ PageResult EditSession::page(const grids::Grid& grid, const std::string& text, c
     m_fontTried = true;
     m_font = brush::openDefaultKaiFont();
   }
-  out.image = pipeline::copybookPage(*m_pipeline, m_profiles, characters, options, m_font ? &*m_font : nullptr,
+  out.image = pipeline::copybookPage(*m_pipeline, m_draw, characters, options, m_font ? &*m_font : nullptr,
                                      out.diagnostics);
   return out;
 }

@@ -80,8 +80,10 @@ class EditSession {
   // `rules` gives the pack's metadata; its grid is replaced by each
   // refresh's. `profiles` are the brush's; `analyzer` is phase 1;
   // `corpusDir` is the corpus the gallery draws from (empty: no gallery).
+  // `samples` are the pack's sample strokes (the sample brush); a code with
+  // samples is drawn by stroke transfer, as `bifa render` draws it.
   EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer,
-              std::filesystem::path corpusDir = {});
+              std::filesystem::path corpusDir = {}, pipeline::SampleLibrary samples = {});
 
   // Brings the session to `grid` and shows `traces` (which may have no
   // strokes: then only the grid is compiled and validated). The grid is
@@ -105,7 +107,10 @@ class EditSession {
 
   // The brush profiles that refresh, the gallery and the previews draw
   // with (the profile editor's edits); the pack's own stay the "shipped" ones.
-  void setProfiles(brush::ProfileSet profiles) { m_profiles = std::move(profiles); }
+  void setProfiles(brush::ProfileSet profiles) {
+    m_draw.profiles = profiles;
+    m_profiles = std::move(profiles);
+  }
   [[nodiscard]] const brush::ProfileSet& profiles() const { return m_profiles; }
   // The fidelity of `code` over at most `maxStrokes` TEST strokes (a fixed
   // stride over all of them), shipped and edited, at `size` px.
@@ -127,6 +132,7 @@ class EditSession {
   inference::RulePack m_rules;
   brush::ProfileSet m_profiles;
   brush::ProfileSet m_shippedProfiles;
+  pipeline::Style m_draw;  // what every picture is drawn with: m_profiles and the pack's samples
   engine::Analyzer m_analyzer;
   std::optional<grids::Grid> m_lastGrid;
   std::optional<pipeline::Pipeline> m_pipeline;
