@@ -332,6 +332,127 @@ struct BuildSamplesArgs {
   int limit = 0;  // the first N TRAIN characters only (0: all); for tests
 };
 
+// A TRAIN stroke that could serve as a sample (runBuildSamples).
+struct SampleCandidate {
+  shapes::SampleEntry entry;
+  pipeline::StyledSegment segment;
+  int trajectories = 0;
+  geometry::Polyline outline;
+};
+using SampleCandidates = std::map<std::string, std::vector<SampleCandidate>>;
+
+// Every TRAIN stroke that phase 1 leaves one segment, whose outline is one
+// simple polygon that checkSample accepts, by the rules' style code.
+SampleCandidates collectCandidates(pipeline::Pipeline& pipe, const corpus::CorpusLoad& load, int limit,
+                                   std::size_t& used, std::size_t& strokes) {
+  SampleCandidates candidates;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    if (limit > 0 && used >= std::size_t(limit)) break;
+    ++used;
+    const pipeline::StyledCharacter styled = pipe.style(tracesOf(ch));
+    for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
+      ++strokes;
+      const pipeline::StyledSegment* only = nullptr;
+      int count = 0;
+      for (const pipeline::StyledSegment& seg : styled.segments)
+        if (seg.stroke == int(i)) {
+          only = &seg;
+          ++count;
+        }
+      if (count != 1 || only->style.empty()) continue;
+      const std::vector<geometry::Polyline> polys = corpus::outlinePolygons(ch.strokes[i], 400.0);
+      if (polys.size() != 1) continue;
+      shapes::SampleEntry e;
+      e.code = only->style;
+      e.stroke = {polys[0], only->points};
+      if (hasErrors(shapes::checkSample(e.stroke))) continue;
+      char id[32];
+      std::snprintf(id, sizeof id, "U+%04X:%zu", unsigned(ch.codePoint), i + 1);
+      e.id = id;
+      SampleCandidate c{e, *only, styled.trajectories, polys[0]};
+      candidates[e.code].push_back(std::move(c));
+    }
+  }
+  return candidates;
+}
+
+// Chooses each code's samples into `doc` and prints the table; returns the
+// codes that keep them. `style` draws the check (its samples are replaced).
+std::size_t chooseSamples(SampleCandidates& candidates, pipeline::Style& check, int perCode, shapes::SamplesDocument& doc) {
+  // Per code: k samples evenly spread; then up to 24 of the other
+  // candidates, evenly spread, are drawn both ways at 256 px (the sample
+  // brush, the fallback's profile) against their outlines. The code keeps
+  // its samples only when they score higher there; with no other candidate
+  // there is no evidence and the profile stays.
+  std::printf("%-6s %10s %6s %8s %8s  %s\n", "code", "candidates", "chosen", "sample", "profile", "kept");
+  std::size_t codesKept = 0;
+  for (auto& [code, list] : candidates) {
+    const std::size_t n = list.size(), k = std::min(n, std::size_t(perCode));
+    std::vector<std::size_t> chosen;
+    for (std::size_t j = 0; j < k; ++j) chosen.push_back((2 * j + 1) * n / (2 * k));
+    std::vector<std::size_t> others;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::find(chosen.begin(), chosen.end(), i) == chosen.end()) others.push_back(i);
+    const std::size_t h = std::min<std::size_t>(others.size(), 24);
+    pipeline::Style& style = check;
+    style.samples.clear();
+    for (std::size_t i : chosen) style.samples[code].push_back(list[i].entry.stroke);
+    double bySample = 0, byProfile = 0;
+    for (std::size_t j = 0; j < h; ++j) {
+      const SampleCandidate& c = list[others[(2 * j + 1) * others.size() / (2 * h)]];
+      pipeline::StyledCharacter one;
+      one.trajectories = c.trajectories;
+      one.segments.push_back(c.segment);
+      bySample += pipeline::scoreCharacter(one, style, {{c.outline}}, 256).iou;
+      byProfile += pipeline::scoreCharacter(one, style.profiles, {{c.outline}}, 256).iou;
+    }
+    const bool keep = h > 0 && bySample > byProfile;
+    if (keep) {
+      ++codesKept;
+      for (std::size_t i : chosen) doc.samples.push_back(list[i].entry);
+    }
+    std::printf("%-6s %10zu %6zu %8.4f %8.4f  %s\n", code.c_str(), n, k, h ? bySample / double(h) : 0.0,
+                h ? byProfile / double(h) : 0.0, keep ? "samples" : "profile");
+  }
+  return codesKept;
+}
+
+// The pack folder: samples/samples.json, pack.json (the rules' grid and the
+// fallback's profiles by relative path, and "samples") and LICENSE.md.
+bool writeSamplesPack(const BuildSamplesArgs& a, const shapes::SamplesDocument& doc, const pipeline::Pipeline& pipe,
+                      const inference::StylePackLoad& fallback) {
+  const fs::path out(a.output);
+  fs::create_directories(out / "samples");
+  if (!writeOutput(out / "samples" / "samples.json", shapes::writeSamples(doc))) return false;
+  inference::RulePack meta;
+  meta.name = out.filename().string().empty() ? "kai-samples" : out.filename().string();
+  meta.description = "Kai sample brush: per style code up to " + std::to_string(a.perCode) +
+                     " sample strokes of the TRAIN corpus (hanzi-writer-data), drawn by stroke transfer; codes "
+                     "without samples use the profiles of " + fallback.pack.name + "; rules from " + a.rules +
+                     ". Built by `bifa build-samples`.";
+  meta.version = "1.0.0";
+  meta.master = "AR PL Kai (reference outlines)";
+  const auto rel = [&](const fs::path& p) { return fs::relative(fs::absolute(p), fs::absolute(out)).generic_string(); };
+  std::string json = inference::packMetadataJson(meta, rel(pipe.styleInfo().rules.gridPath),
+                                                 rel(fallback.pack.profilesPath));
+  // pack.json's "samples" key (docs/style-pack.md), before the closing brace.
+  const std::size_t close = json.rfind('}');
+  const std::size_t last = json.find_last_not_of(" \n", close - 1);
+  json = json.substr(0, last + 1) + ",\n \"samples\": \"samples/samples.json\"\n}\n";
+  if (!writeOutput(out / "pack.json", json)) return false;
+  const std::string license =
+      "# Licence of the samples\n\n"
+      "`samples/samples.json` holds stroke outlines and medians taken from\n"
+      "[hanzi-writer-data](https://github.com/chanind/hanzi-writer-data), which derives\n"
+      "them from the AR PL KaitiM GB and AR PL KaitiM Big5 fonts by Arphic Technology.\n"
+      "They are distributed, as modified data of those fonts, under the\n"
+      "Arphic Public License: its text is ARPHICPL.TXT beside this file in the\n"
+      "shipped styles/kai-samples (Debian ships it in fonts-arphic-ukai, under\n"
+      "/usr/share/doc/fonts-arphic-ukai/license/). The rest of this folder\n"
+      "(pack.json, BUILD.txt) is Bifa's own.\n";
+  return writeOutput(out / "LICENSE.md", license);
+}
+
 // `bifa build-samples` (issue 17, docs/shapes.md "The sample brush"): the
 // sample brush's pack from TRAIN strokes only. A stroke is a sample when
 // phase 1 leaves it one segment and its outline is one simple polygon that
@@ -367,113 +488,17 @@ int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
   pipeline::StyleLoad check = pipeline::loadStyle(a.profiles, ctx.stylesDir);
   printDiagnostics(check.diagnostics);
   if (!check.style) return 1;
-  struct Candidate {
-    shapes::SampleEntry entry;
-    pipeline::StyledSegment segment;
-    int trajectories = 0;
-    geometry::Polyline outline;
-  };
-  std::map<std::string, std::vector<Candidate>> candidates;
   std::size_t used = 0, strokes = 0;
-  for (const corpus::CorpusCharacter& ch : load.characters) {
-    if (a.limit > 0 && used >= std::size_t(a.limit)) break;
-    ++used;
-    const pipeline::StyledCharacter styled = pipe->style(tracesOf(ch));
-    for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
-      ++strokes;
-      const pipeline::StyledSegment* only = nullptr;
-      int count = 0;
-      for (const pipeline::StyledSegment& seg : styled.segments)
-        if (seg.stroke == int(i)) {
-          only = &seg;
-          ++count;
-        }
-      if (count != 1 || only->style.empty()) continue;
-      const std::vector<geometry::Polyline> polys = corpus::outlinePolygons(ch.strokes[i], 400.0);
-      if (polys.size() != 1) continue;
-      shapes::SampleEntry e;
-      e.code = only->style;
-      e.stroke = {polys[0], only->points};
-      if (hasErrors(shapes::checkSample(e.stroke))) continue;
-      char id[32];
-      std::snprintf(id, sizeof id, "U+%04X:%zu", unsigned(ch.codePoint), i + 1);
-      e.id = id;
-      Candidate c{e, *only, styled.trajectories, polys[0]};
-      candidates[e.code].push_back(std::move(c));
-    }
-  }
+  SampleCandidates candidates = collectCandidates(*pipe, load, a.limit, used, strokes);
   shapes::SamplesDocument doc;
   doc.source = "hanzi-writer-data (outlines and medians from the AR PL KaitiM GB / Big5 fonts, Arphic Public "
                "License; see LICENSE.md): TRAIN strokes only, one segment each, coded by the rules of '" +
                a.rules + "'; built by bifa build-samples --per-code " + std::to_string(a.perCode) +
                (a.limit > 0 ? " --limit " + std::to_string(a.limit) : "");
-  // Per code: k samples evenly spread; then up to 24 of the other
-  // candidates, evenly spread, are drawn both ways at 256 px (the sample
-  // brush, the fallback's profile) against their outlines. The code keeps
-  // its samples only when they score higher there; with no other candidate
-  // there is no evidence and the profile stays.
-  std::printf("%-6s %10s %6s %8s %8s  %s\n", "code", "candidates", "chosen", "sample", "profile", "kept");
-  std::size_t codesKept = 0;
-  for (auto& [code, list] : candidates) {
-    const std::size_t n = list.size(), k = std::min(n, std::size_t(a.perCode));
-    std::vector<std::size_t> chosen;
-    for (std::size_t j = 0; j < k; ++j) chosen.push_back((2 * j + 1) * n / (2 * k));
-    std::vector<std::size_t> others;
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::find(chosen.begin(), chosen.end(), i) == chosen.end()) others.push_back(i);
-    const std::size_t h = std::min<std::size_t>(others.size(), 24);
-    pipeline::Style& style = *check.style;
-    style.samples.clear();
-    for (std::size_t i : chosen) style.samples[code].push_back(list[i].entry.stroke);
-    double bySample = 0, byProfile = 0;
-    for (std::size_t j = 0; j < h; ++j) {
-      const Candidate& c = list[others[(2 * j + 1) * others.size() / (2 * h)]];
-      pipeline::StyledCharacter one;
-      one.trajectories = c.trajectories;
-      one.segments.push_back(c.segment);
-      bySample += pipeline::scoreCharacter(one, style, {{c.outline}}, 256).iou;
-      byProfile += pipeline::scoreCharacter(one, style.profiles, {{c.outline}}, 256).iou;
-    }
-    const bool keep = h > 0 && bySample > byProfile;
-    if (keep) {
-      ++codesKept;
-      for (std::size_t i : chosen) doc.samples.push_back(list[i].entry);
-    }
-    std::printf("%-6s %10zu %6zu %8.4f %8.4f  %s\n", code.c_str(), n, k, h ? bySample / double(h) : 0.0,
-                h ? byProfile / double(h) : 0.0, keep ? "samples" : "profile");
-  }
+  const std::size_t codesKept = chooseSamples(candidates, *check.style, a.perCode, doc);
   std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes; %zu samples for %zu of %zu style codes\n", used,
                strokes, doc.samples.size(), codesKept, candidates.size());
-  const fs::path out(a.output);
-  fs::create_directories(out / "samples");
-  if (!writeOutput(out / "samples" / "samples.json", shapes::writeSamples(doc))) return 1;
-  inference::RulePack meta;
-  meta.name = out.filename().string().empty() ? "kai-samples" : out.filename().string();
-  meta.description = "Kai sample brush: per style code up to " + std::to_string(a.perCode) +
-                     " sample strokes of the TRAIN corpus (hanzi-writer-data), drawn by stroke transfer; codes "
-                     "without samples use the profiles of " + fallback.pack.name + "; rules from " + a.rules +
-                     ". Built by `bifa build-samples`.";
-  meta.version = "1.0.0";
-  meta.master = "AR PL Kai (reference outlines)";
-  const auto rel = [&](const fs::path& p) { return fs::relative(fs::absolute(p), fs::absolute(out)).generic_string(); };
-  std::string json = inference::packMetadataJson(meta, rel(pipe->styleInfo().rules.gridPath),
-                                                 rel(fallback.pack.profilesPath));
-  // pack.json's "samples" key (docs/style-pack.md), before the closing brace.
-  const std::size_t close = json.rfind('}');
-  const std::size_t last = json.find_last_not_of(" \n", close - 1);
-  json = json.substr(0, last + 1) + ",\n \"samples\": \"samples/samples.json\"\n}\n";
-  if (!writeOutput(out / "pack.json", json)) return 1;
-  const std::string license =
-      "# Licence of the samples\n\n"
-      "`samples/samples.json` holds stroke outlines and medians taken from\n"
-      "[hanzi-writer-data](https://github.com/chanind/hanzi-writer-data), which derives\n"
-      "them from the AR PL KaitiM GB and AR PL KaitiM Big5 fonts by Arphic Technology.\n"
-      "They are distributed, as modified data of those fonts, under the\n"
-      "Arphic Public License: its text is ARPHICPL.TXT beside this file in the\n"
-      "shipped styles/kai-samples (Debian ships it in fonts-arphic-ukai, under\n"
-      "/usr/share/doc/fonts-arphic-ukai/license/). The rest of this folder\n"
-      "(pack.json, BUILD.txt) is Bifa's own.\n";
-  return writeOutput(out / "LICENSE.md", license) ? 0 : 1;
+  return writeSamplesPack(a, doc, *pipe, fallback) ? 0 : 1;
 }
 
 struct FidelityArgs {

@@ -47,55 +47,10 @@ void addOptions(QCommandLineParser& parser) {
                     "N=NAME"});
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  QCoreApplication::setOrganizationName("bifa");
-  QCoreApplication::setApplicationName("bifa-workbench");
-  QCoreApplication::setApplicationVersion("0.1.0");
-  // --help and --version answer before the GUI starts, so they work
-  // without a display.
-  for (int i = 1; i < argc; ++i) {
-    const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
-    if (help || !std::strcmp(argv[i], "--version") || !std::strcmp(argv[i], "-v")) {
-      QCommandLineParser parser;
-      addOptions(parser);
-      QString text = help ? parser.helpText() : QStringLiteral("bifa-workbench 0.1.0\n");
-      text.replace(QStringLiteral("<executable_name>"), QStringLiteral("bifa-workbench"));
-      std::fputs(text.toLocal8Bit().constData(), stdout);
-      return 0;
-    }
-  }
-  bifa::workbench::SafeApplication app(argc, argv);
-  QCommandLineParser parser;
-  addOptions(parser);
-  parser.process(app);
-
-  bifa::workbench::WorkbenchPaths paths;
-  const char* data = std::getenv("BIFA_DATA");
-  paths.dataDir = data ? data : BIFA_DEFAULT_DATA_DIR;
-  const char* styles = std::getenv("BIFA_STYLES");
-  paths.stylesDir = styles ? styles : BIFA_DEFAULT_STYLES_DIR;
-  const char* model = std::getenv("BIFA_MODEL");
-  paths.modelPath = model ? model : BIFA_DEFAULT_MODEL;
-
-  bifa::workbench::MainWindow window(paths);
-  // An escaped exception is a bug: say so, keep the grid open, autosave it.
-  app.setErrorHandler([&window](const QString& what) { window.recoverFromError(what); });
-  const bool scripted = parser.isSet("screenshot") || parser.isSet("result-png") || parser.isSet("export-grid");
-  window.resize(1600, 1000);
-  // A scripted run draws the default layout, so its pictures do not depend
-  // on the last session's.
-  if (!scripted) window.restoreLayout();
-  window.show();
-  QString error;
-  const bool opened = parser.isSet("open") ? window.openProject(parser.value("open"), &error)
-                                           : window.openPack(parser.value("pack"), &error);
-  if (!opened) {
-    std::fprintf(stderr, "bifa-workbench: error: %s\n", error.toLocal8Bit().constData());
-    return 1;
-  }
-  window.showCharacter(parser.value("char"));
+// The options that act as a click does (--set-cell, --state-name, --row,
+// --panel, --finding, --explain) and --export-grid, in that order. Returns
+// an exit code to stop with, or -1 to go on to the pictures and the loop.
+int actAsAsked(bifa::workbench::MainWindow& window, const QCommandLineParser& parser, bool scripted) {
   for (const QString& spec : parser.values("set-cell")) {
     const qsizetype dot = spec.indexOf('.'), eq = spec.indexOf('=');
     if (dot <= 0 || eq <= dot || !window.setCell(spec.left(dot), spec.mid(dot + 1, eq - dot - 1), spec.mid(eq + 1))) {
@@ -156,6 +111,59 @@ int main(int argc, char** argv) {
     if (bifa::hasErrors(ds)) return 1;
     if (!parser.isSet("screenshot") && !parser.isSet("result-png")) return 0;
   }
+  return -1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication::setOrganizationName("bifa");
+  QCoreApplication::setApplicationName("bifa-workbench");
+  QCoreApplication::setApplicationVersion("0.1.0");
+  // --help and --version answer before the GUI starts, so they work
+  // without a display.
+  for (int i = 1; i < argc; ++i) {
+    const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+    if (help || !std::strcmp(argv[i], "--version") || !std::strcmp(argv[i], "-v")) {
+      QCommandLineParser parser;
+      addOptions(parser);
+      QString text = help ? parser.helpText() : QStringLiteral("bifa-workbench 0.1.0\n");
+      text.replace(QStringLiteral("<executable_name>"), QStringLiteral("bifa-workbench"));
+      std::fputs(text.toLocal8Bit().constData(), stdout);
+      return 0;
+    }
+  }
+  bifa::workbench::SafeApplication app(argc, argv);
+  QCommandLineParser parser;
+  addOptions(parser);
+  parser.process(app);
+
+  bifa::workbench::WorkbenchPaths paths;
+  const char* data = std::getenv("BIFA_DATA");
+  paths.dataDir = data ? data : BIFA_DEFAULT_DATA_DIR;
+  const char* styles = std::getenv("BIFA_STYLES");
+  paths.stylesDir = styles ? styles : BIFA_DEFAULT_STYLES_DIR;
+  const char* model = std::getenv("BIFA_MODEL");
+  paths.modelPath = model ? model : BIFA_DEFAULT_MODEL;
+
+  bifa::workbench::MainWindow window(paths);
+  // An escaped exception is a bug: say so, keep the grid open, autosave it.
+  app.setErrorHandler([&window](const QString& what) { window.recoverFromError(what); });
+  const bool scripted = parser.isSet("screenshot") || parser.isSet("result-png") || parser.isSet("export-grid");
+  window.resize(1600, 1000);
+  // A scripted run draws the default layout, so its pictures do not depend
+  // on the last session's.
+  if (!scripted) window.restoreLayout();
+  window.show();
+  QString error;
+  const bool opened = parser.isSet("open") ? window.openProject(parser.value("open"), &error)
+                                           : window.openPack(parser.value("pack"), &error);
+  if (!opened) {
+    std::fprintf(stderr, "bifa-workbench: error: %s\n", error.toLocal8Bit().constData());
+    return 1;
+  }
+  window.showCharacter(parser.value("char"));
+  if (const int exit = actAsAsked(window, parser, scripted); exit >= 0) return exit;
   if (parser.isSet("result-png")) {
     const bifa::Diagnostics ds = bifa::brush::writePng(parser.value("result-png").toStdString(), window.resultImage());
     for (const bifa::Diagnostic& d : ds) std::fprintf(stderr, "bifa-workbench: %s\n", bifa::format(d).c_str());
