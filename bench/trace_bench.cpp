@@ -26,15 +26,6 @@ using namespace bifa;
 
 using bench::percentile;
 
-std::optional<brush::Font> kaitiFont() {
-  for (const std::string& path : brush::defaultKaiFonts()) {
-    if (path.find("gkai00mp") == std::string::npos) continue;
-    brush::Font f;
-    if (f.open(path).empty()) return f;
-  }
-  return brush::openDefaultKaiFont();
-}
-
 template <class F>
 double millis(F&& f) {
   const auto start = std::chrono::steady_clock::now();
@@ -48,7 +39,7 @@ int runTraceBench() {
   corpus::CorpusOptions options;
   options.split = corpus::Split::Test;
   const corpus::CorpusLoad load = corpus::loadCorpus(BIFA_DATA_DIR, options);
-  auto font = kaitiFont();
+  auto font = brush::openKaiFont("gkai00mp");
   if (!load.ok() || load.characters.empty() || !font) {
     std::fputs("trace: the corpus (run scripts/setup) or a Kai font is missing\n", stderr);
     return 1;

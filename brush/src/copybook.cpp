@@ -199,6 +199,15 @@ std::optional<Font> openDefaultKaiFont() {
   return std::nullopt;
 }
 
+std::optional<Font> openKaiFont(std::string_view prefer) {
+  for (const std::string& path : defaultKaiFonts()) {
+    if (path.find(prefer) == std::string::npos) continue;
+    Font f;
+    if (f.open(path).empty()) return f;
+  }
+  return openDefaultKaiFont();
+}
+
 geometry::GreyImage copybookGlyph(std::string_view label, const Font* font, int size) {
   geometry::GreyImage img(size, size);
   const std::u32string cps = decodeUtf8(label);

@@ -31,17 +31,6 @@
 
 namespace {
 
-// hanzi-writer-data's outlines come from AR PL KaitiM GB (gkai00mp); use it
-// when it is installed, else the default Kai font.
-std::optional<bifa::brush::Font> kaitiFont() {
-  for (const std::string& path : bifa::brush::defaultKaiFonts()) {
-    if (path.find("gkai00mp") == std::string::npos) continue;
-    bifa::brush::Font f;
-    if (f.open(path).empty()) return f;
-  }
-  return bifa::brush::openDefaultKaiFont();
-}
-
 // The corpus's 400 frame in the glyph image: Font::renderGlyph centres the
 // em box (emFill of the side) and hanzi-writer-data's frame is that em box
 // (corpus.h). A fixed map, the same for every character; the frame test
@@ -110,7 +99,7 @@ void bestInjection(const std::vector<std::vector<double>>& cost, std::size_t row
 TEST(TraceKai, TheCorpusFrameLiesOnTheGlyph) {
   const std::filesystem::path data(BIFA_DATA_DIR);
   if (!std::filesystem::exists(data / "hanzi-writer-data")) GTEST_SKIP() << "no corpus data (run scripts/setup)";
-  auto font = kaitiFont();
+  auto font = bifa::brush::openKaiFont("gkai00mp");
   if (!font) GTEST_SKIP() << "no Kai font installed";
   const Frame frame = frameFor(256);
   bifa::brush::GlyphOptions glyph;
@@ -136,7 +125,7 @@ TEST(TraceKai, TheCorpusFrameLiesOnTheGlyph) {
 TEST(TraceKai, TheScorerAgreesWithAPlainRecomputation) {
   const std::filesystem::path data(BIFA_DATA_DIR);
   if (!std::filesystem::exists(data / "hanzi-writer-data")) GTEST_SKIP() << "no corpus data (run scripts/setup)";
-  auto font = kaitiFont();
+  auto font = bifa::brush::openKaiFont("gkai00mp");
   if (!font) GTEST_SKIP() << "no Kai font installed";
   const Frame frame = frameFor(256);
   bifa::brush::GlyphOptions glyph;
@@ -192,7 +181,7 @@ TEST(TraceKai, TheScorerAgreesWithAPlainRecomputation) {
 TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
   const std::filesystem::path data(BIFA_DATA_DIR);
   if (!std::filesystem::exists(data / "hanzi-writer-data")) GTEST_SKIP() << "no corpus data (run scripts/setup)";
-  auto font = kaitiFont();
+  auto font = bifa::brush::openKaiFont("gkai00mp");
   if (!font) GTEST_SKIP() << "no Kai font installed";
   // BIFA_TRACE_SPLIT=train measures every fourth TRAIN character instead,
   // the set the parameters were chosen on (docs/tracing.md).

@@ -210,8 +210,7 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
     ctx.exitCode = errors ? 1 : 0;
   });
 
-  auto* eval = app.add_subcommand("eval", "measure a module on the corpus");
-  eval->require_subcommand(1);
+  CLI::App* eval = evalCommand(app);
   auto* phase1 = eval->add_subcommand("phase1", "standard-name accuracy of phase 1 on a split");
   auto eo = std::make_shared<EvalOptions>();
   phase1->add_option("--split", eo->split, "train or test")->capture_default_str();

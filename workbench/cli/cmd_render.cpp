@@ -634,13 +634,7 @@ void addRenderCommands(CLI::App& app, Context& ctx) {
   bs->add_option("--limit", ba->limit, "use only the first N TRAIN characters (0: all)")->capture_default_str();
   bs->callback([&ctx, ba] { ctx.exitCode = runBuildSamples(ctx, *ba); });
 
-  CLI::App* eval = nullptr;
-  try {
-    eval = app.get_subcommand("eval");
-  } catch (const CLI::OptionNotFound&) {
-    eval = app.add_subcommand("eval", "measure a module on the corpus");
-    eval->require_subcommand(1);
-  }
+  CLI::App* eval = evalCommand(app);
   auto ea = std::make_shared<FidelityArgs>();
   auto* fid = eval->add_subcommand("fidelity", "IoU of rendered characters vs their reference outlines");
   fid->add_option("--split", ea->split, "test, train or all")->capture_default_str();

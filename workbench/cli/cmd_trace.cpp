@@ -309,17 +309,6 @@ struct EvalTraceArgs {
   bool zhangSuen = true;
 };
 
-// hanzi-writer-data's outlines come from AR PL KaitiM GB (gkai00mp); use it
-// when it is installed, else the default Kai font.
-std::optional<brush::Font> kaitiFont() {
-  for (const std::string& path : brush::defaultKaiFonts()) {
-    if (path.find("gkai00mp") == std::string::npos) continue;
-    brush::Font f;
-    if (f.open(path).empty()) return f;
-  }
-  return brush::openDefaultKaiFont();
-}
-
 // The corpus's 400 frame in the glyph image: Font::renderGlyph centres the
 // em box (emFill of the side) and hanzi-writer-data's frame is that em box.
 // One fixed map for every character (checked by TraceKai.TheCorpusFrameLiesOnTheGlyph).
@@ -434,7 +423,7 @@ int runEvalTrace(const Context& ctx, const EvalTraceArgs& a) {
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
   printDiagnostics(load.diagnostics, true);
   if (!load.ok()) return 1;
-  auto font = kaitiFont();
+  auto font = brush::openKaiFont("gkai00mp");
   if (!font) {
     std::cerr << "bifa: error: no Kai font installed (fonts-arphic-gkai00mp)\n";
     return 1;
@@ -496,13 +485,7 @@ void addTraceCommands(CLI::App& app, Context& ctx) {
                     "order); a folder per image for a folder of images");
   trace->callback([&ctx, ta] { ctx.exitCode = runTrace(*ta); });
 
-  CLI::App* eval = nullptr;
-  try {
-    eval = app.get_subcommand("eval");
-  } catch (const CLI::OptionNotFound&) {
-    eval = app.add_subcommand("eval", "measure a module on the corpus");
-    eval->require_subcommand(1);
-  }
+  CLI::App* eval = evalCommand(app);
   auto ea = std::make_shared<EvalTraceArgs>();
   auto* et = eval->add_subcommand("trace", "trace Kai glyphs of a split and score them against hanzi-writer-data "
                                            "(stroke count, Chamfer, outline IoU, order, phase 1)");

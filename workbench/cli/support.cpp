@@ -9,6 +9,16 @@
 
 namespace bifa::cli {
 
+CLI::App* evalCommand(CLI::App& app) {
+  try {
+    return app.get_subcommand("eval");
+  } catch (const CLI::OptionNotFound&) {
+    CLI::App* eval = app.add_subcommand("eval", "measure a module on the corpus");
+    eval->require_subcommand(1);
+    return eval;
+  }
+}
+
 std::filesystem::path defaultModelPath() {
   const char* env = std::getenv("BIFA_MODEL");
   return env ? std::filesystem::path(env) : std::filesystem::path(BIFA_DEFAULT_MODEL);

@@ -12,6 +12,10 @@
 
 namespace bifa::cli {
 
+// The `eval` command, made by whichever command file registers first; the
+// others add their subcommands to it.
+CLI::App* evalCommand(CLI::App& app);
+
 // The shipped model: BIFA_MODEL or <source>/engine/models/phase1_mlp.txt.
 std::filesystem::path defaultModelPath();
 // An analyzer with the shipped model (engine::loadAnalyzer); prints why when

@@ -66,6 +66,10 @@ std::u32string decodeUtf8(std::string_view utf8);
 
 // The first of defaultKaiFonts() that opens; nullopt when none does.
 [[nodiscard]] std::optional<Font> openDefaultKaiFont();
+// The first of defaultKaiFonts() whose path contains `prefer` and opens,
+// else openDefaultKaiFont(). E.g. "gkai00mp": AR PL KaitiM GB, the source of
+// hanzi-writer-data's outlines.
+[[nodiscard]] std::optional<Font> openKaiFont(std::string_view prefer);
 
 // The copybook pane for a label: the Kai glyph when `label` is one
 // character and the font has it, else a blank size x size image. A display
