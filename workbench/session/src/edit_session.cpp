@@ -23,13 +23,12 @@ bool superseded(std::uint64_t generation, const std::atomic<std::uint64_t>* late
 EditSession::EditSession(inference::RulePack rules, brush::ProfileSet profiles, engine::Analyzer analyzer,
                          std::filesystem::path corpusDir, pipeline::SampleLibrary samples)
     : m_rules(std::move(rules)),
-      m_profiles(profiles),
-      m_shippedProfiles(std::move(profiles)),
+      m_shippedProfiles(profiles),
       m_analyzer(std::move(analyzer)),
       m_corpusDir(std::move(corpusDir)) {
   m_draw.name = m_rules.name;
   m_draw.rules = m_rules;
-  m_draw.profiles = m_profiles;
+  m_draw.profiles = std::move(profiles);
   m_draw.samples = std::move(samples);
 }
 
@@ -51,7 +50,7 @@ Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTra
     style.name = m_rules.name;
     style.rules = m_rules;
     style.rules.grid = grid;
-    style.profiles = m_profiles;
+    style.profiles = m_draw.profiles;
     pipeline::PipelineBuild build = pipeline::Pipeline::create(std::move(style), m_analyzer);
     m_pipeline = std::move(build.pipeline);
     m_compileDiagnostics = std::move(build.diagnostics);
@@ -262,7 +261,7 @@ CodeFidelity EditSession::codeFidelity(const grids::Grid& grid, const std::strin
     for (const corpus::CorpusStroke& s : character.strokes) outlines.push_back(corpus::outlinePolygons(s));
     const pipeline::StyledCharacter styled = m_pipeline->style(index.traces(c));
     const pipeline::CharacterScore a = pipeline::scoreCharacter(styled, m_shippedProfiles, outlines, size, true);
-    const pipeline::CharacterScore b = pipeline::scoreCharacter(styled, m_profiles, outlines, size, true);
+    const pipeline::CharacterScore b = pipeline::scoreCharacter(styled, m_draw.profiles, outlines, size, true);
     if (stroke >= int(a.strokeIou.size()) || stroke >= int(b.strokeIou.size())) continue;
     shipped += a.strokeIou[std::size_t(stroke)];
     edited += b.strokeIou[std::size_t(stroke)];

@@ -107,11 +107,8 @@ class EditSession {
 
   // The brush profiles that refresh, the gallery and the previews draw
   // with (the profile editor's edits); the pack's own stay the "shipped" ones.
-  void setProfiles(brush::ProfileSet profiles) {
-    m_draw.profiles = profiles;
-    m_profiles = std::move(profiles);
-  }
-  [[nodiscard]] const brush::ProfileSet& profiles() const { return m_profiles; }
+  void setProfiles(brush::ProfileSet profiles) { m_draw.profiles = std::move(profiles); }
+  [[nodiscard]] const brush::ProfileSet& profiles() const { return m_draw.profiles; }
   // The fidelity of `code` over at most `maxStrokes` TEST strokes (a fixed
   // stride over all of them), shipped and edited, at `size` px.
   [[nodiscard]] CodeFidelity codeFidelity(const grids::Grid& grid, const std::string& code, int maxStrokes = 60,
@@ -130,9 +127,8 @@ class EditSession {
 
  private:
   inference::RulePack m_rules;
-  brush::ProfileSet m_profiles;
-  brush::ProfileSet m_shippedProfiles;
-  pipeline::Style m_draw;  // what every picture is drawn with: m_profiles and the pack's samples
+  brush::ProfileSet m_shippedProfiles;  // the pack's, for the fidelity's "shipped"
+  pipeline::Style m_draw;  // what every picture is drawn with: the profiles as edited and the pack's samples
   engine::Analyzer m_analyzer;
   std::optional<grids::Grid> m_lastGrid;
   std::optional<pipeline::Pipeline> m_pipeline;
