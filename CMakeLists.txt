@@ -56,7 +56,7 @@ add_subdirectory(pipeline)
 add_subdirectory(workbench)
 # One folder of libFuzzer targets per reader's module (bifa_add_fuzzer).
 if(BIFA_FUZZ)
-  foreach(module grids engine brush inference project)
+  foreach(module grids engine brush inference project corpus)
     add_subdirectory(${module}/fuzz)
   endforeach()
 endif()

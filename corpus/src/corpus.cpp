@@ -1,5 +1,7 @@
 #include "bifa/corpus/corpus.h"
 
+#include "tables_p.h"
+
 #include "bifa/geometry/transform.h"
 
 #include "bifa/json/reader.h"
@@ -31,10 +33,7 @@ std::optional<std::string> readFile(const fs::path& file) {
   return ss.str();
 }
 
-// cnchar-order's tables, exported once by scripts/setup from its JS bundle.
-struct StrokeTables {
-  std::vector<std::pair<std::string, std::string>> orders;  // character -> letters
-};
+}  // namespace
 
 bool loadTables(const fs::path& dataDir, StrokeTables& tables, Diagnostics& diags) {
   const fs::path file = dataDir / "cnchar-order.json";
@@ -57,6 +56,8 @@ bool loadTables(const fs::path& dataDir, StrokeTables& tables, Diagnostics& diag
     if (letters.is_string()) tables.orders.emplace_back(ch, letters.get<std::string>());
   return true;
 }
+
+namespace {
 
 bool parseCharacter(const fs::path& file, const std::string& text, const std::string& letters,
                     CorpusCharacter& out, Diagnostics& diags) {

@@ -60,6 +60,17 @@ Phase1Evaluation evaluatePhase1(const Analyzer& analyzer, const std::vector<Labe
       ++e.total;
       ++e.perTotal[std::size_t(truth)];
       if (r.valid && r.ruleName == truth) ++e.rulesRight;
+      if (r.valid && std::any_of(r.alternatives.begin(), r.alternatives.end(),
+                                 [&](const NameAlternative& n) { return n.probability > 0 && n.name == truth; }))
+        ++e.top3Right;
+      if (r.valid && r.namedBy != NamedBy::Stated && r.alternatives[0].probability > 0 &&
+          r.alternatives[0].name != r.ruleName) {
+        const double p = r.alternatives[0].probability;
+        Phase1Evaluation::Disagreement& d = e.disagreements[p < 0.6 ? 0 : p < 0.9 ? 1 : 2];
+        ++d.strokes;
+        d.learnedRight += r.alternatives[0].name == truth;
+        d.rulesRight += r.ruleName == truth;
+      }
       if (r.valid && r.namedBy == NamedBy::Context) {
         ++e.contextRenamed;
         const bool before = r.alternatives[0].name == truth, after = r.name == truth;

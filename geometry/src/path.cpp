@@ -11,9 +11,12 @@ namespace bifa::geometry {
 namespace {
 
 // A small recursive-descent reader for the SVG path grammar (SVG 1.1 §8.3.9),
-// restricted to M L Q C Z (upper case absolute, lower case relative). Numbers
-// may be separated by spaces or commas; a command letter may be repeated
-// implicitly by giving more coordinates.
+// restricted to M L H V Q C S Z (upper case absolute, lower case relative).
+// Numbers may be separated by spaces or commas; a command letter may be
+// repeated implicitly by giving more coordinates. S (the smooth cubic) is
+// what KanjiVG's hand-drawn centre lines use besides C; its first control
+// point is the previous cubic's second one reflected about the current
+// point, or the current point when the previous segment was no cubic.
 class PathReader {
  public:
   explicit PathReader(std::string_view text) : m_text(text) {}
@@ -31,10 +34,9 @@ class PathReader {
         command = c;
         commandAt = m_pos;
         ++m_pos;
-        if (c != 'M' && c != 'm' && c != 'L' && c != 'l' && c != 'Q' && c != 'q' && c != 'C' && c != 'c' &&
-            c != 'Z' && c != 'z') {
+        if (std::string_view("MmLlHhVvQqCcSsZz").find(c) == std::string_view::npos) {
           fail(result, m_pos - 1, "path.unknown-command",
-               std::string("unsupported path command '") + c + "' (expected one of M L Q C Z)");
+               std::string("unsupported path command '") + c + "' (expected one of M L H V Q C S Z)");
           return result;
         }
       } else if (command == 0) {
@@ -56,7 +58,8 @@ class PathReader {
           command = rel ? 'l' : 'L';  // further pairs are implicit line-tos
           break;
         }
-        case 'L': case 'l': case 'Q': case 'q': case 'C': case 'c': {
+        case 'L': case 'l': case 'H': case 'h': case 'V': case 'v':
+        case 'Q': case 'q': case 'C': case 'c': case 'S': case 's': {
           if (!contour) { fail(result, commandAt, "path.no-moveto", "drawing command before any M"); return result; }
           PathSegment seg;
           const char up = char(std::toupper(static_cast<unsigned char>(command)));
@@ -64,6 +67,18 @@ class PathReader {
             seg.kind = SegmentKind::Line;
             if (!readPoint(result, seg.to)) return result;
             seg.to += base;
+          } else if (up == 'H' || up == 'V') {
+            seg.kind = SegmentKind::Line;
+            double v = 0;
+            if (!readNumber(result, v)) return result;
+            seg.to = current;
+            (up == 'H' ? seg.to.x : seg.to.y) = rel ? (up == 'H' ? current.x : current.y) + v : v;
+          } else if (up == 'S') {
+            seg.kind = SegmentKind::Cubic;
+            const bool afterCubic = !contour->segments.empty() && contour->segments.back().kind == SegmentKind::Cubic;
+            seg.c1 = afterCubic ? 2.0 * current - contour->segments.back().c2 : current;
+            if (!readPoint(result, seg.c2) || !readPoint(result, seg.to)) return result;
+            seg.c2 += base; seg.to += base;
           } else if (up == 'Q') {
             seg.kind = SegmentKind::Quad;
             if (!readPoint(result, seg.c1) || !readPoint(result, seg.to)) return result;
@@ -163,18 +178,23 @@ Path transformed(const Path& path, const Affine& map) {
   return out;
 }
 
+Polyline flattenContour(const Contour& contour, double tolerance) {
+  Polyline poly{contour.start};
+  for (const PathSegment& s : contour.segments) {
+    const Point from = poly.back();
+    switch (s.kind) {
+      case SegmentKind::Line: poly.push_back(s.to); break;
+      case SegmentKind::Quad: flattenQuad(poly, from, s.c1, s.to, tolerance); break;
+      case SegmentKind::Cubic: flattenCubic(poly, from, s.c1, s.c2, s.to, tolerance); break;
+    }
+  }
+  return poly;
+}
+
 std::vector<Polyline> flatten(const Path& path, double tolerance) {
   std::vector<Polyline> out;
   for (const Contour& c : path) {
-    Polyline poly{c.start};
-    for (const PathSegment& s : c.segments) {
-      const Point from = poly.back();
-      switch (s.kind) {
-        case SegmentKind::Line: poly.push_back(s.to); break;
-        case SegmentKind::Quad: flattenQuad(poly, from, s.c1, s.to, tolerance); break;
-        case SegmentKind::Cubic: flattenCubic(poly, from, s.c1, s.c2, s.to, tolerance); break;
-      }
-    }
+    Polyline poly = flattenContour(c, tolerance);
     if (poly.size() >= 3) out.push_back(std::move(poly));
   }
   return out;

@@ -79,6 +79,27 @@ TEST(Path, TableOfCases) {
   EXPECT_GE(cases, 14);
 }
 
+TEST(Path, SmoothCubicReflectsThePreviousControlPoint) {
+  const PathParseResult r = parsePath("M10,10C20,20,30,20,40,10S60,0,70,10s10,10,20,0M0,0S5,5,10,0h3v-4");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.path.size(), 2u);
+  const std::vector<PathSegment>& a = r.path[0].segments;
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[1].c1, (Point{50, 0}));   // (40,10) reflected (30,20)
+  EXPECT_EQ(a[1].c2, (Point{60, 0}));
+  EXPECT_EQ(a[2].c1, (Point{80, 20}));  // (70,10) reflected (60,0)
+  EXPECT_EQ(a[2].c2, (Point{80, 20}));  // relative to (70,10)
+  EXPECT_EQ(a[2].to, (Point{90, 10}));
+  const std::vector<PathSegment>& b = r.path[1].segments;
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[0].c1, (Point{0, 0}));  // no cubic before: the current point
+  EXPECT_EQ(b[1].to, (Point{13, 0}));
+  EXPECT_EQ(b[2].to, (Point{13, -4}));
+  // An open contour keeps a single straight segment's two points.
+  EXPECT_EQ(flattenContour(parsePath("M0,0L5,0").path[0]).size(), 2u);
+  EXPECT_TRUE(flatten(parsePath("M0,0L5,0").path).empty());
+}
+
 TEST(Path, FlattensCurvesWithinTolerance) {
   const PathParseResult r = parsePath("M 0 0 Q 50 100 100 0 Z");
   ASSERT_TRUE(r.ok());

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "support.h"
 
+#include "bifa/corpus/kanjivg.h"
 #include "bifa/engine/analysis_json.h"
 
 #include "bifa/engine/evaluation.h"
@@ -58,6 +59,7 @@ struct EvalOptions {
   bool handRules = false;
   int showSuspects = 1000;
   std::string stress;  // a transform of engine/stress.h, or "all"
+  std::string source = "corpus";  // or "kanjivg", the outside source
 };
 
 const auto pct = [](long a, long b) { return b ? 100.0 * double(a) / double(b) : 0.0; };
@@ -68,6 +70,18 @@ void printPerClass(const engine::Phase1Evaluation& e) {
       std::printf("  %c %-24s %6ld  %6.2f%%\n", engine::letter(engine::StrokeClass(k)),
                   std::string(engine::name(engine::StrokeClass(k))).c_str(), e.perTotal[std::size_t(k)],
                   pct(e.perRight[std::size_t(k)], e.perTotal[std::size_t(k)]));
+}
+
+// Where the learned namer and the hand rules disagree, who is right, by the
+// learned namer's probability.
+void printDisagreements(const engine::Phase1Evaluation& e) {
+  static constexpr const char* kBands[] = {"p < 0.6", "0.6 <= p < 0.9", "p >= 0.9"};
+  std::printf("learned namer and hand rules disagree (by the learned namer's p): strokes, learned right, rules right\n");
+  for (std::size_t b = 0; b < 3; ++b) {
+    const auto& d = e.disagreements[b];
+    std::printf("  %-15s %6ld  %6ld (%.1f%%)  %6ld (%.1f%%)\n", kBands[b], d.strokes, d.learnedRight,
+                pct(d.learnedRight, d.strokes), d.rulesRight, pct(d.rulesRight, d.strokes));
+  }
 }
 
 void printConfusions(const engine::Phase1Evaluation& e, std::size_t count) {
@@ -116,7 +130,56 @@ int runStress(const engine::Analyzer& analyzer, const std::vector<engine::Labell
   return 0;
 }
 
+// --source kanjivg: the namer on centre lines that other people drew by hand
+// (corpus/kanjivg.h), labelled by cnchar's names; the figure that decides
+// whether phase 1 holds for how people write. Scored on every stroke, and on
+// the strokes where KanjiVG's own stroke type agrees with cnchar's name.
+int runExternal(const Context& ctx, const EvalOptions& o) {
+  std::optional<corpus::Split> split;
+  if (o.split == "test") split = corpus::Split::Test;
+  if (o.split == "train") split = corpus::Split::Train;
+  corpus::KanjiVGSet set = corpus::loadKanjiVGSet(ctx.dataDir, split);
+  printDiagnostics(set.diagnostics);
+  if (set.characters.empty()) return 1;
+  const engine::Analyzer analyzer = makeAnalyzer(o.handRules);
+  const engine::Phase1Evaluation all = engine::evaluatePhase1(analyzer, set.characters);
+  std::vector<engine::LabelledCharacter> agreedOnly = std::move(set.characters);
+  for (std::size_t i = 0; i < agreedOnly.size(); ++i) agreedOnly[i].counted = set.agreed[i];
+  const engine::Phase1Evaluation agreed = engine::evaluatePhase1(analyzer, agreedOnly);
+  std::printf("phase 1 on KanjiVG, hand-drawn centre lines (split: %s): %ld files, %ld named by cnchar-order, "
+              "%ld left out (stroke counts differ), %zu characters\n",
+              o.split.c_str(), set.files, set.inCnchar, set.countsDiffer, agreedOnly.size());
+  std::printf("namer: %s\n", o.handRules || !analyzer.hasModel() ? "hand rules" : "learned (MLP)");
+  std::printf("top-1 standard name, every stroke:              %.2f%% (%ld/%ld)\n", pct(all.right, all.total),
+              all.right, all.total);
+  std::printf("top-1 standard name, where the sources agree:   %.2f%% (%ld/%ld)\n", pct(agreed.right, agreed.total),
+              agreed.right, agreed.total);
+  std::printf("hand rules alone, where the sources agree:      %.2f%% (%ld/%ld)\n",
+              pct(agreed.rulesRight, agreed.total), agreed.rulesRight, agreed.total);
+  std::printf("learned namer's top 3 holds the name, where the sources agree: %.2f%%\n",
+              pct(agreed.top3Right, agreed.total));
+  std::printf("context checks (every stroke): %ld renamed, %ld fixed, %ld broken\n", all.contextRenamed,
+              all.contextFixed, all.contextBroken);
+  printDisagreements(agreed);
+  std::printf("\nper class, where the sources agree:\n");
+  printPerClass(agreed);
+  std::printf("\ntop confusions where the sources agree (truth -> predicted, count, examples):\n");
+  printConfusions(agreed, 16);
+  return 0;
+}
+
 int runEval(const Context& ctx, const EvalOptions& o) {
+  if (o.source != "corpus" && o.source != "kanjivg") {
+    std::cerr << "bifa: error: --source must be corpus or kanjivg\n";
+    return 2;
+  }
+  if (o.source == "kanjivg" && (o.split == "test" || o.split == "train" || o.split == "all") && o.stress.empty() &&
+      o.perturbSeed < 0)
+    return runExternal(ctx, o);
+  if (o.source == "kanjivg") {
+    std::cerr << "bifa: error: --source kanjivg takes --split train|test|all and --hand-rules only\n";
+    return 2;
+  }
   if (o.split != "test" && o.split != "train") {
     std::cerr << "bifa: error: --split must be train or test\n";
     return 2;
@@ -145,6 +208,8 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   for (const std::string& c : e.contextExamples) renamed += c;
   std::printf("context checks:      %ld strokes renamed, %ld of them fixed, %ld broken%s%s\n", e.contextRenamed,
               e.contextFixed, e.contextBroken, renamed.empty() ? "" : ": ", renamed.c_str());
+  std::printf("learned namer's top 3 holds the name: %.2f%%\n", pct(e.top3Right, e.total));
+  printDisagreements(e);
   std::printf("speed: %.0f strokes/s (phase 1 + attributes, one core)\n", double(e.total) / e.seconds);
   std::printf("\nper class:\n");
   printPerClass(e);
@@ -157,7 +222,8 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   return 0;
 }
 
-int runTrain(const Context& ctx, const std::string& output, int epochs, int hidden, double hookShare) {
+int runTrain(const Context& ctx, const std::string& output, int epochs, int hidden,
+             const engine::Phase1Augmentation& augmentation) {
   corpus::CorpusOptions co;
   co.split = corpus::Split::Train;  // never TEST
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
@@ -169,8 +235,6 @@ int runTrain(const Context& ctx, const std::string& output, int epochs, int hidd
   std::vector<engine::LabelledCharacter> train;
   for (const corpus::CorpusCharacter& ch : load.characters)
     if (std::optional<engine::LabelledCharacter> l = corpus::labelledCharacter(ch)) train.push_back(std::move(*l));
-  engine::Phase1Augmentation augmentation;
-  augmentation.hookShare = hookShare;
   const engine::StrokeModel model = engine::trainPhase1(train, options, augmentation, [&](int epoch, std::size_t n) {
     std::fprintf(stderr, "bifa: epoch %d/%d: %zu samples\n", epoch + 1, epochs, n);
   });
@@ -216,6 +280,10 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
   phase1->add_option("--split", eo->split, "train or test")->capture_default_str();
   phase1->add_option("--perturb", eo->perturbSeed, "perturb the medians like hand traces, with this seed");
   phase1->add_flag("--hand-rules", eo->handRules, "evaluate the hand rules as the namer");
+  phase1->add_option("--source", eo->source,
+                     "corpus (hanzi-writer-data's medians) or kanjivg (hand-drawn centre lines from outside; "
+                     "--split all for every character)")
+      ->capture_default_str();
   phase1->add_option("--stress", eo->stress,
                      "label-preserving transform of the traces: hook-0.35, hook-0.5, hook-1.5, length, angle, "
                      "curvature, small, component, tablet, or all");
@@ -230,12 +298,10 @@ void addPhase1Commands(CLI::App& app, Context& ctx) {
   tp1->add_option("--epochs", *epochs, "training epochs")->capture_default_str();
   auto hidden = std::make_shared<int>(engine::TrainingOptions{}.hidden);
   tp1->add_option("--hidden", *hidden, "hidden units")->capture_default_str();
-  auto hookShare = std::make_shared<double>(engine::Phase1Augmentation{}.hookShare);
-  tp1->add_option("--hook-share", *hookShare, "share of hooked strokes whose hook is rescaled per epoch (0: off)")
+  auto aug = std::make_shared<engine::Phase1Augmentation>();
+  tp1->add_option("--hook-share", aug->hookShare, "share of hooked strokes whose hook is rescaled per epoch (0: off)")
       ->capture_default_str();
-  tp1->callback([&ctx, outPath, epochs, hidden, hookShare] {
-    ctx.exitCode = runTrain(ctx, *outPath, *epochs, *hidden, *hookShare);
-  });
+  tp1->callback([&ctx, outPath, epochs, hidden, aug] { ctx.exitCode = runTrain(ctx, *outPath, *epochs, *hidden, *aug); });
 }
 
 }  // namespace bifa::cli

@@ -38,6 +38,15 @@ struct Phase1Evaluation {
   // or the other way round (broken).
   long contextRenamed = 0, contextFixed = 0, contextBroken = 0;
   std::vector<std::string> contextExamples;  // the characters of the renamed strokes, in order
+  // The learned namer's top 3 holds the label.
+  long top3Right = 0;
+  // Strokes where the learned namer and the hand rules give different names,
+  // by the learned namer's probability for its name (under 0.6, 0.6 to 0.9,
+  // 0.9 and over): how many, and how many each of the two gets right.
+  struct Disagreement {
+    long strokes = 0, learnedRight = 0, rulesRight = 0;
+  };
+  std::array<Disagreement, 3> disagreements{};
   std::array<long, kStrokeClassCount> perTotal{}, perRight{};
   // (truth, predicted or -1 for a rejected stroke) -> the characters' texts.
   std::map<std::pair<int, int>, std::vector<std::string>> confusions;

@@ -1,6 +1,7 @@
 #pragma once
-// SVG-style outline paths (the subset hanzi-writer-data uses: M L Q C Z, and
-// their relative forms) parsed into contours, and flattened into polygons.
+// SVG-style paths parsed into contours and flattened: the subset that
+// hanzi-writer-data's outlines (M L Q C Z) and KanjiVG's centre lines (M C S)
+// use, with H and V, in absolute and relative forms.
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/geometry/polyline.h"
 #include "bifa/geometry/transform.h"
@@ -37,5 +38,9 @@ Path transformed(const Path& path, const Affine& map);
 // Flattens each contour into a closed polygon; curves are split until the
 // chord error is below tolerance (same units as the path).
 [[nodiscard]] std::vector<Polyline> flatten(const Path& path, double tolerance = 0.25);
+// One contour as an open polyline from its start, every point kept (a
+// single straight segment gives two points); the contour's closing edge, if
+// any, is not added.
+[[nodiscard]] Polyline flattenContour(const Contour& contour, double tolerance = 0.25);
 
 }  // namespace bifa::geometry
