@@ -387,6 +387,17 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
       r.confidence = r.alternatives[0].probability;
       r.namedBy = NamedBy::Learned;
       r.ruleName = m_options.ruleNames ? nameByRules(g) : r.name;
+      // The two namers fail differently: the learned one on shapes unlike
+      // the corpus's medians (hand-drawn dots, curled hooks), the rules on
+      // the fine distinctions the learned one gets right. Where the learned
+      // one doubts between two names and the rules pick one of them, the
+      // rules' pick is right more often (docs/phase1.md).
+      if (m_options.ruleNames && m_options.ruleTieBreak && r.confidence < m_options.unsure &&
+          r.ruleName != r.name && r.alternatives[1].probability > 0 && r.alternatives[1].name == r.ruleName) {
+        r.name = r.ruleName;
+        r.confidence = r.alternatives[1].probability;
+        r.namedBy = NamedBy::RulesTieBreak;
+      }
     } else {
       r.name = r.ruleName = nameByRules(g);
       r.confidence = 1.0;

@@ -28,6 +28,7 @@ const char* namedByName(NamedBy namedBy) {
     case NamedBy::Stated: return "stated";
     case NamedBy::HandRules: return "hand-rules";
     case NamedBy::Context: return "context";
+    case NamedBy::RulesTieBreak: return "hand-rules-tiebreak";
     case NamedBy::Learned: break;
   }
   return "learned";

@@ -71,6 +71,12 @@ Phase1Evaluation evaluatePhase1(const Analyzer& analyzer, const std::vector<Labe
         d.learnedRight += r.alternatives[0].name == truth;
         d.rulesRight += r.ruleName == truth;
       }
+      if (r.valid && r.namedBy == NamedBy::RulesTieBreak) {
+        ++e.tieBreaks;
+        const bool before = r.alternatives[0].name == truth, after = r.name == truth;
+        e.tieBreakFixed += !before && after;
+        e.tieBreakBroken += before && !after;
+      }
       if (r.valid && r.namedBy == NamedBy::Context) {
         ++e.contextRenamed;
         const bool before = r.alternatives[0].name == truth, after = r.name == truth;

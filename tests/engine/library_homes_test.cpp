@@ -180,5 +180,45 @@ TEST(ContextChecks, ASmallSecondWoGouTakesTheNamersNextName) {
   for (const StrokeResult& r : clean.strokes) EXPECT_NE(r.namedBy, NamedBy::Context);
 }
 
+// The hand rules' tie-break, against the analyzer without it on every TEST
+// character: it renames exactly the strokes where the learned namer was
+// unsure and the rules named its second choice, to that choice, and leaves
+// every other stroke as it was.
+TEST(RuleTieBreak, TakesTheRulesNameOnlyWhereTheLearnedNamerDoubtsBetweenTwo) {
+  corpus::CorpusOptions co;
+  co.split = corpus::Split::Test;
+  const corpus::CorpusLoad load = corpus::loadCorpus(BIFA_DATA_DIR, co);
+  ASSERT_TRUE(load.ok());
+  AnalyzerOptions off;
+  off.ruleTieBreak = false;
+  const Analyzer with(test::shippedModel()), without(test::shippedModel(), off);
+  long renamed = 0, strokes = 0;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    const engine::CharacterTraces t = corpus::tracesOf(ch);
+    const CharacterAnalysis a = with.analyze(t), b = without.analyze(t);
+    ASSERT_EQ(a.strokes.size(), b.strokes.size());
+    for (std::size_t i = 0; i < a.strokes.size(); ++i) {
+      const StrokeResult &on = a.strokes[i], &plain = b.strokes[i];
+      ++strokes;
+      EXPECT_EQ(on.ruleName, plain.ruleName);
+      EXPECT_EQ(on.alternatives[0].name, plain.alternatives[0].name);
+      const bool doubt = plain.namedBy == NamedBy::Learned && plain.confidence < off.unsure &&
+                         plain.ruleName != plain.name && plain.alternatives[1].name == plain.ruleName;
+      if (!doubt) {
+        EXPECT_EQ(on.name, plain.name) << ch.text << " stroke " << i + 1;
+        EXPECT_NE(on.namedBy, NamedBy::RulesTieBreak);
+        continue;
+      }
+      ++renamed;
+      EXPECT_EQ(on.namedBy, NamedBy::RulesTieBreak) << ch.text;
+      EXPECT_EQ(on.name, plain.ruleName) << ch.text;
+      EXPECT_EQ(on.confidence, plain.alternatives[1].probability);
+      EXPECT_EQ(analysisJson(a)["strokes"][i]["named_by"], "hand-rules-tiebreak");
+    }
+  }
+  EXPECT_GT(renamed, 0) << "no TEST stroke exercised the tie-break";
+  EXPECT_LT(renamed * 100, strokes) << "the tie-break should be rare on the corpus";
+}
+
 }  // namespace
 }  // namespace bifa::engine

@@ -35,7 +35,9 @@ void printTable(const engine::CharacterAnalysis& a) {
                 r.confidence, std::string(engine::name(r.ruleName)).c_str(), codes.c_str(),
                 r.namedBy == engine::NamedBy::Stated    ? "  (name stated in the traces)"
                 : r.namedBy == engine::NamedBy::Context ? "  (renamed by a context check)"
-                                                        : "");
+                : r.namedBy == engine::NamedBy::RulesTieBreak
+                    ? "  (the learned namer was unsure; the hand rules chose its second name)"
+                    : "");
   }
   std::printf("  %-3s %-3s", "seg", "str");
   for (const engine::AttributeSpec& s : engine::kAttributeSchema) std::printf(" %7s", std::string(s.name).c_str());
@@ -115,10 +117,11 @@ int runStress(const engine::Analyzer& analyzer, const std::vector<engine::Labell
   std::printf("  %-10s %8s %9s %9s  %s\n", "transform", "strokes", "stressed", "clean", "what it does");
   for (const engine::StressTransform& t : chosen) {
     const engine::StressEvaluation e = *engine::evaluateUnderStress(analyzer, clean, t.name);
-    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s (context checks renamed %ld: %ld fixed, %ld broken)\n",
+    std::printf("  %-10s %8ld %8.2f%% %8.2f%%  %s (context checks renamed %ld: %ld fixed, %ld broken; "
+                "tie-break renamed %ld: %ld fixed, %ld broken)\n",
                 std::string(t.name).c_str(), e.stressed.total, 100 * e.stressed.accuracy(), 100 * e.clean.accuracy(),
                 std::string(t.note).c_str(), e.stressed.contextRenamed, e.stressed.contextFixed,
-                e.stressed.contextBroken);
+                e.stressed.contextBroken, e.stressed.tieBreaks, e.stressed.tieBreakFixed, e.stressed.tieBreakBroken);
     results.push_back(e.stressed);
   }
   for (std::size_t r = 0; r < results.size(); ++r) {
@@ -160,6 +163,8 @@ int runExternal(const Context& ctx, const EvalOptions& o) {
               pct(agreed.top3Right, agreed.total));
   std::printf("context checks (every stroke): %ld renamed, %ld fixed, %ld broken\n", all.contextRenamed,
               all.contextFixed, all.contextBroken);
+  std::printf("hand rules' tie-break, where the sources agree: %ld strokes renamed, %ld fixed, %ld broken\n",
+              agreed.tieBreaks, agreed.tieBreakFixed, agreed.tieBreakBroken);
   printDisagreements(agreed);
   std::printf("\nper class, where the sources agree:\n");
   printPerClass(agreed);
@@ -208,6 +213,8 @@ int runEval(const Context& ctx, const EvalOptions& o) {
   for (const std::string& c : e.contextExamples) renamed += c;
   std::printf("context checks:      %ld strokes renamed, %ld of them fixed, %ld broken%s%s\n", e.contextRenamed,
               e.contextFixed, e.contextBroken, renamed.empty() ? "" : ": ", renamed.c_str());
+  std::printf("hand rules' tie-break: %ld strokes renamed, %ld of them fixed, %ld broken\n", e.tieBreaks,
+              e.tieBreakFixed, e.tieBreakBroken);
   std::printf("learned namer's top 3 holds the name: %.2f%%\n", pct(e.top3Right, e.total));
   printDisagreements(e);
   std::printf("speed: %.0f strokes/s (phase 1 + attributes, one core)\n", double(e.total) / e.seconds);

@@ -236,8 +236,12 @@ void CharacterPanel::showStrokes(const pipeline::StyledCharacter& styled) {
     const engine::StrokeResult& r = styled.strokes[std::size_t(i)];
     const auto text = [](engine::StrokeClass c) { return QString::fromUtf8(engine::name(c).data(), int(engine::name(c).size())); };
     const bool learned = r.alternatives[0].probability > 0;
-    const bool unsure = r.valid && r.namedBy == engine::NamedBy::Learned &&
-                        (r.confidence < kUnsure || r.ruleName != r.name);
+    // Unsure: the learned namer gave its name less than AnalyzerOptions::
+    // unsure, the hand rules name it otherwise, or they broke its doubt. The
+    // row is marked and the alternatives are offered first.
+    const bool unsure = r.valid && (r.namedBy == engine::NamedBy::RulesTieBreak ||
+                                    (r.namedBy == engine::NamedBy::Learned &&
+                                     (r.confidence < engine::AnalyzerOptions{}.unsure || r.ruleName != r.name)));
     auto* number = new QTableWidgetItem(QString::number(i + 1));
     m_strokes->setItem(i, 0, number);
     // The name: the namer's, or the stated one. The list offers the

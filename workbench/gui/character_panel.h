@@ -50,11 +50,6 @@ class CharacterPanel : public QWidget {
   // The result pane's image as last shown (400 x 400 ink); empty before.
   const geometry::GreyImage& resultImage() const { return m_resultImage; }
 
-  // A stroke is unsure when the learned namer gave its name less than this
-  // probability, or the hand rules name it otherwise: its row is marked and
-  // its alternatives are offered first.
-  static constexpr double kUnsure = 0.9;
-
  signals:
   // The expert stated stroke `stroke`'s name (an engine::StrokeClass), or
   // gave it back to the namer (`strokeClass` < 0).

@@ -49,7 +49,9 @@ struct Segment {
 // Which namer gave StrokeResult::name.
 // Context: the learned namer's next choice, because its first failed a
 // context check (AnalyzerOptions::contextChecks).
-enum class NamedBy : std::uint8_t { Learned, HandRules, Stated, Context };
+// RulesTieBreak: the learned namer was unsure and the hand rules named its
+// second choice, which was taken (AnalyzerOptions::ruleTieBreak).
+enum class NamedBy : std::uint8_t { Learned, HandRules, Stated, Context, RulesTieBreak };
 
 struct NameAlternative {
   StrokeClass name = StrokeClass::Heng;
@@ -99,6 +101,14 @@ struct AnalyzerOptions {
   bool contextChecks = true;
   double namesakeRatio = 0.35;
   double namesakeShare = 0.2;
+  // The learned namer is unsure of a name whose probability is under this
+  // (the workbench marks such strokes).
+  double unsure = 0.9;
+  // Where the learned namer is unsure and the hand rules' name is its second
+  // choice, that name is taken (NamedBy::RulesTieBreak, confidence the
+  // learned probability of it). Needs ruleNames. Docs: docs/phase1.md,
+  // "Where the namers disagree".
+  bool ruleTieBreak = true;
 };
 
 class StrokeModel;  // the learned namer; see stroke_model.h

@@ -38,6 +38,9 @@ struct Phase1Evaluation {
   // or the other way round (broken).
   long contextRenamed = 0, contextFixed = 0, contextBroken = 0;
   std::vector<std::string> contextExamples;  // the characters of the renamed strokes, in order
+  // The hand rules' tie-break (AnalyzerOptions::ruleTieBreak): strokes it
+  // renamed, fixed and broke, counted as the context checks are.
+  long tieBreaks = 0, tieBreakFixed = 0, tieBreakBroken = 0;
   // The learned namer's top 3 holds the label.
   long top3Right = 0;
   // Strokes where the learned namer and the hand rules give different names,
