@@ -5,7 +5,8 @@ bifa_add_executable(bifa
   SOURCES cli/main.cpp cli/cmd_phase1.cpp cli/support.cpp cli/cmd_grid.cpp cli/cmd_infer.cpp cli/cmd_validate.cpp cli/cmd_render.cpp
           cli/cmd_shapes.cpp
           cli/cmd_trace.cpp
-  DEPS bifa::engine bifa::grids bifa::validation bifa::corpus bifa::inference bifa::pipeline bifa::project bifa::shapes CLI11::CLI11 bifa::json)
+          cli/cmd_induce.cpp
+  DEPS bifa::engine bifa::grids bifa::validation bifa::induction bifa::brush bifa::corpus bifa::inference bifa::pipeline bifa::project bifa::shapes CLI11::CLI11 bifa::json)
 target_compile_definitions(bifa PRIVATE
   BIFA_DEFAULT_DATA_DIR="${BIFA_DATA_DIR}"
   BIFA_DEFAULT_STYLES_DIR="${PROJECT_SOURCE_DIR}/styles"

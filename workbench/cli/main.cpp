@@ -29,6 +29,7 @@ int run(int argc, char** argv) {
   bifa::cli::addRenderCommands(app, ctx);
   bifa::cli::addShapesCommands(app, ctx);
   bifa::cli::addTraceCommands(app, ctx);
+  bifa::cli::addInduceCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
