@@ -47,6 +47,9 @@ std::string reasonOf(const Induction& in, const std::vector<engine::SegmentAttri
     return "row " + in.grid.rows[std::size_t(n.row)].id + " covers many segments per labelled example (explore)";
   const engine::Attr a = detail::featureAttr(n.feature);
   const std::string name(engine::spec(a).name);
+  if (c.why == Why::Unseen && n.feature == detail::kLastFeature)
+    return std::string(s.nth == s.strkn ? "the last segment" : "a segment before the last") + ": no labelled " +
+           std::string(engine::name(t.input)) + " there was, so its side of the split is a guess";
   if (c.why == Why::Unseen)
     return name + " " + s.symbol(a) + ": no labelled " + std::string(engine::name(t.input)) +
            " there had this value, so its side of the split is a guess";

@@ -45,6 +45,7 @@ std::optional<engine::Touch> parseTouch(const std::string& text) {
 }  // namespace
 
 int featureValues(int f) {
+  if (f == kLastFeature) return 2;
   switch (engine::spec(featureAttr(f)).type) {
     case AttrType::Touch: return kTouchValues;
     case AttrType::Neighbour: return kNeighbourValues;
@@ -54,7 +55,8 @@ int featureValues(int f) {
 
 FeatureVector featuresOf(const engine::SegmentAttributes& s) {
   FeatureVector v{};
-  for (int f = 0; f < kFeatureCount; ++f) {
+  v[std::size_t(kLastFeature)] = s.nth == s.strkn ? 1 : 0;
+  for (int f = 0; f < kSchemaFeatures; ++f) {
     const Attr a = featureAttr(f);
     switch (engine::spec(a).type) {
       case AttrType::Real:
@@ -138,6 +140,7 @@ std::string symbolSetText(int f, std::uint64_t set) {
   const std::uint64_t full = fullSet(f);
   set &= full;
   if (set == full) return "";
+  if (f == kLastFeature) return set == 2 ? "=STRKN" : set == 1 ? "!=STRKN" : "=STRKN !=STRKN";
   // A leaf always holds an example, so its sets are never empty; should one
   // be, write an always-false cell rather than "" (which means don't care).
   if (set == 0) return "NULL !NULL";

@@ -13,7 +13,12 @@
 
 namespace bifa::induction::detail {
 
-inline constexpr int kFeatureCount = engine::kAttributeCount - 1;  // all but INPUT
+inline constexpr int kSchemaFeatures = engine::kAttributeCount - 1;  // all but INPUT
+// One derived feature: "the segment is the character's last" (NTH = STRKN),
+// written in the NTH column as `=STRKN` / `!=STRKN`. The Appendix's B1 rows
+// turn on it (styles/yan/grid.csv), and no interval on NTH alone says it.
+inline constexpr int kLastFeature = kSchemaFeatures;
+inline constexpr int kFeatureCount = kSchemaFeatures + 1;
 inline constexpr int kTouchValues = engine::kSegmentCodeCount * 3 + 1;
 inline constexpr int kTouchNull = kTouchValues - 1;
 inline constexpr int kNeighbourValues = engine::kSegmentCodeCount + 1;
@@ -21,9 +26,10 @@ inline constexpr int kNeighbourNull = kNeighbourValues - 1;
 
 using FeatureVector = std::array<double, kFeatureCount>;
 
-inline engine::Attr featureAttr(int f) { return engine::Attr(f + 1); }
-inline bool featureIsNumeric(int f) { return engine::isNumeric(featureAttr(f)); }
-// Number of values of a symbolic feature (55 or 19); 0 for numeric ones.
+// The column a feature is written in (kLastFeature: NTH).
+inline engine::Attr featureAttr(int f) { return f == kLastFeature ? engine::Attr::NTH : engine::Attr(f + 1); }
+inline bool featureIsNumeric(int f) { return f != kLastFeature && engine::isNumeric(featureAttr(f)); }
+// Number of values of a symbolic feature (55, 19, or 2 for kLastFeature); 0 for numeric ones.
 int featureValues(int f);
 // The domain of a numeric feature, from the schema.
 inline double featureMin(int f) { return engine::spec(featureAttr(f)).min; }
@@ -36,7 +42,8 @@ FeatureVector featuresOf(const engine::SegmentAttributes& segment);
 // the schema's domain; `segment` is then unchanged.
 bool setAttribute(engine::SegmentAttributes& segment, engine::Attr a, const std::string& text);
 
-// The condition text of a symbolic feature's value set (bit v = value v), in
+// The condition text of a symbolic feature's value set (kLastFeature:
+// "=STRKN", "!=STRKN" or "") (bit v = value v), in
 // the grid's condition language: "" when every value is in, else the shorter
 // of the positive form ("B1H or F5" , bare codes for all three parts) and the
 // negative one ("!A1 !C1T"); ties take the positive form.

@@ -55,15 +55,17 @@ struct Region {
   }
 };
 
+// A row in the making: a region, its style, and the tree leaves it unites.
 struct Leaf {
-  int node = 0;
+  std::vector<int> nodes;
   Region region;
+  std::string style;
 };
 
 void collectLeaves(const DecisionTree& t, int id, Region r, std::vector<Leaf>& out) {
   const TreeNode& n = t.nodes[std::size_t(id)];
   if (n.feature < 0) {
-    out.push_back({id, std::move(r)});
+    out.push_back({{id}, std::move(r), n.style});
     return;
   }
   const std::size_t f = std::size_t(n.feature);
@@ -86,7 +88,7 @@ grids::Row rowOf(engine::SegmentCode input, const Region& r, const std::string& 
   row.style = style;
   const grids::CellPosition at{n, 1, row.id};
   row.cell(engine::Attr::INPUT) = grids::makeCell(std::string(engine::name(input)), engine::Attr::INPUT, at, diags);
-  for (int f = 0; f < kFeatureCount; ++f) {
+  for (int f = 0; f < detail::kSchemaFeatures; ++f) {
     const std::size_t k = std::size_t(f);
     std::string text;
     if (featureIsNumeric(f)) {
@@ -94,6 +96,10 @@ grids::Row rowOf(engine::SegmentCode input, const Region& r, const std::string& 
       if (r.hi[k] <= detail::featureMax(f)) text += (text.empty() ? "<" : " <") + number(r.hi[k]);
     } else {
       text = detail::symbolSetText(f, r.set[k]);
+    }
+    if (detail::featureAttr(f) == engine::Attr::NTH) {  // NTH: its interval, then "=STRKN" / "!=STRKN"
+      const std::string last = detail::symbolSetText(detail::kLastFeature, r.set[std::size_t(detail::kLastFeature)]);
+      if (!last.empty()) text += (text.empty() ? "" : " ") + last;
     }
     const engine::Attr a = detail::featureAttr(f);
     row.cell(a) = grids::makeCell(text, a, {n, int(a) + 1, row.id}, diags);
@@ -103,11 +109,11 @@ grids::Row rowOf(engine::SegmentCode input, const Region& r, const std::string& 
 
 // The nearest example of another style outside the row, per row: the
 // example that says how far the row could grow before it is wrong.
-void nearestCounters(const DecisionTree& t, const detail::GroupData& g, const std::vector<Leaf>& leaves,
+void nearestCounters(const detail::GroupData& g, const std::vector<Leaf>& leaves,
                      const std::vector<int>& leafOfExample, std::vector<RowReport>& reports, std::size_t firstRow) {
   for (std::size_t l = 0; l < leaves.size(); ++l) {
     RowReport& rep = reports[firstRow + l];
-    const std::string& style = t.nodes[std::size_t(leaves[l].node)].style;
+    const std::string& style = leaves[l].style;
     double best = kInf;
     for (std::size_t i = 0; i < g.x.size(); ++i) {
       if (leafOfExample[i] == int(l) || g.classes[std::size_t(g.y[i])] == style) continue;
@@ -118,18 +124,75 @@ void nearestCounters(const DecisionTree& t, const detail::GroupData& g, const st
   }
 }
 
+// The one column where two regions differ, if their union is again a box
+// (intervals that touch, or any two sets); -1 otherwise.
+int mergeColumn(const Region& a, const Region& b) {
+  int column = -1;
+  for (int f = 0; f < kFeatureCount; ++f) {
+    const std::size_t k = std::size_t(f);
+    const bool same = featureIsNumeric(f) ? a.lo[k] == b.lo[k] && a.hi[k] == b.hi[k] : a.set[k] == b.set[k];
+    if (same) continue;
+    if (column >= 0) return -1;
+    if (featureIsNumeric(f) && a.hi[k] != b.lo[k] && b.hi[k] != a.lo[k]) return -1;
+    column = f;
+  }
+  return column;
+}
+
+Slack tighter(const Slack& a, const Slack& b) { return {a.attribute, a.upper, a.threshold, std::max(a.below, b.below), std::min(a.above, b.above)}; }
+
+// Unites `b` into `a` along column f (see mergeColumn). The other columns
+// are equal; their slack is the tighter of the two.
+void unite(Leaf& a, const Leaf& b, int f) {
+  const std::size_t k = std::size_t(f);
+  for (std::size_t c = 0; c < std::size_t(kFeatureCount); ++c) {
+    if (c == k) continue;
+    if (a.region.loSlack[c] && b.region.loSlack[c]) a.region.loSlack[c] = tighter(*a.region.loSlack[c], *b.region.loSlack[c]);
+    if (a.region.hiSlack[c] && b.region.hiSlack[c]) a.region.hiSlack[c] = tighter(*a.region.hiSlack[c], *b.region.hiSlack[c]);
+  }
+  if (featureIsNumeric(f)) {
+    const bool bBelow = b.region.hi[k] == a.region.lo[k];
+    if (bBelow) a.region.lo[k] = b.region.lo[k], a.region.loSlack[k] = b.region.loSlack[k];
+    else a.region.hi[k] = b.region.hi[k], a.region.hiSlack[k] = b.region.hiSlack[k];
+  } else {
+    a.region.set[k] |= b.region.set[k];
+  }
+  a.nodes.insert(a.nodes.end(), b.nodes.begin(), b.nodes.end());
+}
+
+// Tree leaves of one style that differ in one column only are one row: the
+// tree had to split elsewhere first and cut that row in two. Uniting them
+// is exact (the same points, the same style), so exclusivity and coverage
+// stay as they were. Repeats until no pair unites; pairs in leaf order.
+void uniteLeaves(std::vector<Leaf>& leaves) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < leaves.size() && !changed; ++i)
+      for (std::size_t j = i + 1; j < leaves.size() && !changed; ++j) {
+        if (leaves[i].style != leaves[j].style) continue;
+        const int f = mergeColumn(leaves[i].region, leaves[j].region);
+        if (f < 0) continue;
+        unite(leaves[i], leaves[j], f);
+        leaves.erase(leaves.begin() + std::ptrdiff_t(j));
+        changed = true;
+      }
+  }
+}
+
 // One group's rows, appended to `out`.
-void addGroupRows(const detail::GroupData& g, const InductionOptions& o, Induction& out) {
-  DecisionTree tree = detail::growTree(g, o);
+void addGroupRows(const detail::GroupData& g, const InductionOptions& o, std::size_t total, Induction& out) {
+  DecisionTree tree = detail::growTree(g, o, total);
   std::vector<Leaf> leaves;
   collectLeaves(tree, 0, Region{}, leaves);
+  uniteLeaves(leaves);
   const std::size_t first = out.grid.rows.size();
   std::vector<int> leafIndexOfNode(tree.nodes.size(), -1);
   for (std::size_t l = 0; l < leaves.size(); ++l) {
-    TreeNode& node = tree.nodes[std::size_t(leaves[l].node)];
-    node.row = int(first + l);
-    leafIndexOfNode[std::size_t(leaves[l].node)] = int(l);
-    out.grid.rows.push_back(rowOf(g.input, leaves[l].region, node.style, int(first + l) + 1, out.diagnostics));
+    for (int node : leaves[l].nodes) {
+      tree.nodes[std::size_t(node)].row = int(first + l);
+      leafIndexOfNode[std::size_t(node)] = int(l);
+    }
+    out.grid.rows.push_back(rowOf(g.input, leaves[l].region, leaves[l].style, int(first + l) + 1, out.diagnostics));
     RowReport rep;
     for (std::size_t f = 0; f < std::size_t(kFeatureCount); ++f) {
       if (leaves[l].region.loSlack[f]) rep.slack.push_back(*leaves[l].region.loSlack[f]);
@@ -146,7 +209,7 @@ void addGroupRows(const detail::GroupData& g, const InductionOptions& o, Inducti
     if (g.classes[std::size_t(g.y[i])] == out.grid.rows[first + std::size_t(l)].style) ++rep.agreeing;
     else out.suspicious.push_back(g.exampleIndex[i]);
   }
-  if (o.explain) nearestCounters(tree, g, leaves, leafOfExample, out.rows, first);
+  if (o.explain) nearestCounters(g, leaves, leafOfExample, out.rows, first);
   out.trees.push_back(std::move(tree));
 }
 
@@ -177,7 +240,9 @@ Induction induce(const std::vector<Example>& examples, const InductionOptions& o
     out.diagnostics.push_back(note(Severity::Error, "induction.no-examples", "no labelled examples to induce from"));
     return out;
   }
-  for (const detail::GroupData& g : groups) addGroupRows(g, options, out);
+  std::size_t total = 0;
+  for (const detail::GroupData& g : groups) total += g.x.size();
+  for (const detail::GroupData& g : groups) addGroupRows(g, options, total, out);
   std::sort(out.suspicious.begin(), out.suspicious.end());
   out.validation = validation::validateGrid(out.grid);
   const std::size_t broken = out.validation.count(validation::FindingKind::Overlap) + out.validation.count(validation::FindingKind::Gap);

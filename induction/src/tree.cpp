@@ -74,6 +74,15 @@ void bestSymbol(const GroupData& g, const std::vector<int>& idx, int f, Split& b
     if (total[std::size_t(v)] > 0) seen.push_back(v), seenBits |= std::uint64_t(1) << v;
   if (seen.size() < 2) return;
   const double n = double(idx.size());
+  // Every single value against the rest ("HEAD A1T" / "!A1T", the Appendix's
+  // most common symbol cells), then the per-class orderings.
+  for (int v : seen) {
+    const std::vector<double>& left = counts[std::size_t(v)];
+    std::vector<double> right(k, 0);
+    for (std::size_t j = 0; j < k; ++j) right[j] = all[j] - left[j];
+    const double score = childScore(left, total[std::size_t(v)]) + childScore(right, n - total[std::size_t(v)]);
+    if (score > best.score + 1e-9) best = Split{f, score, 0, 0, 0, std::uint64_t(1) << v, seenBits};
+  }
   for (std::size_t c = 0; c < k; ++c) {
     if (all[c] == 0) continue;
     std::vector<int> order = seen;
@@ -100,6 +109,7 @@ void bestSymbol(const GroupData& g, const std::vector<int>& idx, int f, Split& b
 struct Grower {
   const GroupData& g;
   const InductionOptions& o;
+  double leafCost = 0;  // o.leafCost, scaled (InductionOptions::fullPruningAt)
   DecisionTree tree;
   std::vector<std::pair<double, int>> scratch;
 
@@ -155,7 +165,7 @@ struct Grower {
     const auto [re, rl] = prune(n.right);
     TreeNode& m = tree.nodes[std::size_t(id)];
     const int errors = le + re, leaves = ll + rl;
-    if (double(m.errors - errors) <= o.leafCost * double(leaves - 1)) {
+    if (double(m.errors - errors) <= leafCost * double(leaves - 1)) {
       m.feature = -1, m.left = m.right = -1;
       return {m.errors, 1};
     }
@@ -201,8 +211,9 @@ std::vector<GroupData> groupExamples(const std::vector<Example>& examples, const
   return out;
 }
 
-DecisionTree growTree(const GroupData& group, const InductionOptions& options) {
-  Grower grower{group, options, {}, {}};
+DecisionTree growTree(const GroupData& group, const InductionOptions& options, std::size_t totalExamples) {
+  const double scale = options.fullPruningAt == 0 ? 1.0 : std::min(1.0, double(totalExamples) / double(options.fullPruningAt));
+  Grower grower{group, options, options.leafCost * scale, {}, {}};
   grower.tree.input = group.input;
   std::vector<int> all(group.x.size());
   std::iota(all.begin(), all.end(), 0);

@@ -22,8 +22,9 @@ struct GroupData {
 // options.input.
 std::vector<GroupData> groupExamples(const std::vector<Example>& examples, const InductionOptions& options);
 
-// Grows and prunes the tree of one group (leaves' `row` left -1).
-DecisionTree growTree(const GroupData& group, const InductionOptions& options);
+// Grows and prunes the tree of one group (leaves' `row` left -1);
+// `totalExamples` (all groups) scales the pruning cost.
+DecisionTree growTree(const GroupData& group, const InductionOptions& options, std::size_t totalExamples);
 
 // The node index of the leaf that `x` falls in.
 int walk(const DecisionTree& tree, const FeatureVector& x);

@@ -33,7 +33,7 @@ struct InduceOptions {
   bool explain = false;
   std::size_t ask = 0;
   std::string askOut;
-  double leafCost = 1.0;
+  double leafCost = 3.0;
   bool noSnap = false;
   std::size_t showSuspicious = 20;
 };
@@ -46,7 +46,7 @@ struct EvalInduceOptions {
   std::string chart = "out/induce-curve.png";
   bool noCurve = false;
   std::string output;
-  double leafCost = 1.0;
+  double leafCost = 3.0;
 };
 
 std::string fixed(double v, int digits) {
@@ -63,8 +63,10 @@ bool parseInput(const std::string& text, induction::InductionOptions& io) {
 }
 
 // Every corpus segment of a split, labelled "<char>#<k>" (validation::labeledSegments).
+// `holdout`: TRAIN characters with code point mod 5 == 1 go to `test`
+// instead (a split inside TRAIN, for choosing options without TEST).
 bool corpusSegments(const Context& ctx, std::optional<corpus::Split> split, std::vector<validation::LabeledVector>& train,
-                    std::vector<validation::LabeledVector>& test) {
+                    std::vector<validation::LabeledVector>& test, bool holdout = false) {
   corpus::CorpusOptions co;
   co.split = split;
   const corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
@@ -73,7 +75,9 @@ bool corpusSegments(const Context& ctx, std::optional<corpus::Split> split, std:
   const engine::Analyzer analyzer = makeAnalyzer();
   for (const corpus::CorpusCharacter& ch : load.characters) {
     const auto v = validation::labeledSegments(analyzer.analyze(tracesOf(ch)), ch.text);
-    auto& to = ch.split() == corpus::Split::Train ? train : test;
+    const bool fit = ch.split() == corpus::Split::Train && !(holdout && ch.codePoint % 5 == 1);
+    if (holdout && ch.split() == corpus::Split::Test) continue;
+    auto& to = fit ? train : test;
     to.insert(to.end(), v.begin(), v.end());
   }
   return true;
@@ -248,8 +252,8 @@ void printRecovery(const induction::RecoveryReport& r, const std::string& split)
 }
 
 int runEvalInduce(const Context& ctx, const EvalInduceOptions& o) {
-  if (o.split != "test" && o.split != "train") {
-    std::cerr << "bifa: error: --split must be test or train\n";
+  if (o.split != "test" && o.split != "train" && o.split != "holdout") {
+    std::cerr << "bifa: error: --split must be test, train or holdout\n";
     return 2;
   }
   const std::filesystem::path expertPath = o.expert.empty() ? ctx.stylesDir / "yan" / "grid.csv" : std::filesystem::path(o.expert);
@@ -257,16 +261,17 @@ int runEvalInduce(const Context& ctx, const EvalInduceOptions& o) {
   printDiagnostics(expert.diagnostics, true);
   if (!expert.ok()) return 1;
   std::vector<validation::LabeledVector> train, test;
-  if (!corpusSegments(ctx, std::nullopt, train, test)) return 2;
+  const bool holdout = o.split == "holdout";
+  if (!corpusSegments(ctx, std::nullopt, train, test, holdout)) return 2;
   induction::RecoveryOptions ro;
   ro.induction.leafCost = o.leafCost;
   ro.flipShare = o.flip;
   ro.seed = o.seed;
   ro.curve = !o.noCurve;
   const auto t0 = std::chrono::steady_clock::now();
-  const induction::RecoveryReport r = induction::evaluateRecovery(expert.grid, train, o.split == "test" ? test : train, ro);
+  const induction::RecoveryReport r = induction::evaluateRecovery(expert.grid, train, o.split == "train" ? train : test, ro);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  printRecovery(r, o.split == "test" ? "TEST" : "TRAIN");
+  printRecovery(r, o.split == "test" ? "TEST" : o.split == "train" ? "TRAIN" : "HOLDOUT (TRAIN, code point mod 5 = 1)");
   std::cerr << "bifa: the experiment took " << fixed(s, 1) << " s\n";
   if (!o.output.empty() && !writeOutput(o.output, grids::exportCsv(r.induced))) return 2;
   if (!r.curve.empty() && !o.chart.empty()) {
@@ -295,7 +300,7 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
 
   auto e = std::make_shared<EvalInduceOptions>();
   CLI::App* ev = evalCommand(app)->add_subcommand("induce", "recover the Yan grid from its own labels of TRAIN, compared on TEST");
-  ev->add_option("--split", e->split, "compare on test or train")->capture_default_str();
+  ev->add_option("--split", e->split, "compare on test, train, or holdout (fit on 4/5 of TRAIN, compare on the rest)")->capture_default_str();
   ev->add_option("--expert", e->expert, "the expert grid (default: styles/yan/grid.csv)");
   ev->add_option("--flip", e->flip, "share of TRAIN labels flipped for the noise run")->capture_default_str();
   ev->add_option("--seed", e->seed, "seed of the flips and picks")->capture_default_str();

@@ -28,10 +28,19 @@ namespace bifa::induction {
 
 struct InductionOptions {
   // Cost-complexity pruning: a subtree is kept only when it saves more than
-  // `leafCost` training errors per row it adds. 1 = a row must be right about
-  // at least two examples its parent got wrong, so one mislabelled example
-  // (a tired expert) never gets a row of its own.
-  double leafCost = 1.0;
+  // `leafCost` training errors per row it adds. 3 = a row must be right about
+  // more than three examples its parent got wrong, so a few mislabelled
+  // examples (a tired expert) never get a row of their own. Chosen on a
+  // holdout inside TRAIN (`bifa eval induce --split holdout`, docs/induction.md):
+  // 1 gave 1.30x the Yan grid's cells there, 2 and 3 were within the size
+  // goal at the same agreement (99.85%, 99.83%), and 3 leaves room for the
+  // larger full TRAIN.
+  double leafCost = 3.0;
+  // With few examples each one is precious: below `fullPruningAt` examples
+  // (all INPUT codes together) the cost shrinks in proportion, so 100 labels
+  // prune at 0.03 and a row right about one example its parent got wrong is
+  // kept. 0 = always the full leafCost.
+  std::size_t fullPruningAt = 10'000;
   int maxDepth = 32;               // a guard; real trees are far shallower
   bool snapThresholds = true;      // false: the plain midpoint between examples
   std::optional<engine::SegmentCode> input;  // only this INPUT code's examples
