@@ -1,7 +1,8 @@
 // bifa-bench [group] [--benchmark_* flags]
 // Groups map to benchmark name prefixes: phase1, brush, infer, validate, io.
-// `edit-loop` and `trace` are their own timed loops (percentiles, which
-// Google Benchmark does not give): edit_loop_bench.cpp, trace_bench.cpp.
+// `edit-loop`, `trace` and `induce` are their own timed loops (percentiles, which
+// Google Benchmark does not give): edit_loop_bench.cpp, trace_bench.cpp,
+// induce_bench.cpp.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -14,12 +15,14 @@ void registerBrushBenchmarks();   // brush_bench.cpp
 void registerIoBenchmarks();      // io_bench.cpp
 int runEditLoop();                // edit_loop_bench.cpp
 int runTraceBench();              // trace_bench.cpp
+int runInduceBench();             // induce_bench.cpp
 
 namespace {
 
 int run(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "edit-loop") return runEditLoop();
   if (argc > 1 && std::string(argv[1]) == "trace") return runTraceBench();
+  if (argc > 1 && std::string(argv[1]) == "induce") return runInduceBench();
   registerPhase1Benchmarks();
   registerBrushBenchmarks();
   registerIoBenchmarks();

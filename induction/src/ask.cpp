@@ -64,12 +64,14 @@ std::string reasonOf(const Induction& in, const std::vector<engine::SegmentAttri
 // per key.
 void score(const Induction& in, const std::vector<int>& treeOf, const engine::SegmentAttributes& s, std::size_t i,
            std::uint64_t seed, std::map<std::pair<int, int>, Candidate>& boundary,
-           std::map<int, Candidate>& explore) {
+           std::map<int, Candidate>& explore, Candidate& own) {
   const int t = treeOf[std::size_t(s.input)];
   const double shuffle = double(mix(seed ^ mix(i)) >> 11) / double(std::uint64_t(1) << 53);
-  auto offer = [](auto& map, const auto& key, const Candidate& c) {
+  own = Candidate{0, shuffle, i, Why::Explore, -1, -1};
+  auto offer = [&own](auto& map, const auto& key, const Candidate& c) {
     auto [it, fresh] = map.try_emplace(key, c);
     if (!fresh && better(c, it->second)) it->second = c;
+    if (own.tree < 0 || better(c, own)) own = c;
   };
   if (t < 0) {
     offer(boundary, std::pair{-1, int(s.input)}, Candidate{3, shuffle, i, Why::Gap, -1, -1});
@@ -104,7 +106,8 @@ std::vector<AskPick> ask(const Induction& in, const std::vector<engine::SegmentA
   std::map<std::pair<int, int>, Candidate> boundary;
   std::map<int, Candidate> explore;
   std::map<int, double> poolPerRow;
-  for (std::size_t i = 0; i < pool.size(); ++i) score(in, treeOf, pool[i], i, seed, boundary, explore);
+  std::vector<Candidate> own(pool.size());  // each member's best reason, for filling up
+  for (std::size_t i = 0; i < pool.size(); ++i) score(in, treeOf, pool[i], i, seed, boundary, explore, own[i]);
   for (const auto& s : pool) {
     const int t = treeOf[std::size_t(s.input)];
     if (t >= 0) poolPerRow[in.trees[std::size_t(t)].nodes[std::size_t(in.trees[std::size_t(t)].leafOf(s))].row] += 1;
@@ -126,6 +129,10 @@ std::vector<AskPick> ask(const Induction& in, const std::vector<engine::SegmentA
   for (std::size_t k = 0; k < e.size() && k < exploreWanted; ++k) take(e[k]);
   for (const Candidate& c : b) take(c);
   for (const Candidate& c : e) take(c);
+  if (chosen.size() < n) {  // more asked than there are keys: each member by its own best reason
+    std::sort(own.begin(), own.end(), better);
+    for (const Candidate& c : own) take(c);
+  }
   std::sort(chosen.begin(), chosen.end(), better);
   std::vector<AskPick> out;
   for (const Candidate& c : chosen) out.push_back({c.index, c.score, reasonOf(in, pool, c)});

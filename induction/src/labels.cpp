@@ -12,9 +12,9 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
-#include <sstream>
 
 namespace bifa::induction {
 namespace {
@@ -214,12 +214,17 @@ LabelSet readLabelsFile(const std::filesystem::path& path) {
     return set;
   }
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (ec || !in || !(text << in.rdbuf())) {
+  if (ec || !in) {
     set.diagnostics.push_back(diag(Severity::Error, "labels.io", "cannot read the file", where));
     return set;
   }
-  return readLabels(text.str(), path.string());
+  // Not `stream << rdbuf()`: that fails on an empty file, which is csv.empty.
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) {
+    set.diagnostics.push_back(diag(Severity::Error, "labels.io", "cannot read the file", where));
+    return set;
+  }
+  return readLabels(text, path.string());
 }
 
 std::string writeLabels(const std::vector<Example>& examples) {

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <sstream>
 
 namespace bifa::induction {
@@ -264,6 +265,13 @@ std::size_t cellCount(const grids::Grid& grid) {
 
 namespace {
 
+// Six significant digits: enough to place a value beside a round threshold.
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 std::string exampleName(const std::vector<Example>& examples, std::size_t i) {
   const Example& e = examples[i];
   std::string s = e.label.empty() ? "#" + std::to_string(i + 1) : e.label;
@@ -299,11 +307,15 @@ std::string formatExplanation(const Induction& in, const std::vector<Example>& e
     if (rep.nearestCounter) {
       const std::size_t i = *rep.nearestCounter;
       os << "  nearest counter-example: " << exampleName(examples, i) << " " << examples[i].style << ", distance "
-         << number(std::round(rep.counterDistance * 1e4) / 1e4) << "\n";
+         << shortNumber(rep.counterDistance) << ", outside on";
+      for (const grids::CellExplanation& c : grids::explain(row, examples[i].attributes).cells)
+        if (!c.holds) os << " " << engine::spec(c.attribute).name << "=" << c.value << " (row: " << c.condition << ")";
+      os << "\n";
     }
     for (const Slack& s : rep.slack)
       os << "  " << engine::spec(s.attribute).name << (s.upper ? " <" : " >=") << number(s.threshold)
-         << " can move within (" << number(s.below) << ", " << number(s.above) << "] before an example crosses it\n";
+         << " can move within (" << shortNumber(s.below) << ", " << shortNumber(s.above)
+         << "] before an example crosses it\n";
   }
   return os.str();
 }

@@ -46,6 +46,7 @@ struct EvalInduceOptions {
   std::string chart = "out/induce-curve.png";
   bool noCurve = false;
   std::string output;
+  std::string labelsOut;
   double leafCost = 3.0;
 };
 
@@ -274,6 +275,7 @@ int runEvalInduce(const Context& ctx, const EvalInduceOptions& o) {
   printRecovery(r, o.split == "test" ? "TEST" : o.split == "train" ? "TRAIN" : "HOLDOUT (TRAIN, code point mod 5 = 1)");
   std::cerr << "bifa: the experiment took " << fixed(s, 1) << " s\n";
   if (!o.output.empty() && !writeOutput(o.output, grids::exportCsv(r.induced))) return 2;
+  if (!o.labelsOut.empty() && !writeOutput(o.labelsOut, induction::writeLabels(r.trainExamples))) return 2;
   if (!r.curve.empty() && !o.chart.empty()) {
     std::filesystem::create_directories(std::filesystem::path(o.chart).parent_path());
     if (!drawCurve(r.curve, r.agreement, o.chart)) return 2;
@@ -307,6 +309,7 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   ev->add_option("--chart", e->chart, "learning-curve PNG")->capture_default_str();
   ev->add_flag("--no-curve", e->noCurve, "skip the learning curve");
   ev->add_option("-o,--output", e->output, "write the grid induced from the clean TRAIN labels");
+  ev->add_option("--labels-out", e->labelsOut, "write the expert's TRAIN labels as a bifa-labels CSV");
   ev->add_option("--leaf-cost", e->leafCost, "errors a row must save to be kept (pruning)")->capture_default_str();
   ev->callback([e, &ctx] { ctx.exitCode = runEvalInduce(ctx, *e); });
 }
