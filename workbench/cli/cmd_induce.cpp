@@ -295,7 +295,7 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("--with", o->with, "keep this grid's rows; propose rows only where it gets examples wrong or leaves them");
   cmd->add_flag("--explain", o->explain, "per row: examples covered, nearest counter-example, threshold slack");
   cmd->add_option("--ask", o->ask, "list the N unlabelled TRAIN corpus segments whose label would most change the proposal");
-  cmd->add_option("--ask-out", o->askOut, "write the --ask queue as a bifa-labels CSV, STYLE = the proposal's guess");
+  cmd->add_option("--ask-out", o->askOut, "write the --ask queue as a bifa-labels CSV to confirm or correct: STYLE = the proposal's guess, empty for a gap");
   cmd->add_option("--leaf-cost", o->leafCost, "errors a row must save to be kept (pruning)")->capture_default_str();
   cmd->add_flag("--no-snap", o->noSnap, "thresholds at midpoints, not snapped to round numbers");
   cmd->callback([o, &ctx] { ctx.exitCode = runInduce(ctx, *o); });

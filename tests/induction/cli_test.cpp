@@ -1,0 +1,108 @@
+// End to end: `bifa grid induce` and `bifa eval induce` run as a user would
+// run them (the built binary, BIFA_BIN_DIR).
+#include "bifa/induction/labels.h"
+
+#include "test_files.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct RunResult {
+  int exitCode = -1;
+  std::string out;
+};
+
+RunResult runBifa(const std::string& args, const std::string& errFile = "/dev/null") {
+  const std::string cmd = std::string(BIFA_BIN_DIR) + "/bifa " + args + " 2>" + errFile;
+  RunResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::filesystem::path kData = std::filesystem::path(BIFA_TEST_DATA) / "induction";
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("bifa-induce-cli-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+TEST(InduceCli, WritesTheGoldenGridAndExplainsIt) {
+  const std::string out = scratch("proposed.csv").string();
+  const auto golden = kData / "golden" / "lengx-thresholds";
+  const RunResult r = runBifa("grid induce " + (golden / "labels.csv").string() + " --explain -o " + out);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("22 examples -> 3 rows, 6 cells"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("validation: 0 overlaps, 0 gaps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("covers 5 examples, 5 labelled A1g"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("can move within (45, 60]"), std::string::npos) << r.out;
+  const std::string written = bifa::test::readBytes(out);
+  // The grid is named after the output file; the golden one after "expected".
+  EXPECT_EQ(written, bifa::test::readBytes(golden / "expected.csv"));
+}
+
+TEST(InduceCli, BadLabelsExitOneWithTheDiagnostic) {
+  const std::string err = scratch("err.txt").string();
+  EXPECT_EQ(runBifa("grid induce " + (kData / "bad" / "contradiction.csv").string(), err).exitCode, 1);
+  const std::string text = bifa::test::readBytes(err);
+  EXPECT_NE(text.find("labels.contradiction"), std::string::npos) << text;
+  EXPECT_NE(text.find("lines 2 (A1a), 4 (A1b)"), std::string::npos) << text;
+  EXPECT_EQ(runBifa("grid induce " + (kData / "bad" / "unknown-style.csv").string(), err).exitCode, 1);
+  EXPECT_NE(bifa::test::readBytes(err).find("unknown-style.csv:2:72"), std::string::npos) << bifa::test::readBytes(err);
+  EXPECT_EQ(runBifa("grid induce " + (kData / "bad" / "good.csv").string() + " --input Z9").exitCode, 2);
+}
+
+TEST(InduceCli, WithAGridProposesOnlyWhatItMisses) {
+  const std::string expert = scratch("expert.csv").string();
+  std::ofstream(expert) << "INPUT,HEADX,HEADY,TAILX,TAILY,STRKN,MAXX,MAXY,NTH,LENGX,LENGY,HEAD,TAIL,BEFORE1,NEXT1,BEFORE2,"
+                           "NEXT2,STYLE\nA1,,,,,,,,,>=50,,,,,,,,A1a\n";
+  const std::string out = scratch("merged.csv").string();
+  const RunResult r = runBifa("grid induce " + (kData / "golden" / "lengx-thresholds" / "labels.csv").string() +
+                              " --with " + expert + " -o " + out);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("8 styled otherwise, 5 not styled exactly once"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 proposed rows"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("validation.overlap.conflict"), std::string::npos) << r.out;  // A1c inside the expert's A1a
+  EXPECT_NE(bifa::test::readBytes(out).find("A1,,,,,,,,,>=50,,,,,,,,A1a\n"), std::string::npos);
+}
+
+TEST(InduceCli, AskWritesAQueueOfLabelsToConfirm) {
+  const std::string queue = scratch("queue.csv").string();
+  const RunResult r = runBifa("grid induce " + (kData / "golden" / "two-inputs" / "labels.csv").string() +
+                              " --ask 6 --ask-out " + queue + " -o " + scratch("p.csv").string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("ask: 6 of"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a gap"), std::string::npos) << r.out;  // B1, C1, ... have no rows
+  // STYLE is the proposal's guess, empty for a gap pick (no row to guess
+  // from): the expert fills it in, and the reader refuses it until then.
+  const bifa::induction::LabelSet set = bifa::induction::readLabelsFile(queue);
+  std::size_t empty = 0;
+  for (const bifa::Diagnostic& d : set.diagnostics) empty += d.code == "labels.unknown-style" ? 1 : 0;
+  EXPECT_EQ(set.examples.size() + empty, 6u);
+  EXPECT_GT(empty, 0u);
+}
+
+TEST(InduceCli, EvalInducePrintsTheRecoveryFigures) {
+  const RunResult r = runBifa("eval induce --split test --no-curve");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  for (const char* figure : {"agreement: ", "rows vs the expert's 87", "validation of the induced grid: 0 overlaps, 0 gaps",
+                             "0 segments with no style, 0 with several", "differ on 0 TEST segments", "labels flipped"})
+    EXPECT_NE(r.out.find(figure), std::string::npos) << figure << "\n" << r.out;
+  EXPECT_EQ(runBifa("eval induce --split all").exitCode, 2);
+}
+
+}  // namespace
