@@ -247,9 +247,17 @@ void printRecovery(const induction::RecoveryReport& r, const std::string& split)
             << " of " << r.flipped << " flips found)\n";
   if (r.curve.empty()) return;
   std::cout << "learning curve (agreement on " << split << "):\n  labels   random   --ask\n";
-  for (const auto& p : r.curve)
+  std::size_t random99 = 0, ask99 = 0;
+  for (const auto& p : r.curve) {
     std::cout << "  " << std::string(6 - std::min<std::size_t>(6, std::to_string(p.labels).size()), ' ') << p.labels
               << "   " << fixed(p.randomAgreement, 2) << "%   " << fixed(p.askAgreement, 2) << "%\n";
+    if (!random99 && p.randomAgreement >= 99) random99 = p.labels;
+    if (!ask99 && p.askAgreement >= 99) ask99 = p.labels;
+  }
+  auto reached = [&](std::size_t n) {
+    return n ? "at " + std::to_string(n) + " labels" : "not within " + std::to_string(r.curve.back().labels);
+  };
+  std::cout << "99% reached: random " << reached(random99) << ", --ask " << reached(ask99) << "\n";
 }
 
 int runEvalInduce(const Context& ctx, const EvalInduceOptions& o) {
