@@ -38,12 +38,6 @@ struct Region {
       set[std::size_t(f)] = featureIsNumeric(f) ? 0 : detail::fullSet(f);
     }
   }
-  [[nodiscard]] bool contains(const FeatureVector& x) const {
-    for (std::size_t f = 0; f < std::size_t(kFeatureCount); ++f) {
-      if (featureIsNumeric(int(f)) ? (x[f] < lo[f] || x[f] >= hi[f]) : !(set[f] >> int(x[f]) & 1)) return false;
-    }
-    return true;
-  }
   // Range-normalised numeric distance plus one per symbol cell that fails.
   [[nodiscard]] double distance(const FeatureVector& x) const {
     double d = 0;
