@@ -15,6 +15,10 @@ namespace {
 
 // A quarter of each round explores the rows with the most pool segments per
 // labelled example; the rest refines the boundaries and fills the gaps.
+// Measured on the TRAIN holdout (`bifa eval induce --split holdout`, --ask
+// agreement at 1,000 labels): share 0.1 97.21%, 0.25 98.38%, 0.5 98.16%.
+// Ranking slacks by how many pool segments they hold instead of by width
+// gave 97.60% at 1,000 and 97.81% at 2,000 (width: 98.45%, 99.24%).
 constexpr double kExploreShare = 0.25;
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser: a seeded, portable shuffle key
