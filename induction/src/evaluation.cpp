@@ -74,7 +74,10 @@ std::vector<CurvePoint> learningCurve(const std::vector<Example>& train, const s
     curve.push_back({b, percent(agreeing(induce(picked, io).grid, test), test.size()), 0});
   }
   // Ask rounds: start from the first askStart random picks; each round asks
-  // for a quarter more (at least 10), up to the next budget.
+  // for an eighth more (at least 10), up to the next budget. Smaller rounds
+  // adapt sooner; on the TRAIN holdout, --ask agreement at 1,000 / 2,000
+  // labels was 98.45% / 99.24% with a quarter, 98.05% / 99.55% with an
+  // eighth, 96.76% / 99.77% with a sixteenth.
   std::vector<bool> labelled(train.size(), false);
   std::vector<Example> picked;
   for (std::size_t k = 0; k < o.askStart && k < order.size(); ++k) labelled[order[k]] = true, picked.push_back(train[order[k]]);
@@ -89,7 +92,7 @@ std::vector<CurvePoint> learningCurve(const std::vector<Example>& train, const s
     std::vector<std::size_t> poolIndex;
     for (std::size_t i = 0; i < train.size(); ++i)
       if (!labelled[i]) pool.push_back(train[i].attributes), poolIndex.push_back(i);
-    const std::size_t batch = std::min(curve[point].labels - picked.size(), std::max<std::size_t>(10, picked.size() / 4));
+    const std::size_t batch = std::min(curve[point].labels - picked.size(), std::max<std::size_t>(10, picked.size() / 8));
     for (const AskPick& p : ask(in, pool, batch, o.seed + ++round)) {
       labelled[poolIndex[p.index]] = true;
       picked.push_back(train[poolIndex[p.index]]);  // the expert (the grid) answers

@@ -20,7 +20,7 @@ struct RecoveryOptions {
   double flipShare = 0.02;   // share of TRAIN labels flipped to another style of the same INPUT
   std::uint64_t seed = 1;    // flips, random picks and the ask rounds' exploration
   std::vector<std::size_t> budgets = {50, 100, 200, 500, 1000, 2000, 5000};  // learning-curve points, ascending
-  std::size_t askStart = 20; // the ask curve starts from this many random picks
+  std::size_t askStart = 20; // the ask curve starts from this many random picks, then rounds of an eighth more
   bool curve = true;
 };
 
