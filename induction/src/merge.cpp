@@ -30,12 +30,19 @@ MergeResult mergeWithGrid(const grids::Grid& expert, const std::vector<Example>&
   out.grid = expert;
   out.grid.rows.clear();
   for (const grids::Row& r : expert.rows) out.grid.rows.push_back(r);
-  // Induce over every example of the groups to fix, so the proposed rows'
-  // boundaries respect the examples the expert grid already gets right.
+  // Induce over every example of the groups to fix, with the examples the
+  // expert grid already gets right relabelled kExpertKept: the tree then
+  // learns where the expert's rows hold and what to propose elsewhere, so
+  // a proposal covers the wrong or silent region rather than a whole
+  // region that happens to hold one of its examples. kExpertKept rows are
+  // never proposed.
   std::vector<Example> relevant;
   std::vector<std::size_t> original;
   for (std::size_t i = 0; i < examples.size(); ++i)
-    if (groups.count(examples[i].attributes.input)) relevant.push_back(examples[i]), original.push_back(i);
+    if (groups.count(examples[i].attributes.input)) {
+      relevant.push_back(examples[i]), original.push_back(i);
+      if (!toFix[i]) relevant.back().style = std::string(kExpertKept);
+    }
   if (relevant.empty()) return out;
   out.induction = induce(relevant, options);
   // Report in the caller's example numbering.
@@ -50,7 +57,7 @@ MergeResult mergeWithGrid(const grids::Grid& expert, const std::vector<Example>&
     const bool fixes = std::any_of(rep.covered.begin(), rep.covered.end(), [&](std::size_t k) {
       return toFix[k] && examples[k].style == row.style;
     });
-    if (!fixes) continue;
+    if (!fixes || row.style == kExpertKept) continue;
     out.proposed.push_back(int(out.grid.rows.size()));
     out.grid.rows.push_back(row);
   }

@@ -82,5 +82,34 @@ TEST(Differential, RecoveryOfTheYanGridIsDeterministic) {
   EXPECT_EQ(a.flipped, std::size_t(double(a.trainSegments) * 0.02 + 0.5));
 }
 
+TEST(Differential, MergeGivesBackARowDeletedFromTheYanGrid) {
+  // The expert forgot `A1 LENGX <50 -> A1g` (the Yan grid's first row); the
+  // Yan grid's own labels of TRAIN say what is missing, and the merge
+  // proposes exactly that row, with no overlap.
+  const corpus::CorpusLoad load = corpus::loadCorpus(BIFA_DATA_DIR, {true, corpus::Split::Train});
+  ASSERT_TRUE(load.ok());
+  const grids::CsvImport yan = grids::importCsvFile(std::filesystem::path(BIFA_SOURCE_DIR) / "styles/yan/grid.csv", "yan");
+  ASSERT_TRUE(yan.ok());
+  ASSERT_EQ(yan.grid.rows[0].cell(engine::Attr::LENGX).text, "<50");
+  const engine::Analyzer analyzer = test::shippedAnalyzer();
+  std::vector<validation::LabeledVector> train;
+  for (const corpus::CorpusCharacter& ch : load.characters) {
+    const auto v = validation::labeledSegments(analyzer.analyze(corpus::tracesOf(ch)), ch.text);
+    train.insert(train.end(), v.begin(), v.end());
+  }
+  const std::vector<Example> labels = labelWithGrid(yan.grid, train);
+  grids::Grid forgetful = yan.grid;
+  forgetful.rows.erase(forgetful.rows.begin());
+  const MergeResult m = mergeWithGrid(forgetful, labels);
+  EXPECT_TRUE(m.wrong.empty());
+  EXPECT_GT(m.uncovered.size(), 1000u);
+  ASSERT_EQ(m.proposed.size(), 1u);
+  const grids::Row& row = m.grid.rows[std::size_t(m.proposed[0])];
+  EXPECT_EQ(row.style, "A1g");
+  EXPECT_EQ(row.cell(engine::Attr::LENGX).text, "<50");
+  EXPECT_TRUE(m.findings.empty());
+  EXPECT_TRUE(validation::validateGrid(m.grid).ok());
+}
+
 }  // namespace
 }  // namespace bifa::induction

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bifa::induction {
@@ -137,15 +138,18 @@ struct AskPick {
 
 // Merge with an expert grid (`--with grid.csv`): the expert's rows are kept
 // as they are; rows are induced from all examples of the INPUT codes where the
-// grid is wrong or silent, and only the leaves that would fix one of those
-// examples are proposed, appended after the expert's rows.
+// grid is wrong or silent, those it gets right relabelled kExpertKept, and
+// only the rows that would fix one of the others are proposed, appended
+// after the expert's rows.
+inline constexpr std::string_view kExpertKept = "(expert)";
 struct MergeResult {
   grids::Grid grid;                   // expert rows, then the proposals (ids renumbered r1..rN)
   std::vector<int> proposed;          // 0-based rows of `grid` that are proposals
   std::vector<std::size_t> wrong;     // examples the expert grid styles otherwise
   std::vector<std::size_t> uncovered; // examples no expert row (or several conflicting) covers
   std::vector<validation::Finding> findings;  // validateGrid(grid) findings that involve a proposal
-  Induction induction;                // the induction the proposals come from
+  Induction induction;                // the induction the proposals come from; its rows styled
+                                      // kExpertKept mark where the expert's rows are right
 };
 [[nodiscard]] MergeResult mergeWithGrid(const grids::Grid& expert, const std::vector<Example>& examples,
                                         const InductionOptions& options = {});
