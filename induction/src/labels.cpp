@@ -227,6 +227,15 @@ LabelSet readLabelsFile(const std::filesystem::path& path) {
   return readLabels(text, path.string());
 }
 
+std::vector<Example> examplesOf(const engine::CharacterAnalysis& analysis, const std::string& label) {
+  std::vector<Example> out;
+  for (std::size_t k = 0; k < analysis.segments.size(); ++k) {
+    const engine::Segment& s = analysis.segments[k];
+    out.push_back({s.attributes, "", label + "#" + std::to_string(k + 1), s.stroke + 1, -1});
+  }
+  return out;
+}
+
 std::string writeLabels(const std::vector<Example>& examples) {
   std::string out = "CHAR,STROKE,SEGMENT";
   for (const engine::AttributeSpec& s : engine::kAttributeSchema) out += "," + std::string(s.name);

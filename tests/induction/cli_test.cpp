@@ -96,6 +96,23 @@ TEST(InduceCli, AskWritesAQueueOfLabelsToConfirm) {
   EXPECT_GT(empty, 0u);
 }
 
+TEST(InduceCli, LabelThenInduceClosesTheLoop) {
+  const std::string labels = scratch("yong.csv").string();
+  ASSERT_EQ(runBifa("grid label 永字 --with " + std::string(BIFA_SOURCE_DIR) + "/styles/yan/grid.csv -o " + labels).exitCode, 0);
+  const bifa::induction::LabelSet set = bifa::induction::readLabelsFile(labels);
+  ASSERT_TRUE(set.ok());
+  EXPECT_EQ(set.examples.size(), 17u);  // 永 has 8 segments, 字 9
+  EXPECT_EQ(set.examples[0].label, "永#1");
+  EXPECT_EQ(set.examples[0].stroke, 1);
+  const RunResult r = runBifa("grid induce " + labels + " -o " + scratch("yong-grid.csv").string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(r.out.find("suspicious"), std::string::npos) << r.out;  // every label is what its row says
+  // Without --with, STYLE is empty: the reader refuses it until filled in.
+  const RunResult blank = runBifa("grid label 永");
+  ASSERT_EQ(blank.exitCode, 0);
+  EXPECT_EQ(bifa::induction::readLabels(blank.out).examples.size(), 0u);
+}
+
 TEST(InduceCli, EvalInducePrintsTheRecoveryFigures) {
   const RunResult r = runBifa("eval induce --split test --no-curve");
   ASSERT_EQ(r.exitCode, 0) << r.out;

@@ -1,3 +1,4 @@
+// bifa grid label <chars | traces.json> [--with grid.csv] [-o labels.csv]
 // bifa grid induce <labels.csv> [--input A1] [-o proposed.csv] [--with grid.csv]
 //                  [--explain] [--ask N [--ask-out queue.csv]] [--leaf-cost C] [--no-snap]
 // bifa eval induce [--split test] [--expert grid.csv] [--flip 0.02] [--seed 1]
@@ -11,6 +12,7 @@
 #include "bifa/brush/image_io.h"
 #include "bifa/geometry/raster.h"
 #include "bifa/grids/csv.h"
+#include "bifa/grids/evaluator.h"
 #include "bifa/induction/evaluation.h"
 #include "bifa/induction/induce.h"
 #include "bifa/induction/labels.h"
@@ -179,6 +181,48 @@ int runInduce(const Context& ctx, const InduceOptions& o) {
   return o.ask > 0 ? askQueue(ctx, o, in, set.examples) : 0;
 }
 
+struct LabelOptions {
+  std::string input;
+  std::string with;
+  std::string output;
+};
+
+// bifa grid label: a bifa-labels file of the input's segments, for the
+// expert to fill in (STYLE empty, or the --with grid's style to confirm).
+int runLabel(const Context& ctx, const LabelOptions& o) {
+  std::vector<engine::CharacterTraces> input;
+  if (!loadInput(ctx, o.input, input)) return 1;
+  std::optional<grids::Grid> grid;
+  if (!o.with.empty()) {
+    const grids::CsvImport imp = grids::importCsvFile(o.with);
+    printDiagnostics(imp.diagnostics, true);
+    if (!imp.ok()) return 1;
+    grid = imp.grid;
+  }
+  const engine::Analyzer analyzer = makeAnalyzer();
+  std::vector<induction::Example> examples;
+  std::size_t prefilled = 0;
+  for (const engine::CharacterTraces& t : input) {
+    const engine::CharacterAnalysis a = analyzer.analyze(t);
+    printDiagnostics(a.diagnostics, true, t.id);
+    std::vector<induction::Example> ex = induction::examplesOf(a, t.id);
+    if (grid) {
+      std::vector<engine::SegmentAttributes> segs;
+      for (const auto& e : ex) segs.push_back(e.attributes);
+      const std::vector<grids::SegmentMatch> m = grids::evaluate(*grid, segs);
+      for (std::size_t i = 0; i < ex.size(); ++i)
+        if (const auto s = m[i].style()) ex[i].style = *s, ++prefilled;
+    }
+    examples.insert(examples.end(), ex.begin(), ex.end());
+  }
+  std::cerr << "bifa: " << examples.size() << " segments, " << prefilled << " with a style from " << (grid ? o.with : "no grid")
+            << "; fill in or correct STYLE, then run bifa grid induce\n";
+  const std::string csv = induction::writeLabels(examples);
+  if (o.output.empty()) std::cout << csv;
+  else if (!writeOutput(o.output, csv)) return 2;
+  return 0;
+}
+
 // A learning-curve chart: agreement (percent) against labels, log x axis,
 // random picks solid, ask picks dashed. Grey PNG through brush::writePng.
 void line(geometry::GreyImage& img, double x0, double y0, double x1, double y1, double w) {
@@ -307,6 +351,13 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("--leaf-cost", o->leafCost, "errors a row must save to be kept (pruning)")->capture_default_str();
   cmd->add_flag("--no-snap", o->noSnap, "thresholds at midpoints, not snapped to round numbers");
   cmd->callback([o, &ctx] { ctx.exitCode = runInduce(ctx, *o); });
+
+  auto l = std::make_shared<LabelOptions>();
+  CLI::App* lab = grid->add_subcommand("label", "write the segments of characters or a traces file as bifa-labels to fill in");
+  lab->add_option("input", l->input, "characters (looked up in the corpus) or a traces .json file")->required();
+  lab->add_option("--with", l->with, "prefill STYLE with this grid's style (empty where it gives none or several)");
+  lab->add_option("-o,--output", l->output, "the labels CSV (default: standard output)");
+  lab->callback([l, &ctx] { ctx.exitCode = runLabel(ctx, *l); });
 
   auto e = std::make_shared<EvalInduceOptions>();
   CLI::App* ev = evalCommand(app)->add_subcommand("induce", "recover the Yan grid from its own labels of TRAIN, compared on TEST");

@@ -23,6 +23,6 @@ void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
 void addShapesCommands(CLI::App& app, Context& ctx);    // interpolate
 void addTraceCommands(CLI::App& app, Context& ctx);     // trace
-void addInduceCommands(CLI::App& app, Context& ctx);    // grid induce, eval induce (after addGridCommands)
+void addInduceCommands(CLI::App& app, Context& ctx);    // grid label, grid induce, eval induce (after addGridCommands)
 
 }  // namespace bifa::cli

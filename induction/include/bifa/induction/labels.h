@@ -18,6 +18,7 @@
 //                          neighbours).
 //   STYLE                  required: a style code of seed Figure 4.5.
 // docs/induction.md is the reference.
+#include "bifa/engine/analysis.h"
 #include "bifa/engine/attributes.h"
 #include "bifa/geometry/diagnostic.h"
 
@@ -81,6 +82,11 @@ inline constexpr std::size_t kMaxLabelBytes = std::size_t(16) << 20;
 // The contradictions among `examples` (identical attributes, several styles),
 // sorted by first index. Exact comparison: attribute values are exact.
 [[nodiscard]] std::vector<Contradiction> findContradictions(const std::vector<Example>& examples);
+
+// One example per segment of an analysed character, style "" (for the
+// expert to fill in), label "<label>#<k>" (k from 1 in writing order, as
+// validation::labeledSegments names corpus segments), stroke from 1.
+[[nodiscard]] std::vector<Example> examplesOf(const engine::CharacterAnalysis& analysis, const std::string& label);
 
 // Canonical bifa-labels CSV of `examples`: header CHAR,STROKE,SEGMENT,INPUT..NEXT2,STYLE,
 // LF line ends, numbers in shortest round-trip form. readLabels reads it back
