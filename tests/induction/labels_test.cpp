@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -123,6 +124,42 @@ TEST(Labels, WriteThenReadIsTheSame) {
   ASSERT_EQ(b.examples.size(), a.examples.size());
   EXPECT_EQ(writeLabels(b.examples), text);
   EXPECT_EQ(text, test::readBytes(kBad / "good.csv"));  // good.csv is in canonical form
+}
+
+// Seeded mutations of a good file (bytes replaced, deleted, or a comma,
+// quote or newline inserted): the reader never throws, every example it
+// returns has a valid style, and a failure always says where.
+TEST(LabelsBad, MutatedFilesAreReadOrRefusedWithALocation) {
+  const std::string good = test::readBytes(kBad / "good.csv");
+  ASSERT_FALSE(good.empty());
+  std::uint64_t state = 12345;
+  auto next = [&state] {  // xorshift64: seeded, the same everywhere
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return state;
+  };
+  constexpr std::array<char, 6> kInserts = {',', '"', '\n', '\r', 'A', '9'};
+  int refused = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::string text = good;
+    for (int k = 0, edits = 1 + int(next() % 4); k < edits && !text.empty(); ++k) {
+      const std::size_t at = next() % text.size();
+      switch (next() % 3) {
+        case 0: text[at] = char(next() % 256); break;
+        case 1: text.erase(at, 1 + next() % 3); break;
+        default: text.insert(at, 1, kInserts[next() % kInserts.size()]); break;
+      }
+    }
+    LabelSet set;
+    ASSERT_NO_THROW(set = readLabels(text, "mutated.csv"));
+    for (const Example& e : set.examples) EXPECT_EQ(e.style.size(), 3u) << text;
+    if (set.ok()) continue;
+    ++refused;
+    const auto error = std::find_if(set.diagnostics.begin(), set.diagnostics.end(),
+                                    [](const Diagnostic& d) { return d.severity == Severity::Error; });
+    ASSERT_NE(error, set.diagnostics.end());
+    EXPECT_EQ(error->where.file, "mutated.csv");
+  }
+  EXPECT_GT(refused, 1000);
 }
 
 }  // namespace
