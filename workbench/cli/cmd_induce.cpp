@@ -344,7 +344,7 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("labels", o->labels, "bifa-labels CSV: CHAR,STROKE,SEGMENT,INPUT ... NEXT2,STYLE")->required();
   cmd->add_option("--input", o->input, "only the examples of this phase-1 code (e.g. A1)");
   cmd->add_option("-o,--output", o->output, "write the proposed grid here (default: standard output)");
-  cmd->add_option("--with", o->with, "keep this grid's rows; propose rows only where it gets examples wrong or leaves them");
+  cmd->add_option("--with", o->with, "keep this grid's rows; propose rows only where it styles examples wrongly or not at all");
   cmd->add_flag("--explain", o->explain, "per row: examples covered, nearest counter-example, threshold slack");
   cmd->add_option("--ask", o->ask, "list the N unlabelled TRAIN corpus segments whose label would most change the proposal");
   cmd->add_option("--ask-out", o->askOut, "write the --ask queue as a bifa-labels CSV to confirm or correct: STYLE = the proposal's guess, empty for a gap");
