@@ -2,6 +2,8 @@
 // seed 000 §6: a new master is new stroke profiles plus new inference rules).
 #include "bifa/inference/style_pack.h"
 
+#include "bifa/inference/pack.h"
+
 #include "bifa/geometry/file_io.h"
 
 #include "bifa/grids/compiler.h"
@@ -214,15 +216,42 @@ BundleLoad parseBundle(std::string_view text, const std::string& fileName) {
   return out;
 }
 
+namespace {
+
+// A bifa-pack/2 folder (manifest.json): verified as a whole before use
+// (issue 15: loading a pack always verifies it), then read like a folder.
+StylePackLoad loadVerifiedPack(const fs::path& dir) {
+  StylePackLoad out;
+  PackVerification v = verifyPack(dir);
+  out.diagnostics = std::move(v.diagnostics);
+  if (hasErrors(out.diagnostics)) return out;
+  out.pack = std::move(v.pack);
+  RulePack& pack = out.pack;
+  pack.directory = dir;
+  pack.gridPath = dir / "grid.csv";
+  pack.profilesPath = dir / "profiles.json";
+  std::error_code ec;
+  if (fs::is_regular_file(dir / "samples" / "samples.json", ec)) pack.samplesPath = dir / "samples" / "samples.json";
+  return out;
+}
+
+}  // namespace
+
 StylePackLoad loadStylePack(const fs::path& dir) {
   StylePackLoad out;
   RulePack& pack = out.pack;
   Diagnostics& diags = out.diagnostics;
   std::error_code ec;
+  if (fs::is_regular_file(dir, ec) && dir.extension() == ".zip") {
+    diags.push_back(make(Severity::Error, "pack.zip-needs-import",
+                         "a .zip pack is used once imported: bifa pack import " + dir.string(), dir));
+    return out;
+  }
   if (!fs::is_directory(dir, ec)) {
     diags.push_back(make(Severity::Error, "pack.not-found", "no style pack folder here", dir));
     return out;
   }
+  if (fs::exists(dir / kManifestFile, ec)) return loadVerifiedPack(dir);
   pack.directory = dir;
   Metadata meta;
   const fs::path metaFile = dir / "pack.json";

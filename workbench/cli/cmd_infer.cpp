@@ -1,5 +1,5 @@
-// bifa infer | bifa pack export: phase-2 inference with a style pack
-// (seed 000 §4.3.2) and style-pack export (docs/style-pack.md).
+// bifa infer: phase-2 inference with a style pack (seed 000 §4.3.2).
+// The pack verbs are in cmd_pack.cpp.
 #include "commands.h"
 #include "support.h"
 
@@ -172,27 +172,6 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
   return o.check && cov.disagreements ? 1 : 0;
 }
 
-int runExport(const Context& ctx, const std::string& style, const std::string& output) {
-  inference::StylePackLoad pack = inference::loadStylePack(style, ctx.stylesDir);
-  printDiagnostics(pack.diagnostics, true);
-  if (!pack.ok()) return 1;
-  if (output.size() > 5 && output.substr(output.size() - 5) == ".json") {
-    inference::PackExport bundle = inference::exportBundle(pack.pack);
-    printDiagnostics(bundle.diagnostics);
-    if (!bundle.ok()) return 1;
-    if (!writeOutput(output, bundle.text)) return 1;
-    std::printf("wrote %s (bifa-pack/1 bundle of %s, %zu rules)\n", output.c_str(), pack.pack.name.c_str(),
-                pack.pack.grid.rows.size());
-    return 0;
-  }
-  const Diagnostics diags = inference::exportFolder(pack.pack, output);
-  printDiagnostics(diags);
-  if (hasErrors(diags)) return 1;
-  std::printf("wrote %s/ (pack.json, grid.csv, %s.clp%s)\n", output.c_str(), pack.pack.name.c_str(),
-              pack.pack.profilesPath.empty() ? "" : ", profiles.json");
-  return 0;
-}
-
 }  // namespace
 
 void addInferCommands(CLI::App& app, Context& ctx) {
@@ -216,15 +195,6 @@ void addInferCommands(CLI::App& app, Context& ctx) {
     }
     ctx.exitCode = o->corpus ? runCorpus(ctx, *o) : runCharacters(ctx, *o);
   });
-
-  auto* pack = app.add_subcommand("pack", "style packs");
-  pack->require_subcommand(1);
-  auto* exportCmd = pack->add_subcommand("export", "export a pack: a folder, or a bifa-pack/1 bundle if -o ends in .json");
-  auto style = std::make_shared<std::string>();
-  auto output = std::make_shared<std::string>();
-  exportCmd->add_option("style", *style, "style pack name or folder")->required();
-  exportCmd->add_option("-o,--output", *output, "output folder, or a .json file for the bundle")->required();
-  exportCmd->callback([&ctx, style, output] { ctx.exitCode = runExport(ctx, *style, *output); });
 }
 
 }  // namespace bifa::cli

@@ -18,7 +18,8 @@ struct Context {
 // Each returns nothing; sub-commands set ctx.exitCode in their callbacks.
 void addPhase1Commands(CLI::App& app, Context& ctx);  // classify, eval phase1, train phase1
 void addGridCommands(CLI::App& app, Context& ctx);    // grid import|export|show, compile
-void addInferCommands(CLI::App& app, Context& ctx);   // infer, pack export
+void addInferCommands(CLI::App& app, Context& ctx);   // infer
+void addPackCommands(CLI::App& app, Context& ctx);    // pack export|import|verify, facts
 void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
 void addShapesCommands(CLI::App& app, Context& ctx);    // interpolate

@@ -25,6 +25,7 @@ int run(int argc, char** argv) {
   bifa::cli::addPhase1Commands(app, ctx);
   bifa::cli::addGridCommands(app, ctx);
   bifa::cli::addInferCommands(app, ctx);
+  bifa::cli::addPackCommands(app, ctx);
   bifa::cli::addValidateCommands(app, ctx);
   bifa::cli::addRenderCommands(app, ctx);
   bifa::cli::addShapesCommands(app, ctx);
