@@ -291,8 +291,10 @@ Diagnostics writePackFolder(const PackTree& tree, const fs::path& dir) {
   if (name.filename().empty()) name = name.parent_path();
   const fs::path staging = name.parent_path() / ("." + name.filename().string() + ".part-" + std::to_string(::getpid()));
   fs::remove_all(staging, ec);
-  if (!fs::create_directories(staging, ec) || ec) {
-    diags.push_back(error("pack.write-failed", "cannot create the folder: " + ec.message(), staging));
+  // create_directory, not create_directories: the parent must exist, so no
+  // folder is made outside the target.
+  if (!fs::create_directory(staging, ec) || ec) {
+    diags.push_back(error("pack.write-failed", "cannot create the folder (does its parent exist?): " + ec.message(), staging));
     return diags;
   }
   for (const PackFile& f : tree.files) {

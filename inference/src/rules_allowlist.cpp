@@ -130,12 +130,12 @@ class Checker {
     const std::string& kind = form.kids[0].token->text;
     const bool named = form.kids.size() > 1 && isSymbol(form.kids[1]);
     m_path = kind + (named ? " " + form.kids[1].token->text : "");
-    scanAtoms(form);
     if (kind != "deftemplate" && kind != "defrule" && kind != "deffacts") {
       error("rules.forbidden-construct",
             "construct '" + kind + "' is not allowed in a pack (only deftemplate, defrule, deffacts)", form.kids[0]);
       return;
     }
+    scanAtoms(form);
     if (!named) {
       error("rules.bad-form", kind + " needs a name", form);
       return;
@@ -353,7 +353,7 @@ class Checker {
         for (std::size_t v = 1; v < s.kids.size(); ++v) value(s.kids[v]);
       }
     } else {
-      error("rules.forbidden-action",
+      error("rules.forbidden-function",
             "action '" + head + "' is not allowed in a pack (only assert, modify and retract of its own templates)",
             n.kids[0]);
     }

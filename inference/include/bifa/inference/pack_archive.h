@@ -70,7 +70,7 @@ struct PackTreeRead {
 // A folder is read as a folder; anything else as a zip.
 [[nodiscard]] PackTreeRead readPackTree(const std::filesystem::path& path, const PackLimits& limits = {});
 
-// Writes the tree into `dir`, which must not exist yet: the files go to a
+// Writes the tree into `dir`, which must not exist yet (its parent must): the files go to a
 // fresh sibling folder that is renamed to `dir` at the end, so a failure
 // leaves nothing behind and nothing is written outside `dir`'s parent.
 // Errors: pack.exists, pack.bad-name (a path checkPackPath refuses),

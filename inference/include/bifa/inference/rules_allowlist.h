@@ -46,8 +46,8 @@ struct RulesCheck {
   //   rules.too-deep                forms nested deeper than 128
   //   rules.not-a-form              text outside any construct
   //   rules.forbidden-construct     a construct not on the list
-  //   rules.forbidden-function      a call of a function not on the list
-  //   rules.forbidden-action        a right-hand-side action not on the list
+  //   rules.forbidden-function      a call of a function not on the list, or an
+  //                                 action other than assert, modify, retract
   //   rules.global-variable         a ?*global* variable
   //   rules.module-name             a module-qualified symbol (MAIN::x)
   //   rules.foreign-template        a pattern, assert or fact of a template the text does not define
