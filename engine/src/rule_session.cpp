@@ -23,7 +23,7 @@ namespace {
 // Every function undefined at session start, sorted, with the reason
 // (docs/rule-session.md repeats this table). The list was taken from the
 // function table of a fresh libclips 6.30 environment (413 functions).
-constexpr std::array<std::string_view, 70> kSandboxed = {
+constexpr std::array<std::string_view, 72> kSandboxed = {
     // --- reach outside the process: files, shell, terminal, exit
     //     batch, batch*, load, load*, bload, bsave, save, constructs-to-c:
     //     read or write construct files; dribble-*: transcript files;
@@ -35,12 +35,17 @@ constexpr std::array<std::string_view, 70> kSandboxed = {
     // --- process-global state: set-locale calls setlocale(3); seed and
     //     random use the C library's rand(3) state; time and timer read the
     //     wall clock (determinism: a rule must not depend on them).
+    // --- indirect calls: eval and funcall resolve a name only at run time,
+    //     so a rule could reach a function that no text of it names (issue
+    //     15: packs come from strangers; the static allowlist of
+    //     inference/rules_allowlist.h refuses them too, the first wall).
     // --- session integrity: the host alone resets, runs and (re)defines;
     //     a rule must not clear the environment, start a nested run, build
     //     or undefine constructs, or change settings that alter later
     //     characters (strategy, duplication, constraint checking, watch).
     "batch", "batch*", "bload", "bload-instances", "bsave", "bsave-instances", "build", "clear",
-    "close", "conserve-mem", "constructs-to-c", "dribble-off", "dribble-on", "exit", "fetch",
+    "close", "conserve-mem", "constructs-to-c", "dribble-off", "dribble-on", "eval", "exit", "fetch",
+    "funcall",
     "get-char", "get-region", "load", "load*", "load-facts", "load-instances", "open",
     "print-region", "profile", "random", "read", "read-number", "readline", "remove",
     "remove-break", "rename", "reset", "restore-instances", "run", "save", "save-facts",

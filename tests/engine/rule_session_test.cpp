@@ -300,20 +300,15 @@ TEST(RuleSession, RulesCannotTouchFilesOrEndTheHost) {
                                        "(defrule attack (segment (id ?id)) => " + call + ")\n");
     EXPECT_TRUE(hasErrors(d)) << call;
   }
-  // Indirect calls, resolved only at run time, fail at run time.
-  ASSERT_FALSE(hasErrors(session.load(
-      clipsTemplates() +
-      "(defrule indirect (segment (id ?id)) =>"
-      " (eval \"(system \\\"touch " + created + "\\\")\")"
-      " (funcall system \"touch " + created + "\")"
-      " (funcall exit)"
-      " (eval \"(exit)\")"
-      " (assert (conclusion (segment ?id) (style A1a) (rule \"indirect\"))))\n")));
-  const std::vector<SegmentAttributes> segs = {horizontal(50)};
-  const CharacterConclusions r = session.classify(segs);
-  EXPECT_FALSE(r.complete);
-  EXPECT_TRUE(hasCode(r.diagnostics, "rules.runtime-error")) << allMessages(r.diagnostics);
-
+  // Indirect calls (issue 15): eval and funcall are undefined too, so a
+  // rule that would reach system or exit through them does not load.
+  for (const std::string& call : {"(eval \"(system \\\"touch " + created + "\\\")\")",
+                                  "(funcall system \"touch " + created + "\")", std::string("(funcall exit)"),
+                                  std::string("(eval \"(exit)\")")}) {
+    const Diagnostics d = session.load(clipsTemplates() + "(defrule indirect (segment (id ?id)) => " + call + ")\n");
+    EXPECT_TRUE(hasErrors(d)) << call;
+  }
+  EXPECT_FALSE(session.isLoaded());
   EXPECT_FALSE(fs::exists(created));
   EXPECT_TRUE(fs::exists(victim));
   fs::remove_all(dir);
