@@ -49,6 +49,9 @@ struct StylePackLoad {
 };
 
 // Loads the pack in folder `dir`. Never throws (std::bad_alloc aside), never prints.
+// A folder that holds manifest.json is a bifa-pack/2 pack (pack.h): it is
+// verified as a whole first (verifyPack, with its codes) and read only when
+// it passes; a .zip file is refused with pack.zip-needs-import (import it).
 // Fatal (Error, ok() false):
 //   pack.not-found        `dir` is not a folder
 //   json.*                pack.json is not JSON, or above 1 MiB (bifa/json/reader.h:
