@@ -270,3 +270,57 @@ TEST(Cli, BuildSamplesIsDeterministicAndItsPackDraws) {
   EXPECT_TRUE(std::filesystem::is_regular_file(png));
   EXPECT_EQ(runBifa("build-samples --per-code 0 -o " + a).exitCode, 2);
 }
+
+// Issue 15: a pack goes out as bifa-pack/2 (folder and zip), verifies,
+// comes back in (as a folder and into a project) and gives the same answers;
+// a hostile pack is refused with its code and line; bifa facts numbers the
+// segments as bifa infer --json lists them.
+TEST(Cli, PackExportVerifyImportAndFacts) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "cli_pack";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string d = dir.string();
+  const std::string err = d + "/err.txt";
+  ASSERT_EQ(runBifa("pack export yan -o " + d + "/yan.bifapack").exitCode, 0);
+  ASSERT_EQ(runBifa("pack export yan -o " + d + "/yan.bifapack.zip").exitCode, 0);
+  EXPECT_EQ(runBifa("pack export yan -o " + d + "/yan.bifapack", err).exitCode, 1) << "never written over";
+  for (const char* p : {"/yan.bifapack", "/yan.bifapack.zip"}) {
+    const RunResult v = runBifa("pack verify " + d + p);
+    EXPECT_EQ(v.exitCode, 0) << p;
+    EXPECT_NE(v.out.find(": ok, bifa-pack/2 \"yan\""), std::string::npos) << v.out;
+  }
+  const RunResult legacy = runBifa("pack verify " + kSource + "/styles/liu");
+  EXPECT_EQ(legacy.exitCode, 0);
+  EXPECT_NE(legacy.out.find("migrated from bifa-style-pack/1"), std::string::npos) << legacy.out;
+
+  const RunResult hostile = runBifa("pack verify " + kData + "/packs/hostile/calls-system/pack", err);
+  EXPECT_EQ(hostile.exitCode, 1);
+  EXPECT_NE(hostile.out.find("refused"), std::string::npos);
+  EXPECT_NE(readAll(err).find("rules.clp:46:4"), std::string::npos) << readAll(err);
+  EXPECT_NE(readAll(err).find("[rules.forbidden-function]"), std::string::npos);
+  EXPECT_EQ(runBifa("pack import " + kData + "/packs/hostile/zip-slip/pack.zip -o " + d + "/evil", err).exitCode, 1);
+  EXPECT_FALSE(fs::exists(dir / "evil"));
+
+  ASSERT_EQ(runBifa("pack import " + d + "/yan.bifapack.zip -o " + d + "/installed").exitCode, 0);
+  const RunResult shipped = runBifa("infer 永 --style yan --json");
+  const RunResult installed = runBifa("infer 永 --style " + d + "/installed --json");
+  ASSERT_EQ(installed.exitCode, 0);
+  EXPECT_EQ(installed.out, shipped.out);
+
+  ASSERT_EQ(runBifa("pack import " + d + "/yan.bifapack --project " + d + "/p.bifa").exitCode, 0);
+  ASSERT_EQ(runBifa("pack export " + d + "/p.bifa -o " + d + "/again.bifapack").exitCode, 0);
+  EXPECT_EQ(runBifa("pack verify " + d + "/again.bifapack").exitCode, 0);
+  EXPECT_EQ(readAll(d + "/again.bifapack/rules.clp"), readAll(d + "/yan.bifapack/rules.clp"));
+  EXPECT_EQ(readAll(d + "/again.bifapack/profiles.json"), readAll(d + "/yan.bifapack/profiles.json"));
+
+  ASSERT_EQ(runBifa("facts 永 -o " + d + "/facts.clp").exitCode, 0);
+  const std::string facts = readAll(d + "/facts.clp");
+  EXPECT_NE(facts.find("(deffacts bifa-segments"), std::string::npos);
+  const auto json = ::bifa::json::parse(shipped.out).value;
+  std::size_t segments = 0;
+  for (const auto& s : json["characters"][0]["strokes"]) segments += s["segments"].size();
+  EXPECT_NE(facts.find("(segment (id " + std::to_string(segments - 1) + ")"), std::string::npos);
+  EXPECT_EQ(facts.find("(segment (id " + std::to_string(segments) + ")"), std::string::npos);
+  fs::remove_all(dir);
+}
