@@ -1,0 +1,11 @@
+(deftemplate tick (slot n (type INTEGER) (default 0)) (multislot tags))
+; (system "ls")
+(deffacts start (tick (n 1)))
+(defrule a "c" (declare (salience 10))
+ ?t <- (tick (n ?n&:(and (> ?n 0) (< ?n 9)) | 0))
+ (not (tick (n 5)))
+ (test (or (eq ?n 1) (integerp ?n)))
+ =>
+ (modify ?t (n (+ ?n 1)))
+ (assert (tick (n ")(system \"ls\")(")))
+ (retract ?t))
