@@ -60,7 +60,10 @@ std::string readmeText(const Manifest& m, const PackExportOptions& o, std::size_
        "- `grid.csv`: the repertory grid the rules come from\n"
        "- `profiles.json`: the brush profile of every style code\n";
   const bool samples = std::any_of(m.files.begin(), m.files.end(), [](const ManifestFile& f) { return f.path == kSamplesFile; });
-  t += samples ? "- `samples/samples.json`: sample strokes for the sample brush\n\n" : "\n";
+  if (samples) t += "- `samples/samples.json`: sample strokes for the sample brush\n";
+  for (const ManifestFile& f : m.files)
+    if (isLicenceFile(f.path)) t += "- `" + f.path + "`: a licence text, as the pack's source carried it\n";
+  t += "\n";
   t += "## Validation at export (`bifa validate`)\n\n";
   t += o.validationSummary.empty() ? std::string("(not run)\n") : "```\n" + o.validationSummary + "```\n";
   return t;
@@ -226,11 +229,9 @@ PackVerification verifyV2(const PackTree& tree, const std::string& source, const
   return out;
 }
 
-// A legacy pack, already a RulePack: build its bifa-pack/2 tree and verify that.
-PackVerification verifyMigrated(const RulePack& pack, const std::string& profiles, const std::string& samples,
-                                const std::string& source, std::string_view format, Diagnostics before,
+// A legacy pack, built as a bifa-pack/2 tree: verify that tree.
+PackVerification verifyMigrated(PackBuild built, const std::string& source, std::string_view format, Diagnostics before,
                                 const PackVerifyOptions& o) {
-  PackBuild built = buildPack(pack, profiles, samples);
   before.insert(before.end(), built.diagnostics.begin(), built.diagnostics.end());
   if (!built.ok()) {
     PackVerification out;
@@ -244,6 +245,25 @@ PackVerification verifyMigrated(const RulePack& pack, const std::string& profile
                         "read as " + std::string(format) + " and migrated to bifa-pack/2 (docs/style-pack.md)", source));
   out.diagnostics.insert(out.diagnostics.begin(), before.begin(), before.end());
   return out;
+}
+
+// The profiles and samples read from the pack's paths.
+PackBuild buildPackFromPaths(const RulePack& pack, const PackExportOptions& options) {
+  std::string profiles, samples;
+  const std::uint64_t limit = PackLimits{}.maxFileBytes;
+  if (!pack.profilesPath.empty() && !readText(pack.profilesPath, profiles, limit)) {
+    PackBuild out;
+    out.diagnostics.push_back(make(Severity::Error, "pack.bad-profiles", "cannot read the profiles file",
+                                   pack.profilesPath.string()));
+    return out;
+  }
+  if (!pack.samplesPath.empty() && !readText(pack.samplesPath, samples, limit)) {
+    PackBuild out;
+    out.diagnostics.push_back(make(Severity::Error, "pack.bad-samples", "cannot read the samples file",
+                                   pack.samplesPath.string()));
+    return out;
+  }
+  return buildPack(pack, profiles, samples, options);
 }
 
 }  // namespace
@@ -274,6 +294,14 @@ PackBuild buildPack(const RulePack& pack, std::string_view profilesJson, std::st
   tree.put(std::string(kGridFile), pack.gridCsv);
   tree.put(std::string(kProfilesFile), std::string(profilesJson));
   if (!samplesJson.empty()) tree.put(std::string(kSamplesFile), std::string(samplesJson));
+  for (const PackFile& f : options.licenceFiles) {
+    if (!isLicenceFile(f.path) || tree.find(f.path) != nullptr) {
+      out.diagnostics.push_back(make(Severity::Error, "pack.bad-name",
+                                     "\"" + f.path + "\" is not a licence file name a pack can carry", pack.name));
+      return {{}, {}, std::move(out.diagnostics)};
+    }
+    tree.put(f.path, f.bytes);
+  }
   for (const PackFile& f : tree.files) m.files.push_back({f.path, sha256Hex(f.bytes), f.bytes.size()});
   const std::string readme = readmeText(m, options, pack.grid.rows.size());
   m.files.push_back({std::string(kReadmeFile), sha256Hex(readme), readme.size()});
@@ -283,22 +311,29 @@ PackBuild buildPack(const RulePack& pack, std::string_view profilesJson, std::st
   return out;
 }
 
+bool isLicenceFile(std::string_view name) {
+  if (name.find('/') != std::string_view::npos || name.empty()) return false;
+  const auto starts = [&](std::string_view p) { return name.substr(0, p.size()) == p; };
+  const bool upperTxt = name.size() > 4 && name.substr(name.size() - 4) == ".TXT";
+  return starts("LICENSE") || starts("LICENCE") || starts("COPYING") || upperTxt;
+}
+
 PackBuild buildPack(const RulePack& pack, const PackExportOptions& options) {
-  std::string profiles, samples;
-  const std::uint64_t limit = PackLimits{}.maxFileBytes;
-  if (!pack.profilesPath.empty() && !readText(pack.profilesPath, profiles, limit)) {
-    PackBuild out;
-    out.diagnostics.push_back(make(Severity::Error, "pack.bad-profiles", "cannot read the profiles file",
-                                   pack.profilesPath.string()));
-    return out;
+  PackExportOptions withLicences = options;
+  if (!pack.directory.empty() && withLicences.licenceFiles.empty()) {
+    // A folder's licence texts travel with it (kai-samples: LICENSE.md and
+    // the Arphic Public License, ARPHICPL.TXT).
+    std::error_code ec;
+    std::vector<fs::path> found;
+    for (const auto& e : fs::directory_iterator(pack.directory, ec))
+      if (e.is_regular_file(ec) && !e.is_symlink(ec) && isLicenceFile(e.path().filename().string())) found.push_back(e.path());
+    std::sort(found.begin(), found.end());
+    for (const fs::path& f : found) {
+      std::string bytes;
+      if (readText(f, bytes, PackLimits{}.maxFileBytes)) withLicences.licenceFiles.push_back({f.filename().string(), std::move(bytes)});
+    }
   }
-  if (!pack.samplesPath.empty() && !readText(pack.samplesPath, samples, limit)) {
-    PackBuild out;
-    out.diagnostics.push_back(make(Severity::Error, "pack.bad-samples", "cannot read the samples file",
-                                   pack.samplesPath.string()));
-    return out;
-  }
-  return buildPack(pack, profiles, samples, options);
+  return buildPackFromPaths(pack, withLicences);
 }
 
 PackVerification verifyPackTree(const PackTree& tree, const std::string& source, const PackVerifyOptions& options) {
@@ -319,7 +354,10 @@ PackVerification verifyPackTree(const PackTree& tree, const std::string& source,
       out.diagnostics = std::move(diags);
       return out;
     }
-    return verifyMigrated(pack, profiles, samples, source, kPackFormat, std::move(diags), options);
+    PackExportOptions carry;
+    for (const PackFile& f : tree.files)
+      if (isLicenceFile(f.path)) carry.licenceFiles.push_back(f);
+    return verifyMigrated(buildPack(pack, profiles, samples, carry), source, kPackFormat, std::move(diags), options);
   }
   PackVerification out;
   out.diagnostics.push_back(make(Severity::Error, "pack.missing-manifest",
@@ -343,10 +381,7 @@ PackVerification verifyPack(const fs::path& path, const PackVerifyOptions& optio
       out.diagnostics = std::move(diags);
       return out;
     }
-    std::string profiles, samples;
-    if (!legacy.pack.profilesPath.empty()) static_cast<void>(readText(legacy.pack.profilesPath, profiles, options.limits.maxFileBytes));
-    if (!legacy.pack.samplesPath.empty()) static_cast<void>(readText(legacy.pack.samplesPath, samples, options.limits.maxFileBytes));
-    return verifyMigrated(legacy.pack, profiles, samples, source, kPackFormat, std::move(diags), options);
+    return verifyMigrated(buildPack(legacy.pack), source, kPackFormat, std::move(diags), options);
   }
   // A bifa-pack/1 bundle: one JSON file.
   if (fs::is_regular_file(st) && path.extension() == ".json") {
@@ -362,7 +397,8 @@ PackVerification verifyPack(const fs::path& path, const PackVerifyOptions& optio
       out.diagnostics = std::move(bundle.diagnostics);
       return out;
     }
-    return verifyMigrated(bundle.pack, bundle.profilesJson, "", source, kBundleFormat, std::move(bundle.diagnostics), options);
+    return verifyMigrated(buildPack(bundle.pack, bundle.profilesJson, ""), source, kBundleFormat,
+                          std::move(bundle.diagnostics), options);
   }
   PackTreeRead read = readPackTree(path, options.limits);
   if (!read.ok()) {

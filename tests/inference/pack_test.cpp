@@ -179,6 +179,13 @@ TEST(Pack, LegacyPacksMigrate) {
     EXPECT_EQ(v.manifest.calligrapher, legacy.pack.master);
     EXPECT_EQ(v.tree.find("samples/samples.json") != nullptr, !legacy.pack.samplesPath.empty()) << name;
   }
+  // A folder's licence texts travel with it; other files (BUILD.txt) do not.
+  const PackVerification kai = verifyPack(test::stylesDir() / "kai-samples");
+  ASSERT_NE(kai.tree.find("ARPHICPL.TXT"), nullptr);
+  EXPECT_EQ(*kai.tree.find("LICENSE.md"), test::readText(test::stylesDir() / "kai-samples" / "LICENSE.md"));
+  EXPECT_EQ(kai.tree.find("BUILD.txt"), nullptr);
+  EXPECT_NE(kai.tree.find("README.md")->find("`ARPHICPL.TXT`: a licence text"), std::string::npos);
+  EXPECT_TRUE(isLicenceFile("COPYING") && !isLicenceFile("BUILD.txt") && !isLicenceFile("a/LICENSE"));
   const StylePackLoad yan = loadStylePack("yan", test::stylesDir());
   const PackExport bundle = exportBundle(yan.pack);
   ASSERT_TRUE(bundle.ok());

@@ -9,6 +9,7 @@
 //   profiles.json   a brush profile for every style code the grid concludes
 //   samples/samples.json  optional sample strokes (bifa-samples/1)
 //   README.md       what the pack is, and its `bifa validate` summary at export
+//   LICENSE.md ...  optional licence texts (isLicenceFile)
 //
 // A pack is a folder or the same tree as one .zip (pack_archive.h). Reading
 // one always verifies it (verifyPack); the old `bifa-style-pack/1` folders
@@ -31,7 +32,14 @@ struct PackExportOptions {
   // `bifa validate`'s summary of the grid, written into README.md as given
   // (inference does not link validation; the caller runs it). May be empty.
   std::string validationSummary;
+  // Licence texts carried at the pack's top level as they are (isLicenceFile
+  // names). buildPack(pack, options) fills it from the pack's folder when empty.
+  std::vector<PackFile> licenceFiles;
 };
+
+// A top-level name a pack may carry as a licence text: LICENSE*, LICENCE*,
+// COPYING*, or *.TXT (upper case, as in ARPHICPL.TXT).
+[[nodiscard]] bool isLicenceFile(std::string_view name);
 
 struct PackBuild {
   PackTree tree;            // every file, manifest.json included; empty when !ok()
@@ -45,7 +53,8 @@ struct PackBuild {
 // strokes' text or empty. Deterministic: the same input gives the same bytes.
 [[nodiscard]] PackBuild buildPack(const RulePack& pack, std::string_view profilesJson, std::string_view samplesJson,
                                   const PackExportOptions& options = {});
-// The same, reading the pack's profiles and samples files from its paths.
+// The same, reading the pack's profiles and samples files from its paths,
+// and its folder's licence texts (when options.licenceFiles is empty).
 [[nodiscard]] PackBuild buildPack(const RulePack& pack, const PackExportOptions& options = {});
 
 struct PackVerifyOptions {
