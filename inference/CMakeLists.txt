@@ -10,6 +10,6 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 bifa_add_library(inference
   SOURCES src/style_pack.cpp src/inferencer.cpp src/coverage.cpp src/inference_json.cpp
-          src/clips_lexer.cpp src/rules_allowlist.cpp src/pack_archive.cpp src/pack_manifest.cpp src/pack.cpp src/clips_facts.cpp
+          src/clips_lexer.cpp src/rules_allowlist.cpp src/pack_archive.cpp src/pack_manifest.cpp src/pack.cpp src/clips_facts.cpp src/grid_diff.cpp
   PUBLIC_DEPS bifa::engine bifa::grids
   PRIVATE_DEPS bifa::json PkgConfig::LIBZIP OpenSSL::Crypto)

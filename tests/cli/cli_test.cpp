@@ -314,6 +314,12 @@ TEST(Cli, PackExportVerifyImportAndFacts) {
   EXPECT_EQ(readAll(d + "/again.bifapack/rules.clp"), readAll(d + "/yan.bifapack/rules.clp"));
   EXPECT_EQ(readAll(d + "/again.bifapack/profiles.json"), readAll(d + "/yan.bifapack/profiles.json"));
 
+  // Liu reuses Yan's grid: no row differs; a hostile pack is refused before any diff.
+  const RunResult diff = runBifa("pack diff yan " + kSource + "/styles/liu");
+  EXPECT_EQ(diff.exitCode, 0);
+  EXPECT_NE(diff.out.find("0 rows added, 0 removed, 0 changed, 87 unchanged"), std::string::npos) << diff.out;
+  EXPECT_EQ(runBifa("pack diff yan " + kData + "/packs/hostile/calls-system/pack").exitCode, 1);
+
   ASSERT_EQ(runBifa("facts 永 -o " + d + "/facts.clp").exitCode, 0);
   const std::string facts = readAll(d + "/facts.clp");
   EXPECT_NE(facts.find("(deffacts bifa-segments"), std::string::npos);

@@ -6,11 +6,14 @@
 
 #include "bifa/grids/csv.h"
 #include "bifa/inference/clips_facts.h"
+#include "bifa/inference/grid_diff.h"
 #include "bifa/inference/inferencer.h"
 #include "bifa/inference/pack.h"
 #include "bifa/project/grid_rows.h"
 #include "bifa/project/project.h"
 #include "bifa/validation/validate.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <iostream>
@@ -27,6 +30,14 @@ struct PackOptions {
   std::string name;
   inference::PackExportOptions exportOptions;
 };
+
+// A pack argument: a path, or a style name looked up in the styles folder
+// (as --style does: a bare name that is no file or folder here).
+std::string packPath(const Context& ctx, const std::string& spec) {
+  std::error_code ec;
+  if (spec.find('/') != std::string::npos || fs::exists(fs::symlink_status(spec, ec))) return spec;
+  return (ctx.stylesDir / spec).string();
+}
 
 bool endsWith(const std::string& s, std::string_view tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -173,6 +184,35 @@ int runImport(const Context& ctx, const PackOptions& o) {
   return 0;
 }
 
+nlohmann::json diffJson(const inference::GridDiff& d, const std::string& before, const std::string& after) {
+  nlohmann::json changed = nlohmann::json::array();
+  for (const inference::RowChange& c : d.changed) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const inference::CellChange& x : c.cells) cells.push_back({{"column", x.column}, {"before", x.before}, {"after", x.after}});
+    changed.push_back({{"before", c.before}, {"after", c.after}, {"cells", cells}});
+  }
+  return {{"format", "bifa-pack-diff/1"}, {"before", before}, {"after", after}, {"removed", d.removed},
+          {"added", d.added}, {"changed", changed}, {"unchanged", d.unchanged}};
+}
+
+// Both packs are verified first, like any pack read from outside.
+int runDiff(const Context& ctx, const std::string& beforeSpec, const std::string& afterSpec, bool json) {
+  const std::string before = packPath(ctx, beforeSpec), after = packPath(ctx, afterSpec);
+  const inference::PackVerification a = inference::verifyPack(before);
+  const inference::PackVerification b = inference::verifyPack(after);
+  printDiagnostics(a.diagnostics, true);
+  printDiagnostics(b.diagnostics, true);
+  if (!a.ok() || !b.ok()) {
+    if (!a.ok()) printVerdict(a, before);
+    if (!b.ok()) printVerdict(b, after);
+    return 1;
+  }
+  const inference::GridDiff d = inference::diffGrids(a.pack.grid, b.pack.grid);
+  if (json) std::cout << diffJson(d, before, after).dump(1) << "\n";
+  else std::cout << "pack diff " << a.pack.name << " -> " << b.pack.name << "\n" << inference::formatGridDiff(d, a.pack.grid, b.pack.grid);
+  return 0;
+}
+
 int runFacts(const Context& ctx, const std::string& input, const std::string& output) {
   std::vector<engine::CharacterTraces> traces;
   if (!loadInput(ctx, input, traces)) return 1;
@@ -206,13 +246,21 @@ void addPackCommands(CLI::App& app, Context& ctx) {
 
   auto* verify = pack->add_subcommand("verify", "check a pack: checksums, manifest, grid, rules against the allowlist, profiles");
   verify->add_option("pack", o->input, "a bifa-pack/2 folder or .zip, a bifa-style-pack/1 folder or a bifa-pack/1 .json")->required();
-  verify->callback([&ctx, o] { ctx.exitCode = runVerify(o->input); });
+  verify->callback([&ctx, o] { ctx.exitCode = runVerify(packPath(ctx, o->input)); });
 
   auto* import = pack->add_subcommand("import", "verify a pack, then install it as a folder or store it in a project");
   import->add_option("pack", o->input, "a bifa-pack/2 folder or .zip, or a legacy pack")->required();
   import->add_option("-o,--output", o->output, "the folder to create (default: <styles>/<name>)");
   import->add_option("--project", o->project, "store the pack (grid, profiles) in this .bifa project instead");
   import->callback([&ctx, o] { ctx.exitCode = runImport(ctx, *o); });
+
+  auto* diff = pack->add_subcommand("diff", "the rows added, removed and changed between two packs (each verified first)");
+  auto after = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  diff->add_option("old", o->input, "the pack before")->required();
+  diff->add_option("new", *after, "the pack after")->required();
+  diff->add_flag("--json", *json, "JSON output, format bifa-pack-diff/1");
+  diff->callback([&ctx, o, after, json] { ctx.exitCode = runDiff(ctx, o->input, *after, *json); });
 
   auto* facts = app.add_subcommand("facts", "phase 1's segments as one CLIPS deffacts (ids as bifa infer --json lists them)");
   facts->add_option("input", o->input, "characters (looked up in the corpus) or a bifa-traces/1 .json file")->required();
