@@ -9,7 +9,7 @@
 // Invariants (false = broken, the fuzzer saves the input):
 //   - diagnostics follow fuzz_checks.h and json_checks.h;
 //   - a manifest read with no error has a safe name, this Bifa's attribute
-//     schema, sorted files with safe paths, 64-hex checksums and sizes within
+//     schema (name, type, unit, domain), sorted files with safe paths, 64-hex checksums and sizes within
 //     the limits, and manifestJson -> parseManifest gives it back exactly;
 //   - a zip read with no error holds sorted, unique, safe paths, each file
 //     within the size limits; a refused zip returns no files.
@@ -34,7 +34,15 @@ inline bool fuzzManifest(std::string_view text) {
   if (!r.ok()) return true;
   const inference::Manifest& m = r.manifest;
   if (!inference::isSafePackName(m.name)) return broken("a manifest read with no error has an unsafe name");
-  if (m.attributes != inference::currentAttributeSchema()) return broken("a manifest read with no error has another schema");
+  // The schema must match in name, type, unit and domain (the descriptions are prose).
+  const std::vector<inference::ManifestAttribute> mine = inference::currentAttributeSchema();
+  if (m.attributes.size() != mine.size()) return broken("a manifest read with no error has another schema");
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const inference::ManifestAttribute& a = m.attributes[k];
+    if (a.name != mine[k].name || a.type != mine[k].type || a.unit != mine[k].unit || a.min != mine[k].min ||
+        a.max != mine[k].max)
+      return broken("a manifest read with no error has another schema");
+  }
   const inference::PackLimits limits;
   for (std::size_t k = 0; k < m.files.size(); ++k) {
     const inference::ManifestFile& f = m.files[k];

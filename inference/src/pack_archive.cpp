@@ -286,31 +286,24 @@ Diagnostics writePackFolder(const PackTree& tree, const fs::path& dir) {
       diags.push_back(error(code, nameMessage(code), dir, f.path));
       return diags;
     }
-  // A fresh sibling, renamed at the end: the target appears whole or not at all.
-  fs::path name = dir;
-  if (name.filename().empty()) name = name.parent_path();
-  const fs::path staging = name.parent_path() / ("." + name.filename().string() + ".part-" + std::to_string(::getpid()));
-  fs::remove_all(staging, ec);
-  // create_directory, not create_directories: the parent must exist, so no
-  // folder is made outside the target.
-  if (!fs::create_directory(staging, ec) || ec) {
-    diags.push_back(error("pack.write-failed", "cannot create the folder (does its parent exist?): " + ec.message(), staging));
+  // The target itself is created first (create_directory, not
+  // create_directories: its parent must exist, and a folder that appeared
+  // meanwhile is not written into), so every byte goes inside it; on a
+  // failure it is removed again.
+  if (!fs::create_directory(dir, ec) || ec) {
+    diags.push_back(error(ec ? "pack.write-failed" : "pack.exists",
+                          "cannot create the folder (does its parent exist?): " + ec.message(), dir));
     return diags;
   }
   for (const PackFile& f : tree.files) {
-    const fs::path target = staging / fs::path(f.path);
+    const fs::path target = dir / fs::path(f.path);
     fs::create_directories(target.parent_path(), ec);
     const Diagnostics written = geometry::writeFileAtomic(target, f.bytes);
     if (ec || !written.empty()) {
       diags.push_back(error("pack.write-failed", written.empty() ? ec.message() : written.front().message, dir, f.path));
-      fs::remove_all(staging, ec);
+      fs::remove_all(dir, ec);
       return diags;
     }
-  }
-  fs::rename(staging, name, ec);
-  if (ec) {
-    diags.push_back(error("pack.write-failed", "cannot move the new pack into place: " + ec.message(), dir));
-    fs::remove_all(staging, ec);
   }
   return diags;
 }

@@ -207,6 +207,7 @@ class Checker {
 
   void defrule(const Node& form, const std::string& name, std::size_t body) {
     m_out.rules.push_back(name);
+    m_factVariables.clear();
     std::size_t i = body;
     if (i < form.kids.size() && form.kids[i].list && !form.kids[i].kids.empty() &&
         isSymbol(form.kids[i].kids[0], "declare")) {
@@ -222,7 +223,8 @@ class Checker {
         break;
       }
       if (!n.list && n.token->kind == K::Variable && i + 2 < form.kids.size() && isSymbol(form.kids[i + 1], "<-")) {
-        pattern(form.kids[i + 2]);
+        // ?f <- (template ...): modify ?f may name only that template's slots.
+        if (pattern(form.kids[i + 2]) != nullptr) m_factVariables[n.token->text] = form.kids[i + 2].kids[0].token->text;
         i += 2;
         continue;
       }
@@ -266,10 +268,11 @@ class Checker {
     pattern(n);
   }
 
-  // (template (slot constraint...) ...) on a template defined above.
-  void pattern(const Node& n) {
+  // (template (slot constraint...) ...) on a template defined above; its
+  // slots, or nullptr (reported) when the template is foreign.
+  const std::set<std::string>* pattern(const Node& n) {
     const std::set<std::string>* slots = ownTemplate(n, "pattern");
-    if (slots == nullptr) return;
+    if (slots == nullptr) return nullptr;
     for (std::size_t k = 1; k < n.kids.size(); ++k) {
       const Node& s = n.kids[k];
       if (!slotHead(s, *slots)) continue;
@@ -286,6 +289,7 @@ class Checker {
         else error("rules.bad-form", "a function call in a constraint must follow ':' or '='", x);
       }
     }
+    return slots;
   }
 
   // The template a pattern, an assert or a fact names; nullptr (reported) when foreign.
@@ -340,16 +344,17 @@ class Checker {
         if (n.kids[k].list || (n.kids[k].token->kind != K::Variable && n.kids[k].token->kind != K::Integer))
           error("rules.bad-form", "retract takes fact variables", n.kids[k]);
     } else if (head == "modify") {
-      if (n.kids.size() < 2 || n.kids[1].list || n.kids[1].token->kind != K::Variable) {
-        error("rules.bad-form", "modify takes a fact variable, then (slot value) pairs", n);
+      const auto bound = n.kids.size() < 2 || n.kids[1].list || n.kids[1].token->kind != K::Variable
+                             ? m_factVariables.end()
+                             : m_factVariables.find(n.kids[1].token->text);
+      if (bound == m_factVariables.end()) {
+        error("rules.bad-form", "modify takes a fact variable bound by ?f <- (template ...), then (slot value) pairs", n);
         return;
       }
+      const std::set<std::string>& slots = m_templates[bound->second];
       for (std::size_t k = 2; k < n.kids.size(); ++k) {
         const Node& s = n.kids[k];
-        if (!s.list || s.kids.empty() || !isSymbol(s.kids[0])) {
-          error("rules.bad-form", "modify takes (slot value) pairs", s);
-          continue;
-        }
+        if (!slotHead(s, slots)) continue;
         for (std::size_t v = 1; v < s.kids.size(); ++v) value(s.kids[v]);
       }
     } else {
@@ -368,6 +373,7 @@ class Checker {
   RulesCheck& m_out;
   std::string m_path;
   std::map<std::string, std::set<std::string>> m_templates;
+  std::map<std::string, std::string> m_factVariables;  // ?f -> its template, in the current defrule
 };
 
 }  // namespace

@@ -130,6 +130,8 @@ TEST(RulesAllowlist, RefusalsNameTheConstructAndItsLine) {
       {"(defrule r (segment (id ?id)) => (assert (initial-fact)))", "rules.foreign-template", 1},
       {"(deffacts f (intruder 1))", "rules.foreign-template", 1},
       {"(defrule r (segment (colour red)) =>)", "rules.unknown-slot", 1},
+      {"(deftemplate t (slot n))\n(defrule r ?f <- (t (n ?n)) => (modify ?f (w 1)))", "rules.unknown-slot", 2},
+      {"(defrule r (segment (id ?id)) => (modify ?id (INPUT A1)))", "rules.bad-form", 1},
       {"(defrule r (segment (id ?id)))", "rules.bad-form", 1},
       {"(defrule r (declare (salience (+ 1 2))) (segment) =>)", "rules.bad-form", 1},
       {"(defrule r (segment (id (+ 1 2))) =>)", "rules.bad-form", 1},

@@ -116,7 +116,7 @@ struct PackImport {
 
 // Verifies `source` (verifyPack) and, only if it passes, writes the
 // bifa-pack/2 tree as the folder `targetDir` (writePackFolder: the folder
-// must not exist; it appears whole or not at all; nothing is written
+// must not exist; a failed write removes it again; nothing is written
 // outside it). A legacy source is written migrated.
 [[nodiscard]] PackImport importPack(const std::filesystem::path& source, const std::filesystem::path& targetDir,
                                     const PackVerifyOptions& options = {});

@@ -70,11 +70,10 @@ struct PackTreeRead {
 // A folder is read as a folder; anything else as a zip.
 [[nodiscard]] PackTreeRead readPackTree(const std::filesystem::path& path, const PackLimits& limits = {});
 
-// Writes the tree into `dir`, which must not exist yet (its parent must): the files go to a
-// fresh sibling folder that is renamed to `dir` at the end, so a failure
-// leaves nothing behind and nothing is written outside `dir`'s parent.
-// Errors: pack.exists, pack.bad-name (a path checkPackPath refuses),
-// pack.write-failed.
+// Writes the tree into `dir`, which must not exist yet (its parent must).
+// Every byte is written inside `dir`; on a failure `dir` is removed again,
+// so nothing is left behind. Errors: pack.exists, pack.bad-name (a path
+// checkPackPath refuses), pack.write-failed.
 [[nodiscard]] Diagnostics writePackFolder(const PackTree& tree, const std::filesystem::path& dir);
 
 // Writes the tree as one .zip (deflate, fixed timestamps, files 0644):
