@@ -25,6 +25,8 @@ Diagnostic error(std::string code, std::string message, const fs::path& file, st
   return d;
 }
 
+}  // namespace
+
 std::optional<std::string> readFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;
@@ -32,8 +34,6 @@ std::optional<std::string> readFile(const fs::path& file) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-}  // namespace
 
 bool loadTables(const fs::path& dataDir, StrokeTables& tables, Diagnostics& diags) {
   const fs::path file = dataDir / "cnchar-order.json";

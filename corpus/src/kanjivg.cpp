@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 namespace bifa::corpus {
@@ -114,14 +112,6 @@ bool readStroke(const std::vector<Attribute>& attributes, std::size_t tagAt, Kan
   }
   result.character.strokes.push_back(std::move(stroke));
   return true;
-}
-
-std::optional<std::string> readFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // "05fc3.svg" -> U+5FC3; nullopt for variant files ("05fc3-Kaisho.svg").
