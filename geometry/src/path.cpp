@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -142,10 +143,18 @@ class PathReader {
   std::size_t m_pos = 0;
 };
 
+// Pieces per curve, at most kMaxPieces: a curve with control points far out
+// (a hostile file's 1e300) would otherwise ask for more points than memory
+// holds, or overflow the count. No real outline comes near the cap.
+constexpr double kMaxPieces = 4096;
+int pieces(double wanted) {
+  return std::isfinite(wanted) ? int(std::clamp(std::ceil(wanted), 1.0, kMaxPieces)) : int(kMaxPieces);
+}
+
 void flattenQuad(Polyline& out, Point p0, Point p1, Point p2, double tol) {
   // Segment count from the second difference bound: error <= |p0-2p1+p2|/(8 n^2).
   const double dd = glm::length(p0 - 2.0 * p1 + p2);
-  const int n = std::max(1, int(std::ceil(std::sqrt(dd / (8.0 * tol)))));
+  const int n = pieces(std::sqrt(dd / (8.0 * tol)));
   for (int i = 1; i <= n; ++i) {
     const double t = double(i) / n, u = 1 - t;
     out.push_back(u * u * p0 + 2 * u * t * p1 + t * t * p2);
@@ -154,7 +163,7 @@ void flattenQuad(Polyline& out, Point p0, Point p1, Point p2, double tol) {
 
 void flattenCubic(Polyline& out, Point p0, Point p1, Point p2, Point p3, double tol) {
   const double dd = std::max(glm::length(p0 - 2.0 * p1 + p2), glm::length(p1 - 2.0 * p2 + p3));
-  const int n = std::max(1, int(std::ceil(std::sqrt(6.0 * dd / (8.0 * tol)))));
+  const int n = pieces(std::sqrt(6.0 * dd / (8.0 * tol)));
   for (int i = 1; i <= n; ++i) {
     const double t = double(i) / n, u = 1 - t;
     out.push_back(u * u * u * p0 + 3 * u * u * t * p1 + 3 * u * t * t * p2 + t * t * t * p3);

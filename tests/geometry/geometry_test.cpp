@@ -100,6 +100,18 @@ TEST(Path, SmoothCubicReflectsThePreviousControlPoint) {
   EXPECT_TRUE(flatten(parsePath("M0,0L5,0").path).empty());
 }
 
+// A curve whose control points are far out (a fuzzer's find) is cut into at
+// most 4,096 pieces, not into more points than memory holds.
+TEST(Path, FarControlPointsKeepThePieceCountBounded) {
+  for (const char* text : {"M0,0C1e300,1e300,-1e300,1e300,0,0", "M0,0Q1e300,-1e300,5,5", "M0,0C1e30,0,0,1e30,1,1"}) {
+    const PathParseResult r = parsePath(text);
+    ASSERT_TRUE(r.ok()) << text;
+    const Polyline p = flattenContour(r.path[0], 0.2);
+    EXPECT_GE(p.size(), 2u) << text;
+    EXPECT_LE(p.size(), 4097u) << text;
+  }
+}
+
 TEST(Path, FlattensCurvesWithinTolerance) {
   const PathParseResult r = parsePath("M 0 0 Q 50 100 100 0 Z");
   ASSERT_TRUE(r.ok());

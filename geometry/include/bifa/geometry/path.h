@@ -36,7 +36,8 @@ struct PathParseResult {
 [[nodiscard]] PathParseResult parsePath(std::string_view text);
 Path transformed(const Path& path, const Affine& map);
 // Flattens each contour into a closed polygon; curves are split until the
-// chord error is below tolerance (same units as the path).
+// chord error is below tolerance (same units as the path), into at most 4,096
+// pieces a curve.
 [[nodiscard]] std::vector<Polyline> flatten(const Path& path, double tolerance = 0.25);
 // One contour as an open polyline from its start, every point kept (a
 // single straight segment gives two points); the contour's closing edge, if
