@@ -344,13 +344,28 @@ bool StrokeModel::save(const std::filesystem::path& file, Diagnostics& diagnosti
 }
 
 std::optional<StrokeModel> StrokeModel::load(const std::filesystem::path& file, Diagnostics& diagnostics) {
+  std::ifstream in(file);
+  if (!in) {
+    diagnostics.push_back({Severity::Error, "model.malformed",
+                           "cannot read the phase-1 model (build it with `bifa train phase1`)",
+                           {file.string(), -1, -1, -1, {}}});
+    return std::nullopt;
+  }
+  return read(in, file.string(), diagnostics);
+}
+
+std::optional<StrokeModel> StrokeModel::parse(std::string_view text, const std::string& source,
+                                              Diagnostics& diagnostics) {
+  std::istringstream in{std::string(text)};
+  return read(in, source, diagnostics);
+}
+
+std::optional<StrokeModel> StrokeModel::read(std::istream& in, const std::string& source, Diagnostics& diagnostics) {
   const auto fail = [&](int line, std::string msg) -> std::optional<StrokeModel> {
-    Diagnostic d{Severity::Error, "model.malformed", std::move(msg), {file.string(), line, -1, -1, {}}};
+    Diagnostic d{Severity::Error, "model.malformed", std::move(msg), {source, line, -1, -1, {}}};
     diagnostics.push_back(d);
     return std::nullopt;
   };
-  std::ifstream in(file);
-  if (!in) return fail(-1, "cannot read the phase-1 model (build it with `bifa train phase1`)");
   std::string header;
   std::getline(in, header);
   if (header != "bifa-phase1-mlp/1") return fail(1, "not a bifa-phase1-mlp/1 model");

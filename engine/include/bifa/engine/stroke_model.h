@@ -11,7 +11,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace bifa::engine {
@@ -63,6 +66,9 @@ class StrokeModel {
   // and line; the model is then left empty (isEmpty()).
   [[nodiscard]] bool save(const std::filesystem::path& file, Diagnostics& diagnostics) const;
   static std::optional<StrokeModel> load(const std::filesystem::path& file, Diagnostics& diagnostics);
+  // The same from the file's text (a model built into a library, as
+  // bifa::embed does); `source` names it in the diagnostics.
+  static std::optional<StrokeModel> parse(std::string_view text, const std::string& source, Diagnostics& diagnostics);
   [[nodiscard]] bool isEmpty() const { return m_hidden == 0; }
   int hidden() const { return m_hidden; }
 
@@ -76,6 +82,7 @@ class StrokeModel {
   // outputs and vectorises without reordering any sum; rebuilt by train()
   // and load().
   std::vector<float> m_w1t, m_b1p, m_w2t, m_b2p;
+  static std::optional<StrokeModel> read(std::istream& in, const std::string& source, Diagnostics& diagnostics);
   [[nodiscard]] int paddedHidden() const;
   void buildTransposed();
 };
