@@ -29,6 +29,7 @@ endif()
 # Where scripts/setup unpacks the npm data (never committed).
 set(BIFA_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Corpus data folder")
 
+include(GNUInstallDirs)
 include(cmake/BifaHelpers.cmake)
 
 find_package(glm REQUIRED)
@@ -54,6 +55,8 @@ add_subdirectory(project)
 add_subdirectory(corpus)
 add_subdirectory(shapes)
 add_subdirectory(pipeline)
+# The C embedding API (bifa/bifa.h): a shared library over pipeline.
+add_subdirectory(embed)
 add_subdirectory(workbench)
 # One folder of libFuzzer targets per reader's module (bifa_add_fuzzer).
 if(BIFA_FUZZ)
@@ -67,3 +70,5 @@ endif()
 if(BIFA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# cmake --install: bifa::embed, its header, the tools, the packs, find_package(Bifa).
+include(cmake/BifaInstall.cmake)
