@@ -88,9 +88,12 @@ TEST(EmbedInstall, ExampleBuiltAgainstTheInstalledPackageAnswersAsBifaInfer) {
 
   // In the asan preset libbifa.so carries the ASan runtime while the
   // example (built plainly, as a consumer would) does not: ASan must then be
-  // told not to insist on coming first. Harmless in other builds.
-  const RunResult out = run("ASAN_OPTIONS=verify_asan_link_order=0 " + quoted(example) + " " + quoted(pack) + " " + quoted(tracesFile) + " " +
-                                quoted(root / "out-") + " 200", log);
+  // told not to insist on coming first (added to the caller's options,
+  // which scripts/test --asan sets). Harmless in other builds.
+  const std::string asan = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0\" ";
+  const RunResult out = run(asan + quoted(example) + " " + quoted(pack) + " " + quoted(tracesFile) + " " +
+                                quoted(root / "out-") + " 200",
+                            log);
   ASSERT_EQ(out.exitCode, 0) << readAll(log);
   const RunResult infer = run(quoted(prefix / "bin/bifa") + " infer " + quoted(tracesFile) + " --style " +
                                   quoted(pack) + " --json", log);
