@@ -1,5 +1,7 @@
 #include "bifa/json/reader.h"
 
+#include "run_command.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,24 +15,8 @@
 
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-};
-
-// Runs `bifa <args>` through the shell; stdout captured, stderr to a file.
-RunResult runBifa(const std::string& args, const std::string& errFile = "/dev/null") {
-  const std::string cmd = std::string(BIFA_BIN_DIR) + "/bifa " + args + " 2>" + errFile;
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using RunResult = bifa::test::CommandResult;
+using bifa::test::runBifa;
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -9,6 +9,8 @@
 #include "bifa/geometry/file_io.h"
 #include "bifa/json/reader.h"
 
+#include "run_command.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -29,22 +31,9 @@ namespace {
 const std::string kStyles = std::string(BIFA_SOURCE_DIR) + "/styles";
 const std::string kHostile = std::string(BIFA_TEST_DATA) + "/packs/hostile";
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-};
+using RunResult = bifa::test::CommandResult;
 
-RunResult run(const std::string& command) {
-  RunResult r;
-  FILE* p = popen((command + " 2>/dev/null").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+RunResult run(const std::string& command) { return bifa::test::runCommand(command + " 2>/dev/null"); }
 
 fs::path tempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("bifa-embed-" + name + "-" + std::to_string(::getpid()));

@@ -7,6 +7,8 @@
 #include "bifa/geometry/file_io.h"
 #include "bifa/json/reader.h"
 
+#include "run_command.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -23,22 +25,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-};
+using RunResult = bifa::test::CommandResult;
 
 // Runs a shell command; stdout captured, stderr into `log` (shown on failure).
 RunResult run(const std::string& command, const fs::path& log) {
-  RunResult r;
-  FILE* p = popen((command + " 2>>" + log.string()).c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return bifa::test::runCommand(command + " 2>>" + log.string());
 }
 
 std::string readAll(const fs::path& file) {

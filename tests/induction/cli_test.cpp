@@ -4,6 +4,8 @@
 
 #include "test_files.h"
 
+#include "run_command.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,23 +17,8 @@
 
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-};
-
-RunResult runBifa(const std::string& args, const std::string& errFile = "/dev/null") {
-  const std::string cmd = std::string(BIFA_BIN_DIR) + "/bifa " + args + " 2>" + errFile;
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using RunResult = bifa::test::CommandResult;
+using bifa::test::runBifa;
 
 const std::filesystem::path kData = std::filesystem::path(BIFA_TEST_DATA) / "induction";
 
