@@ -140,7 +140,7 @@ geometry::GreyImage composeSheet(const Sheet& s, const Font* font, Diagnostics& 
     drawGuide(sheet, x, y, s.paneSize, Guide::Tian, 40, 110);
     if (panes[k]->width > 0) blitMax(sheet, fitted(*panes[k], s.paneSize), x, y);
     if (text) font->drawText(sheet, s.titles[k], x, s.gap + titleH * 3 / 4, std::max(12, s.labelSize), 255);
-    if (text && (k == 1 || (k == 2 && s.labelBoth)))
+    if (text && ((k == 1 && s.labelResult) || (k == 2 && s.labelBoth)))
       for (const SheetLabel& lab : s.labels)
         font->drawText(sheet, lab.text, x + int(lab.at.x), y + int(lab.at.y), s.labelSize, 230);
   }

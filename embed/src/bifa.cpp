@@ -11,7 +11,6 @@
 #include "bifa/engine/traces_io.h"
 #include "bifa/inference/pack.h"
 #include "bifa/pipeline/pipeline.h"
-#include "bifa/shapes/samples.h"
 
 #include <cmath>
 #include <cstdio>
@@ -103,33 +102,6 @@ bifa_error guarded(Body&& body) noexcept {
   } catch (...) {
     return makeError(BIFA_ERROR_INTERNAL, "internal error");
   }
-}
-
-// The pipeline's Style from a verified tree: verification already read and
-// checked every file, so nothing is read from disk twice (a zip has no disk
-// paths at all).
-std::optional<bifa::pipeline::Style> styleFrom(bifa::inference::PackVerification& v, Diagnostics& diagnostics) {
-  const std::string* profilesText = v.tree.find("profiles.json");
-  if (!profilesText) {
-    diagnostics.push_back({Severity::Error, "pipeline.no-profiles", "the pack has no profiles.json", {}});
-    return std::nullopt;
-  }
-  bifa::brush::StylePackParseResult profiles = bifa::brush::parseStylePack(*profilesText, "profiles.json");
-  diagnostics.insert(diagnostics.end(), profiles.diagnostics.begin(), profiles.diagnostics.end());
-  if (!profiles.ok()) return std::nullopt;
-  bifa::pipeline::Style style;
-  if (const std::string* samplesText = v.tree.find("samples/samples.json")) {
-    bifa::shapes::SamplesLoad read = bifa::shapes::parseSamples(*samplesText, "samples/samples.json");
-    diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
-    if (!read.ok()) return std::nullopt;
-    // As pipeline::loadStyle: a sample naming no code serves none.
-    for (bifa::shapes::SampleEntry& e : read.document.samples)
-      if (!e.code.empty()) style.samples[e.code].push_back(std::move(e.stroke));
-  }
-  style.name = v.pack.name;
-  style.rules = std::move(v.pack);
-  style.profiles = std::move(profiles.pack);
-  return style;
 }
 
 // The learned namer built into the library (`bifa infer`'s default model).
@@ -233,7 +205,7 @@ bifa_error bifa_open(const char* path, bifa_pack** out) {
     bifa::inference::PackVerification v = bifa::inference::verifyPack(path);
     if (!v.ok()) return makeError(BIFA_ERROR_PACK, std::string(path) + ": refused\n" + joined(v.diagnostics, true));
     Diagnostics diagnostics = v.diagnostics;
-    std::optional<bifa::pipeline::Style> style = styleFrom(v, diagnostics);
+    std::optional<bifa::pipeline::Style> style = bifa::pipeline::styleFromPack(v, diagnostics);
     if (!style) return makeError(BIFA_ERROR_PACK, std::string(path) + ": refused\n" + joined(diagnostics, true));
     bifa::engine::Analyzer analyzer = builtInAnalyzer(diagnostics);
     if (hasErrors(diagnostics)) return makeError(BIFA_ERROR_INTERNAL, joined(diagnostics, true));

@@ -3,6 +3,7 @@
 #include "bifa/brush/svg.h"
 #include "bifa/engine/codes.h"
 #include "bifa/inference/inferencer.h"
+#include "bifa/inference/pack.h"
 #include "bifa/shapes/sample_choice.h"
 #include "bifa/shapes/samples.h"
 
@@ -69,6 +70,30 @@ StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& s
   s.profiles = std::move(profiles.pack);
   out.style = std::move(s);
   return out;
+}
+
+std::optional<Style> styleFromPack(inference::PackVerification& verified, Diagnostics& diagnostics) {
+  const std::string* profilesText = verified.tree.find("profiles.json");
+  if (!profilesText) {
+    diagnostics.push_back(error("pipeline.no-profiles", "the pack has no profiles.json: nothing to draw with"));
+    return std::nullopt;
+  }
+  brush::StylePackParseResult profiles = brush::parseStylePack(*profilesText, "profiles.json");
+  append(diagnostics, profiles.diagnostics);
+  if (!profiles.ok()) return std::nullopt;
+  Style style;
+  if (const std::string* samplesText = verified.tree.find("samples/samples.json")) {
+    shapes::SamplesLoad read = shapes::parseSamples(*samplesText, "samples/samples.json");
+    append(diagnostics, read.diagnostics);
+    if (!read.ok()) return std::nullopt;
+    // As loadStyle: a sample naming no code serves none.
+    for (shapes::SampleEntry& e : read.document.samples)
+      if (!e.code.empty()) style.samples[e.code].push_back(std::move(e.stroke));
+  }
+  style.name = verified.pack.name;
+  style.rules = std::move(verified.pack);
+  style.profiles = std::move(profiles.pack);
+  return style;
 }
 
 Pipeline::Pipeline(Style style, engine::Analyzer analyzer, std::unique_ptr<inference::Inferencer> inferencer)

@@ -316,3 +316,61 @@ TEST(Cli, PackExportVerifyImportAndFacts) {
   EXPECT_EQ(facts.find("(segment (id " + std::to_string(segments) + ")"), std::string::npos);
   fs::remove_all(dir);
 }
+
+// bifa pack diff on a colleague's edit of the Yan grid: the rows, the regions
+// whose conclusion changed (each witness confirmed) and, with --corpus, the
+// changed segments per pair and sheets. The corpus count of the most
+// affected character is checked against `bifa infer` (CLIPS) under both packs.
+TEST(Cli, PackDiffRegionsAndCorpus) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "bifa-pack-diff";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string edited = (dir / "yan-edited").string();
+  fs::copy(kSource + "/styles/yan", edited, fs::copy_options::recursive);
+  std::string grid = readAll(edited + "/grid.csv");
+  const std::string from = "\nA1,,,,,,,,,<50,", to = "\nA1,,,,,,,,,<60,";
+  ASSERT_NE(grid.find(from), std::string::npos);
+  grid.replace(grid.find(from), from.size(), to);
+  std::ofstream(edited + "/grid.csv", std::ios::binary) << grid;
+
+  const RunResult text = runBifa("pack diff yan " + edited);
+  ASSERT_EQ(text.exitCode, 0);
+  EXPECT_NE(text.out.find("changed r1 -> r1: LENGX \"<50\" -> \"<60\""), std::string::npos) << text.out;
+  // r1 now reaches into r5's region: a new overlap, which the reviewer must see.
+  EXPECT_NE(text.out.find("  A1  A1h -> A1g|A1h  LENGX [50..60) HEAD {NULL} TAIL {NULL} BEFORE1 {A1} NEXT1 {A1}"), std::string::npos) << text.out;
+
+  const RunResult r =
+      runBifa("pack diff yan " + edited + " --json --corpus --top 3 --sheets " + (dir / "sheets").string());
+  ASSERT_EQ(r.exitCode, 0);
+  const auto j = ::bifa::json::parse(r.out).value;
+  ASSERT_TRUE(j.contains("conclusions"));
+  const auto& regions = j["conclusions"]["regions"];
+  ASSERT_FALSE(regions.empty());
+  for (const auto& x : regions) {
+    EXPECT_EQ(x["input"], "A1");  // the edit is an A1 row
+    EXPECT_TRUE(x["confirmed"].get<bool>());
+    EXPECT_NE(x["before"], x["after"]);
+    EXPECT_NE(x["region"].get<std::string>().find("LENGX [50..60)"), std::string::npos) << x["region"];
+  }
+  const auto& c = j["corpus"];
+  std::size_t sum = 0;
+  for (const auto& p : c["pairs"]) sum += p["segments"].get<std::size_t>();
+  EXPECT_EQ(sum, c["changed_segments"].get<std::size_t>());
+  EXPECT_GT(sum, 0U);
+  ASSERT_EQ(c["most_affected"].size(), 3U);
+  for (const auto& m : c["most_affected"]) EXPECT_TRUE(fs::exists(m["sheet"].get<std::string>()));
+
+  const std::string top = c["most_affected"][0]["character"];
+  const auto before = ::bifa::json::parse(runBifa("infer " + top + " --style yan --json").out).value;
+  const auto after = ::bifa::json::parse(runBifa("infer " + top + " --style " + edited + " --json").out).value;
+  std::size_t changed = 0;
+  const auto& sb = before["characters"][0]["strokes"];
+  const auto& sa = after["characters"][0]["strokes"];
+  ASSERT_EQ(sb.size(), sa.size());
+  for (std::size_t i = 0; i < sb.size(); ++i)
+    for (std::size_t k = 0; k < sb[i]["segments"].size(); ++k)
+      changed += sb[i]["segments"][k]["style"] != sa[i]["segments"][k]["style"];
+  EXPECT_EQ(changed, c["most_affected"][0]["changed"].get<std::size_t>());
+  fs::remove_all(dir);
+}

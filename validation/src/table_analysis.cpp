@@ -18,9 +18,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 
 namespace bifa::validation {
 
@@ -306,6 +308,12 @@ bool rangesInside(const std::vector<Range>& inner, const std::vector<Range>& out
 class Partitioner {
  public:
   Partitioner(const Prepared& p, const AnalysisOptions& o) : m_p(p), m_options(o) {}
+  // Partition mode (partitionTable): every leaf is kept with its rule set,
+  // covered leaves and gaps alike, and a cell met by one rule that does not
+  // cover it is cut like any other instead of being complemented.
+  Partitioner(const Prepared& p, const AnalysisOptions& o, const std::function<int(const std::vector<int>&)>& classOf,
+              std::size_t maxLeaves)
+      : m_p(p), m_options(o), m_classOf(&classOf), m_maxLeaves(maxLeaves) {}
 
   void run(TableAnalysis& out) {
     Cell root;
@@ -326,8 +334,16 @@ class Partitioner {
 
   std::map<std::vector<int>, Point> leafSets;
   std::vector<AtomBox> gapBoxes;
+  std::map<int, std::vector<AtomBox>> classLeaves;  // partition mode: leaves by class
 
  private:
+  void addLeaf(const Cell& c) {
+    const int cls = (*m_classOf)(c.rules);
+    if (cls < 0) return;
+    classLeaves[cls].push_back({c.range, c.bits});
+    if (++m_leaves > m_maxLeaves) m_stop = true;
+  }
+
   void addGap(const Cell& c) {
     if (!m_options.gaps) return;
     gapBoxes.push_back({c.range, c.bits});
@@ -337,7 +353,8 @@ class Partitioner {
   void visit(Cell cell, std::vector<Cell>& stack) {
     const std::size_t nr = m_p.real.size(), nd = m_p.domain.size();
     if (cell.rules.empty()) {
-      addGap(cell);
+      if (m_classOf) addLeaf(cell);
+      else addGap(cell);
       return;
     }
     // Which rules cover the cell whole?
@@ -349,6 +366,16 @@ class Partitioner {
       for (std::size_t k = 0; k < nd && covers; ++k) covers = coversBits(m_p.bits[std::size_t(r)][k], cell.bits[k]);
       allCover = allCover && covers;
       someCover = someCover || covers;
+    }
+    if (allCover && m_classOf) {
+      addLeaf(cell);
+      return;
+    }
+    if (m_classOf) {
+      // A rule that meets the cell but does not cover it has a boundary
+      // inside it, so split always finds a cut.
+      split(std::move(cell), stack);
+      return;
     }
     if (allCover) {
       if (cell.rules.size() >= 2 && m_options.overlaps) {
@@ -508,6 +535,8 @@ class Partitioner {
  private:
   const Prepared& m_p;
   const AnalysisOptions& m_options;
+  const std::function<int(const std::vector<int>&)>* m_classOf = nullptr;
+  std::size_t m_maxLeaves = 0, m_leaves = 0;
   bool m_stop = false;
 };
 
@@ -619,6 +648,52 @@ TableAnalysis analyzeTable(const Table& table, const AnalysisOptions& options) {
     out.gaps.push_back(std::move(box));
   }
   std::sort(out.gaps.begin(), out.gaps.end(), [](const GapBox& a, const GapBox& b) { return a.witness < b.witness; });
+  return out;
+}
+
+Partition partitionTable(const Table& table, const std::function<int(const std::vector<int>&)>& classOf,
+                         std::size_t maxRegions) {
+  Partition out;
+  const Prepared p = prepare(table);
+  const AnalysisOptions options;
+  Partitioner part(p, options, classOf, maxRegions * 4);
+  TableAnalysis counts;
+  part.run(counts);
+  out.cells = counts.cells;
+  out.truncated = counts.truncated;
+  // Neighbouring leaves of one class merge into boxes, as gap boxes do; a
+  // merged box is still a product of per-column sets, so its witness (the
+  // first atom and value of each column) lies inside it.
+  for (auto& [cls, leaves] : part.classLeaves) {
+    for (const AtomBox& b : mergeBoxes(std::move(leaves))) {
+      if (out.regions.size() >= maxRegions) {
+        out.truncated = true;
+        break;
+      }
+      Region region;
+      region.cls = cls;
+      region.box.columns.resize(table.columns.size());
+      const Cell c{b.range, b.bits, {}};
+      region.witness = witnessOf(p, c);
+      for (std::size_t k = 0; k < p.real.size(); ++k)
+        region.box.columns[std::size_t(p.realColumns[k])] = realSet(p.real[k], {b.range[k]});
+      for (std::size_t k = 0; k < p.domain.size(); ++k)
+        region.box.columns[std::size_t(p.discreteColumns[k])] = bitSet(p.domain[k], b.bits[k]);
+      for (int r : p.live) {
+        bool at = true;
+        for (std::size_t k = 0; k < p.real.size() && at; ++k)
+          at = meetsReal(p.ranges[std::size_t(r)][k], b.range[k].lo, b.range[k].lo);
+        for (std::size_t k = 0; k < p.domain.size() && at; ++k) {
+          const int v = firstBit(b.bits[k]);
+          at = v >= 0 && (p.bits[std::size_t(r)][k][std::size_t(v) / 64] >> (v % 64) & 1U) != 0;
+        }
+        if (at) region.rules.push_back(r);
+      }
+      out.regions.push_back(std::move(region));
+    }
+  }
+  std::sort(out.regions.begin(), out.regions.end(),
+            [](const Region& a, const Region& b) { return std::tie(a.cls, a.witness) < std::tie(b.cls, b.witness); });
   return out;
 }
 

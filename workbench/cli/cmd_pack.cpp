@@ -4,19 +4,28 @@
 #include "commands.h"
 #include "support.h"
 
+#include "bifa/brush/copybook.h"
+#include "bifa/brush/image_io.h"
+#include "bifa/brush/layout.h"
+#include "bifa/corpus/corpus.h"
 #include "bifa/grids/csv.h"
 #include "bifa/inference/clips_facts.h"
 #include "bifa/inference/grid_diff.h"
 #include "bifa/inference/inferencer.h"
 #include "bifa/inference/pack.h"
+#include "bifa/pipeline/pipeline.h"
 #include "bifa/project/grid_rows.h"
 #include "bifa/project/project.h"
+#include "bifa/validation/conclusion_diff.h"
+#include "bifa/validation/report_json.h"
 #include "bifa/validation/validate.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <set>
 
 namespace bifa::cli {
 namespace {
@@ -195,11 +204,164 @@ nlohmann::json diffJson(const inference::GridDiff& d, const std::string& before,
           {"added", d.added}, {"changed", changed}, {"unchanged", d.unchanged}};
 }
 
+nlohmann::json conclusionsJson(const validation::ConclusionDiff& d) {
+  nlohmann::json regions = nlohmann::json::array();
+  for (const validation::ConclusionChange& c : d.changes)
+    regions.push_back({{"input", std::string(engine::name(c.group))},
+                       {"before", c.before},
+                       {"after", c.after},
+                       {"region", c.regionText},
+                       {"witness", validation::segmentText(c.witness)},
+                       {"before_rows", c.beforeRows},
+                       {"after_rows", c.afterRows},
+                       {"approximate", c.approximate},
+                       {"confirmed", !c.unconfirmed}});
+  return {{"regions", regions}, {"truncated", d.truncated}};
+}
+
+std::string joined(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string out;
+  for (const std::string& x : v) out += (out.empty() ? "" : sep) + x;
+  return out.empty() ? "none" : out;
+}
+
+void printConclusions(const validation::ConclusionDiff& d) {
+  std::set<engine::SegmentCode> groups;
+  for (const validation::ConclusionChange& c : d.changes) groups.insert(c.group);
+  std::printf("conclusions: %zu region%s changed in %zu INPUT group%s%s\n", d.changes.size(),
+              d.changes.size() == 1 ? "" : "s", groups.size(), groups.size() == 1 ? "" : "s",
+              d.truncated ? " (truncated: more exist)" : "");
+  for (const validation::ConclusionChange& c : d.changes) {
+    std::printf("  %s  %s -> %s  %s%s%s\n", std::string(engine::name(c.group)).c_str(),
+                validation::conclusionText(c.before).c_str(), validation::conclusionText(c.after).c_str(),
+                c.regionText.c_str(), c.approximate ? "  (approximate)" : "", c.unconfirmed ? "  (witness unconfirmed)" : "");
+    std::printf("      rows %s -> %s; witness %s\n", joined(c.beforeRows).c_str(), joined(c.afterRows).c_str(),
+                validation::segmentText(c.witness).c_str());
+  }
+}
+
+// The corpus side of a diff (--corpus): the reference evaluator on every
+// labelled corpus segment under both grids, then sheets of the characters
+// with the most segments changed, drawn by both packs' pipelines.
+struct CorpusSide {
+  validation::CorpusDiff diff;
+  std::size_t characters = 0;
+  struct Affected {
+    std::string text;  // the character
+    std::size_t changed = 0, segments = 0;
+    std::string sheet;
+  };
+  std::vector<Affected> top;
+  std::size_t affectedCharacters = 0;
+};
+
+// A pane of a diff sheet: the character drawn by `style`, with the segments
+// whose style differs in `other` in grey, so the eye finds what changed.
+geometry::GreyImage withChangesGrey(const pipeline::StyledCharacter& styled, const pipeline::StyledCharacter& other,
+                                    const pipeline::Style& style) {
+  geometry::GreyImage full = pipeline::renderStyled(styled, style, 400, false).image;
+  pipeline::StyledCharacter changed = styled;
+  changed.segments.clear();
+  for (std::size_t j = 0; j < styled.segments.size() && j < other.segments.size(); ++j)
+    if (styled.segments[j].style != other.segments[j].style) changed.segments.push_back(styled.segments[j]);
+  if (changed.segments.empty()) return full;
+  const geometry::GreyImage mask = pipeline::renderStyled(changed, style, 400, false).image;
+  for (std::size_t i = 0; i < full.pixels.size() && i < mask.pixels.size(); ++i)
+    full.pixels[i] = std::uint8_t(std::max(0, int(full.pixels[i]) - int(mask.pixels[i]) * 45 / 100));
+  return full;
+}
+
+bool corpusSide(const Context& ctx, inference::PackVerification& a, inference::PackVerification& b,
+                const std::string& beforeSpec, const std::string& afterSpec, const std::string& sheetsDir,
+                std::size_t topN, CorpusSide& out) {
+  corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir);
+  printDiagnostics(load.diagnostics, true);
+  if (!load.ok()) return false;
+  const engine::Analyzer analyzer = makeAnalyzer();
+  std::vector<validation::LabeledVector> vectors;
+  std::vector<std::size_t> characterOf;
+  std::vector<std::size_t> segmentsOf(load.characters.size(), 0);
+  for (std::size_t i = 0; i < load.characters.size(); ++i) {
+    const corpus::CorpusCharacter& ch = load.characters[i];
+    std::vector<validation::LabeledVector> v = validation::labeledSegments(analyzer.analyze(tracesOf(ch)), ch.text);
+    segmentsOf[i] = v.size();
+    for (validation::LabeledVector& x : v) {
+      vectors.push_back(std::move(x));
+      characterOf.push_back(i);
+    }
+  }
+  out.characters = load.characters.size();
+  out.diff = validation::diffOnCorpus(a.pack.grid, b.pack.grid, vectors);
+  std::map<std::size_t, std::size_t> changedOf;
+  for (std::size_t k : out.diff.changed) ++changedOf[characterOf[k]];
+  out.affectedCharacters = changedOf.size();
+  std::vector<std::pair<std::size_t, std::size_t>> ranked(changedOf.begin(), changedOf.end());
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  if (ranked.size() > topN) ranked.resize(topN);
+  if (ranked.empty()) return true;
+
+  Diagnostics ds;
+  std::optional<pipeline::Style> before = pipeline::styleFromPack(a, ds), after = pipeline::styleFromPack(b, ds);
+  printDiagnostics(ds, true);
+  if (!before || !after) return false;
+  pipeline::PipelineBuild pb = pipeline::Pipeline::create(*before, makeAnalyzer());
+  pipeline::PipelineBuild pa = pipeline::Pipeline::create(*after, makeAnalyzer());
+  printDiagnostics(pb.diagnostics, true);
+  printDiagnostics(pa.diagnostics, true);
+  if (!pb.pipeline || !pa.pipeline) return false;
+  std::error_code ec;
+  fs::create_directories(sheetsDir, ec);
+  if (ec) {
+    std::cerr << "bifa: error: cannot create " << sheetsDir << ": " << ec.message() << "\n";
+    return false;
+  }
+  const std::optional<brush::Font> font = brush::openDefaultKaiFont();
+  for (std::size_t k = 0; k < ranked.size(); ++k) {
+    const corpus::CorpusCharacter& ch = load.characters[ranked[k].first];
+    const engine::CharacterTraces t = tracesOf(ch);
+    const pipeline::StyledCharacter sb = pb.pipeline->style(t), sa = pa.pipeline->style(t);
+    brush::Sheet sheet;
+    sheet.copybook = withChangesGrey(sb, sa, *before);
+    sheet.result = withChangesGrey(sa, sb, *after);
+    std::vector<geometry::Polyline> lines;
+    for (const engine::Trajectory& tr : t.strokes) lines.push_back(tr.points);
+    sheet.trajectories = brush::drawTrajectories(lines, 400);
+    // Labels only where the style changed: "before->after" on the new pane.
+    const std::vector<brush::SheetLabel> at = pipeline::segmentLabels(sa, 400);
+    for (std::size_t j = 0; j < at.size() && j < sa.segments.size() && j < sb.segments.size(); ++j)
+      if (sb.segments[j].style != sa.segments[j].style)
+        sheet.labels.push_back({at[j].at, sb.segments[j].style + "->" + sa.segments[j].style});
+    sheet.labelBoth = true;
+    sheet.labelResult = false;
+    const bool sameName = before->name == after->name;
+    sheet.titles[0] = "before: " + before->name + (sameName ? " (" + beforeSpec + ")" : "");
+    sheet.titles[1] = "after: " + after->name + (sameName ? " (" + afterSpec + ")" : "");
+    Diagnostics sd;
+    const geometry::GreyImage image = brush::composeSheet(sheet, font ? &*font : nullptr, sd);
+    printDiagnostics(sd, true);
+    char file[64];
+    std::snprintf(file, sizeof file, "%02zu_U+%04X.png", k + 1, unsigned(ch.codePoint));
+    const std::string path = (fs::path(sheetsDir) / file).string();
+    const Diagnostics wd = brush::writePng(path, image);
+    printDiagnostics(wd);
+    if (hasErrors(wd)) return false;
+    out.top.push_back({ch.text, ranked[k].second, segmentsOf[ranked[k].first], path});
+  }
+  return true;
+}
+struct DiffOptions {
+  std::string after;
+  bool json = false;
+  bool corpus = false;
+  std::string sheets = "out/pack-diff";
+  std::size_t top = 10;
+};
+
 // Both packs are verified first, like any pack read from outside.
-int runDiff(const Context& ctx, const std::string& beforeSpec, const std::string& afterSpec, bool json) {
-  const std::string before = packPath(ctx, beforeSpec), after = packPath(ctx, afterSpec);
-  const inference::PackVerification a = inference::verifyPack(before);
-  const inference::PackVerification b = inference::verifyPack(after);
+int runDiff(const Context& ctx, const std::string& beforeSpec, const DiffOptions& o) {
+  const std::string before = packPath(ctx, beforeSpec), after = packPath(ctx, o.after);
+  inference::PackVerification a = inference::verifyPack(before);
+  inference::PackVerification b = inference::verifyPack(after);
   printDiagnostics(a.diagnostics, true);
   printDiagnostics(b.diagnostics, true);
   if (!a.ok() || !b.ok()) {
@@ -208,8 +370,43 @@ int runDiff(const Context& ctx, const std::string& beforeSpec, const std::string
     return 1;
   }
   const inference::GridDiff d = inference::diffGrids(a.pack.grid, b.pack.grid);
-  if (json) std::cout << diffJson(d, before, after).dump(1) << "\n";
-  else std::cout << "pack diff " << a.pack.name << " -> " << b.pack.name << "\n" << inference::formatGridDiff(d, a.pack.grid, b.pack.grid);
+  const validation::ConclusionDiff conclusions = validation::diffConclusions(a.pack.grid, b.pack.grid);
+  printDiagnostics(conclusions.diagnostics, true);
+  const std::string rowsText = inference::formatGridDiff(d, a.pack.grid, b.pack.grid);
+  const std::string nameBefore = a.pack.name, nameAfter = b.pack.name;
+  CorpusSide side;
+  if (o.corpus && !corpusSide(ctx, a, b, beforeSpec, o.after, o.sheets, o.top, side)) return 1;
+  if (o.json) {
+    nlohmann::json j = diffJson(d, before, after);
+    j["conclusions"] = conclusionsJson(conclusions);
+    if (o.corpus) {
+      nlohmann::json pairs = nlohmann::json::array(), top = nlohmann::json::array();
+      for (const validation::CorpusChange& c : side.diff.pairs)
+        pairs.push_back({{"before", c.before}, {"after", c.after}, {"segments", c.segments}});
+      for (const CorpusSide::Affected& x : side.top)
+        top.push_back({{"character", x.text}, {"changed", x.changed}, {"segments", x.segments}, {"sheet", x.sheet}});
+      j["corpus"] = {{"characters", side.characters},
+                     {"segments", side.diff.segments},
+                     {"changed_segments", side.diff.changed.size()},
+                     {"changed_characters", side.affectedCharacters},
+                     {"pairs", pairs},
+                     {"most_affected", top}};
+    }
+    std::cout << j.dump(1) << "\n";
+    return 0;
+  }
+  std::cout << "pack diff " << nameBefore << " -> " << nameAfter << "\n" << rowsText;
+  printConclusions(conclusions);
+  if (o.corpus) {
+    std::printf("corpus: %zu of %zu segments (%zu of %zu characters) change conclusion\n", side.diff.changed.size(),
+                side.diff.segments, side.affectedCharacters, side.characters);
+    for (const validation::CorpusChange& c : side.diff.pairs)
+      std::printf("  %-12s -> %-12s %zu\n", c.before.c_str(), c.after.c_str(), c.segments);
+    if (!side.top.empty()) std::printf("most affected (before | after | trajectories, in %s):\n", o.sheets.c_str());
+    for (std::size_t k = 0; k < side.top.size(); ++k)
+      std::printf("  %2zu. %s  %zu of %zu segments  %s\n", k + 1, side.top[k].text.c_str(), side.top[k].changed,
+                  side.top[k].segments, side.top[k].sheet.c_str());
+  }
   return 0;
 }
 
@@ -254,13 +451,17 @@ void addPackCommands(CLI::App& app, Context& ctx) {
   import->add_option("--project", o->project, "store the pack (grid, profiles) in this .bifa project instead");
   import->callback([&ctx, o] { ctx.exitCode = runImport(ctx, *o); });
 
-  auto* diff = pack->add_subcommand("diff", "the rows added, removed and changed between two packs (each verified first)");
-  auto after = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
+  auto* diff = pack->add_subcommand(
+      "diff", "two packs compared (each verified first): rows added, removed and changed, and the regions of attribute space whose conclusion changed");
+  auto d = std::make_shared<DiffOptions>();
   diff->add_option("old", o->input, "the pack before")->required();
-  diff->add_option("new", *after, "the pack after")->required();
-  diff->add_flag("--json", *json, "JSON output, format bifa-pack-diff/1");
-  diff->callback([&ctx, o, after, json] { ctx.exitCode = runDiff(ctx, o->input, *after, *json); });
+  diff->add_option("new", d->after, "the pack after")->required();
+  diff->add_flag("--json", d->json, "JSON output, format bifa-pack-diff/1");
+  diff->add_flag("--corpus", d->corpus,
+                 "also the corpus segments whose style changes, per pair of styles, and sheets of the most affected characters");
+  diff->add_option("--sheets", d->sheets, "with --corpus: the folder for the before | after sheets")->capture_default_str();
+  diff->add_option("--top", d->top, "with --corpus: how many characters get a sheet")->capture_default_str();
+  diff->callback([&ctx, o, d] { ctx.exitCode = runDiff(ctx, o->input, *d); });
 
   auto* facts = app.add_subcommand("facts", "phase 1's segments as one CLIPS deffacts (ids as bifa infer --json lists them)");
   facts->add_option("input", o->input, "characters (looked up in the corpus) or a bifa-traces/1 .json file")->required();

@@ -78,7 +78,8 @@ struct SheetLabel {
 };
 
 // Seed Figure 5.1's three panes. Panes are scaled to paneSize; labels go on
-// the result pane and, when labelBoth, also on the trajectories pane.
+// the result pane (unless labelResult is false) and, when labelBoth, also on
+// the trajectories pane.
 struct Sheet {
   geometry::GreyImage copybook, result, trajectories;
   std::vector<SheetLabel> labels;
@@ -87,6 +88,7 @@ struct Sheet {
   int gap = 16;
   int labelSize = 14;  // px
   bool labelBoth = true;
+  bool labelResult = true;
 };
 
 // Composes the sheet; `font` may be null or closed (no text then).

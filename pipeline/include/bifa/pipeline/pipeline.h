@@ -27,6 +27,7 @@
 
 namespace bifa::inference {
 class Inferencer;
+struct PackVerification;
 }
 
 namespace bifa::pipeline {
@@ -83,6 +84,13 @@ struct StyleLoad {
 // not at all; the diagnostic names the file, line and column). Unknown names
 // give pack.not-found.
 [[nodiscard]] StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& stylesDir);
+
+// The Style of a pack that inference::verifyPack accepted, from its verified
+// tree (profiles.json, and samples/samples.json when present), so nothing is
+// read from disk twice (a zip has no disk paths). Moves `verified.pack` out.
+// nullopt, with the reason in `diagnostics` (pipeline.no-profiles, profile.*,
+// samples.*), when a file does not parse.
+[[nodiscard]] std::optional<Style> styleFromPack(inference::PackVerification& verified, Diagnostics& diagnostics);
 
 struct PipelineBuild;
 

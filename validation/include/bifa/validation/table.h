@@ -10,6 +10,7 @@
 // ends, or a bitset. A rule's region is the product of its cells, so a rule
 // is a "generalised box"; the analysis is exact for such regions.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,29 @@ struct TableAnalysis {
 // maximal such sets are the maximal overlap sets and the empty cells the
 // gaps. Never throws; malformed cells (wrong word count) are read as `any`.
 [[nodiscard]] TableAnalysis analyzeTable(const Table& table, const AnalysisOptions& options = {});
+
+// The domain cut into disjoint boxes, each with one exact set of rules that
+// apply at every point of it: analyzeTable's kd-tree, cut on until each rule
+// meeting a cell covers it whole (gaps are cells with no rule). `classOf`
+// names the class of a leaf's rule set (ascending rule indices, empty for a
+// gap); leaves of class -1 are dropped, and neighbouring leaves of one class
+// are merged into larger boxes. So the regions of one class are disjoint
+// boxes whose union is exactly the set of points whose rule set has that
+// class. Used to compare two tables (old and new rules in one table, the
+// class naming the pair of conclusions: validation/conclusion_diff.h).
+struct Region {
+  Box box;
+  Point witness;           // a point of `box`
+  int cls = 0;             // classOf of the rule sets inside
+  std::vector<int> rules;  // the rules applying at `witness`, ascending
+};
+struct Partition {
+  std::vector<Region> regions;  // sorted by class, then witness
+  bool truncated = false;       // more than maxRegions regions (or 4x that many leaves): incomplete
+  std::size_t cells = 0;        // kd-tree cells visited
+};
+[[nodiscard]] Partition partitionTable(const Table& table, const std::function<int(const std::vector<int>& rules)>& classOf,
+                                       std::size_t maxRegions = 100000);
 
 // Set algebra on one column; results normalised (as in Box).
 CellSet intersectCells(const Column& column, const CellSet& a, const CellSet& b);
