@@ -10,11 +10,11 @@ TEST(FuzzReplay, Pack) {
   EXPECT_GE(bifa::test::replayFuzzCorpus("inference", "pack_fuzz", bifa::fuzz::pack_fuzz::fuzzOne), 329u);
 }
 
-// clips_fuzz and manifest_fuzz (issue 15): the seeds and the crashes, until a run's corpus is merged.
+// clips_fuzz and manifest_fuzz (issue 15): seeds, crashes and the corpus merged from their 600 s runs.
 TEST(FuzzReplay, Clips) {
-  EXPECT_GE(bifa::test::replayFuzzCorpus("inference", "clips_fuzz", bifa::fuzz::clips_fuzz::fuzzOne), 16u);
+  EXPECT_GE(bifa::test::replayFuzzCorpus("inference", "clips_fuzz", bifa::fuzz::clips_fuzz::fuzzOne), 166u);
 }
 
 TEST(FuzzReplay, Manifest) {
-  EXPECT_GE(bifa::test::replayFuzzCorpus("inference", "manifest_fuzz", bifa::fuzz::manifest_fuzz::fuzzOne), 15u);
+  EXPECT_GE(bifa::test::replayFuzzCorpus("inference", "manifest_fuzz", bifa::fuzz::manifest_fuzz::fuzzOne), 315u);
 }
