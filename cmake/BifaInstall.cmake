@@ -23,6 +23,8 @@ endif()
 install(TARGETS ${_bifa_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The packs, so a consumer has one to open: <prefix>/share/bifa/styles/yan.
 install(DIRECTORY styles/ DESTINATION ${CMAKE_INSTALL_DATADIR}/bifa/styles)
+# The phase-1 model, which the installed tools read from the prefix.
+install(FILES engine/models/phase1_mlp.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/bifa/models)
 
 install(EXPORT BifaTargets NAMESPACE Bifa:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Bifa)
 configure_package_config_file(cmake/BifaConfig.cmake.in ${PROJECT_BINARY_DIR}/BifaConfig.cmake

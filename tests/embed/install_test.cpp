@@ -91,6 +91,11 @@ TEST(EmbedInstall, ExampleBuiltAgainstTheInstalledPackageAnswersAsBifaInfer) {
   ASSERT_EQ(infer.exitCode, 0) << readAll(log);
   const bifa::json::Parsed doc = bifa::json::parse(infer.out);
   ASSERT_TRUE(doc.ok());
+  // The installed tool reads the prefix's packs and model, not this tree's.
+  EXPECT_TRUE(fs::exists(prefix / "share/bifa/models/phase1_mlp.txt"));
+  const RunResult verify = run("env -u BIFA_STYLES " + quoted(prefix / "bin/bifa") + " pack verify yan", log);
+  EXPECT_EQ(verify.exitCode, 0) << readAll(log);
+  EXPECT_NE(verify.out.find((prefix / "share/bifa/styles/yan").string()), std::string::npos) << verify.out;
 
   // The example's "segment k stroke s CODE STYLE RULE" lines against
   // bifa infer's segments ("-" for a null style, rules joined with '+').

@@ -11,7 +11,7 @@ namespace bifa::cli {
 // Shared by all sub-commands: where data and shipped packs live.
 struct Context {
   std::filesystem::path dataDir;    // npm corpus cache (BIFA_DATA or the build default)
-  std::filesystem::path stylesDir;  // shipped style packs (BIFA_STYLES or <source>/styles)
+  std::filesystem::path stylesDir;  // shipped style packs (BIFA_STYLES, else <prefix>/share/bifa/styles when installed, else <source>/styles)
   int exitCode = 0;                 // set by a command's callback
 };
 

@@ -1,5 +1,6 @@
 // bifa: the command-line face of the workbench. See README.md, "CLI".
 #include "commands.h"
+#include "support.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -16,8 +17,11 @@ int run(int argc, char** argv) {
   bifa::cli::Context ctx;
   const char* data = std::getenv("BIFA_DATA");
   ctx.dataDir = data ? data : BIFA_DEFAULT_DATA_DIR;
+  // Installed (`cmake --install`), the tools read the prefix's packs; in the
+  // build tree, the source's.
   const char* styles = std::getenv("BIFA_STYLES");
-  ctx.stylesDir = styles ? styles : BIFA_DEFAULT_STYLES_DIR;
+  const std::filesystem::path share = bifa::cli::installedShareDir();
+  ctx.stylesDir = styles ? std::filesystem::path(styles) : share.empty() ? BIFA_DEFAULT_STYLES_DIR : share / "styles";
 
   CLI::App app{"bifa - calligraphic style as rules: classify, infer, render, validate"};
   app.require_subcommand(1);

@@ -19,9 +19,21 @@ CLI::App* evalCommand(CLI::App& app) {
   }
 }
 
+std::filesystem::path installedShareDir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  const std::filesystem::path share = exe.parent_path().parent_path() / "share" / "bifa";
+  return std::filesystem::is_directory(share / "styles", ec) ? share : std::filesystem::path();
+}
+
 std::filesystem::path defaultModelPath() {
-  const char* env = std::getenv("BIFA_MODEL");
-  return env ? std::filesystem::path(env) : std::filesystem::path(BIFA_DEFAULT_MODEL);
+  if (const char* env = std::getenv("BIFA_MODEL")) return env;
+  const std::filesystem::path share = installedShareDir();
+  std::error_code ec;
+  if (!share.empty() && std::filesystem::is_regular_file(share / "models" / "phase1_mlp.txt", ec))
+    return share / "models" / "phase1_mlp.txt";
+  return BIFA_DEFAULT_MODEL;
 }
 
 engine::Analyzer makeAnalyzer(bool handRules, const engine::AnalyzerOptions& options) {

@@ -16,7 +16,12 @@ namespace bifa::cli {
 // others add their subcommands to it.
 CLI::App* evalCommand(CLI::App& app);
 
-// The shipped model: BIFA_MODEL or <source>/engine/models/phase1_mlp.txt.
+// `<prefix>/share/bifa` when this executable runs from an installed prefix
+// (`<prefix>/bin/bifa`, with `<prefix>/share/bifa/styles`), else empty.
+std::filesystem::path installedShareDir();
+// The shipped model: BIFA_MODEL, else the installed one
+// (<prefix>/share/bifa/models/phase1_mlp.txt), else
+// <source>/engine/models/phase1_mlp.txt.
 std::filesystem::path defaultModelPath();
 // An analyzer with the shipped model (engine::loadAnalyzer); prints why when
 // it falls back to the hand rules. `handRules` asks for the hand rules.
