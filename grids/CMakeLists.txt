@@ -1,7 +1,7 @@
 # bifa::grids: repertory grids (seed 000 §2.3, Appendix) - model, condition
 # language, CSV, reference evaluator and the CLIPS compiler. Qt-free.
 bifa_add_library(grids
-  SOURCES src/condition.cpp src/grid.cpp src/csv.cpp src/evaluator.cpp src/compiler.cpp
+  SOURCES src/condition.cpp src/grid.cpp src/csv.cpp src/evaluator.cpp src/compiler.cpp src/style_codes_csv.cpp
   PUBLIC_DEPS bifa::engine)
 
 

@@ -20,6 +20,10 @@ bool isKnownCode(std::string_view code) {
          std::find(kBaseCodes.begin(), kBaseCodes.end(), code) != kBaseCodes.end();
 }
 
+bool isKnownCode(std::string_view code, const codes::StyleCodeList& codes) {
+  return codes.contains(code) || codes::isBaseCode(code);
+}
+
 std::string_view baseCode(std::string_view code) { return code.size() < 2 ? std::string_view{} : code.substr(0, 2); }
 
 double BrushParams::contactRadius(double pressFraction) const {

@@ -26,7 +26,8 @@ namespace {
 // gives the format's content; HOUSE_STYLE "Errors and bad input" its rules).
 class PackParser {
 public:
-  PackParser(std::string_view file, Diagnostics& out) : m_file(file), m_out(out) {}
+  PackParser(std::string_view file, Diagnostics& out, const codes::StyleCodeList& codes)
+      : m_file(file), m_out(out), m_codes(codes) {}
 
   void add(Severity s, std::string code, std::string message, std::string path) {
     m_out.push_back(diag(s, std::move(code), std::move(message), std::move(path), m_file));
@@ -204,8 +205,9 @@ public:
     }
     for (auto it = ps->begin(); it != ps->end(); ++it) {
       const std::string path = "/profiles/" + bifa::json::pointerToken(it.key());
-      if (!isKnownCode(it.key()))
-        add(Severity::Warning, "profile.unknown-code", "'" + it.key() + "' is not a style code of seed Figure 4.5", path);
+      if (!isKnownCode(it.key(), m_codes))
+        add(Severity::Warning, "profile.unknown-code",
+            "'" + it.key() + "' is not a style code of " + m_codes.source() + " nor a base code", path);
       StrokeProfile p;
       p.code = it.key();
       if (parseProfile(it.value(), path, pack.brush, p)) pack.profiles.emplace(it.key(), std::move(p));
@@ -215,29 +217,31 @@ public:
 private:
   std::string m_file;
   Diagnostics& m_out;
+  const codes::StyleCodeList& m_codes;
 };
 
 }  // namespace
 
-StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName) {
+StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName,
+                                    const codes::StyleCodeList& codes) {
   StylePackParseResult result;
   bifa::json::Parsed parsed = bifa::json::parse(jsonText, std::string(fileName));
   if (!parsed.ok()) {
     result.diagnostics = std::move(parsed.diagnostics);
     return result;
   }
-  PackParser(fileName, result.diagnostics).parse(parsed.value, result.pack);
+  PackParser(fileName, result.diagnostics, codes).parse(parsed.value, result.pack);
   return result;
 }
 
-StylePackParseResult loadStylePack(const std::string& path) {
+StylePackParseResult loadStylePack(const std::string& path, const codes::StyleCodeList& codes) {
   StylePackParseResult result;
   bifa::json::Parsed parsed = bifa::json::readFile(path);
   if (!parsed.ok()) {
     result.diagnostics = std::move(parsed.diagnostics);
     return result;
   }
-  PackParser(path, result.diagnostics).parse(parsed.value, result.pack);
+  PackParser(path, result.diagnostics, codes).parse(parsed.value, result.pack);
   return result;
 }
 

@@ -114,7 +114,7 @@ std::optional<bifa::pipeline::Style> styleFrom(bifa::inference::PackVerification
     diagnostics.push_back({Severity::Error, "pipeline.no-profiles", "the pack has no profiles.json", {}});
     return std::nullopt;
   }
-  bifa::brush::StylePackParseResult profiles = bifa::brush::parseStylePack(*profilesText, "profiles.json");
+  bifa::brush::StylePackParseResult profiles = bifa::brush::parseStylePack(*profilesText, "profiles.json", v.pack.codes);
   diagnostics.insert(diagnostics.end(), profiles.diagnostics.begin(), profiles.diagnostics.end());
   if (!profiles.ok()) return std::nullopt;
   bifa::pipeline::Style style;

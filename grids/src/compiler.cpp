@@ -171,10 +171,10 @@ CompileResult compileToClips(const Grid& grid, const CompileOptions& options) {
         d.where.path = row.id + "." + std::string(engine::kAttributeSchema[std::size_t(c)].name);
         out.diagnostics.push_back(std::move(d));
       }
-    if (!isStyleCode(row.style)) {
+    if (!options.codes.contains(row.style)) {
       Diagnostic d;
       d.code = "compile.unknown-style";
-      d.message = "row " + row.id + ": '" + row.style + "' is not a style code of seed Figure 4.5";
+      d.message = "row " + row.id + ": '" + row.style + "' is not a style code of " + options.codes.source();
       d.where.line = int(r) + 1;
       d.where.column = kStyleColumn + 1;
       d.where.path = row.id + ".STYLE";

@@ -282,7 +282,8 @@ bool checkHeader(const CsvRecord& header, const LineIndex& lines, std::string_vi
 
 }  // namespace
 
-CsvImport importCsv(std::string_view text, std::string_view fileName, std::string_view gridName) {
+CsvImport importCsv(std::string_view text, std::string_view fileName, std::string_view gridName,
+                    const codes::StyleCodeList& codes) {
   CsvImport out;
   if (!gridName.empty()) out.grid.name = std::string(gridName);
   else if (!fileName.empty()) out.grid.name = std::filesystem::path(std::string(fileName)).stem().string();
@@ -342,23 +343,26 @@ CsvImport importCsv(std::string_view text, std::string_view fileName, std::strin
     const CsvField& style = rec.fields[std::size_t(kStyleColumn)];
     row.style = style.text;
     if (out.grid.commentColumn) row.comment = rec.fields[std::size_t(kColumnCount)].text;
-    if (!isStyleCode(style.text)) {
+    const codes::StyleCode* declared = codes.find(style.text);
+    if (declared == nullptr) {
       Location where = lines.locate(style.offset, fileName);
       where.path = row.id + ".STYLE[0]";
       out.diagnostics.push_back(make(Severity::Error, "grid.unknown-style",
-                                     "'" + style.text + "' is not a style code of seed Figure 4.5 (row " +
+                                     "'" + style.text + "' is not a style code of " + codes.source() + " (row " +
                                          std::to_string(rowNumber) + ")",
                                      where));
     } else {
+      // The style refines one phase-1 code (its declared INPUT); a row whose
+      // INPUT cell names another one can never fire as meant.
       const Cell& input = row.cell(engine::Attr::INPUT);
       if (input.valid && input.condition.alternatives.size() == 1 &&
           input.condition.alternatives[0].atoms.size() == 1) {
         const auto* t = std::get_if<SymbolTerm>(&input.condition.alternatives[0].atoms[0].term);
-        if (t && !t->negated && engine::name(t->code) != style.text.substr(0, 2)) {
+        if (t && !t->negated && engine::name(t->code) != declared->input) {
           Location where = lines.locate(style.offset, fileName);
           where.path = row.id + ".STYLE[0]";
           out.diagnostics.push_back(make(Severity::Warning, "grid.style-input-mismatch",
-                                         "style " + style.text + " does not belong to INPUT " +
+                                         "style " + style.text + " refines INPUT " + declared->input + ", not INPUT " +
                                              std::string(engine::name(t->code)) + " (row " +
                                              std::to_string(rowNumber) + ")",
                                          where));
@@ -403,7 +407,8 @@ std::string exportCsv(const Grid& grid) {
   return out;
 }
 
-CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName) {
+CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName,
+                        const codes::StyleCodeList& codes) {
   CsvImport out;
   Location where;
   where.file = path.string();
@@ -426,7 +431,7 @@ CsvImport importCsvFile(const std::filesystem::path& path, std::string_view grid
     out.diagnostics.push_back(make(Severity::Error, "csv.io", "cannot read the file", where));
     return out;
   }
-  return importCsv(text, where.file, gridName);
+  return importCsv(text, where.file, gridName, codes);
 }
 
 }  // namespace bifa::grids

@@ -15,6 +15,8 @@ bool isStyleCode(std::string_view text) {
   return std::find(codes::kStyleCodes.begin(), codes::kStyleCodes.end(), text) != codes::kStyleCodes.end();
 }
 
+bool isStyleCode(std::string_view text, const codes::StyleCodeList& codes) { return codes.contains(text); }
+
 std::vector<std::string> allStyleCodes() { return {codes::kStyleCodes.begin(), codes::kStyleCodes.end()}; }
 
 Cell makeCell(std::string text, engine::Attr a, const CellPosition& at, Diagnostics& diagnostics) {

@@ -89,8 +89,8 @@ bool parsePositive(const std::string& text, int& value) {
 }
 
 // One data record -> an example; false (with a diagnostic) when it is skipped.
-bool readRecord(const grids::CsvRecord& r, const std::vector<int>& kinds, std::string_view file, Example& ex,
-                Diagnostics& out) {
+bool readRecord(const grids::CsvRecord& r, const std::vector<int>& kinds, std::string_view file,
+                const codes::StyleCodeList& codes, Example& ex, Diagnostics& out) {
   std::string character;
   int segment = 0;
   for (std::size_t i = 0; i < kinds.size(); ++i) {
@@ -104,9 +104,9 @@ bool readRecord(const grids::CsvRecord& r, const std::vector<int>& kinds, std::s
     else if (kind == kExtraBase + int(Extra::Segment)) good = f.text.empty() || parsePositive(f.text, segment);
     else {
       ex.style = f.text;
-      if (!grids::isStyleCode(f.text)) {
+      if (!codes.contains(f.text)) {
         out.push_back(diag(Severity::Error, "labels.unknown-style",
-                           "\"" + f.text + "\" is not a style code of seed Figure 4.5", at(f, file, name)));
+                           "\"" + f.text + "\" is not a style code of " + codes.source(), at(f, file, name)));
         return false;
       }
     }
@@ -118,7 +118,8 @@ bool readRecord(const grids::CsvRecord& r, const std::vector<int>& kinds, std::s
   }
   ex.line = r.line;
   if (!character.empty() || segment > 0) ex.label = character + "#" + (segment > 0 ? std::to_string(segment) : "?");
-  if (ex.style.substr(0, 2) != engine::name(ex.attributes.input)) {
+  if (const codes::StyleCode* declared = codes.find(ex.style);
+      declared != nullptr && declared->input != engine::name(ex.attributes.input)) {
     const auto styleAt = std::find(kinds.begin(), kinds.end(), kExtraBase + int(Extra::Style)) - kinds.begin();
     out.push_back(diag(Severity::Warning, "labels.style-input-mismatch",
                        "style " + ex.style + " is not a variant of INPUT " + std::string(engine::name(ex.attributes.input)),
@@ -166,7 +167,7 @@ std::vector<Contradiction> findContradictions(const std::vector<Example>& exampl
   return out;
 }
 
-LabelSet readLabels(std::string_view text, std::string_view fileName) {
+LabelSet readLabels(std::string_view text, std::string_view fileName, const codes::StyleCodeList& codes) {
   LabelSet set;
   grids::CsvTable table = grids::readCsv(text, fileName);
   for (Diagnostic& d : table.diagnostics)
@@ -183,7 +184,7 @@ LabelSet readLabels(std::string_view text, std::string_view fileName) {
         continue;
       }
       Example ex;
-      if (readRecord(rec, kinds, fileName, ex, set.diagnostics)) set.examples.push_back(std::move(ex));
+      if (readRecord(rec, kinds, fileName, codes, ex, set.diagnostics)) set.examples.push_back(std::move(ex));
     }
   }
   set.contradictions = findContradictions(set.examples);
@@ -200,7 +201,7 @@ LabelSet readLabels(std::string_view text, std::string_view fileName) {
   return set;
 }
 
-LabelSet readLabelsFile(const std::filesystem::path& path) {
+LabelSet readLabelsFile(const std::filesystem::path& path, const codes::StyleCodeList& codes) {
   LabelSet set;
   Location where;
   where.file = path.string();
@@ -224,7 +225,7 @@ LabelSet readLabelsFile(const std::filesystem::path& path) {
     set.diagnostics.push_back(diag(Severity::Error, "labels.io", "cannot read the file", where));
     return set;
   }
-  return readLabels(text, path.string());
+  return readLabels(text, path.string(), codes);
 }
 
 std::vector<Example> examplesOf(const engine::CharacterAnalysis& analysis, const std::string& label) {

@@ -46,7 +46,7 @@ Inferencer::Inferencer(RulePack pack, engine::Analyzer analyzer, std::string cli
 
 InferencerBuild Inferencer::create(RulePack pack, engine::Analyzer analyzer, InferencerOptions options) {
   InferencerBuild out;
-  grids::CompileResult compiled = grids::compileToClips(pack.grid);
+  grids::CompileResult compiled = grids::compileToClips(pack.grid, compileOptionsFor(pack));
   out.diagnostics = std::move(compiled.diagnostics);
   if (hasErrors(out.diagnostics)) return out;
   engine::RuleSession session(options.session);

@@ -9,6 +9,7 @@
 #include "bifa/engine/rule_session.h"
 #include "bifa/grids/compiler.h"
 #include "bifa/grids/csv.h"
+#include "bifa/grids/style_codes_csv.h"
 #include "bifa/inference/rules_allowlist.h"
 #include "bifa/json/reader.h"
 
@@ -31,6 +32,7 @@ constexpr std::string_view kGridFile = "grid.csv";
 constexpr std::string_view kProfilesFile = "profiles.json";
 constexpr std::string_view kSamplesFile = "samples/samples.json";
 constexpr std::string_view kReadmeFile = "README.md";
+constexpr std::string_view kCodesFile = grids::kStyleCodesFile;  // optional: the pack's own style codes
 
 Diagnostic make(Severity s, std::string code, std::string message, const std::string& file, std::string path = {}) {
   return {s, std::move(code), std::move(message), {file, -1, -1, -1, std::move(path)}};
@@ -59,6 +61,8 @@ std::string readmeText(const Manifest& m, const PackExportOptions& o, std::size_
        "`conclusion` facts\n"
        "- `grid.csv`: the repertory grid the rules come from\n"
        "- `profiles.json`: the brush profile of every style code\n";
+  const bool codes = std::any_of(m.files.begin(), m.files.end(), [](const ManifestFile& f) { return f.path == kCodesFile; });
+  if (codes) t += "- `codes.csv`: the pack's style codes (code, INPUT, name, description, example)\n";
   const bool samples = std::any_of(m.files.begin(), m.files.end(), [](const ManifestFile& f) { return f.path == kSamplesFile; });
   if (samples) t += "- `samples/samples.json`: sample strokes for the sample brush\n";
   for (const ManifestFile& f : m.files)
@@ -96,7 +100,14 @@ bool migrateStyleTree(const PackTree& tree, const std::string& source, RulePack&
   if (const std::string* p = tree.find(parsed.profilesFile)) profiles = *p;
   const std::string samplesFile = parsed.samplesFile.empty() ? std::string(kSamplesFile) : parsed.samplesFile;
   if (const std::string* s = tree.find(samplesFile)) samples = *s;
-  grids::CsvImport imported = grids::importCsv(pack.gridCsv, source + "/" + parsed.gridFile, pack.name);
+  const std::string codesFile = parsed.codesFile.empty() ? std::string(kCodesFile) : parsed.codesFile;
+  if (const std::string* c = tree.find(codesFile)) pack.codesCsv = *c;
+  else if (!parsed.codesFile.empty()) {
+    diags.push_back(make(Severity::Error, "pack.missing-codes", "pack.json names a codes file the pack lacks", source, "/codes"));
+    return false;
+  }
+  if (!readPackCodes(pack, source + "/" + codesFile, diags)) return false;
+  grids::CsvImport imported = grids::importCsv(pack.gridCsv, source + "/" + parsed.gridFile, pack.name, pack.codes);
   diags.insert(diags.end(), imported.diagnostics.begin(), imported.diagnostics.end());
   pack.grid = std::move(imported.grid);
   pack.grid.name = pack.name;
@@ -190,7 +201,7 @@ void checkRulesFile(const PackTree& tree, const RulePack& pack, const std::strin
   diags.insert(diags.end(), check.diagnostics.begin(), check.diagnostics.end());
   if (!check.ok()) return;  // nothing refused by the first wall reaches CLIPS
   probeRules(*rules, file, maxFirings, diags);
-  const grids::CompileResult compiled = grids::compileToClips(pack.grid);
+  const grids::CompileResult compiled = grids::compileToClips(pack.grid, compileOptionsFor(pack));
   if (!hasErrors(compiled.diagnostics) && compiled.clips != *rules)
     diags.push_back(make(Severity::Error, "pack.rules-mismatch",
                          "rules.clp is not grid.csv compiled: another CLIPS would answer otherwise than Bifa", file));
@@ -213,7 +224,18 @@ PackVerification verifyV2(const PackTree& tree, const std::string& source, const
   pack.version = out.manifest.packVersion;
   pack.master = out.manifest.calligrapher;
   pack.gridCsv = *tree.find(kGridFile);
-  grids::CsvImport grid = grids::importCsv(pack.gridCsv, source + "/grid.csv", pack.name);
+  // The pack's own codes (issue 19), before the grid, whose every STYLE must
+  // be one of them; a pack without codes.csv concludes Figure 4.5's.
+  if (const std::string* c = tree.find(kCodesFile)) {
+    pack.codesCsv = *c;
+    if (c->empty()) {
+      diags.push_back(make(Severity::Error, "codes.empty", "codes.csv is empty: it declares no style code", source,
+                           std::string(kCodesFile)));
+      return out;
+    }
+  }
+  if (!readPackCodes(pack, source + "/" + std::string(kCodesFile), diags)) return out;
+  grids::CsvImport grid = grids::importCsv(pack.gridCsv, source + "/grid.csv", pack.name, pack.codes);
   diags.insert(diags.end(), grid.diagnostics.begin(), grid.diagnostics.end());
   pack.grid = std::move(grid.grid);
   pack.grid.name = pack.name;
@@ -277,7 +299,7 @@ PackBuild buildPack(const RulePack& pack, std::string_view profilesJson, std::st
   if (profilesJson.empty())
     out.diagnostics.push_back(make(Severity::Error, "pack.no-profiles",
                                    "a bifa-pack/2 pack needs profiles.json (a profile for every style code)", pack.name));
-  grids::CompileResult compiled = grids::compileToClips(pack.grid);
+  grids::CompileResult compiled = grids::compileToClips(pack.grid, compileOptionsFor(pack));
   out.diagnostics.insert(out.diagnostics.end(), compiled.diagnostics.begin(), compiled.diagnostics.end());
   if (hasErrors(out.diagnostics)) return out;
   Manifest& m = out.manifest;
@@ -293,6 +315,7 @@ PackBuild buildPack(const RulePack& pack, std::string_view profilesJson, std::st
   tree.put(std::string(kRulesFile), std::move(compiled.clips));
   tree.put(std::string(kGridFile), pack.gridCsv);
   tree.put(std::string(kProfilesFile), std::string(profilesJson));
+  if (pack.declaresCodes()) tree.put(std::string(kCodesFile), pack.codesCsv);
   if (!samplesJson.empty()) tree.put(std::string(kSamplesFile), std::string(samplesJson));
   for (const PackFile& f : options.licenceFiles) {
     if (!isLicenceFile(f.path) || tree.find(f.path) != nullptr) {

@@ -8,6 +8,7 @@
 
 #include "bifa/grids/compiler.h"
 #include "bifa/grids/csv.h"
+#include "bifa/grids/style_codes_csv.h"
 
 #include "bifa/json/reader.h"
 
@@ -63,6 +64,8 @@ struct Metadata {
   std::string profilesFile = "profiles.json";
   std::string samplesFile = "samples/samples.json";
   bool samplesStated = false;  // "samples" is in pack.json: the file must exist
+  std::string codesFile = std::string(grids::kStyleCodesFile);
+  bool codesStated = false;    // "codes" is in pack.json: the file must exist
   bool ok = true;
 };
 
@@ -89,15 +92,18 @@ Metadata readMetadata(const bifa::json::Parsed& parsed, const fs::path& file, Ru
   for (const auto& [key, value] : j.items()) {
     bool known = key == "format";
     for (std::string_view f : kTextFields) known = known || key == f;
-    if (key == "grid" || key == "profiles" || key == "samples") {
+    if (key == "grid" || key == "profiles" || key == "samples" || key == "codes") {
       known = true;
       if (!value.is_string() || value.get<std::string>().empty()) {
         bad(key, "\"" + key + "\" must be a non-empty string (a path relative to the pack folder)");
         continue;
       }
-      (key == "grid" ? meta.gridFile : key == "profiles" ? meta.profilesFile : meta.samplesFile) =
-          value.get<std::string>();
+      (key == "grid"       ? meta.gridFile
+       : key == "profiles" ? meta.profilesFile
+       : key == "samples"  ? meta.samplesFile
+                           : meta.codesFile) = value.get<std::string>();
       if (key == "samples") meta.samplesStated = true;
+      if (key == "codes") meta.codesStated = true;
       continue;
     }
     if (!known) {
@@ -137,6 +143,29 @@ bool bundleText(const json& j, const char* key, std::string& out, bool required,
 
 }  // namespace
 
+grids::CompileOptions compileOptionsFor(const RulePack& pack) {
+  grids::CompileOptions o;
+  o.codes = pack.codes;
+  return o;
+}
+
+bool readPackCodes(RulePack& pack, const std::string& fileName, Diagnostics& diagnostics) {
+  if (pack.codesCsv.empty()) {
+    pack.codes = codes::StyleCodeList::figure45();
+    return true;
+  }
+  // Messages name the list by its pack and file name; the diagnostics keep the whole path.
+  const std::string shortName = fs::path(fileName).filename().string();
+  grids::StyleCodesRead read = grids::readStyleCodes(pack.codesCsv, fileName, "pack " + pack.name + " (" + shortName + ")");
+  diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
+  if (!read.ok()) {
+    pack.codes = codes::StyleCodeList::figure45();
+    return false;
+  }
+  pack.codes = std::move(read.codes);
+  return true;
+}
+
 PackMetadataParse parsePackMetadata(std::string_view text, const std::string& fileName) {
   PackMetadataParse out;
   const Metadata meta = readMetadata(bifa::json::parse(text, fileName, {kMaxMetadataBytes, bifa::json::Limits{}.maxDepth}),
@@ -144,6 +173,7 @@ PackMetadataParse parsePackMetadata(std::string_view text, const std::string& fi
   out.gridFile = meta.gridFile;
   out.profilesFile = meta.profilesFile;
   out.samplesFile = meta.samplesStated ? meta.samplesFile : "";
+  out.codesFile = meta.codesStated ? meta.codesFile : "";
   return out;
 }
 
@@ -183,6 +213,15 @@ BundleLoad parseBundle(std::string_view text, const std::string& fileName) {
     return out;
   }
   ok = bundleText(*grid, "csv", pack.gridCsv, true, fileName, diags, "/grid") && ok;
+  if (const auto codes = j.find("codes"); codes != j.end()) {
+    if (!codes->is_object()) {
+      diags.push_back(make(Severity::Error, "pack.bad-field", "\"codes\" must be an object {\"file\", \"csv\"}",
+                           fileName, "/codes"));
+      ok = false;
+    } else {
+      ok = bundleText(*codes, "csv", pack.codesCsv, true, fileName, diags, "/codes") && ok;
+    }
+  }
   if (const auto rules = j.find("rules"); rules != j.end()) {
     if (!rules->is_object()) {
       diags.push_back(make(Severity::Error, "pack.bad-field", "\"rules\" must be an object {\"file\", \"clips\"}",
@@ -204,12 +243,13 @@ BundleLoad parseBundle(std::string_view text, const std::string& fileName) {
   for (const auto& [key, value] : j.items()) {
     static_cast<void>(value);
     if (key != "format" && key != "name" && key != "description" && key != "version" && key != "master" &&
-        key != "grid" && key != "rules" && key != "profiles")
+        key != "grid" && key != "rules" && key != "profiles" && key != "codes")
       diags.push_back(make(Severity::Warning, "pack.unknown-field", "unknown key \"" + key + "\" ignored", fileName,
                            "/" + bifa::json::pointerToken(key)));
   }
   if (!ok) return out;
-  grids::CsvImport imported = grids::importCsv(pack.gridCsv, fileName + "#/grid/csv", pack.name);
+  if (!readPackCodes(pack, fileName + "#/codes/csv", diags)) return out;
+  grids::CsvImport imported = grids::importCsv(pack.gridCsv, fileName + "#/grid/csv", pack.name, pack.codes);
   for (Diagnostic& d : imported.diagnostics) diags.push_back(std::move(d));
   pack.grid = std::move(imported.grid);
   pack.grid.name = pack.name;
@@ -230,6 +270,7 @@ StylePackLoad loadVerifiedPack(const fs::path& dir) {
   pack.directory = dir;
   pack.gridPath = dir / "grid.csv";
   pack.profilesPath = dir / "profiles.json";
+  if (pack.declaresCodes()) pack.codesPath = dir / std::string(grids::kStyleCodesFile);
   std::error_code ec;
   if (fs::is_regular_file(dir / "samples" / "samples.json", ec)) pack.samplesPath = dir / "samples" / "samples.json";
   return out;
@@ -277,7 +318,25 @@ StylePackLoad loadStylePack(const fs::path& dir) {
                          pack.gridPath, "/grid"));
     return out;
   }
-  grids::CsvImport grid = grids::importCsv(pack.gridCsv, pack.gridPath.string(), pack.name);
+  // The codes before the grid: the grid's STYLE column is read against them.
+  const fs::path codesFile = fs::path(meta.codesFile).is_absolute() ? fs::path(meta.codesFile) : dir / meta.codesFile;
+  if (fs::is_regular_file(codesFile, ec)) {
+    pack.codesPath = codesFile;
+    if (!readFile(codesFile, pack.codesCsv)) {
+      diags.push_back(make(Severity::Error, "codes.io", "cannot read the codes file", codesFile));
+      return out;
+    }
+    if (pack.codesCsv.empty()) {
+      diags.push_back(make(Severity::Error, "codes.empty", "the codes file is empty: it declares no style code", codesFile));
+      return out;
+    }
+    if (!readPackCodes(pack, codesFile.string(), diags)) return out;
+  } else if (meta.codesStated) {
+    diags.push_back(make(Severity::Error, "pack.missing-codes",
+                         "pack.json names a codes file that is missing or not a file", codesFile, "/codes"));
+    return out;
+  }
+  grids::CsvImport grid = grids::importCsv(pack.gridCsv, pack.gridPath.string(), pack.name, pack.codes);
   for (Diagnostic& d : grid.diagnostics) diags.push_back(std::move(d));
   pack.grid = std::move(grid.grid);
   pack.grid.name = pack.name;
@@ -309,7 +368,7 @@ StylePackLoad loadStylePack(std::string_view nameOrDir, const fs::path& stylesDi
 
 PackExport exportBundle(const RulePack& pack) {
   PackExport out;
-  grids::CompileResult compiled = grids::compileToClips(pack.grid);
+  grids::CompileResult compiled = grids::compileToClips(pack.grid, compileOptionsFor(pack));
   out.diagnostics = std::move(compiled.diagnostics);
   json profiles = nullptr;
   if (!pack.profilesPath.empty()) {
@@ -328,11 +387,13 @@ PackExport exportBundle(const RulePack& pack) {
             {"grid", {{"file", "grid.csv"}, {"csv", pack.gridCsv}}},
             {"rules", {{"file", pack.name + ".clp"}, {"clips", compiled.clips}}},
             {"profiles", profiles}};
+  if (pack.declaresCodes()) j["codes"] = {{"file", std::string(grids::kStyleCodesFile)}, {"csv", pack.codesCsv}};
   out.text = j.dump(1) + "\n";
   return out;
 }
 
-std::string packMetadataJson(const RulePack& pack, const std::string& gridFile, const std::string& profilesFile) {
+std::string packMetadataJson(const RulePack& pack, const std::string& gridFile, const std::string& profilesFile,
+                             const std::string& codesFile) {
   nlohmann::ordered_json meta;
   meta["format"] = kPackFormat;
   meta["name"] = pack.name;
@@ -341,12 +402,13 @@ std::string packMetadataJson(const RulePack& pack, const std::string& gridFile, 
   meta["master"] = pack.master;
   meta["grid"] = gridFile;
   if (!profilesFile.empty()) meta["profiles"] = profilesFile;
+  if (pack.declaresCodes()) meta["codes"] = codesFile.empty() ? std::string(grids::kStyleCodesFile) : codesFile;
   return meta.dump(1) + "\n";
 }
 
 Diagnostics exportFolder(const RulePack& pack, const fs::path& dir) {
   Diagnostics diags;
-  grids::CompileResult compiled = grids::compileToClips(pack.grid);
+  grids::CompileResult compiled = grids::compileToClips(pack.grid, compileOptionsFor(pack));
   diags = std::move(compiled.diagnostics);
   if (hasErrors(diags)) return diags;
   std::error_code ec;
@@ -365,8 +427,9 @@ Diagnostics exportFolder(const RulePack& pack, const fs::path& dir) {
       diags.push_back(make(Severity::Error, "pack.bad-profiles", "cannot read the profiles file", pack.profilesPath));
       return diags;
     }
-    writeFile(dir / "profiles.json", text, diags);
+    if (!writeFile(dir / "profiles.json", text, diags)) return diags;
   }
+  if (pack.declaresCodes()) writeFile(dir / std::string(grids::kStyleCodesFile), pack.codesCsv, diags);
   return diags;
 }
 

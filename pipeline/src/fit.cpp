@@ -544,7 +544,7 @@ struct FitState {
   const brush::ProfileSet& templatePack;
   const FitOptions& options;
   FitResult& out;
-  std::set<std::string> codes;  // Figure 4.5's codes, the base codes and every code in the input
+  std::set<std::string> codes;  // FitOptions::codes, the base codes and every code in the input
   std::map<std::string, std::vector<Knot>> knots;
   std::map<std::string, Reference> refs;
   std::map<std::string, CodeFit> fits;
@@ -766,7 +766,7 @@ FitResult fitProfiles(const std::vector<FitStroke>& strokes, const brush::Profil
   CodeIndex byCode = indexCodes(strokes);
   FitState st{strokes, templatePack, options, out, {}, {}, {}, {}, {}, {}};
   for (std::string_view c : brush::kBaseCodes) st.codes.insert(std::string(c));
-  for (std::string_view c : brush::kStyleCodes) st.codes.insert(std::string(c));
+  for (const std::string& c : options.codes.codes()) st.codes.insert(c);
   for (const auto& [c, v] : byCode.strokesOf) st.codes.insert(c);
 
   measureCodes(st, byCode);

@@ -40,7 +40,7 @@ StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& s
         error("pipeline.no-profiles", "style pack '" + rules.pack.name + "' has no profiles.json: nothing to draw with"));
     return out;
   }
-  brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string());
+  brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string(), rules.pack.codes);
   append(out.diagnostics, profiles.diagnostics);
   if (!profiles.ok()) return out;
   SampleLibrary samples;

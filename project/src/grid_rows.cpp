@@ -59,8 +59,8 @@ std::string gridCsv(const Grid& stored) {
   return grids::exportCsv(texts);
 }
 
-grids::CsvImport toGrid(const Grid& stored, const std::string& where) {
-  grids::CsvImport out = grids::importCsv(gridCsv(stored), where, stored.name);
+grids::CsvImport toGrid(const Grid& stored, const std::string& where, const codes::StyleCodeList& codes) {
+  grids::CsvImport out = grids::importCsv(gridCsv(stored), where, stored.name, codes);
   for (std::size_t i = 0; i < stored.rows.size(); ++i)
     for (const Cell& cell : stored.rows[i].cells) {
       if (columnIndex(cell.column)) continue;

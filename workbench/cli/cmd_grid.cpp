@@ -22,6 +22,7 @@ struct GridOptions {
   std::string output;
   std::string name;
   std::string project;  // a .bifa project file (SQLite), see docs/project-file.md
+  std::string codes;    // --codes: the pack's codes.csv (default: Figure 4.5)
   bool quiet = false;
 };
 
@@ -33,8 +34,14 @@ int countOf(const Diagnostics& diagnostics, Severity s) {
 
 // Loads and parses a grid CSV; prints diagnostics. Returns false (and sets
 // the exit code) on a missing file or on errors.
-bool loadGrid(const GridOptions& o, grids::CsvImport& imported, Context& ctx) {
-  imported = grids::importCsvFile(o.input, o.name);
+bool loadGrid(const GridOptions& o, grids::CsvImport& imported, Context& ctx, codes::StyleCodeList* codesOut = nullptr) {
+  const std::optional<codes::StyleCodeList> codes = readCodesOption(o.codes);
+  if (!codes) {
+    ctx.exitCode = 1;
+    return false;
+  }
+  if (codesOut != nullptr) *codesOut = *codes;
+  imported = grids::importCsvFile(o.input, o.name, *codes);
   printDiagnostics(imported.diagnostics, o.quiet);
   if (!imported.diagnostics.empty() && imported.diagnostics.front().code == "csv.io") {
     ctx.exitCode = 2;
@@ -125,6 +132,7 @@ void addGridCommands(CLI::App& app, Context& ctx) {
 
   auto* imp = grid->add_subcommand("import", "Parse a grid CSV and report diagnostics (exit 1 on errors)");
   imp->add_option("csv", opts->input, "grid CSV (header INPUT ... NEXT2,STYLE)")->required();
+  imp->add_option("--codes", opts->codes, "the style codes the rows may conclude (a pack's codes.csv; default: seed Figure 4.5)");
   imp->add_option("-o,--output", opts->output, "write the canonical CSV here (only if there are no errors)");
   imp->add_option("--name", opts->name, "grid name (default: the file's stem)");
   imp->add_flag("-q,--quiet", opts->quiet, "hide info diagnostics");
@@ -183,6 +191,7 @@ void addGridCommands(CLI::App& app, Context& ctx) {
 
   auto* show = grid->add_subcommand("show", "Print a grid as a readable table");
   show->add_option("csv", opts->input, "grid CSV")->required();
+  show->add_option("--codes", opts->codes, "the style codes the rows may conclude (a pack's codes.csv; default: seed Figure 4.5)");
   show->add_flag("-q,--quiet", opts->quiet, "hide info diagnostics");
   show->callback([opts, &ctx] {
     grids::CsvImport r;
@@ -196,10 +205,12 @@ void addGridCommands(CLI::App& app, Context& ctx) {
   compile->add_option("-o,--output", copts->output, "rules file (default: standard output)");
   compile->add_option("--name", copts->name, "grid name used in rule names (default: the file's stem)");
   compile->add_flag("-q,--quiet", copts->quiet, "hide info diagnostics");
+  compile->add_option("--codes", copts->codes, "the style codes the rows may conclude (a pack's codes.csv; default: seed Figure 4.5)");
   compile->callback([copts, &ctx] {
     grids::CsvImport r;
-    if (!loadGrid(*copts, r, ctx)) return;
-    const grids::CompileResult c = grids::compileToClips(r.grid);
+    grids::CompileOptions co;
+    if (!loadGrid(*copts, r, ctx, &co.codes)) return;
+    const grids::CompileResult c = grids::compileToClips(r.grid, co);
     printDiagnostics(c.diagnostics, copts->quiet);
     if (!c.ok()) {
       ctx.exitCode = 1;

@@ -70,7 +70,15 @@ bool packFromProject(const std::string& file, const std::string& name, inference
     std::cerr << "bifa: error: " << file << " lacks the grid or the profiles blob named '" << chosen->name << "'\n";
     return false;
   }
-  const grids::CsvImport imported = project::toGrid(*grid, file + ":" + chosen->name);
+  // The pack's own style codes (issue 19), when it declares them.
+  if (const std::optional<project::Blob> codes = p->blob(project::BlobKind::Profile, chosen->name + ".codes.csv")) {
+    pack.codesCsv.assign(codes->data.begin(), codes->data.end());
+    Diagnostics cd;
+    const bool read = inference::readPackCodes(pack, file + ":" + chosen->name + ".codes.csv", cd);
+    printDiagnostics(cd);
+    if (!read) return false;
+  }
+  const grids::CsvImport imported = project::toGrid(*grid, file + ":" + chosen->name, pack.codes);
   printDiagnostics(imported.diagnostics, true);
   if (!imported.ok()) return false;
   pack.grid = imported.grid;
@@ -153,8 +161,10 @@ int importIntoProject(const inference::PackVerification& v, const std::string& f
   grid.stylePack = v.pack.name;
   const std::string* profiles = v.tree.find("profiles.json");
   project::Blob blob{v.pack.name, "application/json", {profiles->begin(), profiles->end()}};
+  const project::Blob codes{v.pack.name + ".codes.csv", "text/csv", {v.pack.codesCsv.begin(), v.pack.codesCsv.end()}};
   const bool ok = p->saveStylePack({v.pack.name, v.pack.description, v.pack.version}, d) && p->saveGrid(grid, d) &&
-                  p->saveBlob(project::BlobKind::Profile, blob, d) && t.commit(d);
+                  p->saveBlob(project::BlobKind::Profile, blob, d) &&
+                  (!v.pack.declaresCodes() || p->saveBlob(project::BlobKind::Profile, codes, d)) && t.commit(d);
   printDiagnostics(d);
   if (!ok) return 1;
   std::printf("%s: stored style pack '%s' (grid, profiles)\n", file.c_str(), v.pack.name.c_str());

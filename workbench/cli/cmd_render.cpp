@@ -298,6 +298,7 @@ int runFit(const Context& ctx, const FitArgs& a) {
   fo.passes = a.passes;
   fo.rounds = a.rounds;
   fo.contextRounds = a.contextRounds;
+  fo.codes = pipe->styleInfo().rules.codes;
   const std::string name = fs::path(a.output).filename().string().empty() ? "kai-ref" : fs::path(a.output).filename().string();
   pipeline::FitResult fit = pipeline::fitProfiles(strokes, pipe->styleInfo().profiles, name, fo);
   printDiagnostics(fit.diagnostics);
@@ -321,7 +322,15 @@ int runFit(const Context& ctx, const FitArgs& a) {
   meta.version = "1.0.0";
   meta.master = "AR PL Kai (reference outlines)";
   const fs::path grid = fs::relative(fs::absolute(pipe->styleInfo().rules.gridPath), fs::absolute(out));
-  return writeOutput(out / "pack.json", inference::packMetadataJson(meta, grid.generic_string(), "profiles.json")) ? 0 : 1;
+  // The rules' own style codes travel with their grid (issue 19).
+  std::string codesFile;
+  if (pipe->styleInfo().rules.declaresCodes()) {
+    meta.codesCsv = pipe->styleInfo().rules.codesCsv;
+    codesFile = fs::relative(fs::absolute(pipe->styleInfo().rules.codesPath), fs::absolute(out)).generic_string();
+  }
+  return writeOutput(out / "pack.json", inference::packMetadataJson(meta, grid.generic_string(), "profiles.json", codesFile))
+             ? 0
+             : 1;
 }
 
 struct BuildSamplesArgs {

@@ -7,6 +7,7 @@
 #include "support.h"
 
 #include "bifa/grids/csv.h"
+#include "bifa/inference/style_pack.h"
 #include "bifa/validation/report_json.h"
 #include "bifa/validation/validate.h"
 #include "bifa/validation/witness_drawing.h"
@@ -30,14 +31,26 @@ struct ValidateOptions {
   std::string drawDir;
   std::size_t drawTop = 10;
   std::string profiles;
+  std::string codes;
 };
 
 int run(const Context& ctx, const ValidateOptions& o) {
   std::filesystem::path path = o.path;
-  if (std::filesystem::is_directory(path)) path /= "grid.csv";
-  std::string gridName = path.stem().string();
-  if (gridName == "grid") gridName = path.parent_path().filename().string();
-  const grids::CsvImport imp = grids::importCsvFile(path, gridName);
+  grids::CsvImport imp;
+  if (std::filesystem::is_directory(path)) {
+    // A pack folder: its grid (pack.json may point elsewhere, "../yan/grid.csv")
+    // read against its own style codes (issue 19).
+    inference::StylePackLoad load = inference::loadStylePack(path);
+    for (Diagnostic& d : load.diagnostics)
+      if (d.code != "pack.no-profiles") imp.diagnostics.push_back(std::move(d));  // validation draws without them
+    imp.grid = std::move(load.pack.grid);
+  } else {
+    std::string gridName = path.stem().string();
+    if (gridName == "grid") gridName = path.parent_path().filename().string();
+    const std::optional<codes::StyleCodeList> codes = readCodesOption(o.codes);
+    if (!codes) return 1;
+    imp = grids::importCsvFile(path, gridName, *codes);
+  }
   printDiagnostics(imp.diagnostics, true);
   if (imp.grid.rows.empty()) return 2;
 
@@ -129,6 +142,7 @@ void addValidateCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("--show-sensitive", o->showSensitive, "how many sensitive segments to list (default 20)");
   cmd->add_option("--draw-witnesses", o->drawDir, "draw each overlap / gap witness as a stroke beside a corpus glyph: PNGs and index.html in this folder");
   cmd->add_option("--draw-top", o->drawTop, "how many findings to draw (default 10)");
+  cmd->add_option("--codes", o->codes, "for a grid CSV: the style codes its rows may conclude (a pack's codes.csv; default: seed Figure 4.5)");
   cmd->add_option("--profiles", o->profiles, "brush profiles for the drawings (default: the pack's profiles.json)");
   cmd->callback([o, &ctx] { ctx.exitCode = run(ctx, *o); });
 }

@@ -24,6 +24,7 @@ void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
 void addShapesCommands(CLI::App& app, Context& ctx);    // interpolate
 void addTraceCommands(CLI::App& app, Context& ctx);     // trace
+void addCodesCommands(CLI::App& app, Context& ctx);     // codes export|check
 void addInduceCommands(CLI::App& app, Context& ctx);    // grid label, grid induce, eval induce (after addGridCommands)
 
 }  // namespace bifa::cli

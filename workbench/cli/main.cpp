@@ -31,6 +31,7 @@ int run(int argc, char** argv) {
   bifa::cli::addShapesCommands(app, ctx);
   bifa::cli::addTraceCommands(app, ctx);
   bifa::cli::addInduceCommands(app, ctx);
+  bifa::cli::addCodesCommands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,7 @@
 #include "support.h"
 
+#include "bifa/grids/style_codes_csv.h"
+
 #include "bifa/engine/stroke_model.h"
 #include "bifa/engine/traces_io.h"
 #include "bifa/geometry/file_io.h"
@@ -71,6 +73,14 @@ bool writeOutput(const std::filesystem::path& path, std::string_view bytes) {
   if (hasErrors(ds)) return false;
   std::cerr << "bifa: wrote " << path.string() << "\n";
   return true;
+}
+
+std::optional<codes::StyleCodeList> readCodesOption(const std::string& file) {
+  if (file.empty()) return codes::StyleCodeList::figure45();
+  grids::StyleCodesRead read = grids::readStyleCodesFile(file);
+  printDiagnostics(read.diagnostics);
+  if (!read.ok()) return std::nullopt;
+  return std::move(read.codes);
 }
 
 }  // namespace bifa::cli

@@ -4,9 +4,11 @@
 // writing output files. Everything else a command does is a library call.
 #include "commands.h"
 
+#include "bifa/codes/style_code_list.h"
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/analysis.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,11 @@ bool loadInput(const Context& ctx, const std::string& spec, std::vector<engine::
 // "bifa: [<label>: ]<diagnostic>" per line on stderr; `quiet` leaves out
 // the Info ones. `label` names the character a diagnostic is about.
 void printDiagnostics(const Diagnostics& diagnostics, bool quiet = false, const std::string& label = {});
+
+// The style codes a bare grid is read against (issue 19): the codes.csv
+// `file` names (--codes), or Figure 4.5 when `file` is empty. Prints the
+// diagnostics; nullopt when the file has errors.
+std::optional<codes::StyleCodeList> readCodesOption(const std::string& file);
 
 // Writes a whole output file atomically (geometry::writeFileAtomic), prints
 // "bifa: wrote PATH" or the error. Returns false on failure.

@@ -7,6 +7,7 @@
 // this header are pixels of that frame; angles are degrees, positive turning
 // clockwise on the page (from +x towards +y). The file format is described in
 // docs/stroke-profile.md and docs/stroke-profile.schema.json.
+#include "bifa/codes/style_code_list.h"
 #include "bifa/geometry/diagnostic.h"
 
 #include <array>
@@ -233,13 +234,16 @@ struct StylePackParseResult {
 // json.utf8, json.too-deep, ...: file, line, column, offset, JSON pointer),
 // missing or unsupported "version" ("profile.missing-version",
 // "profile.unsupported-version"). Tolerated with a Warning: unknown keys
-// ("profile.unknown-key") and codes not in Figure 4.5 ("profile.unknown-code").
+// ("profile.unknown-key") and codes that are neither base codes nor in
+// `codes`, the pack's list (Figure 4.5 by default; "profile.unknown-code",
+// the message names the list).
 // A profile with an Error is left out of the pack; the rest still load
 // (partial success is marked by ok() == false with a non-empty pack).
-[[nodiscard]] StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName = "");
+[[nodiscard]] StylePackParseResult parseStylePack(std::string_view jsonText, std::string_view fileName = "",
+                                                  const codes::StyleCodeList& codes = {});
 // Reads and parses a file ("json.io" if it cannot be read, "json.too-large"
 // above 256 MiB).
-[[nodiscard]] StylePackParseResult loadStylePack(const std::string& path);
+[[nodiscard]] StylePackParseResult loadStylePack(const std::string& path, const codes::StyleCodeList& codes = {});
 // Serialises a pack back to the file format (radii explicit, version 1),
 // sorted by code, so that files are stable for diffs.
 [[nodiscard]] std::string toJson(const ProfileSet& pack);

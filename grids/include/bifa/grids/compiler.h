@@ -20,6 +20,9 @@ namespace bifa::grids {
 
 struct CompileOptions {
   bool includeTemplates = true;  // emit engine::clipsTemplates() first
+  // The style codes a row may conclude: the pack's list (Figure 4.5 when
+  // the pack declares none). A row concluding another is compile.unknown-style.
+  codes::StyleCodeList codes;
 };
 
 struct CompileResult {

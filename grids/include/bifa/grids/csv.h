@@ -65,21 +65,26 @@ struct CsvImport {
   //   csv.unknown-column / csv.missing-column / csv.column-order  (header; fatal, no rows)
 //   csv.too-many-rows      above kMaxGridRows (fatal, no rows)
   //   csv.field-count        a record with a different number of fields (row skipped)
-  //   grid.unknown-style     STYLE is not a Figure 4.5 code (row kept)
-  //   grid.style-input-mismatch  STYLE's code differs from a single-code INPUT (warning)
+  //   grid.unknown-style     STYLE is not a code of the list given (Figure 4.5 by
+  //                          default; the message names the list) (row kept)
+  //   grid.style-input-mismatch  STYLE's declared INPUT code differs from a
+  //                          single-code INPUT cell (warning)
   //   condition.*            from parseCondition; where = file, line, byte column and
   //                          absolute offset of the offending byte; path = "<rowId>.<COLUMN>[<offset in cell>]"
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Parses a grid. `gridName` names the grid; if empty, the stem of `fileName`,
-// or "grid". Never throws.
-[[nodiscard]] CsvImport importCsv(std::string_view text, std::string_view fileName = {}, std::string_view gridName = {});
+// or "grid". `codes` is the pack's list of style codes the rows may
+// conclude (Figure 4.5 when the pack declares none). Never throws.
+[[nodiscard]] CsvImport importCsv(std::string_view text, std::string_view fileName = {}, std::string_view gridName = {},
+                                  const codes::StyleCodeList& codes = {});
 
 // importCsv of a file: the file's size is checked before it is read (Error
 // csv.too-large above kMaxCsvBytes), and a file that cannot be read is Error
 // "csv.io". `gridName` defaults to the file's stem.
-[[nodiscard]] CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName = {});
+[[nodiscard]] CsvImport importCsvFile(const std::filesystem::path& path, std::string_view gridName = {},
+                                      const codes::StyleCodeList& codes = {});
 
 // Canonical CSV of a grid (see above). Deterministic.
 [[nodiscard]] std::string exportCsv(const Grid& grid);

@@ -2,6 +2,7 @@
 // A repertory grid (seed 000 §2.3, Appendix): columns are the attributes of
 // engine::kAttributeSchema (INPUT ... NEXT2) plus the conclusion STYLE; rows
 // are rules. Columns are derived from the schema, never listed by hand.
+#include "bifa/codes/style_code_list.h"
 #include "bifa/grids/condition.h"
 
 #include <array>
@@ -23,10 +24,14 @@ inline constexpr std::string_view kCommentColumnName = "COMMENT";
 // Precondition: 0 <= column < kColumnCount.
 std::string_view columnName(int column);
 
-// The style codes of seed Figure 4.5 (a segment code plus a letter, e.g.
-// A1a) come from the one table, bifa/codes/style_codes.h.
+// The style codes a grid may conclude are its pack's list
+// (codes::StyleCodeList, bifa/codes/style_code_list.h); a pack that
+// declares none has seed Figure 4.5's (the one table,
+// bifa/codes/style_codes.h), which the overloads without a list use.
 // True for "A1a" ... "H1b" exactly as listed in Figure 4.5 (case-sensitive).
 [[nodiscard]] bool isStyleCode(std::string_view text);
+// True for a code of `codes` (case-sensitive).
+[[nodiscard]] bool isStyleCode(std::string_view text, const codes::StyleCodeList& codes);
 // All style codes of Figure 4.5 in table order (A1a, A1b, ..., H1b).
 [[nodiscard]] std::vector<std::string> allStyleCodes();
 

@@ -16,8 +16,9 @@
 //                          classify` prints them (numbers; "B1T" / "NULL"
 //                          for HEAD and TAIL; a code or "NULL" for the
 //                          neighbours).
-//   STYLE                  required: a style code of seed Figure 4.5.
+//   STYLE                  required: a style code of the pack's list (Figure 4.5 by default).
 // docs/induction.md is the reference.
+#include "bifa/codes/style_code_list.h"
 #include "bifa/engine/analysis.h"
 #include "bifa/engine/attributes.h"
 #include "bifa/geometry/diagnostic.h"
@@ -67,17 +68,19 @@ inline constexpr std::size_t kMaxLabelBytes = std::size_t(16) << 20;
 //   labels.field-count        a row with another number of fields (row skipped)
 //   labels.bad-value          a value that does not parse or lies outside the
 //                             schema's domain (row skipped; names the column)
-//   labels.unknown-style      STYLE is not a Figure 4.5 code (row skipped)
-//   labels.style-input-mismatch  STYLE's code is not INPUT (Warning; row kept)
+//   labels.unknown-style      STYLE is not a code of `codes`, the pack's list
+//                             (Figure 4.5 by default; the message names it) (row skipped)
+//   labels.style-input-mismatch  STYLE's declared INPUT is not INPUT (Warning; row kept)
 //   labels.contradiction      identical attributes, different styles: one Error
 //                             per group, at its first row, listing every line
 //   labels.empty              no example at all (Error)
 //   labels.one-example        exactly one example (Warning: a single don't-care row)
 // Errors make ok() false; the examples that did read are still returned.
-[[nodiscard]] LabelSet readLabels(std::string_view text, std::string_view fileName = {});
+[[nodiscard]] LabelSet readLabels(std::string_view text, std::string_view fileName = {},
+                                  const codes::StyleCodeList& codes = {});
 // readLabels of a file; Error labels.io when it cannot be read, csv.too-large
 // above kMaxLabelBytes (checked before reading).
-[[nodiscard]] LabelSet readLabelsFile(const std::filesystem::path& path);
+[[nodiscard]] LabelSet readLabelsFile(const std::filesystem::path& path, const codes::StyleCodeList& codes = {});
 
 // The contradictions among `examples` (identical attributes, several styles),
 // sorted by first index. Exact comparison: attribute values are exact.

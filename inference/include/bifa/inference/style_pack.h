@@ -7,6 +7,8 @@
 //   samples/samples.json  optional sample strokes per style code
 //                  (bifa-samples/1, docs/formats.md; only its path is kept,
 //                  bifa::pipeline reads it with bifa::shapes)
+//   codes.csv      optional: the pack's style codes (grids/style_codes_csv.h,
+//                  issue 19); a pack without one concludes Figure 4.5's
 //   pack.json      optional metadata, schema "bifa-style-pack/1" in
 //                  docs/style-pack.md; it may point the grid elsewhere
 //                  ("grid": "../yan/grid.csv"), relative to the pack folder.
@@ -15,6 +17,7 @@
 // compiled CLIPS text, profiles JSON) or a folder, so other programs can run
 // the rules without Bifa's parser.
 #include "bifa/geometry/diagnostic.h"
+#include "bifa/grids/compiler.h"
 #include "bifa/grids/grid.h"
 
 #include <filesystem>
@@ -38,9 +41,25 @@ struct RulePack {
   std::filesystem::path gridPath;      // the grid file actually read
   std::filesystem::path profilesPath;  // empty when the pack has no profiles file
   std::filesystem::path samplesPath;   // bifa-samples/1 sample strokes (issue 17); empty when none
+  std::filesystem::path codesPath;     // the codes file read; empty when the pack declares none
   std::string gridCsv;      // the grid file's bytes, verbatim
-  grids::Grid grid;         // parsed from gridCsv; grid.name == name
+  grids::Grid grid;         // parsed from gridCsv (against `codes`); grid.name == name
+  // The style codes the grid may conclude (issue 19): the pack's codes.csv,
+  // or Figure 4.5 when it declares none. codesCsv is that file's bytes,
+  // verbatim, and empty exactly when the pack declares no list.
+  codes::StyleCodeList codes;
+  std::string codesCsv;
+  [[nodiscard]] bool declaresCodes() const { return !codesCsv.empty(); }
 };
+
+// The compiler's options for `pack`: its code list.
+[[nodiscard]] grids::CompileOptions compileOptionsFor(const RulePack& pack);
+
+// Reads pack.codesCsv (located as `fileName`) into pack.codes, named
+// "pack <name> (<file name without its folder>)" in later messages; an empty codesCsv sets
+// Figure 4.5. Appends the codes.* diagnostics; false when there are errors
+// (pack.codes is then Figure 4.5's, so nothing reads a half list).
+bool readPackCodes(RulePack& pack, const std::string& fileName, Diagnostics& diagnostics);
 
 struct StylePackLoad {
   RulePack pack;           // meaningful only when ok()
@@ -60,7 +79,10 @@ struct StylePackLoad {
 //                         "bifa-style-pack/1", or a field has the wrong type
 //   pack.missing-grid     the grid file does not exist or cannot be read
 //   pack.missing-samples  pack.json names a "samples" file that does not exist
-//   csv.* / condition.* / grid.*  errors of grids::importCsv on the grid
+//   pack.missing-codes    pack.json names a "codes" file that does not exist
+//   codes.*               errors in the codes file (grids/style_codes_csv.h)
+//   csv.* / condition.* / grid.*  errors of grids::importCsv on the grid, read
+//                         against the pack's codes (grid.unknown-style names the list)
 // Tolerable (Warning / Info, ok() true):
 //   pack.unknown-field    a key pack.json does not define (Warning)
 //   pack.no-profiles      no profiles file (Warning)
@@ -82,6 +104,7 @@ struct PackMetadataParse {
   std::string gridFile = "grid.csv";
   std::string profilesFile = "profiles.json";
   std::string samplesFile;  // "" when pack.json names none
+  std::string codesFile;    // "" when pack.json names none
   Diagnostics diagnostics;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
@@ -120,14 +143,17 @@ struct PackExport {
 [[nodiscard]] PackExport exportBundle(const RulePack& pack);
 
 // pack.json's text for `pack` (the inverse of parsePackMetadata): "format",
-// "name", "description", "version", "master", "grid" = gridFile and, when
-// profilesFile is not empty, "profiles", in that order, one key a line.
+// "name", "description", "version", "master", "grid" = gridFile, when
+// profilesFile is not empty "profiles", and when the pack declares its
+// codes "codes": codesFile (or "codes.csv" when codesFile is empty), in that
+// order, one key a line.
 // Both files are relative to the pack folder.
 [[nodiscard]] std::string packMetadataJson(const RulePack& pack, const std::string& gridFile,
-                                           const std::string& profilesFile);
+                                           const std::string& profilesFile, const std::string& codesFile = {});
 
 // Writes the pack as a folder: pack.json (grid "grid.csv"), grid.csv,
-// <name>.clp and profiles.json (if the pack has one). Creates `dir` if
+// <name>.clp, profiles.json (if the pack has one) and codes.csv (if the
+// pack declares its codes). Creates `dir` if
 // needed; existing files of those names are replaced, each atomically. On
 // error some files may already be written (the diagnostics name them).
 [[nodiscard]] Diagnostics exportFolder(const RulePack& pack, const std::filesystem::path& dir);

@@ -35,6 +35,7 @@
 //      step 2, with the context applied.
 // Deterministic: samples are taken in input order with a fixed stride, no
 // randomness, no threads.
+#include "bifa/codes/style_code_list.h"
 #include "bifa/brush/profile.h"
 #include "bifa/geometry/diagnostic.h"
 #include "bifa/pipeline/fidelity.h"
@@ -92,6 +93,9 @@ struct FitOptions {
   double anchoredEnds = 10.0;
   bool contextSlopes = true;
   int contextRounds = 1;
+  // The style codes to give a profile besides the base codes and those of
+  // the strokes: the rules pack's list (issue 19; Figure 4.5 by default).
+  codes::StyleCodeList codes;
 };
 
 // Where a code's profile in FitResult::pack comes from.
@@ -115,7 +119,7 @@ struct CodeFit {
 };
 
 struct FitResult {
-  brush::ProfileSet pack;  // every code of Figure 4.5 plus the base codes
+  brush::ProfileSet pack;  // every code of FitOptions::codes plus the base codes
   std::vector<CodeFit> codes;  // sorted by code
   Diagnostics diagnostics;
 };

@@ -24,6 +24,9 @@ namespace bifa::project {
 // stored grid gets the same diagnostics a file would; `where` is the file
 // name the diagnostics give (e.g. "p.bifa:yan"). A cell whose column is not
 // a grid column is not dropped silently: Error "project.unknown-column".
-[[nodiscard]] grids::CsvImport toGrid(const Grid& stored, const std::string& where);
+// `codes` are the style codes the rows may conclude (the pack's list;
+// Figure 4.5 by default).
+[[nodiscard]] grids::CsvImport toGrid(const Grid& stored, const std::string& where,
+                                      const codes::StyleCodeList& codes = {});
 
 }  // namespace bifa::project
