@@ -22,3 +22,7 @@ bifa_add_test(window_test SOURCES window_test.cpp DEPS bifa_workbench_ui Qt6::Te
 # Autosave to the project survives a real SIGKILL of the workbench (issue 14).
 bifa_add_test(crash_recovery_test SOURCES crash_recovery_test.cpp DEPS bifa::project bifa::grids)
 add_dependencies(crash_recovery_test bifa-workbench)
+
+# The code editor (issue 19): add, rename and retire a style code with undo;
+# the edited list saved to a project and an exported pack.
+bifa_add_test(codes_editor_test SOURCES codes_editor_test.cpp DEPS bifa_workbench_ui Qt6::Test)

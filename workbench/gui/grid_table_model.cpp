@@ -14,8 +14,9 @@ QString problemText(const Diagnostics& diagnostics) {
   return lines.join('\n');
 }
 
-QString styleProblem(const std::string& style) {
-  return grids::isStyleCode(style) ? QString() : QStringLiteral("not a style code of seed Figure 4.5");
+QString styleProblem(const std::string& style, const codes::StyleCodeList& codes) {
+  return codes.contains(style) ? QString()
+                               : QStringLiteral("not a style code of %1").arg(QString::fromStdString(codes.source()));
 }
 
 QString columnText(int column) {
@@ -28,7 +29,8 @@ QString columnText(int column) {
 QString columnHelp(int column) {
   if (column == GridTableModel::kCommentColumn)
     return QStringLiteral("COMMENT: the expert's note on the row, free text; the compiled rules carry it as a comment");
-  if (column == grids::kStyleColumn) return QStringLiteral("STYLE: the conclusion, a style code of seed Figure 4.5 (A1a … H1b)");
+  if (column == grids::kStyleColumn)
+    return QStringLiteral("STYLE: the conclusion, a style code of the pack's list (the Codes panel; Figure 4.5 when the pack declares none)");
   const engine::AttributeSpec& s = engine::spec(engine::Attr(column));
   const auto text = [](std::string_view v) { return QString::fromUtf8(v.data(), qsizetype(v.size())); };
   QString domain;
@@ -130,6 +132,21 @@ GridTableModel::GridTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void GridTableModel::setGrid(grids::Grid grid) { applyGrid(std::move(grid)); }
 
+void GridTableModel::setCodes(codes::StyleCodeList codes) {
+  m_codes = std::move(codes);
+  for (std::size_t r = 0; r < m_grid.rows.size(); ++r)
+    m_problems[r][grids::kStyleColumn] = styleProblem(m_grid.rows[r].style, m_codes);
+  if (!m_grid.rows.empty())
+    emit dataChanged(index(0, grids::kStyleColumn), index(rowCount() - 1, grids::kStyleColumn));
+}
+
+std::vector<std::string> GridTableModel::rowsConcluding(const std::string& code) const {
+  std::vector<std::string> out;
+  for (const grids::Row& row : m_grid.rows)
+    if (row.style == code) out.push_back(row.id);
+  return out;
+}
+
 void GridTableModel::reparseRow(int r) {
   grids::Row& row = m_grid.rows[std::size_t(r)];
   std::vector<QString>& problems = m_problems[std::size_t(r)];
@@ -138,7 +155,7 @@ void GridTableModel::reparseRow(int r) {
     row.cells[std::size_t(c)] = grids::makeCell(row.cells[std::size_t(c)].text, engine::Attr(c), {r + 1, c + 1, row.id}, d);
     problems[std::size_t(c)] = problemText(d);
   }
-  problems[grids::kStyleColumn] = styleProblem(row.style);
+  problems[grids::kStyleColumn] = styleProblem(row.style, m_codes);
 }
 
 QString GridTableModel::cellProblem(int row, int column) const {
@@ -270,7 +287,7 @@ void GridTableModel::applyCell(int row, int column, const QString& text) {
     r.comment = value;
   } else if (column == grids::kStyleColumn) {
     r.style = value;
-    m_problems[std::size_t(row)][std::size_t(column)] = styleProblem(value);
+    m_problems[std::size_t(row)][std::size_t(column)] = styleProblem(value, m_codes);
   } else {
     Diagnostics d;
     r.cells[std::size_t(column)] = grids::makeCell(value, engine::Attr(column), {row + 1, column + 1, r.id}, d);

@@ -41,6 +41,14 @@ class GridTableModel : public QAbstractTableModel {
   // The row whose id is `id`, or -1.
   [[nodiscard]] int rowOf(const std::string& id) const;
 
+  // The style codes STYLE may name: the pack's list (issue 19; Figure 4.5
+  // until a pack is opened). Rechecks every row's STYLE; not an undoable
+  // edit by itself (the code editor's commands call it).
+  void setCodes(codes::StyleCodeList codes);
+  const codes::StyleCodeList& codes() const { return m_codes; }
+  // The ids of the rows whose STYLE is `code`, in row order.
+  [[nodiscard]] std::vector<std::string> rowsConcluding(const std::string& code) const;
+
   void setUndoStack(QUndoStack* stack) { m_undo = stack; }
   QUndoStack* undoStack() const { return m_undo; }
 
@@ -77,6 +85,7 @@ class GridTableModel : public QAbstractTableModel {
   void reparseRow(int row);
   [[nodiscard]] std::vector<grids::Row> freshRows(int row, int count) const;
   grids::Grid m_grid;
+  codes::StyleCodeList m_codes;
   std::vector<std::vector<QString>> m_problems;  // [row][column]
   QUndoStack* m_undo = nullptr;
 };

@@ -34,7 +34,9 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
-  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, profile, validation, charts, log or history", "name"});
+  parser.addOption({"add-code", "add a style code to the pack's list, as the Codes panel does, e.g. A1x='wedge head'; repeatable",
+                    "CODE=NAME"});
+  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, profile, codes, validation, charts, log or history", "name"});
   parser.addOption({"explain", "explain segment K (1-based) of the character shown, as a click on it does", "K"});
   parser.addOption({"finding", "select finding K (1-based) of the validation list, and draw its witness", "K"});
   parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
@@ -47,10 +49,23 @@ void addOptions(QCommandLineParser& parser) {
                     "N=NAME"});
 }
 
-// The options that act as a click does (--set-cell, --state-name, --row,
+// The options that act as a click does (--add-code, --set-cell, --state-name, --row,
 // --panel, --finding, --explain) and --export-grid, in that order. Returns
 // an exit code to stop with, or -1 to go on to the pictures and the loop.
 int actAsAsked(bifa::workbench::MainWindow& window, const QCommandLineParser& parser, bool scripted) {
+  for (const QString& spec : parser.values("add-code")) {
+    const qsizetype eq = spec.indexOf('=');
+    bifa::codes::StyleCode entry;
+    entry.code = spec.left(eq).toStdString();
+    entry.input = entry.code.substr(0, std::min<std::size_t>(2, entry.code.size()));
+    entry.name = spec.mid(eq + 1).toStdString();
+    QString error;
+    if (eq <= 0 || !window.addCode(entry, &error)) {
+      std::fprintf(stderr, "bifa-workbench: error: --add-code wants CODE=NAME with a new code of the pack, got '%s'%s%s\n",
+                   spec.toLocal8Bit().constData(), error.isEmpty() ? "" : ": ", error.toLocal8Bit().constData());
+      return 2;
+    }
+  }
   for (const QString& spec : parser.values("set-cell")) {
     const qsizetype dot = spec.indexOf('.'), eq = spec.indexOf('=');
     if (dot <= 0 || eq <= dot || !window.setCell(spec.left(dot), spec.mid(dot + 1, eq - dot - 1), spec.mid(eq + 1))) {
@@ -77,7 +92,7 @@ int actAsAsked(bifa::workbench::MainWindow& window, const QCommandLineParser& pa
     return 2;
   }
   if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
-    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, profile, validation, charts, log or history, got '%s'\n",
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, profile, codes, validation, charts, log or history, got '%s'\n",
                  parser.value("panel").toLocal8Bit().constData());
     return 2;
   }

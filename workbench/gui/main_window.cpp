@@ -2,6 +2,7 @@
 
 #include "autosave.h"
 #include "character_panel.h"
+#include "codes_panel.h"
 #include "gallery_panel.h"
 #include "grid_table_model.h"
 #include "log_panel.h"
@@ -16,6 +17,7 @@
 #include "bifa/engine/stroke_model.h"
 #include "bifa/geometry/file_io.h"
 #include "bifa/grids/csv.h"
+#include "bifa/grids/style_codes_csv.h"
 #include "bifa/project/grid_rows.h"
 #include "bifa/validation/validate.h"
 
@@ -69,6 +71,20 @@ class ProfilesCommand : public QUndoCommand {
  private:
   MainWindow* m_window;
   brush::ProfileSet m_before, m_after;
+};
+
+// A change of the style codes (issue 19): the list, the grid rows that
+// name a code and the profiles, swapped as one step.
+class CodesCommand : public QUndoCommand {
+ public:
+  CodesCommand(MainWindow* window, MainWindow::CodeState before, MainWindow::CodeState after, const QString& what)
+      : m_window(window), m_before(std::move(before)), m_after(std::move(after)) { setText(what); }
+  void redo() override { m_window->applyCodeState(m_after); }
+  void undo() override { m_window->applyCodeState(m_before); }
+
+ private:
+  MainWindow* m_window;
+  MainWindow::CodeState m_before, m_after;
 };
 
 const char* fieldName(ProfileField f) {
@@ -126,6 +142,8 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   tabifyDockWidget(resultDock, addPanel(tr("Tracing"), QStringLiteral("tracing"), m_tracing, Qt::RightDockWidgetArea));
   m_profileEditor = new ProfilePanel;
   tabifyDockWidget(resultDock, addPanel(tr("Profile"), QStringLiteral("profile"), m_profileEditor, Qt::RightDockWidgetArea));
+  m_codes = new CodesPanel;
+  tabifyDockWidget(resultDock, addPanel(tr("Codes"), QStringLiteral("codes"), m_codes, Qt::RightDockWidgetArea));
   resultDock->raise();
 
   m_validation = new ValidationPanel;
@@ -202,6 +220,42 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
           });
   connect(m_profileEditor, &ProfilePanel::codeShown, this, &MainWindow::requestProfileViews);
   connect(m_panel, &CharacterPanel::ruleChosen, this, [this](const QString& rowId) { selectRow(rowId); });
+  // The code editor: its buttons and cells become undoable commands.
+  connect(m_model, &GridTableModel::gridEdited, this, &MainWindow::showCodes);
+  connect(m_codes, &CodesPanel::addRequested, this, [this] {
+    bool ok = false;
+    const QString code = QInputDialog::getText(this, tr("Add a style code"),
+                                               tr("Code (its phase-1 INPUT, then a variant: A1x):"), QLineEdit::Normal,
+                                               QString(), &ok);
+    if (!ok || code.isEmpty()) return;
+    const QString name = QInputDialog::getText(this, tr("Add a style code"), tr("Short name of %1:").arg(code),
+                                               QLineEdit::Normal, QString(), &ok);
+    if (!ok) return;
+    codes::StyleCode entry;
+    entry.code = code.toStdString();
+    entry.input = entry.code.substr(0, std::min<std::size_t>(2, entry.code.size()));
+    entry.name = name.toStdString();
+    QString error;
+    if (!addCode(entry, &error)) QMessageBox::warning(this, tr("Add a style code"), error);
+  });
+  connect(m_codes, &CodesPanel::renameRequested, this, [this](const QString& from) {
+    bool ok = false;
+    const QString to = QInputDialog::getText(this, tr("Rename a style code"), tr("New code for %1:").arg(from),
+                                             QLineEdit::Normal, from, &ok);
+    QString error;
+    if (ok && to != from && !renameCode(from, to, &error)) QMessageBox::warning(this, tr("Rename a style code"), error);
+  });
+  connect(m_codes, &CodesPanel::retireRequested, this, [this](const QString& code) {
+    QString error;
+    if (!retireCode(code, &error)) QMessageBox::warning(this, tr("Retire a style code"), error);
+  });
+  connect(m_codes, &CodesPanel::fieldEdited, this, [this](const QString& code, int column, const QString& text) {
+    QString error;
+    if (!editCode(code, column, text, &error)) {
+      QMessageBox::warning(this, tr("Edit a style code"), error);
+      showCodes();
+    }
+  });
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
@@ -348,10 +402,15 @@ bool MainWindow::openPack(const QString& nameOrDir, QString* error) {
 }
 
 bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QString* error,
-                           std::optional<brush::ProfileSet> edited) {
+                           std::optional<brush::ProfileSet> edited, std::optional<codes::StyleCodeList> editedCodes) {
+  // The project's edited codes, if it has them, replace the pack's list.
+  if (editedCodes) {
+    load.pack.codes = std::move(*editedCodes);
+    load.pack.codesCsv = grids::writeStyleCodes(load.pack.codes);
+  }
   brush::ProfileSet profiles;
   if (!load.pack.profilesPath.empty()) {
-    brush::StylePackParseResult parsed = brush::loadStylePack(load.pack.profilesPath.string());
+    brush::StylePackParseResult parsed = brush::loadStylePack(load.pack.profilesPath.string(), load.pack.codes);
     if (hasErrors(parsed.diagnostics)) return fail(error, joined(parsed.diagnostics));
     profiles = std::move(parsed.pack);
   }
@@ -403,6 +462,7 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
   });
   m_undo->clear();
   m_reportedGrid.reset();
+  m_model->setCodes(m_pack->codes);
   m_model->setGrid(std::move(grid));  // emits gridEdited: the first refresh
   m_undo->setClean();
   return true;
@@ -416,20 +476,30 @@ bool MainWindow::openProject(const QString& path, QString* error) {
   if (names.empty()) return fail(error, tr("%1: the project holds no grid").arg(path));
   std::optional<project::Grid> stored = p->grid(names.front(), d);
   if (!stored) return fail(error, joined(d));
-  const grids::CsvImport parsed = project::toGrid(*stored, path.toStdString() + ":" + names.front());
   const std::string packName = stored->stylePack.empty() ? "yan" : stored->stylePack;
+  inference::StylePackLoad load = inference::loadStylePack(packName, m_paths.stylesDir);
+  if (!load.ok()) return fail(error, tr("%1 names the style pack '%2', which does not load:\n%3")
+                                         .arg(path, QString::fromStdString(packName), joined(load.diagnostics)));
+  // The codes as edited in the workbench (issue 19), stored beside the profiles.
+  std::optional<codes::StyleCodeList> editedCodes;
+  if (const std::optional<project::Blob> blob = p->blob(project::BlobKind::Profile, std::string(grids::kStyleCodesFile))) {
+    grids::StyleCodesRead read =
+        grids::readStyleCodes(std::string_view(reinterpret_cast<const char*>(blob->data.data()), blob->data.size()),
+                              path.toStdString() + ":codes.csv", "project " + QFileInfo(path).fileName().toStdString());
+    if (!read.ok()) return fail(error, joined(read.diagnostics));
+    editedCodes = std::move(read.codes);
+  }
+  const grids::CsvImport parsed =
+      project::toGrid(*stored, path.toStdString() + ":" + names.front(), editedCodes ? *editedCodes : load.pack.codes);
   std::optional<brush::ProfileSet> edited;
   if (const std::optional<project::Blob> blob = p->blob(project::BlobKind::Profile, "profiles.json")) {
     brush::StylePackParseResult profileBlob =
         brush::parseStylePack(std::string_view(reinterpret_cast<const char*>(blob->data.data()), blob->data.size()),
-                              path.toStdString() + ":profiles.json");
+                              path.toStdString() + ":profiles.json", editedCodes ? *editedCodes : load.pack.codes);
     if (!profileBlob.ok()) return fail(error, joined(profileBlob.diagnostics));
     edited = std::move(profileBlob.pack);
   }
-  inference::StylePackLoad load = inference::loadStylePack(packName, m_paths.stylesDir);
-  if (!load.ok()) return fail(error, tr("%1 names the style pack '%2', which does not load:\n%3")
-                                         .arg(path, QString::fromStdString(packName), joined(load.diagnostics)));
-  if (!startPack(std::move(load), parsed.grid, error, std::move(edited))) return false;
+  if (!startPack(std::move(load), parsed.grid, error, std::move(edited), std::move(editedCodes))) return false;
   m_log->add(parsed.diagnostics, tr("project"));
   m_project = std::move(p);
   m_projectPath = path;
@@ -457,6 +527,9 @@ bool MainWindow::saveProjectAs(const QString& path, QString* error) {
   const std::string json = brush::toJson(m_profiles);
   if (!p->saveBlob(project::BlobKind::Profile, {"profiles.json", "application/json", {json.begin(), json.end()}}, d))
     return fail(error, joined(d));
+  if (const std::string csv = codesCsvToSave();
+      !csv.empty() && !p->saveBlob(project::BlobKind::Profile, {std::string(grids::kStyleCodesFile), "text/csv", {csv.begin(), csv.end()}}, d))
+    return fail(error, joined(d));
   m_project = std::move(p);
   m_projectPath = path;
   m_projectGrid = stored.name;
@@ -480,7 +553,11 @@ void MainWindow::autosave() {
     stored.stylePack = m_pack ? m_pack->name : std::string();
     const std::string json = brush::toJson(m_profiles);
     const project::Blob profiles{"profiles.json", "application/json", std::vector<std::uint8_t>(json.begin(), json.end())};
-    if (m_project->saveGrid(stored, d) && m_project->saveBlob(project::BlobKind::Profile, profiles, d)) m_undo->setClean();
+    const std::string csv = codesCsvToSave();
+    const project::Blob codes{std::string(grids::kStyleCodesFile), "text/csv", std::vector<std::uint8_t>(csv.begin(), csv.end())};
+    if (m_project->saveGrid(stored, d) && m_project->saveBlob(project::BlobKind::Profile, profiles, d) &&
+        (csv.empty() || m_project->saveBlob(project::BlobKind::Profile, codes, d)))
+      m_undo->setClean();
     else m_log->add(d, tr("autosave"));
     return;
   }
@@ -516,7 +593,7 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::importGrid() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Import grid"), QString(), tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
-  grids::CsvImport parsed = grids::importCsvFile(path.toStdString(), m_model->grid().name);
+  grids::CsvImport parsed = grids::importCsvFile(path.toStdString(), m_model->grid().name, m_model->codes());
   m_log->add(parsed.diagnostics, tr("import"));
   if (hasErrors(parsed.diagnostics) && parsed.grid.rows.empty()) {
     QMessageBox::warning(this, tr("Import grid"), joined(parsed.diagnostics));
@@ -602,6 +679,8 @@ bool MainWindow::exportPack(const QString& dir, QString* error) {
   inference::RulePack pack = *m_pack;
   pack.grid = m_model->grid();
   pack.gridCsv = grids::exportCsv(pack.grid);
+  pack.codes = m_model->codes();
+  pack.codesCsv = codesCsvToSave();
   Diagnostics d = inference::exportFolder(pack, dir.toStdString());
   if (hasErrors(d)) return fail(error, joined(d));
   // The profiles as edited replace the pack's own file.
@@ -670,6 +749,103 @@ void MainWindow::showGallery(const QString& rowId, int page) {
   if (!m_worker) return;
   m_gallery->showPending(rowId);
   m_worker->requestGallery(m_model->grid(), rowId.toStdString(), page);
+}
+
+const codes::StyleCodeList& MainWindow::styleCodes() const { return m_model->codes(); }
+
+std::string MainWindow::codesCsvToSave() const {
+  const bool declared = (m_pack && m_pack->declaresCodes()) || !m_model->codes().isFigure45();
+  return declared ? grids::writeStyleCodes(m_model->codes()) : std::string();
+}
+
+void MainWindow::showCodes() { m_codes->show(m_model->codes(), m_model->grid(), m_profiles); }
+
+void MainWindow::pushCodeState(CodeState after, const QString& what) {
+  m_undo->push(new CodesCommand(this, {m_model->codes(), m_model->grid(), m_profiles}, std::move(after), what));
+}
+
+void MainWindow::applyCodeState(CodeState state) {
+  m_model->setCodes(state.codes);
+  if (m_pack) m_pack->codes = state.codes;
+  if (m_worker) m_worker->setCodes(state.codes);
+  m_profiles = std::move(state.profiles);
+  m_profileEditor->setProfiles(m_profiles);
+  if (m_worker) m_worker->setProfiles(m_profiles);
+  if (state.grid != m_model->grid()) m_model->applyGrid(std::move(state.grid));  // emits gridEdited: a refresh
+  else requestRefresh();
+  showCodes();
+}
+
+bool MainWindow::addCode(const codes::StyleCode& entry, QString* error) {
+  CodeState after{m_model->codes(), m_model->grid(), m_profiles};
+  // After the last code of the same INPUT, so the list stays grouped.
+  std::size_t at = after.codes.size();
+  for (std::size_t i = 0; i < after.codes.size(); ++i)
+    if (after.codes.entries()[i].input == entry.input) at = i + 1;
+  if (std::optional<std::string> why = after.codes.add(entry, at)) return fail(error, QString::fromStdString(*why));
+  // Its own profile from the start: the one its INPUT's segments fall back to.
+  if (!after.profiles.profiles.count(entry.code))
+    if (const auto base = after.profiles.profiles.find(entry.input); base != after.profiles.profiles.end()) {
+      brush::StrokeProfile p = base->second;
+      p.code = entry.code;
+      p.description = entry.name;
+      after.profiles.profiles.emplace(entry.code, std::move(p));
+    }
+  pushCodeState(std::move(after), tr("add code %1").arg(QString::fromStdString(entry.code)));
+  m_codes->selectCode(QString::fromStdString(entry.code));
+  return true;
+}
+
+bool MainWindow::renameCode(const QString& from, const QString& to, QString* error) {
+  CodeState after{m_model->codes(), m_model->grid(), m_profiles};
+  const std::string f = from.toStdString(), t = to.toStdString();
+  if (std::optional<std::string> why = after.codes.rename(f, t)) return fail(error, QString::fromStdString(*why));
+  int rows = 0;
+  for (grids::Row& row : after.grid.rows)
+    if (row.style == f) {
+      row.style = t;
+      ++rows;
+    }
+  if (auto node = after.profiles.profiles.extract(f)) {
+    node.key() = t;
+    node.mapped().code = t;
+    after.profiles.profiles.insert(std::move(node));
+  }
+  pushCodeState(std::move(after), tr("rename code %1 to %2 (%3 rows)").arg(from, to).arg(rows));
+  m_codes->selectCode(to);
+  return true;
+}
+
+bool MainWindow::retireCode(const QString& code, QString* error) {
+  const std::string c = code.toStdString();
+  if (!m_model->codes().contains(c)) return fail(error, tr("%1 is not in the pack's list").arg(code));
+  if (const std::vector<std::string> rows = m_model->rowsConcluding(c); !rows.empty()) {
+    QStringList ids;
+    for (const std::string& r : rows) ids << QString::fromStdString(r);
+    return fail(error, tr("%1 is concluded by %2: change or remove those rows first").arg(code, ids.join(QStringLiteral(", "))));
+  }
+  CodeState after{m_model->codes(), m_model->grid(), m_profiles};
+  (void)after.codes.retire(c);
+  after.profiles.profiles.erase(c);
+  pushCodeState(std::move(after), tr("retire code %1").arg(code));
+  return true;
+}
+
+bool MainWindow::editCode(const QString& code, int column, const QString& text, QString* error) {
+  const codes::StyleCode* e = m_model->codes().find(code.toStdString());
+  if (e == nullptr) return fail(error, tr("%1 is not in the pack's list").arg(code));
+  codes::StyleCode edited = *e;
+  std::string& field = column == CodesPanel::kName          ? edited.name
+                       : column == CodesPanel::kDescription ? edited.description
+                       : column == CodesPanel::kExample     ? edited.example
+                                                            : edited.code;
+  if (&field == &edited.code) return fail(error, tr("only the name, description and example are edited in place"));
+  if (field == text.toStdString()) return true;
+  field = text.toStdString();
+  CodeState after{m_model->codes(), m_model->grid(), m_profiles};
+  if (std::optional<std::string> why = after.codes.replace(edited.code, edited)) return fail(error, QString::fromStdString(*why));
+  pushCodeState(std::move(after), tr("%1 %2 = %3").arg(code, column == CodesPanel::kName ? tr("name") : column == CodesPanel::kDescription ? tr("description") : tr("example"), text));
+  return true;
 }
 
 bool MainWindow::showPanel(const QString& name) {

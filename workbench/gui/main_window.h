@@ -30,6 +30,7 @@ namespace bifa::workbench {
 
 class CharacterPanel;
 class ChartsPanel;
+class CodesPanel;
 class ValidationPanel;
 class GalleryPanel;
 class ProfilePanel;
@@ -108,6 +109,32 @@ class MainWindow : public QMainWindow {
   void editProfiles(brush::ProfileSet profiles, const QString& what);
   // Applies `profiles` without the undo stack (the commands call it).
   void applyProfiles(brush::ProfileSet profiles);
+  // --- the code editor (issue 19). Each change is one undoable command on
+  // the grid's stack; each returns false, changing nothing, with `error`
+  // set when it is refused.
+  // The pack's style codes as edited.
+  const codes::StyleCodeList& styleCodes() const;
+  // Adds a code (after the last code of its INPUT), with its INPUT's base
+  // profile copied as its own so the brush can draw it at once.
+  bool addCode(const codes::StyleCode& entry, QString* error = nullptr);
+  // Renames a code: the list, every grid row that concludes it and its
+  // profile follow, in one step.
+  bool renameCode(const QString& from, const QString& to, QString* error = nullptr);
+  // Retires a code with its profile; refused while a grid row concludes it
+  // (the error names the rows).
+  bool retireCode(const QString& code, QString* error = nullptr);
+  // Sets a code's NAME, DESCRIPTION or EXAMPLE (CodesPanel::Column).
+  bool editCode(const QString& code, int column, const QString& text, QString* error = nullptr);
+  // What a code command swaps: the list, the grid and the profiles.
+  struct CodeState {
+    codes::StyleCodeList codes;
+    grids::Grid grid;
+    brush::ProfileSet profiles;
+  };
+  // Applies `state` without the undo stack (the commands call it).
+  void applyCodeState(CodeState state);
+  CodesPanel* codesPanel() const { return m_codes; }
+
   QListWidget* findings() const;
   ValidationPanel* validation() const { return m_validation; }
   ChartsPanel* charts() const { return m_charts; }
@@ -128,7 +155,13 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void buildGridMenu(QMenu* rules);
   bool startPack(inference::StylePackLoad load, grids::Grid grid, QString* error,
-                 std::optional<brush::ProfileSet> edited = std::nullopt);
+                 std::optional<brush::ProfileSet> edited = std::nullopt,
+                 std::optional<codes::StyleCodeList> editedCodes = std::nullopt);
+  void pushCodeState(CodeState after, const QString& what);
+  void showCodes();
+  // The codes.csv to save with the grid: "" while the list is the pack's
+  // undeclared Figure 4.5, so such packs and projects stay as they were.
+  std::string codesCsvToSave() const;
   void requestProfileViews(const QString& code);
   void requestRefresh();
   void onRefreshed(const std::shared_ptr<const RefreshResult>& result);
@@ -152,6 +185,7 @@ class MainWindow : public QMainWindow {
   GalleryPanel* m_gallery;
   TracingPanel* m_tracing;
   ProfilePanel* m_profileEditor;
+  CodesPanel* m_codes;
   brush::ProfileSet m_profiles;  // as edited; saved to the project as the blob "profiles.json"
   pipeline::SampleLibrary m_samples;  // the pack's sample strokes (the sample brush)
   QDockWidget* m_galleryDock;

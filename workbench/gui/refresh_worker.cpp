@@ -90,6 +90,12 @@ void RefreshWorker::setProfiles(brush::ProfileSet profiles) {
       Qt::QueuedConnection);
 }
 
+void RefreshWorker::setCodes(codes::StyleCodeList codes) {
+  QMetaObject::invokeMethod(
+      m_context, [this, codes = std::move(codes)]() mutable { m_session->setCodes(std::move(codes)); },
+      Qt::QueuedConnection);
+}
+
 void RefreshWorker::requestProfilePreview(grids::Grid grid, std::string code) {
   post<ProfilePreview>(
       m_preview, [grid = std::move(grid), code = std::move(code)](EditSession& s) { return s.profilePreview(grid, code); },

@@ -39,6 +39,8 @@ class RefreshWorker : public QObject {
   void requestFindingPicture(grids::Grid grid, validation::Finding finding);
   // The profiles every later request draws with (queued in order).
   void setProfiles(brush::ProfileSet profiles);
+  // The style codes every later compile reads the grid against (queued in order).
+  void setCodes(codes::StyleCodeList codes);
   // Queues a style code's preview and its fidelity (EditSession).
   void requestProfilePreview(grids::Grid grid, std::string code);
   void requestCodeFidelity(grids::Grid grid, std::string code);

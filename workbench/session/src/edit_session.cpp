@@ -32,6 +32,13 @@ EditSession::EditSession(inference::RulePack rules, brush::ProfileSet profiles, 
   m_draw.samples = std::move(samples);
 }
 
+void EditSession::setCodes(codes::StyleCodeList codes) {
+  m_rules.codes = codes;
+  m_draw.rules.codes = std::move(codes);
+  m_lastGrid.reset();  // the same grid may compile otherwise now
+  m_pipeline.reset();
+}
+
 Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTraces& traces,
                              std::uint64_t generation, const std::atomic<std::uint64_t>* latest) {
   Refresh out;

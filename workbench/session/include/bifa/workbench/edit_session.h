@@ -109,6 +109,10 @@ class EditSession {
   // with (the profile editor's edits); the pack's own stay the "shipped" ones.
   void setProfiles(brush::ProfileSet profiles) { m_draw.profiles = std::move(profiles); }
   [[nodiscard]] const brush::ProfileSet& profiles() const { return m_draw.profiles; }
+  // The style codes the grid is compiled against (the code editor's list,
+  // issue 19); the next refresh recompiles.
+  void setCodes(codes::StyleCodeList codes);
+  [[nodiscard]] const codes::StyleCodeList& codes() const { return m_rules.codes; }
   // The fidelity of `code` over at most `maxStrokes` TEST strokes (a fixed
   // stride over all of them), shipped and edited, at `size` px.
   [[nodiscard]] CodeFidelity codeFidelity(const grids::Grid& grid, const std::string& code, int maxStrokes = 60,
