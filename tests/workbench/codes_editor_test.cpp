@@ -131,6 +131,24 @@ TEST_F(CodesEditorTest, AddRenameRetireAndUndo) {
   EXPECT_EQ(window->profiles().profiles.size(), profiles.profiles.size());
 }
 
+// A name typed into the table is one undoable edit of the list.
+TEST_F(CodesEditorTest, ANameEditedInTheTableIsUndoable) {
+  QTableWidget* table = window->codesPanel()->table();
+  ASSERT_TRUE(window->codesPanel()->selectCode(QStringLiteral("B1c")));
+  QTableWidgetItem* name = table->item(table->currentRow(), workbench::CodesPanel::kName);
+  ASSERT_NE(name, nullptr);
+  const std::string before = window->styleCodes().find("B1c")->name;
+  name->setText(QStringLiteral("heavy vertical"));
+  QCoreApplication::processEvents();  // the edit is queued
+  EXPECT_EQ(window->styleCodes().find("B1c")->name, "heavy vertical");
+  window->undoStack()->undo();
+  EXPECT_EQ(window->styleCodes().find("B1c")->name, before);
+  // A name the rules refuse changes nothing.
+  QString error;
+  EXPECT_FALSE(window->editCode(QStringLiteral("B1c"), workbench::CodesPanel::kName, QString(), &error));
+  EXPECT_EQ(window->styleCodes().find("B1c")->name, before);
+}
+
 // Renaming a code of the shipped list renames every row that concludes it.
 TEST_F(CodesEditorTest, RenamingAShippedCodeRenamesItsRows) {
   const std::vector<std::string> before = stylesOf(window->model()->grid());

@@ -249,13 +249,17 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
     QString error;
     if (!retireCode(code, &error)) QMessageBox::warning(this, tr("Retire a style code"), error);
   });
-  connect(m_codes, &CodesPanel::fieldEdited, this, [this](const QString& code, int column, const QString& text) {
-    QString error;
-    if (!editCode(code, column, text, &error)) {
-      QMessageBox::warning(this, tr("Edit a style code"), error);
-      showCodes();
-    }
-  });
+  // Queued: applying the edit refills the table, whose item is emitting this signal.
+  connect(
+      m_codes, &CodesPanel::fieldEdited, this,
+      [this](const QString& code, int column, const QString& text) {
+        QString error;
+        if (!editCode(code, column, text, &error)) {
+          QMessageBox::warning(this, tr("Edit a style code"), error);
+          showCodes();
+        }
+      },
+      Qt::QueuedConnection);
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
