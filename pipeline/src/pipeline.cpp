@@ -41,7 +41,7 @@ StyleLoad loadStyle(const std::string& nameOrDir, const std::filesystem::path& s
         error("pipeline.no-profiles", "style pack '" + rules.pack.name + "' has no profiles.json: nothing to draw with"));
     return out;
   }
-  brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string());
+  brush::StylePackParseResult profiles = brush::loadStylePack(rules.pack.profilesPath.string(), rules.pack.codes);
   append(out.diagnostics, profiles.diagnostics);
   if (!profiles.ok()) return out;
   SampleLibrary samples;
@@ -78,7 +78,7 @@ std::optional<Style> styleFromPack(inference::PackVerification& verified, Diagno
     diagnostics.push_back(error("pipeline.no-profiles", "the pack has no profiles.json: nothing to draw with"));
     return std::nullopt;
   }
-  brush::StylePackParseResult profiles = brush::parseStylePack(*profilesText, "profiles.json");
+  brush::StylePackParseResult profiles = brush::parseStylePack(*profilesText, "profiles.json", verified.pack.codes);
   append(diagnostics, profiles.diagnostics);
   if (!profiles.ok()) return std::nullopt;
   Style style;
