@@ -1,8 +1,8 @@
 // bifa-bench [group] [--benchmark_* flags]
 // Groups map to benchmark name prefixes: phase1, brush, infer, validate, io.
-// `edit-loop`, `trace` and `induce` are their own timed loops (percentiles, which
-// Google Benchmark does not give): edit_loop_bench.cpp, trace_bench.cpp,
-// induce_bench.cpp.
+// `edit-loop`, `trace`, `induce` and `stylize` are their own timed loops
+// (percentiles, which Google Benchmark does not give): edit_loop_bench.cpp,
+// trace_bench.cpp, induce_bench.cpp, stylize_bench.cpp.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -16,6 +16,7 @@ void registerIoBenchmarks();      // io_bench.cpp
 int runEditLoop();                // edit_loop_bench.cpp
 int runTraceBench();              // trace_bench.cpp
 int runInduceBench();             // induce_bench.cpp
+int runStylizeBench();            // stylize_bench.cpp
 
 namespace {
 
@@ -23,6 +24,7 @@ int run(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "edit-loop") return runEditLoop();
   if (argc > 1 && std::string(argv[1]) == "trace") return runTraceBench();
   if (argc > 1 && std::string(argv[1]) == "induce") return runInduceBench();
+  if (argc > 1 && std::string(argv[1]) == "stylize") return runStylizeBench();
   registerPhase1Benchmarks();
   registerBrushBenchmarks();
   registerIoBenchmarks();

@@ -27,5 +27,6 @@ bifa_add_library(shapes
   SOURCES src/vectorize.cpp src/decompose.cpp src/thin.cpp src/trace.cpp src/trace_eval.cpp
           src/skeleton.cpp src/deform.cpp src/correspondence.cpp src/transfer.cpp src/interpolate.cpp
           src/samples.cpp src/json_locate.cpp src/sample_choice.cpp
+          src/components.cpp src/stylize.cpp
   PUBLIC_DEPS bifa::geometry
   PRIVATE_DEPS bifa_potrace bifa::json)

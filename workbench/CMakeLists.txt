@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 # The CLI: core libraries only, no Qt.
 bifa_add_executable(bifa
   SOURCES cli/main.cpp cli/cmd_phase1.cpp cli/support.cpp cli/cmd_grid.cpp cli/cmd_infer.cpp cli/cmd_pack.cpp cli/cmd_validate.cpp cli/cmd_render.cpp
-          cli/cmd_shapes.cpp
+          cli/cmd_shapes.cpp cli/cmd_stylize.cpp
           cli/cmd_trace.cpp
           cli/cmd_induce.cpp
   DEPS bifa::engine bifa::grids bifa::validation bifa::induction bifa::brush bifa::corpus bifa::inference bifa::pipeline bifa::project bifa::shapes CLI11::CLI11 bifa::json)

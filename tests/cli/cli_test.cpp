@@ -165,6 +165,38 @@ TEST(Cli, InterpolateWritesFramesAndTheCornerMeasure) {
   EXPECT_EQ(runBifa("interpolate 口 山 -o out.gif").exitCode, 2);
 }
 
+TEST(Cli, StylizeWritesEachCharacterFromALibraryAndEvalScoresIt) {
+  const std::string dir = ::testing::TempDir() + "/cli_stylize/";
+  const std::string err = ::testing::TempDir() + "/cli_stylize_err.txt";
+  std::filesystem::remove_all(dir);
+  // A TRAIN library of 100 characters; 水 and 我 are TEST characters.
+  const RunResult r = runBifa("stylize 水我 --library corpus:train --library-size 100 --svg -o " + dir, err);
+  ASSERT_EQ(r.exitCode, 0) << readAll(err);
+  EXPECT_TRUE(std::filesystem::exists(dir + "水.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "我.svg"));
+  EXPECT_NE(r.out.find("水: 1="), std::string::npos) << r.out;
+  const std::string svg = readAll(dir + "水.svg");
+  std::size_t strokes = 0;
+  for (auto at = svg.find("class=\"stroke\""); at != std::string::npos; at = svg.find("class=\"stroke\"", at + 1)) ++strokes;
+  EXPECT_EQ(strokes, 4u);
+  // A pack with samples is a library too; the same input gives the same bytes.
+  const std::string a = ::testing::TempDir() + "/cli_stylize_a.png", b = ::testing::TempDir() + "/cli_stylize_b.png";
+  ASSERT_EQ(runBifa("stylize 永 --library kai-samples -o " + a, err).exitCode, 0) << readAll(err);
+  ASSERT_EQ(runBifa("stylize 永 --library kai-samples -o " + b, err).exitCode, 0);
+  EXPECT_EQ(readAll(a), readAll(b));
+  // A pack without samples gives no library (bad input); an unknown one is a usage error.
+  EXPECT_EQ(runBifa("stylize 永 --library yan -o " + a, err).exitCode, 1);
+  EXPECT_EQ(runBifa("stylize 永 --library no-such-pack -o " + a, err).exitCode, 2);
+  EXPECT_EQ(runBifa("stylize 永 -o out.gif", err).exitCode, 2);
+  // A traces file with a one-point stroke: a diagnostic, exit 1, no crash.
+  EXPECT_EQ(runBifa("stylize " + kData + "/engine/bad-traces/one-point.json --library kai-samples -o " + a, err).exitCode, 1);
+  const RunResult e = runBifa("eval stylize --split test --limit 4 --library-size 100 --compare kai-ref", err);
+  ASSERT_EQ(e.exitCode, 0) << readAll(err);
+  EXPECT_NE(e.out.find("stylize on test: 4 characters"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("rule-based 'kai-ref'"), std::string::npos) << e.out;
+  EXPECT_EQ(runBifa("eval stylize --split all", err).exitCode, 2);
+}
+
 TEST(Cli, TraceWritesTracesThatClassifyReads) {
   const std::string out = ::testing::TempDir() + "/cli_trace_plus.json";
   const std::string err = ::testing::TempDir() + "/cli_trace_err.txt";

@@ -2,7 +2,7 @@
 # bifa::corpus; the library itself does not link it (the honesty rule).
 bifa_add_test(shapes_test
   SOURCES skeleton_test.cpp deform_test.cpp correspondence_test.cpp transfer_synthetic_test.cpp transfer_corpus_test.cpp
-          interpolate_test.cpp samples_test.cpp transfer_random_test.cpp
+          interpolate_test.cpp samples_test.cpp transfer_random_test.cpp stylize_test.cpp
   DEPS bifa::shapes bifa::corpus)
 bifa_add_test(shapes_trace_test
   SOURCES vectorize_test.cpp decompose_test.cpp trace_thin_test.cpp trace_order_test.cpp trace_kai_test.cpp trace_eval_test.cpp

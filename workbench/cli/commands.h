@@ -23,6 +23,7 @@ void addPackCommands(CLI::App& app, Context& ctx);    // pack export|import|veri
 void addValidateCommands(CLI::App& app, Context& ctx);  // validate
 void addRenderCommands(CLI::App& app, Context& ctx);    // render, page, fit-profiles, eval fidelity
 void addShapesCommands(CLI::App& app, Context& ctx);    // interpolate
+void addStylizeCommands(CLI::App& app, Context& ctx);   // stylize, eval stylize (after addRenderCommands)
 void addTraceCommands(CLI::App& app, Context& ctx);     // trace
 void addInduceCommands(CLI::App& app, Context& ctx);    // grid label, grid induce, eval induce (after addGridCommands)
 

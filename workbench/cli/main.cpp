@@ -29,6 +29,7 @@ int run(int argc, char** argv) {
   bifa::cli::addValidateCommands(app, ctx);
   bifa::cli::addRenderCommands(app, ctx);
   bifa::cli::addShapesCommands(app, ctx);
+  bifa::cli::addStylizeCommands(app, ctx);
   bifa::cli::addTraceCommands(app, ctx);
   bifa::cli::addInduceCommands(app, ctx);
   try {
