@@ -15,21 +15,22 @@
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/shapes/stylize.h"
 
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 namespace {
 
 using namespace bifa;
 using bench::percentile;
-using Clock = std::chrono::steady_clock;
 
+// CPU time of f in ms (README: times are CPU time on one core, which a
+// shared machine's load changes less than wall time).
 template <class F>
 double millis(F&& f) {
-  const auto start = Clock::now();
+  const std::clock_t start = std::clock();
   f();
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return 1000.0 * double(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
 double mean(const std::vector<double>& v) {

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <set>
 
 namespace bifa::shapes {
@@ -56,6 +58,31 @@ Key keyWeights(const SimilarityWeights& w) {
   return k;
 }
 
+// The weighted L1 distance of two keys, four lanes at a time (GCC / Clang
+// vector extensions; |x| by clearing the sign bit), the lanes summed in a
+// fixed order. The plain loop, a running scalar sum that the compiler may
+// not reorder, gives the same value up to rounding and took about twice as
+// long on the 58,000 TRAIN keys.
+using Lanes = float __attribute__((vector_size(16)));
+using LaneBits = std::int32_t __attribute__((vector_size(16)));
+
+Lanes lanesAt(const float* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+float keyDistance(const Key& q, const float* k, const Key& w) {
+  static_assert(StylizeLibrary::kKeySize == 16);
+  Lanes sum{0, 0, 0, 0};
+  for (std::size_t i = 0; i < 16; i += 4) {
+    const Lanes d = lanesAt(&q[i]) - lanesAt(k + i);
+    const Lanes a = reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(d) & LaneBits{0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff});
+    sum += lanesAt(&w[i]) * a;
+  }
+  return (sum[0] + sum[1]) + (sum[2] + sum[3]);
+}
+
 Diagnostic strokeDiagnostic(Severity s, std::string code, std::string message, std::size_t i) {
   Diagnostic d{s, std::move(code), std::move(message), {}};
   d.where.path = "strokes[" + std::to_string(i) + "]";
@@ -77,33 +104,58 @@ bool libraryNeighbours(const StylizeLibrary& lib, int e, int f) {
 }
 
 // §3.6 "Component matching": the linear search. The prefilter ranks every
-// usable entry by its key; the seed's similarity ranks the shortlist.
-std::vector<StrokeCandidate> search(const StylizeLibrary& lib, const ComponentProfile& q, const StylizeOptions& o,
-                                    const Key& weights) {
-  const Key qk = keyOf(q);
-  std::vector<std::pair<float, int>> coarse;
-  coarse.reserve(lib.usable);
-  for (std::size_t e = 0; e < lib.entries.size(); ++e) {
-    if (!lib.entries[e].usable) continue;
-    const float* k = &lib.keys[e * StylizeLibrary::kKeySize];
-    float d = 0;
-    for (std::size_t i = 0; i < StylizeLibrary::kKeySize; ++i) d += weights[i] * std::abs(qk[i] - k[i]);
-    coarse.emplace_back(d, int(e));
+// usable entry by its key; the seed's similarity ranks the shortlist. All
+// curves of the character are searched in one pass over the keys, so the
+// library (58,000 TRAIN strokes: 3.7 MB of keys) is read once a character,
+// not once a curve: 2.4 times faster than a pass per curve. The `keep`
+// nearest keys of each curve are kept in a max-heap (ties keep the earlier
+// entry); the plain twin, a vector of every key's distance cut by
+// nth_element, took about 3 times as long again (the 460 KB vector per
+// curve went to mmap and page faults).
+std::vector<std::vector<StrokeCandidate>> searchAll(const StylizeLibrary& lib,
+                                                    const std::vector<ComponentProfile>& query,
+                                                    const StylizeOptions& o) {
+  const Key weights = keyWeights(o.weights);
+  const std::size_t n = lib.keyEntry.size();
+  const std::size_t keep = o.shortlist <= 0 ? n : std::min(n, std::size_t(o.shortlist));
+  std::vector<std::size_t> live;
+  std::vector<Key> qk;
+  for (std::size_t q = 0; q < query.size(); ++q)
+    if (query[q].valid) {
+      live.push_back(q);
+      qk.push_back(keyOf(query[q]));
+    }
+  using Heap = std::vector<std::pair<float, int>>;
+  std::vector<Heap> heaps(live.size());
+  for (Heap& h : heaps) h.reserve(keep + 1);
+  for (std::size_t c = 0; c < n && keep > 0; ++c) {
+    const float* k = &lib.keys[c * StylizeLibrary::kKeySize];
+    for (std::size_t j = 0; j < live.size(); ++j) {
+      const float d = keyDistance(qk[j], k, weights);
+      Heap& heap = heaps[j];
+      if (heap.size() < keep) {
+        heap.emplace_back(d, lib.keyEntry[c]);
+        std::push_heap(heap.begin(), heap.end());
+      } else if (d < heap.front().first) {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = {d, lib.keyEntry[c]};
+        std::push_heap(heap.begin(), heap.end());
+      }
+    }
   }
-  const std::size_t keep = o.shortlist <= 0 ? coarse.size() : std::min(coarse.size(), std::size_t(o.shortlist));
-  if (keep < coarse.size())
-    std::nth_element(coarse.begin(), coarse.begin() + std::ptrdiff_t(keep), coarse.end());
-  coarse.resize(keep);
-  std::vector<StrokeCandidate> out;
-  for (const auto& [d, e] : coarse) {
-    const double s = componentDistance(q, lib.entries[std::size_t(e)].profile, o.weights).total;
-    if (s <= o.maxDistance) out.push_back({e, s, 0});
+  std::vector<std::vector<StrokeCandidate>> all(query.size());
+  for (std::size_t j = 0; j < live.size(); ++j) {
+    std::vector<StrokeCandidate>& out = all[live[j]];
+    for (const auto& [d, e] : heaps[j]) {
+      const double s = componentDistance(query[live[j]], lib.entries[std::size_t(e)].profile, o.weights).total;
+      if (s <= o.maxDistance) out.push_back({e, s, 0});
+    }
+    std::sort(out.begin(), out.end(), [](const StrokeCandidate& a, const StrokeCandidate& b) {
+      return a.distance != b.distance ? a.distance < b.distance : a.entry < b.entry;
+    });
+    if (out.size() > std::size_t(std::max(o.candidates, 1))) out.resize(std::size_t(std::max(o.candidates, 1)));
   }
-  std::sort(out.begin(), out.end(), [](const StrokeCandidate& a, const StrokeCandidate& b) {
-    return a.distance != b.distance ? a.distance < b.distance : a.entry < b.entry;
-  });
-  if (out.size() > std::size_t(std::max(o.candidates, 1))) out.resize(std::size_t(std::max(o.candidates, 1)));
-  return out;
+  return all;
 }
 
 // §3.6 "Component promotion": a candidate gains support from each input
@@ -147,8 +199,11 @@ LibraryBuild buildLibrary(const std::vector<LibraryCharacter>& characters, const
       e.usable = e.profile.valid && !hasErrors(checkSample(e.sample));
       refused += e.usable ? 0 : 1;
       lib.usable += e.usable ? 1 : 0;
-      const Key k = keyOf(e.profile);
-      lib.keys.insert(lib.keys.end(), k.begin(), k.end());
+      if (e.usable) {
+        const Key k = keyOf(e.profile);
+        lib.keys.insert(lib.keys.end(), k.begin(), k.end());
+        lib.keyEntry.push_back(int(lib.entries.size()));
+      }
       ids.push_back(int(lib.entries.size()));
       lib.entries.push_back(std::move(e));
     }
@@ -191,10 +246,7 @@ Stylized stylizeCharacter(const StylizeLibrary& lib, const std::vector<Polyline>
     out.diagnostics.push_back(std::move(d));
   }
   // Step 3: the best matches, then promotion.
-  const Key weights = keyWeights(o.weights);
-  std::vector<std::vector<StrokeCandidate>> candidates(curves.size());
-  for (std::size_t i = 0; i < curves.size(); ++i)
-    if (query.profiles[i].valid) candidates[i] = search(lib, query.profiles[i], o, weights);
+  std::vector<std::vector<StrokeCandidate>> candidates = searchAll(lib, query.profiles, o);
   promote(lib, query.profiles, candidates);
   // Steps 4-5: correspondence and deformation (transferStroke) of the best
   // candidate; the next one when a transfer fails; the round pen when none is left.

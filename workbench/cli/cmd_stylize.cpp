@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -294,9 +295,10 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
   std::vector<double> iou, ms;
   std::size_t strokes = 0, fallbacks = 0, promoted = 0;
   for (const corpus::CorpusCharacter* ch : scored) {
-    const auto s0 = Clock::now();
-    const shapes::Stylized s = shapes::stylizeCharacter(*lib, curvesOf(tracesOf(*ch)), a.options);
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - s0).count());
+    const std::vector<geometry::Polyline> curves = curvesOf(tracesOf(*ch));
+    const std::clock_t c0 = std::clock();
+    const shapes::Stylized s = shapes::stylizeCharacter(*lib, curves, a.options);
+    ms.push_back(1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
     for (const shapes::StylizedStroke& k : s.strokes) {
       ++strokes;
       fallbacks += k.fallback ? 1 : 0;
@@ -311,7 +313,7 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
               lib->usable, buildSecs);
   std::printf("  mean %.4f  median %.4f  min %.4f   (IoU of ink >= 128 vs the union of reference outlines)\n", sum.mean,
               sum.median, sum.min);
-  std::printf("  time per character: mean %.2f ms, median %.2f ms (stylizeCharacter alone, this process)\n", time.mean,
+  std::printf("  time per character: mean %.2f ms, median %.2f ms (CPU time of stylizeCharacter alone)\n", time.mean,
               time.median);
   std::printf("  %zu strokes: %zu promoted, %zu fallbacks (round pen)\n", strokes, promoted, fallbacks);
   for (const std::string& pack : splitList(a.compare)) {
@@ -323,16 +325,17 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
     if (!build.pipeline) return 1;
     std::vector<double> packIou, packMs;
     for (const corpus::CorpusCharacter* ch : scored) {
-      const auto s0 = Clock::now();
-      const pipeline::StyledCharacter styled = build.pipeline->style(tracesOf(*ch));
-      const pipeline::CharacterScore score =
-          pipeline::scoreCharacter(styled, build.pipeline->styleInfo(), referenceOf(*ch), size);
-      packMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - s0).count());
+      const engine::CharacterTraces traces = tracesOf(*ch);
+      const std::vector<pipeline::Outline> reference = referenceOf(*ch);
+      const std::clock_t c0 = std::clock();
+      const pipeline::StyledCharacter styled = build.pipeline->style(traces);
+      const pipeline::CharacterScore score = pipeline::scoreCharacter(styled, build.pipeline->styleInfo(), reference, size);
+      packMs.push_back(1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
       packIou.push_back(score.iou);
     }
     const pipeline::Summary ps = pipeline::summarize(packIou);
-    std::printf("  beside it, rule-based '%s' on the same characters: mean %.4f  median %.4f  min %.4f  (%.2f ms a "
-                "character: phases 1-2, render, score)\n",
+    std::printf("  beside it, rule-based '%s' on the same characters: mean %.4f  median %.4f  min %.4f  (%.2f ms CPU a "
+                "character: phases 1-2, render at the size, fill of the reference, IoU)\n",
                 pack.c_str(), ps.mean, ps.median, ps.min, pipeline::summarize(packMs).mean);
   }
   return 0;

@@ -44,9 +44,12 @@ struct StylizeLibrary {
   std::vector<std::string> labels;          // per character
   std::vector<std::vector<int>> entriesOf;  // per character, the entry of each stroke
   std::vector<LibraryEntry> entries;
-  std::vector<float> keys;                  // the prefilter's key per entry (kKeySize floats each)
+  // The prefilter's keys of the usable entries only (kKeySize floats each),
+  // and the entry of each key, ascending.
+  std::vector<float> keys;
+  std::vector<int> keyEntry;
   ComponentOptions options;                 // the profiles were made with these
-  std::size_t usable = 0;                   // entries that are candidates
+  std::size_t usable = 0;                   // entries that are candidates (== keyEntry.size())
   static constexpr std::size_t kKeySize = 16;
 };
 
