@@ -15,7 +15,9 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <cmath>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -155,12 +157,45 @@ void drawSvg(brush::SvgWriter& doc, const shapes::StylizeLibrary& lib, const sha
   doc.endCharacter();
 }
 
+// --weight NAME=VALUE: one of components.h's SimilarityWeights.
+bool setWeight(shapes::SimilarityWeights& w, const std::string& spec) {
+  const std::map<std::string, double*> fields{
+      {"correspondence", &w.correspondence}, {"unmatched-point", &w.unmatchedPoint}, {"intersects", &w.intersects},
+      {"unmatched-intersect", &w.unmatchedIntersect}, {"other-dots", &w.otherDots}, {"unmatched-dot", &w.unmatchedDot},
+      {"aspect", &w.aspect}, {"area", &w.area}, {"length", &w.length}, {"dot", &w.dot}, {"join", &w.join},
+      {"hook", &w.hook}};
+  const std::size_t eq = spec.find('=');
+  const auto it = fields.find(spec.substr(0, eq));
+  if (eq == std::string::npos || it == fields.end()) return false;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(spec.substr(eq + 1), &used);
+    if (used != spec.size() - eq - 1 || !(v >= 0) || !std::isfinite(v)) return false;
+    *it->second = v;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
+
+bool setWeights(shapes::SimilarityWeights& w, const std::vector<std::string>& specs) {
+  for (const std::string& s : specs)
+    if (!setWeight(w, s)) {
+      std::cerr << "bifa: error: --weight wants NAME=VALUE (VALUE >= 0) with NAME one of correspondence, "
+                   "unmatched-point, intersects, unmatched-intersect, other-dots, unmatched-dot, aspect, area, length, "
+                   "dot, join, hook (got '" << s << "')\n";
+      return false;
+    }
+  return true;
+}
+
 struct StylizeArgs {
   std::string input;
   LibrarySpec library;
   int size = 400;
   bool svg = false;
   std::string output;
+  std::vector<std::string> weights;
 };
 
 bool writeImage(const fs::path& path, const GreyImage& image) {
@@ -172,6 +207,8 @@ bool writeImage(const fs::path& path, const GreyImage& image) {
 }
 
 int runStylize(const Context& ctx, const StylizeArgs& a) {
+  shapes::StylizeOptions options;
+  if (!setWeights(options.weights, a.weights)) return 2;
   int size = a.size;
   Diagnostics sizeDs;
   if (!pipeline::checkSize(size, sizeDs)) {
@@ -197,7 +234,7 @@ int runStylize(const Context& ctx, const StylizeArgs& a) {
   std::vector<GreyImage> images;
   brush::SvgWriter doc(size * int(std::max<std::size_t>(1, traces.size())), size);
   for (std::size_t i = 0; i < traces.size(); ++i) {
-    const shapes::Stylized s = shapes::stylizeCharacter(*lib, curvesOf(traces[i]));
+    const shapes::Stylized s = shapes::stylizeCharacter(*lib, curvesOf(traces[i]), options);
     printDiagnostics(s.diagnostics, false, traces[i].id);
     bad = bad || !s.ok();
     std::printf("%s:", traces[i].id.c_str());
@@ -241,6 +278,7 @@ struct EvalArgs {
   int limit = 0;
   std::string compare = "kai-ref,kai-samples";
   shapes::StylizeOptions options;
+  std::vector<std::string> weights;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -268,6 +306,8 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
     std::cerr << "bifa: error: --split must be test or train\n";
     return 2;
   }
+  shapes::StylizeOptions options = a.options;
+  if (!setWeights(options.weights, a.weights)) return 2;
   int size = a.size;
   Diagnostics sizeDs;
   if (!pipeline::checkSize(size, sizeDs)) {
@@ -297,7 +337,7 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
   for (const corpus::CorpusCharacter* ch : scored) {
     const std::vector<geometry::Polyline> curves = curvesOf(tracesOf(*ch));
     const std::clock_t c0 = std::clock();
-    const shapes::Stylized s = shapes::stylizeCharacter(*lib, curves, a.options);
+    const shapes::Stylized s = shapes::stylizeCharacter(*lib, curves, options);
     ms.push_back(1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
     for (const shapes::StylizedStroke& k : s.strokes) {
       ++strokes;
@@ -341,7 +381,8 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
   return 0;
 }
 
-void addLibraryOptions(CLI::App* cmd, LibrarySpec& spec) {
+void addLibraryOptions(CLI::App* cmd, LibrarySpec& spec, std::vector<std::string>& weights) {
+  cmd->add_option("--weight", weights, "NAME=VALUE: a weight of the similarity (docs/shapes.md), repeatable");
   cmd->add_option("--library", spec.name,
                   "corpus:train (the TRAIN characters' outlines and medians) or a style pack with samples (kai-samples)")
       ->capture_default_str();
@@ -355,7 +396,7 @@ void addStylizeCommands(CLI::App& app, Context& ctx) {
   auto sa = std::make_shared<StylizeArgs>();
   auto* st = app.add_subcommand("stylize", "the data-driven stylizer: library strokes matched and transferred (seed 001)");
   st->add_option("input", sa->input, "characters (looked up in the corpus) or a bifa-traces/1 .json file")->required();
-  addLibraryOptions(st, sa->library);
+  addLibraryOptions(st, sa->library, sa->weights);
   st->add_option("--size", sa->size, "output px per character")->capture_default_str();
   st->add_flag("--svg", sa->svg, "with -o DIR/: also DIR/<id>.svg");
   st->add_option("-o,--output", sa->output, "out.png, out.svg or DIR/ (one DIR/<id>.png per character)")->required();
@@ -366,7 +407,7 @@ void addStylizeCommands(CLI::App& app, Context& ctx) {
   auto* es = eval->add_subcommand("stylize", "fidelity and speed of the data-driven stylizer, beside rule-based packs");
   es->add_option("--split", ea->split, "test (library: TRAIN) or train (odd TRAIN characters, library: the even ones)")
       ->capture_default_str();
-  addLibraryOptions(es, ea->library);
+  addLibraryOptions(es, ea->library, ea->weights);
   es->add_option("--size", ea->size, "raster side, px")->capture_default_str();
   es->add_option("--limit", ea->limit, "score only the first N characters of the split (0: all)")->capture_default_str();
   es->add_option("--shortlist", ea->options.shortlist, "library strokes given the full similarity per curve (0: all)")
