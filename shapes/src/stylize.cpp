@@ -61,8 +61,8 @@ Key keyWeights(const SimilarityWeights& w) {
 // The weighted L1 distance of two keys, four lanes at a time (GCC / Clang
 // vector extensions; |x| by clearing the sign bit), the lanes summed in a
 // fixed order. The plain loop, a running scalar sum that the compiler may
-// not reorder, gives the same value up to rounding and took about twice as
-// long on the 58,000 TRAIN keys.
+// not reorder (so not vectorise), gives the same value up to rounding and
+// took 1.6 times as long (6.7 against 4.2 ms wall a TRAIN character).
 using Lanes = float __attribute__((vector_size(16)));
 using LaneBits = std::int32_t __attribute__((vector_size(16)));
 
@@ -105,13 +105,13 @@ bool libraryNeighbours(const StylizeLibrary& lib, int e, int f) {
 
 // §3.6 "Component matching": the linear search. The prefilter ranks every
 // usable entry by its key; the seed's similarity ranks the shortlist. All
-// curves of the character are searched in one pass over the keys, so the
-// library (58,000 TRAIN strokes: 3.7 MB of keys) is read once a character,
-// not once a curve: 2.4 times faster than a pass per curve. The `keep`
-// nearest keys of each curve are kept in a max-heap (ties keep the earlier
-// entry); the plain twin, a vector of every key's distance cut by
-// nth_element, took about 3 times as long again (the 460 KB vector per
-// curve went to mmap and page faults).
+// curves of the character are searched in one pass over the keys (58,072
+// TRAIN strokes: 3.7 MB), and the `keep` nearest keys of each curve are kept
+// in a max-heap (ties keep the earlier entry). The plain twin, a vector of
+// every key's distance cut by nth_element per curve, took 1.3 times as long
+// (22.7 against 17.1 ms wall a TEST character on the loaded build machine:
+// the 460 KB vector per curve went to mmap); one pass for all curves instead
+// of one per curve made no measurable difference.
 std::vector<std::vector<StrokeCandidate>> searchAll(const StylizeLibrary& lib,
                                                     const std::vector<ComponentProfile>& query,
                                                     const StylizeOptions& o) {
