@@ -97,7 +97,8 @@ struct ComponentAnalysis {
 
 // The weights of the similarity's terms (seed §3.6 "Weighted sum": "the
 // exact weightings vary according to the style of illustration and unit of
-// measurement"). Defaults are Bifa's, chosen on TRAIN (docs/shapes.md).
+// measurement"). Defaults are Bifa's, set before measuring and checked on
+// TRAIN (docs/shapes.md, "Choices checked on TRAIN").
 struct SimilarityWeights {
   double correspondence = 1.0;     // the §3.5 matching cost of the mutual pairs
   double unmatchedPoint = 1.0;     // per characteristic point left unmatched (either side)
