@@ -6,7 +6,8 @@
 // the CLI and workbench read it: every grid (its cells rebuilt into CSV and
 // imported, as `bifa grid export --project` does), the style packs, every
 // traced character (through engine::parseTraces), every blob (profiles
-// through brush::parseStylePack). Shared by the libFuzzer target
+// through brush::parseStylePack), every label (schema 3), each also looked
+// up by its key. Shared by the libFuzzer target
 // (project_fuzz.cpp) and the replay test (tests/project/fuzz_replay_test.cpp).
 // The input is the whole file.
 //
@@ -80,6 +81,11 @@ inline bool readAll(const project::Project& p, const std::string& path) {
     const engine::TracesLoad t = engine::parseTraces(c->traces, path + ":" + label);
     if (!checkDiagnostics(t.diagnostics, c->traces.size())) return false;
   }
+  for (const project::StoredLabel& l : p.labels()) {
+    const std::optional<project::StoredLabel> again = p.label(l.character, l.segment);
+    if (!again) return broken("a label listed by labels() is not found by its key");
+  }
+  static_cast<void>(p.labelCount());
   for (const project::BlobKind kind : {project::BlobKind::Profile, project::BlobKind::CopybookImage}) {
     for (const std::string& name : p.blobNames(kind)) {
       const std::optional<project::Blob> b = p.blob(kind, name);

@@ -650,6 +650,127 @@ bool Project::removeCharacter(std::string_view label, Diagnostics& diags) {
   return true;
 }
 
+// --- labelled examples -----------------------------------------------------
+
+namespace {
+
+// The shape the labels table's CHECKs require, as a diagnostic rather than
+// SQLite's constraint text.
+std::string labelProblem(const StoredLabel& l) {
+  if (l.character.empty()) return "a label needs a character";
+  if (l.segment < 1) return "label of '" + l.character + "': the segment must be 1 or more";
+  if (l.stroke < 0) return "label of '" + l.character + "': the stroke must be 0 (unknown) or more";
+  if (l.style.empty()) return "label of " + l.character + "#" + std::to_string(l.segment) + " has no style";
+  if (!validTraces(l.attributes))
+    return "label of " + l.character + "#" + std::to_string(l.segment) + ": the attributes are not a JSON object";
+  return {};
+}
+
+// The rows a Bifa can have written (the table's CHECKs, and int-sized keys):
+// a damaged or hand-made file's other rows are not offered as labels.
+#define BIFA_VALID_LABEL_ROW                                                                                      \
+  "typeof(segment) = 'integer' AND segment BETWEEN 1 AND 2147483647 AND typeof(stroke) = 'integer' AND " \
+  "stroke BETWEEN 0 AND 2147483647 AND typeof(char_label) = 'text' AND typeof(style) = 'text'"
+
+constexpr const char* kUpsertLabel =
+    "INSERT INTO labels (char_label, segment, stroke, attributes, style, labeller, labelled_at) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7) ON CONFLICT (char_label, segment) DO UPDATE SET "
+    "stroke = excluded.stroke, attributes = excluded.attributes, style = excluded.style, "
+    "labeller = excluded.labeller, labelled_at = excluded.labelled_at";
+
+StoredLabel labelRow(const Statement& s) {
+  StoredLabel l;
+  l.character = s.text(0);
+  l.segment = int(s.integer(1));
+  l.stroke = int(s.integer(2));
+  l.attributes = s.text(3);
+  l.style = s.text(4);
+  l.labeller = s.text(5);
+  l.labelledAt = s.text(6);
+  return l;
+}
+
+}  // namespace
+
+std::vector<StoredLabel> Project::labels() const {
+  std::vector<StoredLabel> out;
+  Statement s(m_impl->db,
+              "SELECT char_label, segment, stroke, attributes, style, labeller, labelled_at FROM labels "
+              "WHERE " BIFA_VALID_LABEL_ROW " ORDER BY char_label, segment");
+  while (s.step() == SQLITE_ROW) out.push_back(labelRow(s));
+  return out;
+}
+
+std::size_t Project::labelCount() const {
+  return std::size_t(m_impl->scalar("SELECT count(*) FROM labels WHERE " BIFA_VALID_LABEL_ROW).value_or(0));
+}
+
+std::optional<StoredLabel> Project::label(std::string_view character, int segment) const {
+  Statement s(m_impl->db,
+              "SELECT char_label, segment, stroke, attributes, style, labeller, labelled_at FROM labels "
+              "WHERE char_label = ?1 AND segment = ?2 AND " BIFA_VALID_LABEL_ROW);
+  s.bind(1, character).bind(2, std::int64_t(segment));
+  if (s.step() != SQLITE_ROW) return std::nullopt;
+  return labelRow(s);
+}
+
+bool Project::saveLabel(const StoredLabel& l, Diagnostics& diags) {
+  Impl& p = *m_impl;
+  if (const std::string problem = labelProblem(l); !problem.empty()) {
+    diags.push_back(error("project.invalid", problem, p.path));
+    return false;
+  }
+  Statement s(p.db, kUpsertLabel);
+  s.bind(1, l.character).bind(2, std::int64_t(l.segment)).bind(3, std::int64_t(l.stroke)).bind(4, l.attributes);
+  s.bind(5, l.style).bind(6, l.labeller).bind(7, l.labelledAt);
+  if (s.step() != SQLITE_DONE) {
+    diags.push_back(p.fail("label of " + l.character + "#" + std::to_string(l.segment)));
+    return false;
+  }
+  return true;
+}
+
+bool Project::removeLabel(std::string_view character, int segment, Diagnostics& diags) {
+  Impl& p = *m_impl;
+  Statement s(p.db, "DELETE FROM labels WHERE char_label = ?1 AND segment = ?2");
+  s.bind(1, character).bind(2, std::int64_t(segment));
+  if (s.step() != SQLITE_DONE) {
+    diags.push_back(p.fail("remove label"));
+    return false;
+  }
+  if (sqlite3_changes(p.db) == 0) {
+    diags.push_back(error("project.unknown-label",
+                          "segment " + std::string(character) + "#" + std::to_string(segment) + " has no label", p.path));
+    return false;
+  }
+  return true;
+}
+
+bool Project::replaceLabels(const std::vector<StoredLabel>& labels, Diagnostics& diags) {
+  Impl& p = *m_impl;
+  Savepoint sp(p.db, p.path, diags);
+  if (!sp.active()) return false;
+  if (!p.exec("DELETE FROM labels", &diags, "replace labels")) return false;
+  // A plain INSERT: a key named twice in the set is refused, not merged.
+  Statement s(p.db,
+              "INSERT INTO labels (char_label, segment, stroke, attributes, style, labeller, labelled_at) "
+              "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  for (const StoredLabel& l : labels) {
+    if (const std::string problem = labelProblem(l); !problem.empty()) {
+      diags.push_back(error("project.invalid", problem, p.path));
+      return false;
+    }
+    s.reset();
+    s.bind(1, l.character).bind(2, std::int64_t(l.segment)).bind(3, std::int64_t(l.stroke)).bind(4, l.attributes);
+    s.bind(5, l.style).bind(6, l.labeller).bind(7, l.labelledAt);
+    if (s.step() != SQLITE_DONE) {
+      diags.push_back(p.fail("label of " + l.character + "#" + std::to_string(l.segment)));
+      return false;
+    }
+  }
+  return sp.release(diags);
+}
+
 // --- blobs -----------------------------------------------------------------
 
 std::vector<std::string> Project::blobNames(BlobKind kind) const {

@@ -74,6 +74,21 @@ CREATE TABLE copybook_images (
     {2, R"sql(
 ALTER TABLE grids ADD COLUMN style_pack_id INTEGER REFERENCES style_packs(id) ON DELETE SET NULL;
 )sql"},
+    // 2 -> 3: labelled examples (issue 19): a segment (character, segment),
+    // its stroke, the attributes it had when labelled, the expert's code.
+    {3, R"sql(
+CREATE TABLE labels (
+  id          INTEGER PRIMARY KEY,
+  char_label  TEXT NOT NULL CHECK (char_label <> ''),
+  segment     INTEGER NOT NULL CHECK (segment >= 1),
+  stroke      INTEGER NOT NULL DEFAULT 0 CHECK (stroke >= 0),
+  attributes  TEXT NOT NULL CHECK (json_valid(attributes) AND json_type(attributes) = 'object'),
+  style       TEXT NOT NULL CHECK (style <> ''),
+  labeller    TEXT NOT NULL DEFAULT '',
+  labelled_at TEXT NOT NULL DEFAULT '',
+  UNIQUE (char_label, segment)
+);
+)sql"},
 }};
 
 }  // namespace bifa::project::detail

@@ -5,5 +5,5 @@
 #include "project_fuzz_entry.h"
 
 TEST(FuzzReplay, Project) {
-  EXPECT_GE(bifa::test::replayFuzzCorpus("project", "project_fuzz", bifa::fuzz::project_fuzz::fuzzOne), 157u);
+  EXPECT_GE(bifa::test::replayFuzzCorpus("project", "project_fuzz", bifa::fuzz::project_fuzz::fuzzOne), 158u);
 }

@@ -233,7 +233,7 @@ TEST(Project, FileRoundTripAndReadOnly) {
   EXPECT_TRUE(hasCode(bad, "project.io"));
 }
 
-// A v1 file, as the first release wrote it, opens migrated to v2.
+// A v1 file, as the first release wrote it, opens migrated to the current schema.
 TEST(Project, MigratesVersionOneFiles) {
   TempDir dir;
   const std::string path = (dir.path / "v1.bifa").string();
@@ -255,7 +255,7 @@ TEST(Project, MigratesVersionOneFiles) {
   d.clear();
   auto p = Project::open(path, d);
   ASSERT_TRUE(p) << all(d);
-  EXPECT_EQ(p->schemaVersion(), 2);
+  EXPECT_EQ(p->schemaVersion(), kSchemaVersion);
   const auto g = p->grid("old", d);
   ASSERT_TRUE(g) << all(d);
   EXPECT_EQ(g->rows, (std::vector<GridRow>{{"r1", {{"INPUT", "A1"}}}}));
@@ -270,9 +270,123 @@ TEST(Project, MigratesVersionOneFiles) {
   sqlite3_stmt* s = nullptr;
   sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &s, nullptr);
   ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
-  EXPECT_EQ(sqlite3_column_int(s, 0), 2);
+  EXPECT_EQ(sqlite3_column_int(s, 0), kSchemaVersion);
   sqlite3_finalize(s);
   sqlite3_close(db);
+}
+
+StoredLabel sampleLabel(std::string character, int segment, std::string style) {
+  StoredLabel l;
+  l.character = std::move(character);
+  l.segment = segment;
+  l.stroke = segment;
+  l.attributes = R"({"INPUT":"A1","HEADX":100})";
+  l.style = std::move(style);
+  return l;
+}
+
+// Issue 19: labelled examples keep everything they were given, replace by
+// (character, segment), and survive a reopen.
+TEST(Project, LabelsRoundTrip) {
+  TempDir dir;
+  const std::string path = (dir.path / "labels.bifa").string();
+  Diagnostics d;
+  {
+    auto p = Project::open(path, d);
+    ASSERT_TRUE(p) << all(d);
+    EXPECT_TRUE(p->labels().empty());
+    StoredLabel a = sampleLabel("永", 1, "A1a");
+    a.labeller = "expert";
+    a.labelledAt = "2026-12-18T05:20:00Z";
+    ASSERT_TRUE(p->saveLabel(a, d)) << all(d);
+    ASSERT_TRUE(p->saveLabel(sampleLabel("永", 3, "B1g"), d)) << all(d);
+    ASSERT_TRUE(p->saveLabel(sampleLabel("一", 1, "A1b"), d)) << all(d);
+    // Again on segment 3: replaced, not added.
+    ASSERT_TRUE(p->saveLabel(sampleLabel("永", 3, "B1a"), d)) << all(d);
+    EXPECT_EQ(p->labelCount(), 3u);
+  }
+  auto p = Project::open(path, d, OpenMode::ReadOnly);
+  ASSERT_TRUE(p) << all(d);
+  const std::vector<StoredLabel> got = p->labels();
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0], sampleLabel("一", 1, "A1b"));  // sorted by character, then segment
+  EXPECT_EQ(got[1].labeller, "expert");
+  EXPECT_EQ(got[1].labelledAt, "2026-12-18T05:20:00Z");
+  EXPECT_EQ(got[1].attributes, R"({"INPUT":"A1","HEADX":100})");
+  EXPECT_EQ(got[2], sampleLabel("永", 3, "B1a"));
+  EXPECT_EQ(p->label("永", 3), got[2]);
+  EXPECT_FALSE(p->label("永", 2));
+}
+
+TEST(Project, LabelEditsAreCheckedAndAtomic) {
+  Diagnostics d;
+  auto p = Project::open(":memory:", d);
+  ASSERT_TRUE(p) << all(d);
+  ASSERT_TRUE(p->saveLabel(sampleLabel("永", 1, "A1a"), d));
+  for (StoredLabel bad : {sampleLabel("", 1, "A1a"), sampleLabel("永", 0, "A1a"), sampleLabel("永", 2, "")}) {
+    Diagnostics e;
+    EXPECT_FALSE(p->saveLabel(bad, e));
+    EXPECT_TRUE(hasCode(e, "project.invalid")) << all(e);
+  }
+  StoredLabel notObject = sampleLabel("永", 2, "A1a");
+  notObject.attributes = "[1, 2]";
+  Diagnostics e;
+  EXPECT_FALSE(p->saveLabel(notObject, e));
+  EXPECT_TRUE(hasCode(e, "project.invalid"));
+  EXPECT_EQ(p->labelCount(), 1u);
+
+  EXPECT_FALSE(p->removeLabel("永", 9, e));
+  EXPECT_TRUE(hasCode(e, "project.unknown-label"));
+  // A set with a key twice is refused whole, and the old labels stay.
+  e.clear();
+  EXPECT_FALSE(p->replaceLabels({sampleLabel("一", 1, "A1a"), sampleLabel("一", 1, "A1b")}, e));
+  EXPECT_TRUE(hasCode(e, "project.constraint")) << all(e);
+  ASSERT_EQ(p->labels(), (std::vector<StoredLabel>{sampleLabel("永", 1, "A1a")}));
+  ASSERT_TRUE(p->replaceLabels({sampleLabel("一", 1, "A1a"), sampleLabel("一", 2, "A1b")}, e)) << all(e);
+  EXPECT_EQ(p->labelCount(), 2u);
+  EXPECT_TRUE(p->removeLabel("一", 1, e));
+  EXPECT_EQ(p->labels(), (std::vector<StoredLabel>{sampleLabel("一", 2, "A1b")}));
+}
+
+// A v2 file (before labels) opens migrated to v3: its grid kept, an empty
+// labels table that takes labels; read-only opens refuse to migrate it.
+TEST(Project, MigratesVersionTwoFilesToLabels) {
+  TempDir dir;
+  const std::string path = (dir.path / "v2.bifa").string();
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    std::string sql = std::string(detail::kMigrations[0].sql) + detail::kMigrations[1].sql;
+    sql += "PRAGMA application_id = " + std::to_string(kApplicationId) + "; PRAGMA user_version = 2;"
+           "INSERT INTO style_packs (id, name) VALUES (1, 'yan');"
+           "INSERT INTO grids (id, name, style_pack_id) VALUES (1, 'g', 1);"
+           "INSERT INTO grid_columns VALUES (1, 0, 'INPUT');"
+           "INSERT INTO grid_rows (id, grid_id, row_key, position) VALUES (3, 1, 'r1', 0);"
+           "INSERT INTO cells VALUES (1, 3, 'INPUT', 'A1');";
+    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  const std::string before = readBytes(path);
+  Diagnostics d;
+  EXPECT_FALSE(Project::open(path, d, OpenMode::ReadOnly));
+  EXPECT_TRUE(hasCode(d, "project.old-version"));
+  EXPECT_EQ(readBytes(path), before);
+  d.clear();
+  {
+    auto p = Project::open(path, d, OpenMode::OpenExisting);
+    ASSERT_TRUE(p) << all(d);
+    EXPECT_EQ(p->schemaVersion(), 3);
+    const auto g = p->grid("g", d);
+    ASSERT_TRUE(g) << all(d);
+    EXPECT_EQ(g->stylePack, "yan");
+    EXPECT_EQ(g->rows, (std::vector<GridRow>{{"r1", {{"INPUT", "A1"}}}}));
+    EXPECT_EQ(p->labelCount(), 0u);
+    ASSERT_TRUE(p->saveLabel(sampleLabel("永", 1, "A1a"), d)) << all(d);
+    EXPECT_TRUE(p->integrityCheck(d)) << all(d);
+  }
+  auto p = Project::open(path, d, OpenMode::ReadOnly);
+  ASSERT_TRUE(p) << all(d);
+  EXPECT_EQ(p->labels(), (std::vector<StoredLabel>{sampleLabel("永", 1, "A1a")}));
 }
 
 // tests/data/project/bad: every file fails with its expected code, names the

@@ -1,7 +1,8 @@
 #pragma once
 // The .bifa project file (issue 3, "The project file"): one SQLite file that
 // holds repertory grids (as raw cell text), style packs' metadata, traced
-// characters, and blobs for profiles and copybook images. Schema, versions
+// characters, labelled examples (issue 19), and blobs for profiles and
+// copybook images. Schema, versions
 // and durability are described in docs/project-file.md.
 //
 // Failure contract: a file that is not SQLite, is corrupt, belongs to another
@@ -14,6 +15,7 @@
 // time. Qt-free; no SQLite type appears in this header.
 #include "bifa/geometry/diagnostic.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -25,7 +27,7 @@ namespace bifa::project {
 
 // The schema version this build writes. Older files are migrated forward on
 // open (in one transaction per step); newer ones are refused.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 // PRAGMA application_id of every .bifa file: "BIFA" in ASCII.
 inline constexpr std::int32_t kApplicationId = 0x42494641;
 
@@ -69,6 +71,25 @@ struct TracedCharacter {
   std::string label;   // unique; opaque to the project
   std::string traces;  // JSON text
   bool operator==(const TracedCharacter&) const = default;
+};
+
+// A labelled example (issue 19, "Labelled examples"): one segment of a
+// character, the attributes phase 1 gave it when it was labelled (a
+// snapshot: a later phase-1 model does not change what the expert saw), and
+// the expert's style code. The key is (character, segment): labelling a
+// segment again replaces its label. The project checks only the shape
+// (non-empty character and style, segment >= 1, stroke >= 0, attributes a
+// JSON object); the attributes' meaning belongs to bifa::induction
+// (induction::attributesJson / attributesFromJson, schema 3).
+struct StoredLabel {
+  std::string character;   // the character's text ("永") or a traced character's label
+  int segment = 1;         // 1-based segment in the character's writing order
+  int stroke = 0;          // 1-based stroke; 0 = unknown
+  std::string attributes = "{}";  // JSON object: attribute name -> value
+  std::string style;       // the style code, e.g. "A1a"
+  std::string labeller;    // who labelled it; optional
+  std::string labelledAt;  // when (ISO 8601, UTC); optional
+  bool operator==(const StoredLabel&) const = default;
 };
 
 // A named binary: a style profile or a copybook image.
@@ -140,6 +161,19 @@ class Project {
   std::optional<TracedCharacter> character(std::string_view label) const;
   [[nodiscard]] bool saveCharacter(const TracedCharacter& character, Diagnostics& diagnostics);
   bool removeCharacter(std::string_view label, Diagnostics& diagnostics);
+
+  // --- labelled examples (schema 3)
+  [[nodiscard]] std::vector<StoredLabel> labels() const;  // sorted by character, then segment
+  [[nodiscard]] std::size_t labelCount() const;
+  std::optional<StoredLabel> label(std::string_view character, int segment) const;
+  // Inserts, or replaces the label of the same (character, segment).
+  // project.invalid for a label of the wrong shape (see StoredLabel).
+  [[nodiscard]] bool saveLabel(const StoredLabel& label, Diagnostics& diagnostics);
+  // project.unknown-label when the segment has no label.
+  bool removeLabel(std::string_view character, int segment, Diagnostics& diagnostics);
+  // Replaces every label with `labels` in one transaction (an import); a
+  // duplicate key or a label of the wrong shape refuses the whole set.
+  [[nodiscard]] bool replaceLabels(const std::vector<StoredLabel>& labels, Diagnostics& diagnostics);
 
   // --- blobs (profiles, copybook images)
   [[nodiscard]] std::vector<std::string> blobNames(BlobKind kind) const;  // sorted
