@@ -6,4 +6,5 @@
 # recovery experiment of `bifa eval induce`. Qt-free; never prints.
 bifa_add_library(induction
   SOURCES src/labels.cpp src/features.cpp src/tree.cpp src/rows.cpp src/ask.cpp src/merge.cpp src/evaluation.cpp
-  PUBLIC_DEPS bifa::grids bifa::validation)
+  PUBLIC_DEPS bifa::grids bifa::validation
+  PRIVATE_DEPS bifa::json)

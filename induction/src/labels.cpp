@@ -6,6 +6,7 @@
 
 #include "bifa/grids/csv.h"
 #include "bifa/grids/grid.h"
+#include "bifa/json/reader.h"
 
 #include "features_p.h"
 
@@ -259,6 +260,72 @@ std::string writeLabels(const std::vector<Example>& examples) {
     out += "," + grids::csvField(e.style) + "\n";
   }
   return out;
+}
+
+namespace {
+
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string attributesJson(const engine::SegmentAttributes& a) {
+  std::string out = "{";
+  for (const engine::AttributeSpec& s : engine::kAttributeSchema) {
+    if (out.size() > 1) out += ",";
+    // Names and symbols are plain ASCII (the schema's and the codes'): no escaping needed.
+    out += "\"" + std::string(s.name) + "\":";
+    out += engine::isNumeric(s.type) ? shortest(a.number(s.id)) : "\"" + a.symbol(s.id) + "\"";
+  }
+  return out + "}";
+}
+
+bool attributesFromJson(std::string_view json, engine::SegmentAttributes& attributes, std::string& error) {
+  const json::Parsed parsed = json::parse(json);
+  if (!parsed.ok()) {
+    error = "not JSON" + (parsed.diagnostics.empty() ? std::string() : ": " + parsed.diagnostics.front().message);
+    return false;
+  }
+  if (!parsed.value.is_object()) {
+    error = "the attributes are not a JSON object";
+    return false;
+  }
+  for (const auto& [key, value] : parsed.value.items())
+    if (!engine::parseAttr(key)) {
+      error = "\"" + key + "\" is not an attribute";
+      return false;
+    }
+  engine::SegmentAttributes out;
+  for (const engine::AttributeSpec& s : engine::kAttributeSchema) {
+    const auto at = parsed.value.find(std::string(s.name));
+    if (at == parsed.value.end()) {
+      error = "no " + std::string(s.name);
+      return false;
+    }
+    std::string text;
+    if (engine::isNumeric(s.type)) {
+      const std::optional<double> v = json::number(*at);
+      if (!v) {
+        error = std::string(s.name) + " is not a number";
+        return false;
+      }
+      text = shortest(*v);
+    } else if (at->is_string()) {
+      text = at->get<std::string>();
+    } else {
+      error = std::string(s.name) + " is not a string";
+      return false;
+    }
+    if (!detail::setAttribute(out, s.id, text)) {
+      error = "\"" + text + "\" is not a valid " + std::string(s.name) + " value";
+      return false;
+    }
+  }
+  attributes = out;
+  return true;
 }
 
 }  // namespace bifa::induction

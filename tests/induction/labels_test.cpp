@@ -78,6 +78,84 @@ TEST(LabelsBad, ContradictionsAreListedNotResolved) {
   EXPECT_NE(d->message.find("lines 2 (A1a), 4 (A1b)"), std::string::npos) << d->message;
 }
 
+TEST(LabelsBad, EveryContradictionGroupIsOneErrorListingEveryLine) {
+  const LabelSet set = readLabelsFile(kBad / "contradictions-three-ways.csv");
+  ASSERT_EQ(set.contradictions.size(), 2u);
+  EXPECT_EQ(set.contradictions[0].styles, (std::vector<std::string>{"A1a", "A1b", "A1c"}));
+  EXPECT_EQ(set.contradictions[1].styles, (std::vector<std::string>{"A1a", "A1g"}));
+  EXPECT_EQ(set.examples.size(), 5u);
+  std::vector<std::string> messages;
+  for (const Diagnostic& d : set.diagnostics)
+    if (d.code == "labels.contradiction") messages.push_back(d.message);
+  ASSERT_EQ(messages.size(), 2u);
+  EXPECT_NE(messages[0].find("lines 2 (A1a), 3 (A1b), 4 (A1c)"), std::string::npos) << messages[0];
+  EXPECT_NE(messages[1].find("lines 5 (A1g), 6 (A1a)"), std::string::npos) << messages[1];
+}
+
+TEST(Labels, QuotedFieldsAndCrlfReadAsThePlainFile) {
+  const LabelSet plain = readLabelsFile(kBad / "good.csv");
+  const LabelSet crlf = readLabelsFile(kBad / "crlf.csv");
+  const LabelSet quoted = readLabelsFile(kBad / "quoted.csv");
+  ASSERT_TRUE(crlf.ok() && quoted.ok());
+  EXPECT_EQ(writeLabels(crlf.examples), writeLabels(plain.examples));
+  ASSERT_EQ(quoted.examples.size(), 2u);
+  EXPECT_EQ(quoted.examples[1].label, "永,一#1");
+  // The writer quotes the comma back, and the reader gives the same label.
+  const LabelSet again = readLabels(writeLabels(quoted.examples), "again.csv");
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again.examples[1].label, "永,一#1");
+}
+
+// The project's snapshot form (project::StoredLabel::attributes).
+TEST(Labels, AttributesJsonRoundTripsExactly) {
+  const LabelSet set = readLabelsFile(kBad / "good.csv");
+  ASSERT_TRUE(set.ok());
+  engine::SegmentAttributes a = set.examples[0].attributes;
+  a.headX = 196.123456789;  // shortest round trip, not a fixed number of digits
+  a.head.touches = true;
+  a.head.code = engine::SegmentCode::B1;
+  a.head.part = engine::Part::Tail;
+  const std::string json = attributesJson(a);
+  EXPECT_EQ(json.substr(0, 36), R"({"INPUT":"A1","HEADX":196.123456789,)");
+  EXPECT_NE(json.find(R"("HEAD":"B1T")"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("NEXT1":"B1")"), std::string::npos) << json;
+  engine::SegmentAttributes back;
+  std::string error;
+  ASSERT_TRUE(attributesFromJson(json, back, error)) << error;
+  EXPECT_EQ(attributesJson(back), json);
+  EXPECT_EQ(back.headX, a.headX);
+  EXPECT_EQ(back.head, a.head);
+}
+
+TEST(LabelsBad, AttributesJsonRefusesWhatIsNotASnapshot) {
+  const std::string good = attributesJson(readLabelsFile(kBad / "good.csv").examples[0].attributes);
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"", "not JSON"},
+      {"[1]", "not a JSON object"},
+      {"{", "not JSON"},
+      {replaced("\"LENGY\":0,", ""), "no LENGY"},
+      {replaced("\"INPUT\":\"A1\"", "\"INPUT\":\"Z9\""), "not a valid INPUT"},
+      {replaced("\"HEADX\":100", "\"HEADX\":500"), "not a valid HEADX"},
+      {replaced("\"HEADX\":100", "\"HEADX\":\"100\""), "HEADX is not a number"},
+      {replaced("\"STRKN\":5", "\"STRKN\":5.5"), "not a valid STRKN"},
+      {replaced("\"HEAD\":\"NULL\"", "\"HEAD\":null"), "HEAD is not a string"},
+      {replaced("{", "{\"FOO\":1,"), "\"FOO\" is not an attribute"},
+  };
+  for (const auto& [text, why] : bad) {
+    engine::SegmentAttributes a;
+    a.headX = 7;
+    std::string error;
+    EXPECT_FALSE(attributesFromJson(text, a, error)) << text;
+    EXPECT_NE(error.find(why), std::string::npos) << text << ": " << error;
+    EXPECT_EQ(a.headX, 7);  // untouched on failure
+  }
+}
+
 TEST(LabelsBad, UnknownColumnNamesTheColumnAndReadsNoRow) {
   const LabelSet set = readLabelsFile(kBad / "unknown-column.csv");
   EXPECT_TRUE(set.examples.empty());

@@ -93,4 +93,18 @@ inline constexpr std::size_t kMaxLabelBytes = std::size_t(16) << 20;
 // to equal attributes and styles. Deterministic.
 [[nodiscard]] std::string writeLabels(const std::vector<Example>& examples);
 
+// One segment's attributes as a JSON object, the form a project stores as a
+// label's snapshot (project::StoredLabel::attributes, docs/project-file.md):
+// every attribute of engine::kAttributeSchema by name, in schema order;
+// numbers as JSON numbers in shortest round-trip form, symbols as strings
+// written as bifa-labels writes them ("A1", "B1T", "NULL").
+//   {"INPUT":"E1","HEADX":196.5,...,"NEXT2":"NULL"}
+[[nodiscard]] std::string attributesJson(const engine::SegmentAttributes& attributes);
+// Reads attributesJson's form back. False, with `error` saying which key
+// and why, when the text is not such an object: not JSON, a key missing or
+// not an attribute, a value of the wrong type, not parsed as bifa-labels
+// reads it, or outside the schema's domain. `attributes` is set only on
+// success. attributesFromJson(attributesJson(a)) gives a back exactly.
+[[nodiscard]] bool attributesFromJson(std::string_view json, engine::SegmentAttributes& attributes, std::string& error);
+
 }  // namespace bifa::induction

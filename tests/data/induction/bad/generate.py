@@ -63,6 +63,25 @@ case("no-identity.csv", "should-load", "-", [",".join(COLS[3:]), ",".join(BASE[3
 cols = COLS[3:][::-1]
 vals = BASE[3:][::-1]
 case("any-order.csv", "should-load", "-", [",".join(cols), ",".join(vals), ",".join(row(LENGX="40", STYLE="A1g")[3:][::-1])], note="columns in any order")
+r = row(STYLE="")
+case("empty-style.csv", "should-fail", "labels.unknown-style", [HEADER, ",".join(r), ",".join(row(LENGX="40", STYLE="A1g"))], 2, column_of(r, "STYLE"), "STYLE left empty (an --ask-out row not yet confirmed)")
+r = row(STROKE="0")
+case("zero-stroke.csv", "should-fail", "labels.bad-value", [HEADER, ",".join(r)], 2, column_of(r, "STROKE"), "strokes count from 1")
+r = row(LENGX="nan")
+case("nan.csv", "should-fail", "labels.bad-value", [HEADER, ",".join(r)], 2, column_of(r, "LENGX"), "not a finite number")
+r = row(HEADY="inf")
+case("infinity.csv", "should-fail", "labels.bad-value", [HEADER, ",".join(r)], 2, column_of(r, "HEADY"), "not a finite number")
+r = row(STYLE="a1a")
+case("lower-case-style.csv", "should-fail", "labels.unknown-style", [HEADER, ",".join(r)], 2, column_of(r, "STYLE"), "codes are case-sensitive")
+case("lower-case-column.csv", "should-fail", "labels.unknown-column", [HEADER.replace("LENGX", "lengx"), ",".join(BASE)], 1, column_of(COLS, "LENGX"), "column names are case-sensitive")
+# Two contradiction groups, one of them three styles on one segment: each
+# group one error, every line listed, all five examples kept.
+case("contradictions-three-ways.csv", "should-fail", "labels.contradiction",
+     [HEADER, ",".join(row(CHAR="一")), ",".join(row(CHAR="二", STYLE="A1b")), ",".join(row(CHAR="三", STYLE="A1c")),
+      ",".join(row(CHAR="四", LENGX="40", STYLE="A1g")), ",".join(row(CHAR="五", LENGX="40", STYLE="A1a"))], 2, 0,
+     "two groups: A1a/A1b/A1c and A1g/A1a")
+case("crlf.csv", "should-load", "-", [HEADER + "\r", ",".join(BASE) + "\r", ",".join(row(LENGX="40", STYLE="A1g")) + "\r"], note="CRLF line ends")
+case("quoted.csv", "should-load", "-", [HEADER, ",".join('"' + f + '"' for f in BASE), ",".join(row(CHAR='"永,一"', LENGX="40", STYLE="A1g"))], note="every field quoted; a quoted comma in CHAR")
 (HERE / "bad-utf8.csv").write_bytes((HEADER + "\n").encode() + b"\xff,1,1\n")
 cases.append(("bad-utf8.csv", "should-fail", "csv.bad-utf8", 2, 1, "not UTF-8"))
 
