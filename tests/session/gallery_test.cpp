@@ -13,11 +13,7 @@ using namespace bifa;
 
 namespace {
 
-// One session with the corpus analysed, shared by the tests (seconds to build).
-workbench::EditSession& corpusSession() {
-  static workbench::EditSession s = test::YanSession::get().session(true);
-  return s;
-}
+using test::corpusSession;
 
 int rowIndex(const grids::Grid& grid, const std::string& id) {
   for (int r = 0; r < int(grid.rows.size()); ++r)

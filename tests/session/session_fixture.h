@@ -30,4 +30,11 @@ struct YanSession {
   }
 };
 
+// One session with the corpus analysed, shared by every test of the
+// executable (seconds to build).
+inline workbench::EditSession& corpusSession() {
+  static workbench::EditSession s = YanSession::get().session(true);
+  return s;
+}
+
 }  // namespace bifa::test

@@ -97,6 +97,13 @@ Refresh EditSession::refresh(const grids::Grid& grid, const engine::CharacterTra
   return out;
 }
 
+AskQueue EditSession::askQueue(const std::vector<induction::Example>& labels, std::size_t n) {
+  const CorpusIndex& index = corpus();
+  AskQueue out = workbench::askQueue(index, labels, n);
+  out.diagnostics.insert(out.diagnostics.begin(), m_corpusDiagnostics.begin(), m_corpusDiagnostics.end());
+  return out;
+}
+
 const CorpusIndex& EditSession::corpus() {
   if (!m_corpus) {
     if (m_corpusDir.empty()) m_corpus = CorpusIndex();
@@ -120,6 +127,7 @@ GalleryTile drawTile(pipeline::Pipeline& pipeline, const pipeline::Style& draw, 
   const engine::Segment& segment = index.analysis(firing.character).segments[std::size_t(firing.segment)];
   tile.stroke = segment.stroke;
   tile.type = std::string(engine::name(segment.code));
+  tile.attributes = segment.attributes;
   const double scale = double(size) / 400.0;
   for (const geometry::Point& p : segment.points) tile.trajectory.push_back(p * scale);
   tile.copybook = brush::copybookGlyph(tile.character, font, size);

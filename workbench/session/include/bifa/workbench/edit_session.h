@@ -11,6 +11,7 @@
 #include "bifa/inference/style_pack.h"
 #include "bifa/workbench/corpus_report.h"
 #include "bifa/workbench/gallery.h"
+#include "bifa/workbench/labelling.h"
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/validation/validate.h"
 
@@ -118,6 +119,11 @@ class EditSession {
   // The page of `text` (UTF-8; each character looked up in the corpus) under
   // `grid`, drawn with the profiles as edited.
   [[nodiscard]] PageResult page(const grids::Grid& grid, const std::string& text, const pipeline::PageOptions& options);
+
+  // The ask queue (issue 19, "Active learning"): the `n` unlabelled TRAIN
+  // corpus segments whose label would most change the rows induced from
+  // `labels` (workbench::askQueue). The first call analyses the corpus.
+  [[nodiscard]] AskQueue askQueue(const std::vector<induction::Example>& labels, std::size_t n);
 
   // The corpus index, built on first use; empty without a corpus.
   [[nodiscard]] const CorpusIndex& corpus();

@@ -64,6 +64,7 @@ struct GalleryTile {
   std::string character;          // its text (a label only)
   int segment = 0, stroke = 0;    // indices in the character's analysis
   std::string type;               // phase-1 code
+  engine::SegmentAttributes attributes;  // the segment's, as phase 1 gave them (what a label stores)
   RowFiring firing;
   geometry::GreyImage copybook;   // size x size glyph of the character
   geometry::GreyImage rendered;   // the character as the grid styles it, the segment in the row's style
