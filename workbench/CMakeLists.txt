@@ -6,7 +6,7 @@ bifa_add_executable(bifa
           cli/cmd_shapes.cpp
           cli/cmd_trace.cpp
           cli/cmd_induce.cpp
-  DEPS bifa::engine bifa::grids bifa::validation bifa::induction bifa::brush bifa::corpus bifa::inference bifa::pipeline bifa::project bifa::shapes CLI11::CLI11 bifa::json)
+  DEPS bifa::engine bifa::grids bifa::validation bifa::induction bifa::brush bifa::corpus bifa::inference bifa::pipeline bifa::project bifa::shapes bifa::workbench_session CLI11::CLI11 bifa::json)
 target_compile_definitions(bifa PRIVATE
   BIFA_DEFAULT_DATA_DIR="${BIFA_DATA_DIR}"
   BIFA_DEFAULT_STYLES_DIR="${PROJECT_SOURCE_DIR}/styles"

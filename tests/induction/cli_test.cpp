@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -107,6 +108,58 @@ TEST(InduceCli, EvalInducePrintsTheRecoveryFigures) {
                              "0 segments with no style, 0 with several", "differ on 0 TEST segments", "labels flipped"})
     EXPECT_NE(r.out.find(figure), std::string::npos) << figure << "\n" << r.out;
   EXPECT_EQ(runBifa("eval induce --split all").exitCode, 2);
+}
+
+// Issue 19: labels stored in a project. `bifa labels import` stores a CSV's
+// examples, `bifa labels export` gives the canonical CSV back, and
+// `bifa grid induce --project` proposes the same rows as from the CSV.
+TEST(LabelsCli, ImportExportAndInduceFromAProject) {
+  const auto golden = kData / "golden" / "lengx-thresholds";
+  const std::string project = scratch("labels.bifa").string();
+  std::filesystem::remove(project);
+  const std::string err = scratch("labels-err.txt").string();
+  RunResult r = runBifa("labels import " + (golden / "labels.csv").string() + " --project " + project, err);
+  ASSERT_EQ(r.exitCode, 0) << bifa::test::readBytes(err);
+  EXPECT_NE(bifa::test::readBytes(err).find("22 labels imported, 22 in the project"), std::string::npos)
+      << bifa::test::readBytes(err);
+  const std::string exported = scratch("exported.csv").string();
+  ASSERT_EQ(runBifa("labels export --project " + project + " -o " + exported).exitCode, 0);
+  // Export = import: the golden file is canonical, and the project keeps its order by segment.
+  const bifa::induction::LabelSet a = bifa::induction::readLabelsFile(golden / "labels.csv");
+  const bifa::induction::LabelSet b = bifa::induction::readLabelsFile(exported);
+  ASSERT_TRUE(b.ok());
+  ASSERT_EQ(a.examples.size(), b.examples.size());
+  std::vector<std::string> left, right;
+  for (const auto& e : a.examples) left.push_back(e.label + " " + e.style + " " + bifa::induction::attributesJson(e.attributes));
+  for (const auto& e : b.examples) right.push_back(e.label + " " + e.style + " " + bifa::induction::attributesJson(e.attributes));
+  std::sort(left.begin(), left.end());
+  std::sort(right.begin(), right.end());
+  EXPECT_EQ(left, right);
+
+  const std::string fromCsv = scratch("from-csv.csv").string(), fromProject = scratch("from-project.csv").string();
+  ASSERT_EQ(runBifa("grid induce " + (golden / "labels.csv").string() + " -o " + fromCsv).exitCode, 0);
+  r = runBifa("grid induce --project " + project + " -o " + fromProject);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find(project + ": 22 examples -> 3 rows, 6 cells"), std::string::npos) << r.out;
+  std::string csvGrid = bifa::test::readBytes(fromCsv), projectGrid = bifa::test::readBytes(fromProject);
+  // The grids are named after their files; the rows are the same.
+  EXPECT_EQ(csvGrid.substr(csvGrid.find('\n')), projectGrid.substr(projectGrid.find('\n')));
+
+  // Neither or both sources is a usage error.
+  EXPECT_EQ(runBifa("grid induce").exitCode, 2);
+  EXPECT_EQ(runBifa("grid induce " + (golden / "labels.csv").string() + " --project " + project).exitCode, 2);
+  // A contradiction is refused whole: the project keeps its 22 labels.
+  EXPECT_EQ(runBifa("labels import " + (kData / "bad" / "contradiction.csv").string() + " --project " + project, err).exitCode, 1);
+  EXPECT_NE(bifa::test::readBytes(err).find("labels.contradiction"), std::string::npos);
+  // Examples without CHAR and SEGMENT cannot be keyed by segment.
+  EXPECT_EQ(runBifa("labels import " + (kData / "bad" / "no-identity.csv").string() + " --project " + project, err).exitCode, 1);
+  EXPECT_NE(bifa::test::readBytes(err).find("labels.no-identity"), std::string::npos) << bifa::test::readBytes(err);
+  ASSERT_EQ(runBifa("labels export --project " + project + " -o " + exported).exitCode, 0);
+  EXPECT_EQ(bifa::induction::readLabelsFile(exported).examples.size(), 22u);
+  // --replace replaces.
+  ASSERT_EQ(runBifa("labels import " + (kData / "bad" / "one-example.csv").string() + " --replace --project " + project).exitCode, 0);
+  ASSERT_EQ(runBifa("labels export --project " + project + " -o " + exported).exitCode, 0);
+  EXPECT_EQ(bifa::induction::readLabelsFile(exported).examples.size(), 1u);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // bifa grid label <chars | traces.json> [--with grid.csv] [-o labels.csv]
-// bifa grid induce <labels.csv> [--input A1] [-o proposed.csv] [--with grid.csv]
+// bifa labels import <labels.csv> --project p.bifa [--replace]
+// bifa labels export --project p.bifa [-o labels.csv]
+// bifa grid induce <labels.csv | --project p.bifa> [--input A1] [-o proposed.csv] [--with grid.csv]
 //                  [--explain] [--ask N [--ask-out queue.csv]] [--leaf-cost C] [--no-snap]
 // bifa eval induce [--split test] [--expert grid.csv] [--flip 0.02] [--seed 1]
 //                  [--chart out/induce-curve.png] [--no-curve] [-o induced.csv]
@@ -16,7 +18,9 @@
 #include "bifa/induction/evaluation.h"
 #include "bifa/induction/induce.h"
 #include "bifa/induction/labels.h"
+#include "bifa/project/project.h"
 #include "bifa/validation/report_json.h"
+#include "bifa/workbench/labelling.h"
 
 #include <chrono>
 #include <cmath>
@@ -29,6 +33,7 @@ namespace {
 
 struct InduceOptions {
   std::string labels;
+  std::string project;
   std::string input;
   std::string output;
   std::string with;
@@ -159,7 +164,20 @@ int runInduce(const Context& ctx, const InduceOptions& o) {
   io.leafCost = o.leafCost;
   io.snapThresholds = !o.noSnap;
   if (!parseInput(o.input, io)) return 2;
-  const induction::LabelSet set = induction::readLabelsFile(o.labels);
+  if (o.labels.empty() == o.project.empty()) {
+    std::cerr << "bifa: error: give either a labels CSV or --project p.bifa\n";
+    return 2;
+  }
+  induction::LabelSet set;
+  if (!o.project.empty()) {
+    Diagnostics d;
+    const std::optional<project::Project> p = project::Project::open(o.project, d, project::OpenMode::ReadOnly);
+    printDiagnostics(d, true);
+    if (!p) return 1;
+    set = workbench::labelSetOf(p->labels(), o.project);
+  } else {
+    set = induction::readLabelsFile(o.labels);
+  }
   printDiagnostics(set.diagnostics, true);
   if (!set.ok()) return 1;
   if (!o.with.empty()) return runMerge(o, set, io);
@@ -169,7 +187,7 @@ int runInduce(const Context& ctx, const InduceOptions& o) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   printDiagnostics(in.diagnostics, true);
   if (!in.ok()) return 1;
-  std::cout << o.labels << ": " << set.examples.size() << " examples -> " << in.grid.rows.size() << " rows, "
+  std::cout << (o.project.empty() ? o.labels : o.project) << ": " << set.examples.size() << " examples -> " << in.grid.rows.size() << " rows, "
             << induction::cellCount(in.grid) << " cells (" << fixed(ms, 1) << " ms); validation: "
             << in.validation.count(validation::FindingKind::Overlap) << " overlaps, "
             << in.validation.count(validation::FindingKind::Gap) << " gaps\n";
@@ -179,6 +197,68 @@ int runInduce(const Context& ctx, const InduceOptions& o) {
   if (o.output.empty()) std::cout << csv;
   else if (!writeOutput(o.output, csv)) return 2;
   return o.ask > 0 ? askQueue(ctx, o, in, set.examples) : 0;
+}
+
+struct LabelsIoOptions {
+  std::string labels;
+  std::string project;
+  std::string output;
+  bool replace = false;
+};
+
+// bifa labels import: a bifa-labels CSV into the project's labels table, in
+// one transaction. Refused whole (exit 1, the project unchanged) when the
+// file has errors (contradictions included: they are the expert's to
+// resolve) or an example without CHAR and SEGMENT (the project keys labels
+// by segment).
+int runLabelsImport(const LabelsIoOptions& o) {
+  const induction::LabelSet set = induction::readLabelsFile(o.labels);
+  printDiagnostics(set.diagnostics, true);
+  if (!set.ok()) return 1;
+  std::vector<project::StoredLabel> stored;
+  for (const induction::Example& e : set.examples) {
+    project::StoredLabel l;
+    if (!workbench::toStoredLabel(e, l)) {
+      std::cerr << "bifa: " << o.labels << ":" << e.line << ": error: [labels.no-identity] the example has no CHAR and "
+                << "SEGMENT; a project keys labels by segment\n";
+      return 1;
+    }
+    stored.push_back(std::move(l));
+  }
+  Diagnostics d;
+  std::optional<project::Project> p = project::Project::open(o.project, d, project::OpenMode::OpenOrCreate);
+  if (!p) {
+    printDiagnostics(d);
+    return 1;
+  }
+  bool ok = true;
+  if (o.replace) {
+    ok = p->replaceLabels(stored, d);
+  } else {
+    project::Transaction t(*p);
+    for (const project::StoredLabel& l : stored) ok = ok && p->saveLabel(l, d);
+    ok = ok && t.commit(d);
+  }
+  printDiagnostics(d);
+  if (!ok) return 1;
+  std::cerr << "bifa: " << o.project << ": " << stored.size() << " labels imported, " << p->labelCount()
+            << " in the project\n";
+  return 0;
+}
+
+// bifa labels export: the project's labels as a canonical bifa-labels CSV.
+int runLabelsExport(const LabelsIoOptions& o) {
+  Diagnostics d;
+  const std::optional<project::Project> p = project::Project::open(o.project, d, project::OpenMode::ReadOnly);
+  printDiagnostics(d, true);
+  if (!p) return 1;
+  Diagnostics snapshot;
+  const std::vector<induction::Example> examples = workbench::examplesOf(p->labels(), o.project, snapshot);
+  printDiagnostics(snapshot);
+  const std::string csv = induction::writeLabels(examples);
+  if (o.output.empty()) std::cout << csv;
+  else if (!writeOutput(o.output, csv)) return 2;
+  return hasErrors(snapshot) ? 1 : 0;
 }
 
 struct LabelOptions {
@@ -341,7 +421,8 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   CLI::App* grid = app.get_subcommand("grid");
   auto o = std::make_shared<InduceOptions>();
   CLI::App* cmd = grid->add_subcommand("induce", "propose grid rows from labelled examples (a bifa-labels CSV)");
-  cmd->add_option("labels", o->labels, "bifa-labels CSV: CHAR,STROKE,SEGMENT,INPUT ... NEXT2,STYLE")->required();
+  cmd->add_option("labels", o->labels, "bifa-labels CSV: CHAR,STROKE,SEGMENT,INPUT ... NEXT2,STYLE");
+  cmd->add_option("--project", o->project, "read the labels stored in this project instead of a CSV");
   cmd->add_option("--input", o->input, "only the examples of this phase-1 code (e.g. A1)");
   cmd->add_option("-o,--output", o->output, "write the proposed grid here (default: standard output)");
   cmd->add_option("--with", o->with, "keep this grid's rows; propose rows only where it styles examples wrongly or not at all");
@@ -358,6 +439,19 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   lab->add_option("--with", l->with, "prefill STYLE with this grid's style (empty where it gives none or several)");
   lab->add_option("-o,--output", l->output, "the labels CSV (default: standard output)");
   lab->callback([l, &ctx] { ctx.exitCode = runLabel(ctx, *l); });
+
+  auto io = std::make_shared<LabelsIoOptions>();
+  CLI::App* labels = app.add_subcommand("labels", "the labelled examples stored in a project");
+  labels->require_subcommand(1);
+  CLI::App* imp = labels->add_subcommand("import", "store a bifa-labels CSV's examples in a project (one transaction)");
+  imp->add_option("labels", io->labels, "bifa-labels CSV with CHAR and SEGMENT")->required();
+  imp->add_option("--project", io->project, "the project (created if missing)")->required();
+  imp->add_flag("--replace", io->replace, "replace every label in the project (default: add, replacing labels of the same segment)");
+  imp->callback([io, &ctx] { ctx.exitCode = runLabelsImport(*io); });
+  CLI::App* exp = labels->add_subcommand("export", "write a project's labels as a bifa-labels CSV");
+  exp->add_option("--project", io->project, "the project")->required();
+  exp->add_option("-o,--output", io->output, "the labels CSV (default: standard output)");
+  exp->callback([io, &ctx] { ctx.exitCode = runLabelsExport(*io); });
 
   auto e = std::make_shared<EvalInduceOptions>();
   CLI::App* ev = evalCommand(app)->add_subcommand("induce", "recover the Yan grid from its own labels of TRAIN, compared on TEST");
