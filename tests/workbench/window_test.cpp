@@ -12,6 +12,8 @@
 #include "tracing_panel.h"
 #include "log_panel.h"
 #include "main_window.h"
+#include "ask_panel.h"
+#include "label_bar.h"
 
 #include "bifa/brush/image_io.h"
 #include "bifa/grids/csv.h"
@@ -30,6 +32,7 @@
 #include <QPointingDevice>
 #include <QTabletEvent>
 #include <QTest>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
@@ -525,4 +528,168 @@ TEST_F(WindowTest, ExportsTheResultTheSheetAndTheRulePack) {
   const brush::StylePackParseResult exported = brush::loadStylePack(load.pack.profilesPath.string());
   ASSERT_TRUE(exported.ok());
   EXPECT_EQ(exported.pack.find("E1a")->ranges[0].major, 17);
+}
+
+namespace {
+
+// The label bar's button for `code` (nullptr when it offers none).
+QToolButton* codeButton(workbench::LabelBar& bar, const QString& code) {
+  for (QToolButton* b : bar.findChildren<QToolButton*>())
+    if (b->property("code").toString() == code) return b;
+  return nullptr;
+}
+
+std::vector<project::StoredLabel> storedLabels(const std::string& path) {
+  Diagnostics d;
+  std::optional<project::Project> p = project::Project::open(path, d, project::OpenMode::ReadOnly);
+  EXPECT_TRUE(p);
+  return p ? p->labels() : std::vector<project::StoredLabel>{};
+}
+
+}  // namespace
+
+// Issue 19: the segment chosen in the result pane is labelled with one key
+// (or one click); the label is one undoable edit, saved to the project at
+// once, shown in the segment's line, and read back by another window.
+TEST_F(WindowTest, LabellingASegmentIsOneUndoableEditSavedToTheProject) {
+  const std::string path = ::testing::TempDir() + "/labels_window_test.bifa";
+  std::filesystem::remove(path);
+  QString error;
+  ASSERT_TRUE(window->saveProjectAs(QString::fromStdString(path), &error)) << error.toStdString();
+  ASSERT_TRUE(window->showPanel("result"));
+  QCoreApplication::processEvents();
+  workbench::LabelBar& bar = *window->resultLabelBar();
+  EXPECT_FALSE(bar.hasTarget());
+  window->characterPanel()->chooseSegment(0);  // 永's first stroke: a dot, E1
+  ASSERT_TRUE(bar.hasTarget());
+  EXPECT_EQ(bar.segment(), QString::fromUtf8("永#1"));
+  const QStringList codes = bar.codes();
+  ASSERT_GE(codes.size(), 2);
+  for (const QString& c : codes) EXPECT_TRUE(c.startsWith("E1")) << c.toStdString();
+
+  // One key: the second code.
+  window->activateWindow();
+  auto* legend = window->characterPanel()->findChild<QListWidget*>();
+  ASSERT_NE(legend, nullptr);
+  legend->setFocus();
+  QTest::keyClick(legend, Qt::Key_2);
+  ASSERT_EQ(window->labelCount(), 1u);
+  EXPECT_EQ(window->labelOf("永", 1), codes[1]);
+  EXPECT_TRUE(legend->item(0)->text().contains("labelled " + codes[1])) << legend->item(0)->text().toStdString();
+  EXPECT_TRUE(window->undoStack()->text(window->undoStack()->index() - 1).contains(QString::fromUtf8("label 永#1")));
+  std::vector<project::StoredLabel> stored = storedLabels(path);
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored[0].character, "永");
+  EXPECT_EQ(stored[0].segment, 1);
+  EXPECT_EQ(stored[0].stroke, 1);
+  EXPECT_EQ(stored[0].style, codes[1].toStdString());
+  EXPECT_NE(stored[0].attributes.find(R"("INPUT":"E1")"), std::string::npos) << stored[0].attributes;
+
+  // One click relabels; undo goes back to the key's label, then to none; redo replays.
+  QToolButton* first = codeButton(bar, codes[0]);
+  ASSERT_NE(first, nullptr);
+  QTest::mouseClick(first, Qt::LeftButton);
+  EXPECT_EQ(window->labelOf("永", 1), codes[0]);
+  window->undoStack()->undo();
+  EXPECT_EQ(window->labelOf("永", 1), codes[1]);
+  window->undoStack()->undo();
+  EXPECT_EQ(window->labelCount(), 0u);
+  EXPECT_TRUE(storedLabels(path).empty());
+  EXPECT_FALSE(legend->item(0)->text().contains("labelled"));
+  window->undoStack()->redo();
+  window->undoStack()->redo();
+  EXPECT_EQ(storedLabels(path).at(0).style, codes[0].toStdString());
+  // A code that is not a variant of the segment's INPUT is not a label.
+  EXPECT_FALSE(window->labelShownSegment(1, "A1a"));
+
+  MainWindow other(paths());
+  ASSERT_TRUE(other.openProject(QString::fromStdString(path), &error)) << error.toStdString();
+  other.showCharacter(QStringLiteral("永"));
+  ASSERT_TRUE(other.settle());
+  EXPECT_EQ(other.labelCount(), 1u);
+  EXPECT_EQ(other.labelOf("永", 1), codes[0]);
+  // Delete clears it, as one more edit.
+  legend->setFocus();
+  QTest::keyClick(legend, Qt::Key_Delete);
+  EXPECT_EQ(window->labelCount(), 0u);
+  EXPECT_TRUE(storedLabels(path).empty());
+}
+
+// A labels CSV imports as one undoable edit and exports back the same.
+TEST_F(WindowTest, LabelsImportAsOneEditAndExportTheSame) {
+  const std::string path = ::testing::TempDir() + "/labels_import_test.bifa";
+  std::filesystem::remove(path);
+  QString error;
+  ASSERT_TRUE(window->saveProjectAs(QString::fromStdString(path), &error)) << error.toStdString();
+  const std::string good = std::string(BIFA_TEST_DATA) + "/induction/bad/good.csv";
+  const int before = window->undoStack()->count();
+  ASSERT_TRUE(window->importLabels(QString::fromStdString(good), &error)) << error.toStdString();
+  EXPECT_EQ(window->undoStack()->count(), before + 1);
+  EXPECT_EQ(window->labelCount(), 1u);  // good.csv's two examples are both 永#1: the later wins
+  EXPECT_EQ(storedLabels(path).size(), 1u);
+  const std::string out = ::testing::TempDir() + "/labels_export_test.csv";
+  ASSERT_TRUE(window->exportLabels(QString::fromStdString(out), &error)) << error.toStdString();
+  EXPECT_NE(test::readBytes(out).find("永,1,1,A1,100,100,300,100,5,200,300,1,40,"), std::string::npos) << test::readBytes(out);
+  window->undoStack()->undo();
+  EXPECT_EQ(window->labelCount(), 0u);
+  EXPECT_TRUE(storedLabels(path).empty());
+  // Contradictions are refused whole, listed.
+  const std::string bad = std::string(BIFA_TEST_DATA) + "/induction/bad/contradiction.csv";
+  EXPECT_FALSE(window->importLabels(QString::fromStdString(bad), &error));
+  EXPECT_TRUE(error.contains("labels.contradiction")) << error.toStdString();
+  EXPECT_EQ(window->labelCount(), 0u);
+}
+
+// A gallery tile is labelled from the gallery's own label bar, and marked.
+TEST_F(WindowTest, AGalleryTileIsLabelledWithOneClick) {
+  ASSERT_TRUE(window->showPanel("gallery"));
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(window->selectRow("r74"));
+  ASSERT_TRUE(window->settle());
+  workbench::GalleryPanel& gallery = *window->gallery();
+  ASSERT_EQ(gallery.tileCount(), 12);
+  gallery.tiles()->setCurrentRow(2);
+  workbench::LabelBar& bar = *gallery.labelBar();
+  ASSERT_TRUE(bar.hasTarget());
+  const workbench::GalleryTile* tile = gallery.tile(2);
+  ASSERT_NE(tile, nullptr);
+  EXPECT_EQ(bar.segment(), QString::fromStdString(tile->character + "#" + std::to_string(tile->segment + 1)));
+  QToolButton* e1c = codeButton(bar, "E1c");
+  ASSERT_NE(e1c, nullptr);
+  QTest::mouseClick(e1c, Qt::LeftButton);
+  EXPECT_EQ(window->labelOf(tile->character, tile->segment + 1), "E1c");
+  EXPECT_TRUE(gallery.tiles()->item(2)->text().contains("labelled E1c")) << gallery.tiles()->item(2)->text().toStdString();
+  EXPECT_FALSE(gallery.tiles()->item(3)->text().contains("labelled"));
+}
+
+// The ask queue (issue 19, "Active learning"): 20 unlabelled TRAIN segments
+// to label next, on the worker; labelling one from the queue's own bar moves
+// to the next and asks again, and the labelled segment leaves the queue.
+TEST_F(WindowTest, TheAskQueueIsLabelledFromAndRefreshesAfterALabel) {
+  ASSERT_TRUE(window->showPanel("ask"));
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(window->settle(180000));
+  workbench::AskPanel& ask = *window->askPanel();
+  ASSERT_EQ(ask.count(), 20) << ask.headline().toStdString();
+  EXPECT_TRUE(ask.headline().contains("from 0 labels")) << ask.headline().toStdString();
+  ask.setCurrentRow(0);
+  const workbench::AskItem first = *ask.item(0);
+  workbench::LabelBar& bar = *ask.labelBar();
+  ASSERT_EQ(bar.segment(), QString::fromStdString(first.label));
+  ASSERT_FALSE(bar.codes().isEmpty());
+  const QString code = bar.codes().front();
+  QTest::mouseClick(codeButton(bar, code), Qt::LeftButton);
+  std::string character = first.label.substr(0, first.label.rfind('#'));
+  const int segment = std::stoi(first.label.substr(first.label.rfind('#') + 1));
+  EXPECT_EQ(window->labelOf(character, segment), code);
+  EXPECT_EQ(ask.currentRow(), 1);  // on to the next
+  ASSERT_TRUE(window->settle(60000));
+  EXPECT_TRUE(ask.headline().contains("from 1 label (")) << ask.headline().toStdString();
+  for (int r = 0; r < ask.count(); ++r) EXPECT_NE(ask.item(r)->label, first.label);
+  // Opening an item shows its character with that segment chosen.
+  const workbench::AskItem open = *ask.item(0);
+  emit ask.list()->itemActivated(ask.list()->item(0));
+  ASSERT_TRUE(window->settle());
+  EXPECT_EQ(window->resultLabelBar()->segment(), QString::fromStdString(open.label));
+  EXPECT_EQ(window->characterPanel()->highlighted(), open.segment);
 }

@@ -19,7 +19,8 @@ bifa_apply_options(bifa_workbench_app)
 qt_add_library(bifa_workbench_ui STATIC
   main_window.cpp main_window.h character_panel.cpp character_panel.h
   log_panel.cpp log_panel.h refresh_worker.cpp refresh_worker.h gallery_panel.cpp gallery_panel.h
-  tracing_panel.cpp tracing_panel.h profile_panel.cpp profile_panel.h validation_panel.cpp validation_panel.h charts_panel.cpp charts_panel.h)
+  tracing_panel.cpp tracing_panel.h profile_panel.cpp profile_panel.h validation_panel.cpp validation_panel.h charts_panel.cpp charts_panel.h
+  label_bar.cpp label_bar.h ask_panel.cpp ask_panel.h)
 target_include_directories(bifa_workbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bifa_workbench_ui PUBLIC bifa_workbench_models bifa_workbench_app Qt6::Widgets Qt6::Charts
   bifa::workbench_session bifa::pipeline bifa::inference bifa::validation bifa::project bifa::brush bifa::corpus)

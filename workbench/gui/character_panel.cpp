@@ -200,6 +200,7 @@ void CharacterPanel::chooseSegment(int k) {
                    .arg(m.failingCells > 1 ? tr(" (and %1 more cells fail)").arg(m.failingCells - 1) : QString());
   }
   m_details->setPlainText(lines.join('\n'));
+  emit segmentChosen(k);
   if (!seg.rule.empty()) emit ruleChosen(QString::fromStdString(seg.rule).section('+', 0, 0));
 }
 
@@ -314,6 +315,7 @@ void CharacterPanel::show(const geometry::GreyImage& copybook, const engine::Cha
             .arg(seg.rule.empty() ? QString() : tr("rules %1").arg(QString::fromStdString(seg.rule)))
             .arg(seg.statedName ? tr("  (named by hand)") : QString()));
     item->setData(Qt::UserRole, QString::fromStdString(seg.rule));
+    item->setData(Qt::UserRole + 1, item->text());
     m_legend->addItem(item);
   }
   for (const Diagnostic& d : diagnostics) m_legend->addItem(QString::fromStdString(format(d)));
@@ -325,6 +327,22 @@ void CharacterPanel::show(const geometry::GreyImage& copybook, const engine::Cha
   m_trajectoryImage = toQImage(brush::drawTrajectories(lines, 400));
   drawPanes();
   showStrokes(styled);
+  applyLabels();
+}
+
+void CharacterPanel::setLabels(std::vector<QString> labels) {
+  m_labels = std::move(labels);
+  applyLabels();
+}
+
+void CharacterPanel::applyLabels() {
+  for (int k = 0; k < int(m_segments.size()) && k < m_legend->count(); ++k) {
+    QListWidgetItem* item = m_legend->item(k);
+    const QString label = k < int(m_labels.size()) ? m_labels[std::size_t(k)] : QString();
+    const QString base = item->data(Qt::UserRole + 1).toString();
+    item->setText(label.isEmpty() ? base : tr("✓ %1   labelled %2").arg(base, label));
+    item->setForeground(label.isEmpty() ? QBrush() : QBrush(QColor(20, 120, 40)));
+  }
 }
 
 }  // namespace bifa::workbench

@@ -43,6 +43,11 @@ class CharacterPanel : public QWidget {
   // failing cell and distance, from the segment's near misses; empty when
   // no segment is chosen. Shown in the explanation pane as well.
   QString whyNot(const QString& rowId);
+  // Each segment's label ("" = none), shown as a tick in its line (issue 19).
+  void setLabels(std::vector<QString> labels);
+  // The segments as styled, and their explanations (attributes), as shown.
+  [[nodiscard]] const std::vector<pipeline::StyledSegment>& segments() const { return m_segments; }
+  [[nodiscard]] const std::vector<SegmentExplanation>& explanations() const { return m_explanations; }
   // The explanation shown (plain text).
   [[nodiscard]] QString explanation() const;
   // The three panes as shown (with any highlight), 400 x 400 each.
@@ -56,9 +61,12 @@ class CharacterPanel : public QWidget {
   void strokeNameStated(int stroke, int strokeClass);
   // The user chose a segment's line: its rule (the first, if several fired).
   void ruleChosen(const QString& rowId);
+  // The user chose segment `k` (0-based): the label bar's target.
+  void segmentChosen(int k);
 
  private:
   void showStrokes(const pipeline::StyledCharacter& styled);
+  void applyLabels();
   void drawPanes();
   bool eventFilter(QObject* watched, QEvent* event) override;
   QTableWidget* m_strokes;
@@ -71,6 +79,7 @@ class CharacterPanel : public QWidget {
   QImage m_copybookImage, m_resultQImage, m_trajectoryImage;
   std::vector<pipeline::StyledSegment> m_segments;
   std::vector<SegmentExplanation> m_explanations;
+  std::vector<QString> m_labels;
   int m_highlight = -1;
 };
 

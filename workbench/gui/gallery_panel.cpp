@@ -1,5 +1,7 @@
 #include "gallery_panel.h"
 
+#include "label_bar.h"
+
 #include <QHBoxLayout>
 #include <QImage>
 #include <QLabel>
@@ -70,6 +72,12 @@ GalleryPanel::GalleryPanel(QWidget* parent) : QWidget(parent) {
   m_tiles->setMovement(QListView::Static);
   m_tiles->setWordWrap(true);
   layout->addWidget(m_tiles);
+  m_bar = new LabelBar;
+  layout->addWidget(m_bar);
+  m_bar->installShortcuts(this);
+  connect(m_tiles, &QListWidget::currentRowChanged, this, [this](int k) {
+    if (k >= 0 && k < int(m_shownTiles.size())) emit tileChosen(k);
+  });
   connect(m_previous, &QPushButton::clicked, this, [this] { emit pageRequested(m_rowId, m_page - 1); });
   connect(m_next, &QPushButton::clicked, this, [this] { emit pageRequested(m_rowId, m_page + 1); });
   connect(m_tiles, &QListWidget::itemActivated, this,
@@ -81,7 +89,10 @@ void GalleryPanel::showPending(const QString& rowId) {
 }
 
 void GalleryPanel::show(const GalleryPage& page) {
+  const QSignalBlocker block(m_tiles);
   m_tiles->clear();
+  m_shownTiles.clear();
+  m_bar->clearTarget(tr("Choose a tile to label its segment"));
   m_rowId = QString::fromStdString(page.rowId);
   m_page = page.page;
   if (!page.rowFound) {
@@ -110,6 +121,10 @@ void GalleryPanel::show(const GalleryPage& page) {
     }
     auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(tileImage(tile))), text);
     item->setData(Qt::UserRole, QString::fromStdString(tile.character));
+    item->setData(Qt::UserRole + 1, text);
+    GalleryTile identity = tile;  // what labelling needs, not the pictures
+    identity.copybook = identity.rendered = identity.segmentInk = {};
+    m_shownTiles.push_back(std::move(identity));
     item->setToolTip(tr("typicality %1 (0 = the row's median stroke); rules fired: %2; double-click to show the character")
                          .arg(tile.firing.typicality, 0, 'f', 2)
                          .arg(rules.join(' ')));
@@ -118,6 +133,21 @@ void GalleryPanel::show(const GalleryPage& page) {
 }
 
 int GalleryPanel::tileCount() const { return m_tiles->count(); }
+
+const GalleryTile* GalleryPanel::tile(int k) const {
+  return k >= 0 && k < int(m_shownTiles.size()) ? &m_shownTiles[std::size_t(k)] : nullptr;
+}
+
+void GalleryPanel::markLabels(const std::function<QString(const std::string&, int)>& labelOf) {
+  for (int k = 0; k < m_tiles->count() && k < int(m_shownTiles.size()); ++k) {
+    QListWidgetItem* item = m_tiles->item(k);
+    const GalleryTile& t = m_shownTiles[std::size_t(k)];
+    const QString label = labelOf(t.character, t.segment + 1);
+    const QString base = item->data(Qt::UserRole + 1).toString();
+    item->setText(label.isEmpty() ? base : tr("✓ %1 · labelled %2").arg(base, label));
+    item->setForeground(label.isEmpty() ? QBrush() : QBrush(QColor(20, 120, 40)));
+  }
+}
 
 QString GalleryPanel::headline() const { return m_headline->text(); }
 

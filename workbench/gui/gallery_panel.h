@@ -8,11 +8,15 @@
 
 #include <QWidget>
 
+#include <functional>
+
 class QLabel;
 class QListWidget;
 class QPushButton;
 
 namespace bifa::workbench {
+
+class LabelBar;
 
 class GalleryPanel : public QWidget {
   Q_OBJECT
@@ -27,17 +31,29 @@ class GalleryPanel : public QWidget {
   [[nodiscard]] int tileCount() const;
   [[nodiscard]] QString headline() const;
   [[nodiscard]] const QListWidget* tiles() const { return m_tiles; }
+  [[nodiscard]] QListWidget* tiles() { return m_tiles; }
+  // Tile `k` of the page shown (nullptr outside it).
+  [[nodiscard]] const GalleryTile* tile(int k) const;
+  // The label bar under the tiles: it labels the tile chosen.
+  [[nodiscard]] LabelBar* labelBar() const { return m_bar; }
+  // Marks each tile with its segment's label (labelOf(character, 1-based
+  // segment), "" = none): a tick and a green caption.
+  void markLabels(const std::function<QString(const std::string&, int)>& labelOf);
 
  signals:
   void pageRequested(const QString& rowId, int page);
   // The user chose a tile: show that character.
   void characterChosen(const QString& text);
+  // The user chose tile `k` (its segment is the label bar's target).
+  void tileChosen(int k);
 
  private:
   QLabel* m_headline;
   QPushButton* m_previous;
   QPushButton* m_next;
   QListWidget* m_tiles;
+  LabelBar* m_bar;
+  std::vector<GalleryTile> m_shownTiles;  // the page's tiles, without their pictures
   QString m_rowId;
   int m_page = 0;
 };

@@ -1,7 +1,7 @@
 // bifa-workbench: the Qt face of Bifa. Usage:
 //   bifa-workbench [--open project.bifa | --pack yan] [--char 永] [--set-cell ROW.COLUMN=TEXT]...
 //                  [--state-name N=NAME]... [--row ID] [--explain K] [--finding K] [--panel NAME] [--screenshot out.png]
-//                  [--result-png result.png] [--export-grid grid.csv]
+//                  [--result-png result.png] [--export-grid grid.csv] [--label K=CODE]...
 // (--pack, not --style: Qt itself reads -style.)
 #include "main_window.h"
 #include "safe_application.h"
@@ -34,7 +34,9 @@ void addOptions(QCommandLineParser& parser) {
   parser.addOption({"open", "open this .bifa project (every edit is saved to it at once)", "project"});
   parser.addOption({"set-cell", "edit a cell as the grid table does, e.g. r5.HEADX='>=10 <60'; repeatable",
                     "ROW.COLUMN=TEXT"});
-  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, profile, validation, charts, log or history", "name"});
+  parser.addOption({"panel", "raise a panel: grid, result, gallery, tracing, profile, validation, charts, ask, log or history", "name"});
+  parser.addOption({"label", "label segment K (1-based) of the character shown with CODE, as the label bar does (empty CODE "
+                             "clears it); repeatable", "K=CODE"});
   parser.addOption({"explain", "explain segment K (1-based) of the character shown, as a click on it does", "K"});
   parser.addOption({"finding", "select finding K (1-based) of the validation list, and draw its witness", "K"});
   parser.addOption({"row", "select this row of the grid (the gallery shows its strokes)", "id"});
@@ -48,7 +50,7 @@ void addOptions(QCommandLineParser& parser) {
 }
 
 // The options that act as a click does (--set-cell, --state-name, --row,
-// --panel, --finding, --explain) and --export-grid, in that order. Returns
+// --panel, --finding, --explain, --label) and --export-grid, in that order. Returns
 // an exit code to stop with, or -1 to go on to the pictures and the loop.
 int actAsAsked(bifa::workbench::MainWindow& window, const QCommandLineParser& parser, bool scripted) {
   for (const QString& spec : parser.values("set-cell")) {
@@ -77,7 +79,7 @@ int actAsAsked(bifa::workbench::MainWindow& window, const QCommandLineParser& pa
     return 2;
   }
   if (parser.isSet("panel") && !window.showPanel(parser.value("panel"))) {
-    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, profile, validation, charts, log or history, got '%s'\n",
+    std::fprintf(stderr, "bifa-workbench: error: --panel wants grid, result, gallery, tracing, profile, validation, charts, ask, log or history, got '%s'\n",
                  parser.value("panel").toLocal8Bit().constData());
     return 2;
   }
@@ -104,6 +106,20 @@ int actAsAsked(bifa::workbench::MainWindow& window, const QCommandLineParser& pa
     }
     window.characterPanel()->chooseSegment(k - 1);
   }
+  if (!parser.values("label").isEmpty() && scripted) window.settle();
+  for (const QString& spec : parser.values("label")) {
+    const qsizetype eq = spec.indexOf('=');
+    bool ok = false;
+    const int k = spec.left(eq).toInt(&ok);
+    const QString code = spec.mid(eq + 1);
+    if (eq <= 0 || !ok || k < 1 || k > int(window.characterPanel()->segments().size())) {
+      std::fprintf(stderr, "bifa-workbench: error: --label wants K=CODE with a segment number of the character shown, got '%s'\n",
+                   spec.toLocal8Bit().constData());
+      return 2;
+    }
+    window.labelShownSegment(k, code);
+  }
+  if (!parser.values("label").isEmpty() && scripted) window.settle();
   if (parser.isSet("export-grid")) {
     const bifa::Diagnostics ds = bifa::geometry::writeFileAtomic(parser.value("export-grid").toStdString(),
                                                                  bifa::grids::exportCsv(window.model()->grid()));

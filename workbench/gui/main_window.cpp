@@ -1,6 +1,8 @@
 #include "main_window.h"
 
+#include "ask_panel.h"
 #include "autosave.h"
+#include "label_bar.h"
 #include "character_panel.h"
 #include "gallery_panel.h"
 #include "grid_table_model.h"
@@ -18,8 +20,10 @@
 #include "bifa/grids/csv.h"
 #include "bifa/project/grid_rows.h"
 #include "bifa/validation/validate.h"
+#include "bifa/workbench/labelling.h"
 
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -71,6 +75,42 @@ class ProfilesCommand : public QUndoCommand {
   brush::ProfileSet m_before, m_after;
 };
 
+// One segment labelled, relabelled or cleared (issue 19), on the same undo
+// stack as the grid's.
+class LabelCommand : public QUndoCommand {
+ public:
+  LabelCommand(MainWindow* window, std::string character, int segment, std::optional<project::StoredLabel> before,
+               std::optional<project::StoredLabel> after)
+      : m_window(window), m_character(std::move(character)), m_segment(segment), m_before(std::move(before)),
+        m_after(std::move(after)) {
+    const QString name = QStringLiteral("%1#%2").arg(QString::fromStdString(m_character)).arg(m_segment);
+    setText(m_after ? QObject::tr("label %1 %2").arg(name, QString::fromStdString(m_after->style))
+                    : QObject::tr("clear the label of %1").arg(name));
+  }
+  void redo() override { m_window->applyLabel(m_character, m_segment, m_after); }
+  void undo() override { m_window->applyLabel(m_character, m_segment, m_before); }
+
+ private:
+  MainWindow* m_window;
+  std::string m_character;
+  int m_segment;
+  std::optional<project::StoredLabel> m_before, m_after;
+};
+
+// A whole label set replaced (an import).
+class LabelSetCommand : public QUndoCommand {
+ public:
+  using Labels = std::map<std::pair<std::string, int>, project::StoredLabel>;
+  LabelSetCommand(MainWindow* window, Labels before, Labels after, const QString& what)
+      : m_window(window), m_before(std::move(before)), m_after(std::move(after)) { setText(what); }
+  void redo() override { m_window->replaceAllLabels(m_after); }
+  void undo() override { m_window->replaceAllLabels(m_before); }
+
+ private:
+  MainWindow* m_window;
+  Labels m_before, m_after;
+};
+
 const char* fieldName(ProfileField f) {
   switch (f) {
     case ProfileField::Major: return "major";
@@ -117,6 +157,9 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   rl->addLayout(row);
   m_panel = new CharacterPanel;
   rl->addWidget(m_panel);
+  m_resultBar = new LabelBar;
+  rl->addWidget(m_resultBar);
+  m_resultBar->installShortcuts(result);
   rl->addStretch();
   QDockWidget* resultDock = addPanel(tr("Result"), QStringLiteral("result"), result, Qt::RightDockWidgetArea);
   m_gallery = new GalleryPanel;
@@ -132,6 +175,11 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
   QDockWidget* validationDock = addPanel(tr("Validation"), QStringLiteral("validation"), m_validation, Qt::BottomDockWidgetArea);
   m_charts = new ChartsPanel;
   tabifyDockWidget(validationDock, addPanel(tr("Charts"), QStringLiteral("charts"), m_charts, Qt::BottomDockWidgetArea));
+  // The ask queue sits below, beside validation, so that the item opened
+  // shows in the result pane while the queue stays in view.
+  m_ask = new AskPanel;
+  m_askDock = addPanel(tr("Ask"), QStringLiteral("ask"), m_ask, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(validationDock, m_askDock);
   m_log = new LogPanel;
   tabifyDockWidget(validationDock, addPanel(tr("Log"), QStringLiteral("log"), m_log, Qt::BottomDockWidgetArea));
   tabifyDockWidget(validationDock, addPanel(tr("History"), QStringLiteral("history"), new QUndoView(m_undo), Qt::BottomDockWidgetArea));
@@ -202,6 +250,44 @@ MainWindow::MainWindow(WorkbenchPaths paths, QWidget* parent) : QMainWindow(pare
           });
   connect(m_profileEditor, &ProfilePanel::codeShown, this, &MainWindow::requestProfileViews);
   connect(m_panel, &CharacterPanel::ruleChosen, this, [this](const QString& rowId) { selectRow(rowId); });
+  // Labelling (issue 19): the segment chosen in the result pane, the tile
+  // chosen in the gallery, the item chosen in the ask queue.
+  connect(m_panel, &CharacterPanel::segmentChosen, this, &MainWindow::targetResultSegment);
+  connect(m_resultBar, &LabelBar::labelChosen, this, [this](const QString& code) {
+    if (m_resultSegment >= 0) labelShownSegment(m_resultSegment + 1, code);
+  });
+  connect(m_gallery, &GalleryPanel::tileChosen, this, &MainWindow::targetGalleryTile);
+  connect(m_gallery->labelBar(), &LabelBar::labelChosen, this, [this](const QString& code) {
+    const int k = m_gallery->tiles()->currentRow();
+    if (const GalleryTile* t = m_gallery->tile(k)) {
+      labelSegment(t->character, t->segment + 1, t->stroke + 1, t->attributes, code);
+      targetGalleryTile(k);
+    }
+  });
+  connect(m_ask, &AskPanel::itemChosen, this, &MainWindow::targetAskItem);
+  connect(m_ask, &AskPanel::itemOpened, this, [this](int k) {
+    const AskItem* item = m_ask->item(k);
+    if (!item) return;
+    std::string character;
+    int segment = 0;
+    if (!splitSegmentLabel(item->label, character, segment)) return;
+    m_pendingSegment = segment - 1;
+    showCharacter(QString::fromStdString(character));
+  });
+  connect(m_ask->labelBar(), &LabelBar::labelChosen, this, [this](const QString& code) {
+    const int at = m_ask->currentRow();
+    const AskItem* item = m_ask->item(at);
+    if (!item) return;
+    std::string character;
+    int segment = 0;
+    if (!splitSegmentLabel(item->label, character, segment)) return;
+    labelSegment(character, segment, item->stroke, item->attributes, code);
+    // On to the next: the expert labels the queue one key at a time.
+    if (at + 1 < m_ask->count()) m_ask->setCurrentRow(at + 1);
+  });
+  connect(m_askDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    if (visible) requestAskQueue();
+  });
 
   Diagnostics diags;
   if (auto model = engine::StrokeModel::load(m_paths.modelPath, diags))
@@ -279,6 +365,19 @@ void MainWindow::buildMenus() {
   edit->addAction(redo);
   buildGridMenu(menuBar()->addMenu(tr("&Rules")));
 
+  QMenu* labels = menuBar()->addMenu(tr("&Labels"));
+  labels->addAction(tr("&Import labels CSV…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import labels"), QString(), tr("bifa-labels CSV (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !importLabels(path, &error)) QMessageBox::warning(this, tr("Import labels"), error);
+  });
+  labels->addAction(tr("&Export labels CSV…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export labels"), QString(), tr("bifa-labels CSV (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !exportLabels(path, &error)) QMessageBox::warning(this, tr("Export labels"), error);
+  });
+  labels->addAction(tr("Show the &ask queue"), this, [this] { showPanel(QStringLiteral("ask")); });
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : m_docks) view->addAction(dock->toggleViewAction());
 }
@@ -339,6 +438,8 @@ bool MainWindow::openPack(const QString& nameOrDir, QString* error) {
   if (!load.ok()) return fail(error, joined(load.diagnostics));
   grids::Grid grid = load.pack.grid;
   if (!startPack(std::move(load), std::move(grid), error)) return false;
+  m_labels.clear();
+  showLabels();
   m_log->add(logEvent("workbench.opened", tr("started from pack %1 (%2 rules), no project")
                                            .arg(QString::fromStdString(m_pack->name))
                                            .arg(m_model->rowCount())),
@@ -397,8 +498,13 @@ bool MainWindow::startPack(inference::StylePackLoad load, grids::Grid grid, QStr
           [this](const std::shared_ptr<const ProfilePreview>& p) { m_profileEditor->showPreview(*p); });
   connect(m_worker.get(), &RefreshWorker::codeFidelityReady, this,
           [this](const std::shared_ptr<const CodeFidelity>& f) { m_profileEditor->showFidelity(*f); });
+  connect(m_worker.get(), &RefreshWorker::askQueueReady, this, [this](const std::shared_ptr<const AskQueue>& queue) {
+    m_ask->show(*queue);
+    m_log->add(queue->diagnostics, tr("ask"));
+  });
   connect(m_worker.get(), &RefreshWorker::galleryReady, this, [this](const std::shared_ptr<const GalleryPage>& page) {
     m_gallery->show(*page);
+    showLabels();
     m_log->add(page->diagnostics, tr("gallery"));
   });
   m_undo->clear();
@@ -429,8 +535,16 @@ bool MainWindow::openProject(const QString& path, QString* error) {
   inference::StylePackLoad load = inference::loadStylePack(packName, m_paths.stylesDir);
   if (!load.ok()) return fail(error, tr("%1 names the style pack '%2', which does not load:\n%3")
                                          .arg(path, QString::fromStdString(packName), joined(load.diagnostics)));
+  // The labels as induction would read them: a snapshot that does not read
+  // is left out (and logged), the rest is kept as stored.
+  const std::vector<project::StoredLabel> storedLabels = p->labels();
+  const induction::LabelSet labelSet = labelSetOf(storedLabels, path.toStdString());
   if (!startPack(std::move(load), parsed.grid, error, std::move(edited))) return false;
   m_log->add(parsed.diagnostics, tr("project"));
+  m_log->add(labelSet.diagnostics, tr("labels"));
+  m_labels.clear();
+  for (const project::StoredLabel& l : storedLabels) m_labels[{l.character, l.segment}] = l;
+  showLabels();
   m_project = std::move(p);
   m_projectPath = path;
   m_projectGrid = names.front();
@@ -438,7 +552,8 @@ bool MainWindow::openProject(const QString& path, QString* error) {
                                            .arg(path, QString::fromStdString(m_projectGrid))
                                            .arg(m_model->rowCount())
                                            .arg(QString::fromStdString(m_pack->name))
-                                           .arg(edited ? tr(", with its edited profiles") : QString())),
+                                           .arg(edited ? tr(", with its edited profiles") : QString()) +
+                                           tr("; %n labelled segment(s)", nullptr, int(m_labels.size()))),
              tr("project"));
   rememberProject(path);
   setWindowTitle(tr("Bifa workbench — %1 (%2)").arg(QFileInfo(path).fileName(), QString::fromStdString(m_projectGrid)));
@@ -457,6 +572,9 @@ bool MainWindow::saveProjectAs(const QString& path, QString* error) {
   const std::string json = brush::toJson(m_profiles);
   if (!p->saveBlob(project::BlobKind::Profile, {"profiles.json", "application/json", {json.begin(), json.end()}}, d))
     return fail(error, joined(d));
+  std::vector<project::StoredLabel> labels;
+  for (const auto& [key, label] : m_labels) labels.push_back(label);
+  if (!p->replaceLabels(labels, d)) return fail(error, joined(d));
   m_project = std::move(p);
   m_projectPath = path;
   m_projectGrid = stored.name;
@@ -715,6 +833,8 @@ void MainWindow::showCharacter(const QString& text) {
   m_tracing->setTraces(m_traces);
   m_tracing->setCopybook(m_copybook);
   if (m_character->text() != text) m_character->setText(text);
+  m_resultSegment = -1;
+  m_resultBar->clearTarget(tr("Choose a segment (its line, or in a pane) to label it"));
   requestRefresh();
 }
 
@@ -754,6 +874,17 @@ void MainWindow::onRefreshed(const std::shared_ptr<const RefreshResult>& result)
   if (r.styled) {
     m_panel->show(m_copybook, result->traces, r);
     m_charts->showCharacter(*r.styled, m_shownText);
+    showLabels();
+    if (m_pendingSegment >= 0) {
+      const int k = std::exchange(m_pendingSegment, -1);
+      showPanel(QStringLiteral("result"));
+      m_panel->chooseSegment(k);
+    } else if (m_resultSegment >= int(r.styled->segments.size())) {
+      m_resultSegment = -1;
+      m_resultBar->clearTarget(tr("Choose a segment (its line, or in a pane) to label it"));
+    } else if (m_resultSegment >= 0) {
+      targetResultSegment(m_resultSegment);
+    }
   }
   statusBar()->showMessage(r.compiled ? tr("%1 rules compiled; %2 errors, %3 warnings in validation; refreshed in %4 ms")
                                             .arg(m_model->rowCount())
@@ -776,6 +907,149 @@ void MainWindow::showFindings(const validation::ValidationReport& report) {
 QListWidget* MainWindow::findings() const { return m_validation->list(); }
 
 const geometry::GreyImage& MainWindow::resultImage() const { return m_panel->resultImage(); }
+
+// --- labelled examples (issue 19) -------------------------------------------
+
+std::string MainWindow::shownCharacterKey() const {
+  return m_traces.id.empty() ? m_shownText.toStdString() : m_traces.id;
+}
+
+QString MainWindow::labelOf(const std::string& character, int segment) const {
+  const auto at = m_labels.find({character, segment});
+  return at == m_labels.end() ? QString() : QString::fromStdString(at->second.style);
+}
+
+std::vector<induction::Example> MainWindow::labelExamples() const {
+  std::vector<project::StoredLabel> labels;
+  for (const auto& [key, label] : m_labels) labels.push_back(label);
+  Diagnostics ignored;  // logged when the project was opened
+  return examplesOf(labels, m_projectPath.toStdString(), ignored);
+}
+
+bool MainWindow::labelSegment(const std::string& character, int segment, int stroke,
+                              const engine::SegmentAttributes& attributes, const QString& code) {
+  if (character.empty() || segment < 1) return false;
+  const auto at = m_labels.find({character, segment});
+  std::optional<project::StoredLabel> before;
+  if (at != m_labels.end()) before = at->second;
+  std::optional<project::StoredLabel> after;
+  if (!code.isEmpty()) {
+    // Only the codes the label bar offers: the variants of the segment's INPUT.
+    const std::vector<std::string> codes = labelCodesFor(attributes.input);
+    if (std::find(codes.begin(), codes.end(), code.toStdString()) == codes.end()) return false;
+    project::StoredLabel l;
+    l.character = character;
+    l.segment = segment;
+    l.stroke = std::max(0, stroke);
+    l.attributes = induction::attributesJson(attributes);
+    l.style = code.toStdString();
+    l.labelledAt = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    if (before && before->style == l.style && before->attributes == l.attributes) return false;
+    after = std::move(l);
+  } else if (!before) {
+    return false;
+  }
+  m_undo->push(new LabelCommand(this, character, segment, std::move(before), std::move(after)));
+  return true;
+}
+
+bool MainWindow::labelShownSegment(int segment, const QString& code) {
+  const auto& segments = m_panel->segments();
+  const auto& explanations = m_panel->explanations();
+  if (segment < 1 || segment > int(segments.size()) || segment > int(explanations.size())) return false;
+  return labelSegment(shownCharacterKey(), segment, segments[std::size_t(segment - 1)].stroke + 1,
+                      explanations[std::size_t(segment - 1)].attributes, code);
+}
+
+void MainWindow::applyLabel(const std::string& character, int segment, const std::optional<project::StoredLabel>& label) {
+  const std::pair<std::string, int> key{character, segment};
+  if (label) m_labels[key] = *label;
+  else m_labels.erase(key);
+  // Saved at once, as every other committed edit is (autosave).
+  if (m_project) {
+    Diagnostics d;
+    const bool ok = label ? m_project->saveLabel(*label, d)
+                          : (!m_project->label(character, segment) || m_project->removeLabel(character, segment, d));
+    if (!ok) m_log->add(d, tr("autosave"));
+  }
+  showLabels();
+  if (m_askDock->isVisible()) requestAskQueue();
+}
+
+void MainWindow::replaceAllLabels(std::map<std::pair<std::string, int>, project::StoredLabel> labels) {
+  m_labels = std::move(labels);
+  if (m_project) {
+    // One transaction for the whole set (an import may hold thousands).
+    std::vector<project::StoredLabel> all;
+    for (const auto& [key, label] : m_labels) all.push_back(label);
+    Diagnostics d;
+    if (!m_project->replaceLabels(all, d)) m_log->add(d, tr("autosave"));
+  }
+  showLabels();
+  if (m_askDock->isVisible()) requestAskQueue();
+}
+
+void MainWindow::showLabels() {
+  const std::string shown = shownCharacterKey();
+  std::vector<QString> perSegment;
+  for (int k = 0; k < int(m_panel->segments().size()); ++k) perSegment.push_back(labelOf(shown, k + 1));
+  m_panel->setLabels(std::move(perSegment));
+  m_gallery->markLabels([this](const std::string& c, int k) { return labelOf(c, k); });
+  for (LabelBar* bar : {m_resultBar, m_gallery->labelBar(), m_ask->labelBar()}) bar->setCount(int(m_labels.size()));
+  if (m_resultSegment >= 0) targetResultSegment(m_resultSegment);
+}
+
+void MainWindow::targetResultSegment(int k) {
+  const auto& explanations = m_panel->explanations();
+  if (k < 0 || k >= int(explanations.size())) return;
+  m_resultSegment = k;
+  m_resultBar->setTarget(QStringLiteral("%1#%2").arg(QString::fromStdString(shownCharacterKey())).arg(k + 1),
+                         explanations[std::size_t(k)].attributes.input, labelOf(shownCharacterKey(), k + 1));
+}
+
+void MainWindow::targetGalleryTile(int k) {
+  const GalleryTile* t = m_gallery->tile(k);
+  if (!t) return;
+  m_gallery->labelBar()->setTarget(QStringLiteral("%1#%2").arg(QString::fromStdString(t->character)).arg(t->segment + 1),
+                                   t->attributes.input, labelOf(t->character, t->segment + 1));
+}
+
+void MainWindow::targetAskItem(int row) {
+  const AskItem* item = m_ask->item(row);
+  if (!item) return;
+  std::string character;
+  int segment = 0;
+  if (!splitSegmentLabel(item->label, character, segment)) return;
+  m_ask->labelBar()->setTarget(QString::fromStdString(item->label), item->attributes.input, labelOf(character, segment));
+}
+
+void MainWindow::requestAskQueue() {
+  if (!m_worker) return;
+  m_ask->showPending();
+  m_worker->requestAskQueue(labelExamples(), 20);
+}
+
+bool MainWindow::importLabels(const QString& path, QString* error) {
+  const induction::LabelSet set = induction::readLabelsFile(path.toStdString());
+  m_log->add(set.diagnostics, tr("labels"));
+  // Contradictions and bad rows are the expert's to resolve: nothing is imported.
+  if (!set.ok()) return fail(error, joined(set.diagnostics));
+  LabelSetCommand::Labels after = m_labels;
+  for (const induction::Example& e : set.examples) {
+    project::StoredLabel l;
+    if (!toStoredLabel(e, l))
+      return fail(error, tr("%1:%2: the example has no CHAR and SEGMENT; labels are kept by segment").arg(path).arg(e.line));
+    after[{l.character, l.segment}] = l;
+  }
+  m_undo->push(new LabelSetCommand(this, m_labels, std::move(after),
+                                   tr("import %n label(s) from %1", nullptr, int(set.examples.size())).arg(QFileInfo(path).fileName())));
+  return true;
+}
+
+bool MainWindow::exportLabels(const QString& path, QString* error) {
+  const Diagnostics d = geometry::writeFileAtomic(path.toStdString(), induction::writeLabels(labelExamples()));
+  return !hasErrors(d) || fail(error, joined(d));
+}
 
 void MainWindow::recoverFromError(const QString& what) {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");

@@ -12,10 +12,12 @@
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/project/project.h"
 #include "bifa/validation/validate.h"
+#include "bifa/induction/labels.h"
 
 #include <QMainWindow>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -28,7 +30,9 @@ class QUndoStack;
 
 namespace bifa::workbench {
 
+class AskPanel;
 class CharacterPanel;
+class LabelBar;
 class ChartsPanel;
 class ValidationPanel;
 class GalleryPanel;
@@ -39,6 +43,7 @@ class LogPanel;
 class RefreshWorker;
 struct RefreshResult;
 struct GalleryPage;
+struct AskQueue;
 
 struct WorkbenchPaths {
   std::filesystem::path dataDir;    // the corpus (.cache/data)
@@ -88,7 +93,33 @@ class MainWindow : public QMainWindow {
   // A copybook page of `text` (seed Figure 5.5) as PNG or PDF, drawn on the
   // worker with the grid and profiles as edited; waits for it.
   bool exportPage(const QString& text, const QString& path, int columns, bool withCopybook, QString* error = nullptr);
-  // Raises a panel: grid, result, gallery, tracing, profile, validation, charts, log or history.
+  // --- labelled examples (issue 19)
+  // Labels segment `segment` (1-based, writing order) of `character` with
+  // `code`, or clears its label when `code` is empty: one undoable edit,
+  // saved to the project at once. False when nothing would change.
+  bool labelSegment(const std::string& character, int segment, int stroke, const engine::SegmentAttributes& attributes,
+                    const QString& code);
+  // Labels segment `segment` (1-based) of the character shown.
+  bool labelShownSegment(int segment, const QString& code);
+  // Sets or removes one label without the undo stack (the command calls it).
+  void applyLabel(const std::string& character, int segment, const std::optional<project::StoredLabel>& label);
+  // Replaces every label without the undo stack (an import's command), in
+  // one project transaction.
+  void replaceAllLabels(std::map<std::pair<std::string, int>, project::StoredLabel> labels);
+  [[nodiscard]] std::size_t labelCount() const { return m_labels.size(); }
+  // The segment's label, "" when it has none.
+  [[nodiscard]] QString labelOf(const std::string& character, int segment) const;
+  // Every label as induction's examples, sorted by character and segment.
+  [[nodiscard]] std::vector<induction::Example> labelExamples() const;
+  // Reads a bifa-labels CSV into the labels (one undoable edit) / writes them.
+  bool importLabels(const QString& path, QString* error = nullptr);
+  bool exportLabels(const QString& path, QString* error = nullptr);
+  // Asks the worker for the ask queue of the labels as they are.
+  void requestAskQueue();
+  AskPanel* askPanel() const { return m_ask; }
+  LabelBar* resultLabelBar() const { return m_resultBar; }
+
+  // Raises a panel: grid, result, gallery, tracing, profile, validation, charts, ask, log or history.
   bool showPanel(const QString& name);
   // Waits (processing events) until the newest refresh is shown.
   bool settle(int timeoutMs = 20000);
@@ -140,6 +171,11 @@ class MainWindow : public QMainWindow {
   void importGrid();
   void exportGrid();
   int currentRow() const;
+  std::string shownCharacterKey() const;
+  void showLabels();
+  void targetResultSegment(int k);
+  void targetGalleryTile(int k);
+  void targetAskItem(int row);
 
   WorkbenchPaths m_paths;
   GridTableModel* m_model;
@@ -155,6 +191,13 @@ class MainWindow : public QMainWindow {
   brush::ProfileSet m_profiles;  // as edited; saved to the project as the blob "profiles.json"
   pipeline::SampleLibrary m_samples;  // the pack's sample strokes (the sample brush)
   QDockWidget* m_galleryDock;
+  AskPanel* m_ask;
+  QDockWidget* m_askDock;
+  LabelBar* m_resultBar;
+  int m_resultSegment = -1;   // 0-based segment of the character shown the result bar labels
+  int m_pendingSegment = -1;  // chosen once the next refresh is shown (an ask item opened)
+  // The labels, by (character, 1-based segment); mirrored in the project's labels table.
+  std::map<std::pair<std::string, int>, project::StoredLabel> m_labels;
   QLineEdit* m_character;
   QMenu* m_recent = nullptr;
   std::vector<QDockWidget*> m_docks;

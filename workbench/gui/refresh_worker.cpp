@@ -15,7 +15,7 @@ RefreshWorker::RefreshWorker(EditSession session, QObject* parent)
 
 RefreshWorker::~RefreshWorker() {
   m_latest.store(~std::uint64_t(0));  // cancels the refresh under way at its next stage
-  for (Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity, &m_page}) c->latest.store(~std::uint64_t(0));
+  for (Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity, &m_page, &m_ask}) c->latest.store(~std::uint64_t(0));
   m_thread.quit();
   m_thread.wait();
 }
@@ -109,8 +109,14 @@ void RefreshWorker::requestPage(grids::Grid grid, std::string text, pipeline::Pa
       [this](std::shared_ptr<const PageResult> r) { emit pageReady(std::move(r)); });
 }
 
+void RefreshWorker::requestAskQueue(std::vector<induction::Example> labels, std::size_t n) {
+  post<AskQueue>(
+      m_ask, [labels = std::move(labels), n](EditSession& s) { return s.askQueue(labels, n); },
+      [this](std::shared_ptr<const AskQueue> r) { emit askQueueReady(std::move(r)); });
+}
+
 bool RefreshWorker::busy() const {
-  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity, &m_page})
+  for (const Channel* c : {&m_gallery, &m_corpus, &m_finding, &m_preview, &m_fidelity, &m_page, &m_ask})
     if (c->delivered != c->latest.load()) return true;
   return m_delivered != m_latest.load();
 }

@@ -43,6 +43,9 @@ class RefreshWorker : public QObject {
   void requestProfilePreview(grids::Grid grid, std::string code);
   void requestCodeFidelity(grids::Grid grid, std::string code);
   void requestPage(grids::Grid grid, std::string text, pipeline::PageOptions options);
+  // Queues the ask queue for `labels` (EditSession::askQueue); a newer
+  // request supersedes it.
+  void requestAskQueue(std::vector<induction::Example> labels, std::size_t n);
   // True until the newest request of every kind has been delivered.
   [[nodiscard]] bool busy() const;
   // Processes events until the newest result is delivered or `timeoutMs`
@@ -57,6 +60,7 @@ class RefreshWorker : public QObject {
   void profilePreviewReady(std::shared_ptr<const ProfilePreview> preview);
   void codeFidelityReady(std::shared_ptr<const CodeFidelity> fidelity);
   void pageReady(std::shared_ptr<const PageResult> page);
+  void askQueueReady(std::shared_ptr<const AskQueue> queue);
 
  private:
   QThread m_thread;
@@ -72,7 +76,7 @@ class RefreshWorker : public QObject {
   };
   template <typename Result, typename Job, typename Deliver>
   void post(Channel& channel, Job job, Deliver deliver);
-  Channel m_gallery, m_corpus, m_finding, m_preview, m_fidelity, m_page;
+  Channel m_gallery, m_corpus, m_finding, m_preview, m_fidelity, m_page, m_ask;
 };
 
 }  // namespace bifa::workbench
