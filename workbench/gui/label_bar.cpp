@@ -33,8 +33,7 @@ LabelBar::LabelBar(QWidget* parent) : QWidget(parent) {
 
 void LabelBar::setTarget(const QString& segment, engine::SegmentCode input, const QString& current) {
   m_segment = segment;
-  for (QToolButton* b : m_codeButtons) delete b;
-  m_codeButtons.clear();
+  dropButtons();
   int key = 1;
   for (const std::string& code : labelCodesFor(input)) {
     auto* b = new QToolButton;
@@ -55,10 +54,21 @@ void LabelBar::setTarget(const QString& segment, engine::SegmentCode input, cons
                                           .arg(segment, QString::fromStdString(std::string(engine::name(input))), current));
 }
 
+// Later, not now: the button clicked may be the one whose signal is being
+// emitted (a label retargets the bar while its click is delivered).
+void LabelBar::dropButtons() {
+  for (QToolButton* b : m_codeButtons) {
+    m_buttons->removeWidget(b);
+    b->hide();
+    b->setParent(nullptr);  // out of the bar at once; deleted once its signal returns
+    b->deleteLater();
+  }
+  m_codeButtons.clear();
+}
+
 void LabelBar::clearTarget(const QString& hint) {
   m_segment.clear();
-  for (QToolButton* b : m_codeButtons) delete b;
-  m_codeButtons.clear();
+  dropButtons();
   m_clear->setEnabled(false);
   m_what->setText(hint);
 }

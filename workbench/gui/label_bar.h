@@ -43,6 +43,7 @@ class LabelBar : public QWidget {
 
  private:
   void choose(int key);  // 1-based key; 0 = clear
+  void dropButtons();
   QLabel* m_what;
   QHBoxLayout* m_buttons;
   QToolButton* m_clear;
