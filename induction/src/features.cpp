@@ -85,7 +85,9 @@ bool setAttribute(engine::SegmentAttributes& s, Attr a, const std::string& text)
       if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return false;
       if (v < sp.min || v > sp.max) return false;
       if (sp.type == AttrType::Integer && v != std::floor(v)) return false;
-      return setNumber(s, a, v);
+      // "-0" is 0: one value, one text (labels_fuzz found "-00" reading
+      // back from the project's JSON snapshot as 0).
+      return setNumber(s, a, v + 0.0);
     }
     case AttrType::Touch: {
       const auto t = parseTouch(text);

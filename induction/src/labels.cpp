@@ -278,7 +278,8 @@ std::string attributesJson(const engine::SegmentAttributes& a) {
     if (out.size() > 1) out += ",";
     // Names and symbols are plain ASCII (the schema's and the codes'): no escaping needed.
     out += "\"" + std::string(s.name) + "\":";
-    out += engine::isNumeric(s.type) ? shortest(a.number(s.id)) : "\"" + a.symbol(s.id) + "\"";
+    // + 0.0: -0 is written 0, as JSON readers read "-0" (an integer) back.
+    out += engine::isNumeric(s.type) ? shortest(a.number(s.id) + 0.0) : "\"" + a.symbol(s.id) + "\"";
   }
   return out + "}";
 }
