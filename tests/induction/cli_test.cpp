@@ -163,3 +163,21 @@ TEST(LabelsCli, ImportExportAndInduceFromAProject) {
 }
 
 }  // namespace
+
+// A pack's own codes (issue 19): labels naming A1x, a code Figure 4.5 lacks,
+// are refused by default and induce with --codes of a pack that declares it.
+TEST(InduceCli, CodesOptionAcceptsAPacksDeclaredCodes) {
+  std::string csv = bifa::test::readBytes((kData / "bad" / "good.csv").string());
+  const std::string from = ",A1g\n";
+  ASSERT_NE(csv.find(from), std::string::npos);
+  csv.replace(csv.find(from), from.size(), ",A1x\n");
+  const std::filesystem::path labels = scratch("liu-x-labels.csv");
+  std::ofstream(labels, std::ios::binary) << csv;
+  const std::string err = scratch("codes-err.txt").string();
+  EXPECT_EQ(runBifa("grid induce " + labels.string(), err).exitCode, 1);
+  EXPECT_NE(bifa::test::readBytes(err).find("labels.unknown-style"), std::string::npos) << bifa::test::readBytes(err);
+  const std::string codes = (std::filesystem::path(BIFA_TEST_DATA) / "packs" / "liu-x" / "codes.csv").string();
+  const auto r = runBifa("grid induce " + labels.string() + " --codes " + codes, err);
+  ASSERT_EQ(r.exitCode, 0) << bifa::test::readBytes(err);
+  EXPECT_NE(r.out.find(",A1x"), std::string::npos) << r.out;
+}

@@ -34,6 +34,7 @@ namespace {
 struct InduceOptions {
   std::string labels;
   std::string project;
+  std::string codes;  // --codes: the pack's codes.csv (default: Figure 4.5)
   std::string input;
   std::string output;
   std::string with;
@@ -130,8 +131,9 @@ int askQueue(const Context& ctx, const InduceOptions& o, const induction::Induct
   return 0;
 }
 
-int runMerge(const InduceOptions& o, const induction::LabelSet& set, const induction::InductionOptions& io) {
-  const grids::CsvImport expert = grids::importCsvFile(o.with);
+int runMerge(const InduceOptions& o, const induction::LabelSet& set, const induction::InductionOptions& io,
+             const codes::StyleCodeList& codes) {
+  const grids::CsvImport expert = grids::importCsvFile(o.with, {}, codes);
   printDiagnostics(expert.diagnostics, true);
   if (!expert.ok()) return 1;
   const induction::MergeResult m = induction::mergeWithGrid(expert.grid, set.examples, io);
@@ -168,19 +170,21 @@ int runInduce(const Context& ctx, const InduceOptions& o) {
     std::cerr << "bifa: error: give either a labels CSV or --project p.bifa\n";
     return 2;
   }
+  const std::optional<codes::StyleCodeList> codes = readCodesOption(o.codes);
+  if (!codes) return 1;
   induction::LabelSet set;
   if (!o.project.empty()) {
     Diagnostics d;
     const std::optional<project::Project> p = project::Project::open(o.project, d, project::OpenMode::ReadOnly);
     printDiagnostics(d, true);
     if (!p) return 1;
-    set = workbench::labelSetOf(p->labels(), o.project);
+    set = workbench::labelSetOf(p->labels(), o.project, *codes);
   } else {
-    set = induction::readLabelsFile(o.labels);
+    set = induction::readLabelsFile(o.labels, *codes);
   }
   printDiagnostics(set.diagnostics, true);
   if (!set.ok()) return 1;
-  if (!o.with.empty()) return runMerge(o, set, io);
+  if (!o.with.empty()) return runMerge(o, set, io, *codes);
   io.gridName = std::filesystem::path(o.output.empty() ? "proposed" : o.output).stem().string();
   const auto t0 = std::chrono::steady_clock::now();
   const induction::Induction in = induction::induce(set.examples, io);
@@ -203,6 +207,7 @@ struct LabelsIoOptions {
   std::string labels;
   std::string project;
   std::string output;
+  std::string codes;
   bool replace = false;
 };
 
@@ -212,7 +217,9 @@ struct LabelsIoOptions {
 // resolve) or an example without CHAR and SEGMENT (the project keys labels
 // by segment).
 int runLabelsImport(const LabelsIoOptions& o) {
-  const induction::LabelSet set = induction::readLabelsFile(o.labels);
+  const std::optional<codes::StyleCodeList> codes = readCodesOption(o.codes);
+  if (!codes) return 1;
+  const induction::LabelSet set = induction::readLabelsFile(o.labels, *codes);
   printDiagnostics(set.diagnostics, true);
   if (!set.ok()) return 1;
   std::vector<project::StoredLabel> stored;
@@ -423,6 +430,7 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   CLI::App* cmd = grid->add_subcommand("induce", "propose grid rows from labelled examples (a bifa-labels CSV)");
   cmd->add_option("labels", o->labels, "bifa-labels CSV: CHAR,STROKE,SEGMENT,INPUT ... NEXT2,STYLE");
   cmd->add_option("--project", o->project, "read the labels stored in this project instead of a CSV");
+  cmd->add_option("--codes", o->codes, "the style codes the labels may name (a pack's codes.csv; default: seed Figure 4.5)");
   cmd->add_option("--input", o->input, "only the examples of this phase-1 code (e.g. A1)");
   cmd->add_option("-o,--output", o->output, "write the proposed grid here (default: standard output)");
   cmd->add_option("--with", o->with, "keep this grid's rows; propose rows only where it styles examples wrongly or not at all");
@@ -446,6 +454,7 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   CLI::App* imp = labels->add_subcommand("import", "store a bifa-labels CSV's examples in a project (one transaction)");
   imp->add_option("labels", io->labels, "bifa-labels CSV with CHAR and SEGMENT")->required();
   imp->add_option("--project", io->project, "the project (created if missing)")->required();
+  imp->add_option("--codes", io->codes, "the style codes the labels may name (a pack's codes.csv; default: seed Figure 4.5)");
   imp->add_flag("--replace", io->replace, "replace every label in the project (default: add, replacing labels of the same segment)");
   imp->callback([io, &ctx] { ctx.exitCode = runLabelsImport(*io); });
   CLI::App* exp = labels->add_subcommand("export", "write a project's labels as a bifa-labels CSV");

@@ -612,7 +612,7 @@ bool MainWindow::openProject(const QString& path, QString* error) {
   // The labels as induction would read them: a snapshot that does not read
   // is left out (and logged), the rest is kept as stored.
   const std::vector<project::StoredLabel> storedLabels = p->labels();
-  const induction::LabelSet labelSet = labelSetOf(storedLabels, path.toStdString());
+  const induction::LabelSet labelSet = labelSetOf(storedLabels, path.toStdString(), editedCodes ? *editedCodes : load.pack.codes);
   if (!startPack(std::move(load), parsed.grid, error, std::move(edited), std::move(editedCodes))) return false;
   m_log->add(parsed.diagnostics, tr("project"));
   m_log->add(labelSet.diagnostics, tr("labels"));

@@ -67,13 +67,14 @@ std::vector<induction::Example> examplesOf(const std::vector<project::StoredLabe
   return out;
 }
 
-induction::LabelSet labelSetOf(const std::vector<project::StoredLabel>& labels, const std::string& file) {
+induction::LabelSet labelSetOf(const std::vector<project::StoredLabel>& labels, const std::string& file,
+                               const codes::StyleCodeList& codes) {
   Diagnostics snapshot;
   const std::vector<induction::Example> examples = examplesOf(labels, file, snapshot);
   // The bifa-labels reader's checks, run on the canonical CSV of the
   // examples: one rule for a file and a project. Line L of that CSV is
   // example L - 2; its diagnostics are moved from lines to segments.
-  induction::LabelSet set = induction::readLabels(induction::writeLabels(examples), file);
+  induction::LabelSet set = induction::readLabels(induction::writeLabels(examples), file, codes);
   auto labelOfLine = [&](int line) -> const std::string* {
     return line >= 2 && std::size_t(line - 2) < examples.size() ? &examples[std::size_t(line - 2)].label : nullptr;
   };

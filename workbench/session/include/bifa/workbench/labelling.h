@@ -39,7 +39,8 @@ namespace bifa::workbench {
 // The project's labels read as a bifa-labels CSV would be: the examples, the
 // same checks (unknown style, a style not of its INPUT, contradictions,
 // none, one) under the same codes, each naming `file` and the segment.
-[[nodiscard]] induction::LabelSet labelSetOf(const std::vector<project::StoredLabel>& labels, const std::string& file);
+[[nodiscard]] induction::LabelSet labelSetOf(const std::vector<project::StoredLabel>& labels, const std::string& file,
+                                             const codes::StyleCodeList& codes = codes::StyleCodeList());
 
 // One segment to label next.
 struct AskItem {
