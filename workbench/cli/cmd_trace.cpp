@@ -307,6 +307,8 @@ struct EvalTraceArgs {
   bool degrade = false;
   shapes::DegradeOptions degradeOptions;
   bool zhangSuen = true;
+  std::string list;    // --list: one line per clean character (for diagnosis on TRAIN)
+  std::string glyphs;  // --glyphs: the rendered PNG of every character whose count is wrong
 };
 
 // The corpus's 400 frame in the glyph image: Font::renderGlyph centres the
@@ -325,6 +327,7 @@ GlyphFrame glyphFrame(int size, double emFill = 0.95) {
 
 struct EvalRun {
   shapes::TraceEvaluation figures;
+  shapes::CharacterTraceScore last;  // the score of the character scored last
   std::vector<engine::LabelledCharacter> tracedPhase1, medianPhase1;  // matched strokes only
   std::vector<double> times;
 };
@@ -353,6 +356,7 @@ void scoreOne(const corpus::CorpusCharacter& character, const geometry::GreyImag
   so.morphologicalBaseline = zhangSuen;
   const shapes::CharacterTraceScore score = shapes::scoreTrace(trace.strokes, reference, image.width, image.height, so);
   run.figures.add(score);
+  run.last = score;
 
   // Phase 1 on the traced axes (back in the clean 400 frame), labelled with
   // the matched reference strokes' cnchar names; beside it, the same
@@ -434,6 +438,16 @@ int runEvalTrace(const Context& ctx, const EvalTraceArgs& a) {
   const engine::Analyzer analyzer = makeAnalyzer();
   EvalRun clean, degraded;
   long used = 0;
+  std::FILE* list = nullptr;
+  if (!a.list.empty()) {
+    list = std::fopen(a.list.c_str(), "w");
+    if (!list) {
+      std::cerr << "bifa: error: cannot write " << a.list << "\n";
+      return 1;
+    }
+    std::fprintf(list, "# code point, character, traced strokes, reference strokes, in order\n");
+  }
+  if (!a.glyphs.empty()) fs::create_directories(a.glyphs);
   for (std::size_t i = 0; i < load.characters.size(); i += std::size_t(std::max(a.every, 1))) {
     if (a.limit > 0 && used >= a.limit) break;
     const corpus::CorpusCharacter& character = load.characters[i];
@@ -441,12 +455,21 @@ int runEvalTrace(const Context& ctx, const EvalTraceArgs& a) {
     if (!font->renderGlyph(character.codePoint, image, glyph).empty()) continue;
     ++used;
     scoreOne(character, image, frame, nullptr, a.zhangSuen, clean);
+    if (list)
+      std::fprintf(list, "U+%04X\t%s\t%d\t%d\t%d\n", unsigned(character.codePoint), character.text.c_str(),
+                   clean.last.traced, clean.last.reference, clean.last.inOrder ? 1 : 0);
+    if (!a.glyphs.empty() && clean.last.traced != clean.last.reference) {
+      char name[32];
+      std::snprintf(name, sizeof name, "U+%04X.png", unsigned(character.codePoint));
+      printDiagnostics(brush::writePng((fs::path(a.glyphs) / name).string(), image), false);
+    }
     if (a.degrade) {
       shapes::DegradeOptions d = a.degradeOptions;
       d.seed = a.degradeOptions.seed * 1000003u + character.codePoint;  // per character, reproducible
       scoreOne(character, shapes::degradeScan(image, d), frame, &d, a.zhangSuen, degraded);
     }
   }
+  if (list) std::fclose(list);
   if (used == 0) {
     std::cerr << "bifa: error: no character rendered\n";
     return 1;
@@ -494,6 +517,10 @@ void addTraceCommands(CLI::App& app, Context& ctx) {
   et->add_option("--limit", ea->limit, "at most this many characters (0: all)")->capture_default_str();
   et->add_option("--every", ea->every, "every k-th character of the split")->capture_default_str();
   et->add_flag("!--no-zhang-suen", ea->zhangSuen, "leave out the Zhang-Suen baseline");
+  et->add_option("--list", ea->list, "write one line per clean character: code point, character, traced and reference "
+                                     "counts, in order (tune on TRAIN)");
+  et->add_option("--glyphs", ea->glyphs, "write the rendered glyph of every character whose count is wrong, "
+                                         "<DIR>/U+XXXX.png");
   et->add_flag("--degrade", ea->degrade, "also score degraded scans of the same glyphs");
   et->add_option("--rotate", ea->degradeOptions.rotationDegrees, "degrade: rotation, degrees")->capture_default_str();
   et->add_option("--blur", ea->degradeOptions.blurSigma, "degrade: Gaussian blur sigma, px")->capture_default_str();
