@@ -537,22 +537,120 @@ std::vector<Junction> tCandidates(const Piece& piece, const std::vector<CornerIn
   return out;
 }
 
-void sortStrokes(std::vector<Shape>& strokes) {
-  std::stable_sort(strokes.begin(), strokes.end(), [](const Shape& a, const Shape& b) {
-    const geometry::Box ba = geometry::bounds(a.outer), bb = geometry::bounds(b.outer);
-    if (ba.min.y != bb.min.y) return ba.min.y < bb.min.y;
-    return ba.min.x < bb.min.x;
+// A corner joint (L, see decompose.h): one inward corner whose two arms
+// both point into the sector no stroke enters a turn from. The cut runs
+// from the corner along the bisector of the ink's outer angle (away from
+// both arms) to where it leaves the ink: a straight line that both pieces
+// share, each link of a 2-corner cycle a closing line. The far end becomes
+// a pseudo-corner at the nearest contour sample.
+struct JointCandidate {
+  Junction junction;
+  CornerInfo far;
+};
+
+double screenAngle(Point v) { return std::atan2(v.y, v.x) / kDeg; }
+
+bool inSector(double degrees, double from, double to) {
+  while (degrees < from) degrees += 360.0;
+  while (degrees >= from + 360.0) degrees -= 360.0;
+  return degrees <= to;
+}
+
+std::vector<JointCandidate> jointCandidates(const Piece& piece, const std::vector<CornerInfo>& info,
+                                            const Scales& s, const DecomposeOptions& o) {
+  std::vector<JointCandidate> out;
+  if (!(o.jointTurn > 0.0)) return out;
+  const int reach = std::max(2, int(std::lround(o.jointReach * s.thickness / o.spacing)));
+  for (int i = 0; i < int(info.size()); ++i) {
+    const InwardCorner& c = info[i].corner;
+    if (c.turn < o.jointTurn) continue;
+    const Polyline& p = piece.contours[c.contour];
+    const int n = int(p.size());
+    if (n < 4 * reach) continue;
+    const Point armIn = unit(p[wrap(c.index - reach, n)] - c.at);   // the ink the contour arrives along
+    const Point armOut = unit(p[wrap(c.index + reach, n)] - c.at);  // the ink it leaves along
+    const double aIn = screenAngle(armIn), aOut = screenAngle(armOut);
+    if (!inSector(aIn, o.jointSectorFrom, o.jointSectorTo) || !inSector(aOut, o.jointSectorFrom, o.jointSectorTo))
+      continue;
+    const Point dir = unit(-(armIn + armOut));
+    if (glm::length(dir) <= 0.0) continue;
+    // Where the ray leaves the ink: the nearest crossing with any contour
+    // segment not touching the corner's own neighbourhood.
+    double best = s.maxGap;
+    int bestContour = -1, bestIndex = 0;
+    Point bestAt{};
+    for (int k = 0; k < int(piece.contours.size()); ++k) {
+      const Polyline& q = piece.contours[k];
+      const int m = int(q.size());
+      for (int e = 0; e < m; ++e) {
+        if (k == c.contour) {
+          const int d = std::min(wrap(e - c.index, m), wrap(c.index - e, m));
+          if (d <= 2) continue;
+        }
+        const Point a = q[e], b = q[(e + 1) % m];
+        const Point seg = b - a;
+        const double den = cross(dir, seg);
+        if (std::abs(den) < 1e-12) continue;
+        const double t = cross(a - c.at, seg) / den;     // along the ray
+        const double u = cross(a - c.at, dir) / den;     // along the segment
+        if (t <= 0.5 * o.spacing || t >= best || u < 0.0 || u > 1.0) continue;
+        best = t;
+        bestContour = k;
+        bestIndex = u < 0.5 ? e : (e + 1) % m;
+        bestAt = q[bestIndex];
+      }
+    }
+    if (bestContour < 0) continue;
+    JointCandidate jc;
+    jc.far = info[i];
+    jc.far.corner = InwardCorner{bestContour, bestIndex, bestAt, 0.0};
+    jc.far.strong = false;
+    jc.junction.kind = JunctionKind::L;
+    jc.junction.corners = {i, int(info.size())};  // the far end is appended to info by the caller
+    jc.junction.bridged = {false, false};
+    jc.junction.cost = -c.turn * kDeg;  // the sharpest corner first
+    jc.junction.why = "L: corner " + fmtPoint(c.at) + " turns " + fmt(c.turn, 0) + " deg (least " +
+                      fmt(o.jointTurn, 0) + "), arms at " + fmt(aIn, 0) + "/" + fmt(aOut, 0) + " deg, both within " +
+                      fmt(o.jointSectorFrom, 0) + ".." + fmt(o.jointSectorTo, 0) +
+                      " (no stroke turns there); cut across the ink to " + fmtPoint(bestAt) + ", " + fmt(best) + " px";
+    out.push_back(std::move(jc));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const JointCandidate& a, const JointCandidate& b) {
+    return a.junction.cost < b.junction.cost;
   });
+  return out;
+}
+
+// Sorts the strokes by the top-left of their bounds, keeping each one's
+// component (the input shape it came from) beside it.
+void sortStrokes(std::vector<Shape>& strokes, std::vector<int>& component) {
+  std::vector<int> order(strokes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<geometry::Box> box;
+  for (const Shape& s : strokes) box.push_back(geometry::bounds(s.outer));
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if (box[a].min.y != box[b].min.y) return box[a].min.y < box[b].min.y;
+    return box[a].min.x < box[b].min.x;
+  });
+  std::vector<Shape> sorted;
+  std::vector<int> sortedComponent;
+  for (int i : order) {
+    sorted.push_back(std::move(strokes[i]));
+    sortedComponent.push_back(component[i]);
+  }
+  strokes = std::move(sorted);
+  component = std::move(sortedComponent);
 }
 
 bool validOptions(const DecomposeOptions& o) {
   return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.partnerAngle > 0.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
+         o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 &&
          o.maxCuts >= 0 && o.maxCorners >= 0;
 }
 
-void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition& out, int& cutsLeft) {
+void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o, Decomposition& out, int& cutsLeft) {
   const double thickness = strokeThickness(shape);
   if (!(thickness > 0.0) || shape.outer.size() < 3) {
     out.diagnostics.push_back(makeDiagnostic(Severity::Error, "decompose.degenerate",
@@ -574,6 +672,7 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
       step.why = "kept uncut: the cut limit was reached";
       out.steps.push_back(step);
       out.strokes.push_back(toShape(piece));
+      out.component.push_back(shapeIndex);
       continue;
     }
     const std::vector<InwardCorner> corners = findCorners(piece, s, o);
@@ -584,6 +683,7 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
       out.steps.push_back(step);
       out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.too-many-corners", step.why));
       out.strokes.push_back(toShape(piece));
+      out.component.push_back(shapeIndex);
       continue;
     }
     std::vector<CornerInfo> info;
@@ -620,9 +720,31 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
         break;
       }
     }
+    // Corner joints, where the seed's junctions found nothing.
+    if (!done) {
+      for (JointCandidate& jc : jointCandidates(piece, info, s, o)) {
+        std::vector<CornerInfo> withFar = info;
+        withFar.push_back(jc.far);
+        CutResult r = cut(piece, withFar, jc.junction, s, o);
+        if (!r.valid) {
+          lastReason = "L candidate refused: " + r.reason;
+          continue;
+        }
+        step.kind = JunctionKind::L;
+        for (int k : jc.junction.corners) step.corners.push_back(withFar[k].corner.at);
+        step.cost = jc.junction.cost;
+        step.pieces = int(r.pieces.size());
+        step.why = jc.junction.why + " -> " + std::to_string(r.pieces.size()) + " piece(s)";
+        out.steps.push_back(step);
+        --cutsLeft;
+        for (Piece& p : r.pieces) work.push_back(std::move(p));
+        done = true;
+        break;
+      }
+    }
     if (done) continue;
     step.pieces = 1;
-    step.why = "kept: no X, K or T junction among " + std::to_string(corners.size()) + " inward corner(s), soft ones included" +
+    step.why = "kept: no X, K, T or L junction among " + std::to_string(corners.size()) + " inward corner(s), soft ones included" +
                (lastReason.empty() ? "" : " (" + lastReason + ")");
     out.steps.push_back(step);
     if (piece.contours.size() > 1) {
@@ -632,6 +754,7 @@ void decomposeInto(const Shape& shape, const DecomposeOptions& o, Decomposition&
               " hole(s): no junction opens it, so it is kept as one hollow stroke"));
     }
     out.strokes.push_back(toShape(piece));
+    out.component.push_back(shapeIndex);
   }
   if (limitHit) {
     out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.cut-limit",
@@ -647,6 +770,7 @@ const char* junctionName(JunctionKind kind) {
     case JunctionKind::X: return "X";
     case JunctionKind::K: return "K";
     case JunctionKind::T: return "T";
+    case JunctionKind::L: return "L";
     case JunctionKind::None: break;
   }
   return "none";
@@ -678,8 +802,8 @@ Decomposition decompose(const std::vector<Shape>& shapes, const DecomposeOptions
     return out;
   }
   int cutsLeft = options.maxCuts;
-  for (const Shape& shape : shapes) decomposeInto(shape, options, out, cutsLeft);
-  sortStrokes(out.strokes);
+  for (std::size_t i = 0; i < shapes.size(); ++i) decomposeInto(shapes[i], int(i), options, out, cutsLeft);
+  sortStrokes(out.strokes, out.component);
   return out;
 }
 

@@ -92,6 +92,75 @@ TEST(Decompose, LShapeIsOneStroke) {
   EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
 }
 
+// A bar of half-width w from a to b, as a quadrilateral (same orientation
+// for every direction, so the union fills by the nonzero rule).
+bifa::geometry::Polyline bar(double ax, double ay, double bx, double by, double w) {
+  const double dx = bx - ax, dy = by - ay, l = std::hypot(dx, dy);
+  const double nx = -dy / l * w, ny = dx / l * w;
+  bifa::geometry::Polyline q{{ax + nx, ay + ny}, {bx + nx, by + ny}, {bx - nx, by - ny}, {ax - nx, ay - ny}};
+  if (signedArea(q) < 0) std::reverse(q.begin(), q.end());
+  return q;
+}
+
+// The corner joint (decompose.h, jointTurn): two strokes that meet at a
+// corner whose arms both point right-to-down-left, which no stroke turns at.
+TEST(DecomposeJoint, TopLeftCornerIsTwoStrokes) {
+  // The top-left of 口: a bar going right and a bar going down from one corner.
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(20, 20, 32, 85), rectangle(20, 20, 85, 32)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 1) << describe(d);
+  // The log names the rule and the arms.
+  bool logged = false;
+  for (const auto& step : d.steps)
+    if (step.kind == JunctionKind::L) logged = step.why.find("arms at") != std::string::npos && step.corners.size() == 2;
+  EXPECT_TRUE(logged) << describe(d);
+}
+
+TEST(DecomposeJoint, TopRightTurnIsOneStroke) {
+  // 横折: right, then down. A stroke turns there: no cut.
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(15, 20, 80, 32), rectangle(68, 20, 80, 85)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 0) << describe(d);
+}
+
+TEST(DecomposeJoint, ApexOfAnInvertedVIsTwoStrokes) {
+  // 人: down-left and down-right from one apex.
+  const auto d = decomposeImage(drawRectangles(120, 120, {bar(60, 15, 20, 100, 6), bar(60, 15, 100, 100, 6)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
+}
+
+TEST(DecomposeJoint, SideOpeningVIsNoCornerJoint) {
+  // 撇点 (女's first stroke): down-left, then down-right. A stroke turns
+  // there, so the joint rule leaves it (the loose T limits of decompose.h
+  // still cut this synthetic one: a known over-cut, not the joint's).
+  const auto d = decomposeImage(drawRectangles(120, 120, {bar(70, 15, 25, 60, 6), bar(25, 60, 70, 105, 6)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 0) << describe(d);
+}
+
+TEST(DecomposeJoint, KaiMouthIsThreeStrokes) {
+  // 口 as Kai writes it: 丨 running past the bottom, 横折, and the bottom 横
+  // reaching past the 折.
+  const auto d = decomposeImage(drawRectangles(
+      120, 120,
+      {rectangle(20, 20, 32, 100), rectangle(20, 20, 90, 32), rectangle(78, 20, 90, 80), rectangle(32, 80, 100, 92)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 3u) << describe(d);
+  EXPECT_GE(countKind(d, JunctionKind::L), 1) << describe(d);
+}
+
+TEST(Decompose, DisablingTheJointRuleKeepsTheCorner) {
+  bifa::shapes::DecomposeOptions o;
+  o.jointTurn = 0.0;
+  const auto v = vectorize(drawRectangles(100, 100, {rectangle(20, 20, 32, 85), rectangle(20, 20, 85, 32)}));
+  const auto d = decompose(v.shapes, o);
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+}
+
 TEST(Decompose, HashSignSplitsIntoFourBars) {
   const auto d = decomposeImage(drawRectangles(
       140, 140,
@@ -140,15 +209,19 @@ TEST(DecomposeBadInput, RingIsOneHollowStrokeWithAWarning) {
   EXPECT_TRUE(hasCode(d.diagnostics, "decompose.hollow-stroke"));
 }
 
-TEST(DecomposeBadInput, SpiralIsOneStroke) {
+TEST(DecomposeBadInput, SpiralIsCutOnceAtItsUpThenRightTurn) {
   // A square spiral of 12 px wide arms: many convex corners and four
-  // inward ones, none of which forms a junction.
+  // inward ones, none of which forms an X, K or T junction (before corner
+  // joints this test expected one stroke). Any square spiral turns up and
+  // then right somewhere inside (its inner top-left corner), a turn no
+  // stroke makes, so the corner joint cuts it there, once.
   const auto d = decomposeImage(drawRectangles(
       160, 160,
       {rectangle(10, 10, 150, 22), rectangle(138, 10, 150, 150), rectangle(10, 138, 150, 150), rectangle(10, 40, 22, 150),
        rectangle(10, 40, 120, 52), rectangle(108, 40, 120, 120), rectangle(40, 108, 120, 120)}));
   EXPECT_TRUE(d.ok()) << describe(d);
-  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 1) << describe(d);
 }
 
 TEST(DecomposeBadInput, SelfTouchingContourIsHandled) {

@@ -12,7 +12,10 @@
 //   4. hollow shapes: a junction's corners may lie on the outer contour and
 //      on holes; the sections are joined across contours and the result
 //      sorted again into outers and holes, so one cut can open a hole;
-//   5. recurse on each piece until no junction is left.
+//   5. recurse on each piece until no junction is left;
+//   6. where no X, K or T is found, a corner joint (L): one inward corner
+//      whose two arms both point into the sector no stroke turns from
+//      (see below) is cut straight across, from the corner through the ink.
 // Every cut, and every piece that is kept because no junction was found,
 // is a DecompositionStep that says why.
 //
@@ -28,7 +31,7 @@
 
 namespace bifa::shapes {
 
-enum class JunctionKind { None, X, K, T };
+enum class JunctionKind { None, X, K, T, L };
 [[nodiscard]] const char* junctionName(JunctionKind kind);
 
 // Parameters, with their defaults (the angles and scales chosen on TRAIN
@@ -55,6 +58,23 @@ enum class JunctionKind { None, X, K, T };
 //   xAngleRange      45    an X's four corners: every internal angle within
 //                          90 +- this, degrees ("rectangular looking")
 //   kSideRatio       0.5   a K's two short sides: shorter / longer at least this
+//   jointTurn        50    least inward turn of a corner joint (L), degrees;
+//                          0 turns the rule off
+//   jointSectorFrom  -30   a corner joint's two arms (the ink leaving the
+//   jointSectorTo    155   corner, measured over jointReach) both point
+//                          within this sector, degrees on screen (0 = +x,
+//                          90 = down). A stroke turns at a corner only if it
+//                          can enter the corner moving right, down or down-
+//                          left (every stroke's body runs so; only hooks and
+//                          the rising 提 run up, and they leave a corner,
+//                          never enter one): so a corner whose two arms
+//                          both point right-to-down-left, the top-left of
+//                          口 (arms right and down) or the apex of 人 (down-
+//                          left and down-right), is where two strokes meet,
+//                          not where one turns. A rule of the stroke
+//                          repertoire, not of any character.
+//   jointReach       1.0   arm directions measured this far along the
+//                          contour from the corner, x thickness
 //   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
 //   maxCorners       256   a piece with more inward corners is kept uncut
 //                          ("decompose.too-many-corners"): the search grows
@@ -74,6 +94,10 @@ struct DecomposeOptions {
   double velocityReach = 0.5;
   double xAngleRange = 45.0;
   double kSideRatio = 0.5;
+  double jointTurn = 50.0;
+  double jointSectorFrom = -30.0;
+  double jointSectorTo = 155.0;
+  double jointReach = 1.0;
   int maxCuts = 1000;
   int maxCorners = 256;
 };
@@ -100,6 +124,7 @@ struct DecompositionStep {
 
 struct Decomposition {
   std::vector<Shape> strokes;  // each normally without holes; sorted by the top-left of their bounds
+  std::vector<int> component;  // for each stroke, the index of the input shape (connected ink) it came from
   std::vector<DecompositionStep> steps;  // in the order the pieces were processed
   double thickness = 0.0;      // the stroke thickness used, px
   Diagnostics diagnostics;
