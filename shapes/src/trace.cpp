@@ -35,6 +35,110 @@ bool axesCross(const Polyline& a, const Polyline& b) {
   return false;
 }
 
+struct ComponentBox {
+  double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
+  void add(const geometry::Polyline& p) {
+    for (const Point& q : p) {
+      minX = std::min(minX, q.x);
+      minY = std::min(minY, q.y);
+      maxX = std::max(maxX, q.x);
+      maxY = std::max(maxY, q.y);
+    }
+  }
+};
+
+// D comes before C: D lies to C's left (their x ranges overlap by at most
+// a fifth of the narrower) and beside it (their y ranges overlap by a
+// third of the lower), or likewise above it.
+bool precedes(const ComponentBox& d, const ComponentBox& c) {
+  const double wD = d.maxX - d.minX, wC = c.maxX - c.minX, hD = d.maxY - d.minY, hC = c.maxY - c.minY;
+  const double xOverlap = std::min(d.maxX, c.maxX) - std::max(d.minX, c.minX);
+  const double yOverlap = std::min(d.maxY, c.maxY) - std::max(d.minY, c.minY);
+  const bool left = d.maxX - c.minX <= 0.2 * std::min(wD, wC) && yOverlap >= 0.33 * std::min(hD, hC) &&
+                    d.minX < c.minX;
+  const bool above = d.maxY - c.minY <= 0.2 * std::min(hD, hC) && xOverlap >= 0.33 * std::min(wD, wC) &&
+                     d.minY < c.minY;
+  return left || above;
+}
+
+// The component analysis of writingOrder: `order` (the stroke rules) is
+// regrouped so that each component's strokes come together, components
+// picked greedily: the first (by its first stroke in `order`) among those
+// that no remaining component precedes, or the first of all on a cycle.
+std::vector<int> byComponent(const std::vector<TracedStroke>& strokes, const std::vector<int>& order) {
+  std::vector<int> ids;
+  for (const TracedStroke& s : strokes) ids.push_back(s.component);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (ids.size() < 2) return order;
+  const int n = int(ids.size());
+  auto slot = [&](int component) { return int(std::lower_bound(ids.begin(), ids.end(), component) - ids.begin()); };
+  std::vector<ComponentBox> box(n);
+  std::vector<int> first(n, int(order.size()));
+  for (int pos = 0; pos < int(order.size()); ++pos) {
+    const TracedStroke& s = strokes[order[pos]];
+    const int k = slot(s.component);
+    box[k].add(s.outline.outer.empty() ? s.axis : s.outline.outer);
+    first[k] = std::min(first[k], pos);
+  }
+  // Enclosure before its closing stroke (国: the frame, the inside, then
+  // the frame's bottom 横): a component whose box holds others holds back
+  // its horizontal strokes lying below all of them until they are written.
+  auto holds = [&](int d, int c) {
+    const double cx = 0.5 * (box[c].minX + box[c].maxX), cy = 0.5 * (box[c].minY + box[c].maxY);
+    return d != c && cx > box[d].minX && cx < box[d].maxX && cy > box[d].minY && cy < box[d].maxY &&
+           box[c].maxX - box[c].minX < box[d].maxX - box[d].minX && box[c].maxY - box[c].minY < box[d].maxY - box[d].minY;
+  };
+  std::vector<bool> done(n, false);
+  std::vector<int> out;
+  struct Held {
+    std::vector<int> strokes, waitFor;
+  };
+  std::vector<Held> held;
+  auto flush = [&]() {
+    for (auto it = held.begin(); it != held.end();) {
+      if (std::all_of(it->waitFor.begin(), it->waitFor.end(), [&](int c) { return bool(done[c]); })) {
+        out.insert(out.end(), it->strokes.begin(), it->strokes.end());
+        it = held.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  };
+  for (int round = 0; round < n; ++round) {
+    int pick = -1, fallback = -1;
+    for (int c = 0; c < n; ++c) {
+      if (done[c]) continue;
+      if (fallback < 0 || first[c] < first[fallback]) fallback = c;
+      bool free = true;
+      for (int d = 0; d < n && free; ++d)
+        if (d != c && !done[d] && precedes(box[d], box[c])) free = false;
+      if (free && (pick < 0 || first[c] < first[pick])) pick = c;
+    }
+    if (pick < 0) pick = fallback;
+    done[pick] = true;
+    Held h;
+    double insideBottom = -1e300;
+    for (int c = 0; c < n; ++c)
+      if (!done[c] && holds(pick, c)) {
+        h.waitFor.push_back(c);
+        insideBottom = std::max(insideBottom, 0.5 * (box[c].minY + box[c].maxY));
+      }
+    for (int i : order) {
+      if (slot(strokes[i].component) != pick) continue;
+      const Polyline& a = strokes[i].axis;
+      const bool closing = !h.waitFor.empty() && a.size() >= 2 && isHorizontal(a) &&
+                           std::min(a.front().y, a.back().y) > insideBottom;
+      (closing ? h.strokes : out).push_back(i);
+    }
+    if (!h.strokes.empty()) held.push_back(std::move(h));
+    flush();
+  }
+  flush();
+  for (const Held& h : held) out.insert(out.end(), h.strokes.begin(), h.strokes.end());
+  return out;
+}
+
 }  // namespace
 
 void orientAxis(Polyline& axis, std::vector<double>* widths) {
@@ -69,7 +173,7 @@ std::vector<int> writingOrder(const std::vector<TracedStroke>& strokes) {
       break;
     }
   }
-  return order;
+  return byComponent(strokes, order);
 }
 
 Trace traceImage(const geometry::GreyImage& image, const TraceOptions& options) {
@@ -85,7 +189,8 @@ Trace traceImage(const geometry::GreyImage& image, const TraceOptions& options) 
   out.steps = std::move(d.steps);
   if (hasErrors(d.diagnostics)) return out;
   std::vector<TracedStroke> strokes;
-  for (Shape& s : d.strokes) {
+  for (std::size_t k = 0; k < d.strokes.size(); ++k) {
+    Shape& s = d.strokes[k];
     CentralAxis c = centralAxis(s, options.thin);
     out.diagnostics.insert(out.diagnostics.end(), c.diagnostics.begin(), c.diagnostics.end());
     if (!c.ok() || c.axis.empty()) continue;
@@ -93,6 +198,7 @@ Trace traceImage(const geometry::GreyImage& image, const TraceOptions& options) 
     t.outline = std::move(s);
     t.axis = std::move(c.axis);
     t.widths = std::move(c.widths);
+    t.component = k < d.component.size() ? d.component[k] : 0;
     orientAxis(t.axis, &t.widths);
     strokes.push_back(std::move(t));
   }

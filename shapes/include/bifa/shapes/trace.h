@@ -13,9 +13,18 @@
 //              TRAIN among 0.5, 1 and 1.5: a stroke starting well to the
 //              right may follow one starting a little lower);
 //              then a horizontal stroke whose axis crosses a vertical one
-//              is moved just before it (横 before a crossing 竖, as in 十).
-// Enclosures (口: the closing bottom stroke last) come out of the first
-// rule. Apart from that weight the rules were written down, not fitted;
+//              is moved just before it (横 before a crossing 竖, as in 十);
+//   components strokes cut from one connected piece of ink are written
+//              together, and a component goes before another that lies to
+//              its right or below it (left component before right, top
+//              before bottom: 氵 before 工 in 江); components neither left
+//              nor above any other left come in the order of their first
+//              stroke; a component whose box holds the centre of a smaller
+//              one (an enclosure, 国) holds back its horizontal strokes
+//              below the inside until the inside is written (the closing
+//              横 last).
+// Within one component the closing bottom stroke of 口 comes last by the
+// first rule. Apart from that weight the rules were written down, not fitted;
 // docs/tracing.md gives what they score.
 //
 // Frame as in vectorize.h: pixels, y down.
@@ -40,6 +49,7 @@ struct TracedStroke {
   Shape outline;                // the decomposed stroke (clockwise outer)
   geometry::Polyline axis;      // central axis, in the writing direction
   std::vector<double> widths;   // section length at each axis point, px
+  int component = 0;            // the connected ink it was cut from (Decomposition::component)
 };
 
 struct Trace {
