@@ -65,14 +65,6 @@ GreyImage makeSheet(const pipeline::StyledCharacter& styled, const engine::Chara
   return out;
 }
 
-bool writeImage(const std::string& path, const GreyImage& image) {
-  const Diagnostics ds = brush::writePng(path, image);
-  printDiagnostics(ds);
-  if (hasErrors(ds)) return false;
-  std::cerr << "bifa: wrote " << path << " (" << image.width << "x" << image.height << ")\n";
-  return true;
-}
-
 // A file-name-safe form of a traces id (ids are opaque labels).
 std::string safeName(const std::string& id, std::size_t index) {
   std::string out;
@@ -110,12 +102,7 @@ int runRender(const Context& ctx, const RenderArgs& a) {
     return 2;
   }
   int size = a.size;
-  Diagnostics sizeDs;
-  if (!pipeline::checkSize(size, sizeDs)) {
-    printDiagnostics(sizeDs);
-    return 2;
-  }
-  printDiagnostics(sizeDs);
+  if (!checkSizeOption(size)) return 2;
   std::vector<engine::CharacterTraces> traces;
   if (!loadInput(ctx, a.input, traces) && traces.empty()) return 1;
   int styleFailed = 0;
@@ -227,11 +214,7 @@ int runPage(const Context& ctx, const PageArgs& a) {
     return 2;
   }
   int cell = a.cell;
-  Diagnostics sizeDs;
-  if (!pipeline::checkSize(cell, sizeDs)) {
-    printDiagnostics(sizeDs);
-    return 2;
-  }
+  if (!checkSizeOption(cell)) return 2;
   std::vector<engine::CharacterTraces> traces;
   if (!loadInput(ctx, a.text, traces) && traces.empty()) return 1;
   int styleFailed = 0;
@@ -525,11 +508,7 @@ int runFidelity(const Context& ctx, const FidelityArgs& a) {
     return 2;
   }
   int size = a.size;
-  Diagnostics sizeDs;
-  if (!pipeline::checkSize(size, sizeDs)) {
-    printDiagnostics(sizeDs);
-    return 2;
-  }
+  if (!checkSizeOption(size)) return 2;
   int styleFailed = 0;
   auto pipe = makePipeline(ctx, a.style, styleFailed);
   if (!pipe) return styleFailed;

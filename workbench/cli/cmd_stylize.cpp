@@ -198,24 +198,11 @@ struct StylizeArgs {
   std::vector<std::string> weights;
 };
 
-bool writeImage(const fs::path& path, const GreyImage& image) {
-  const Diagnostics ds = brush::writePng(path.string(), image);
-  printDiagnostics(ds);
-  if (hasErrors(ds)) return false;
-  std::cerr << "bifa: wrote " << path.string() << " (" << image.width << "x" << image.height << ")\n";
-  return true;
-}
-
 int runStylize(const Context& ctx, const StylizeArgs& a) {
   shapes::StylizeOptions options;
   if (!setWeights(options.weights, a.weights)) return 2;
   int size = a.size;
-  Diagnostics sizeDs;
-  if (!pipeline::checkSize(size, sizeDs)) {
-    printDiagnostics(sizeDs);
-    return 2;
-  }
-  printDiagnostics(sizeDs);
+  if (!checkSizeOption(size)) return 2;
   const bool toDir = endsWith(a.output, "/") || fs::is_directory(a.output);
   const bool svg = endsWith(a.output, ".svg");
   if (!toDir && !svg && !endsWith(a.output, ".png")) {
@@ -309,11 +296,7 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
   shapes::StylizeOptions options = a.options;
   if (!setWeights(options.weights, a.weights)) return 2;
   int size = a.size;
-  Diagnostics sizeDs;
-  if (!pipeline::checkSize(size, sizeDs)) {
-    printDiagnostics(sizeDs);
-    return 2;
-  }
+  if (!checkSizeOption(size)) return 2;
   corpus::CorpusOptions co;
   co.split = a.split == "test" ? corpus::Split::Test : corpus::Split::Train;
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);

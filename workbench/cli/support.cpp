@@ -4,6 +4,8 @@
 
 #include "bifa/engine/stroke_model.h"
 #include "bifa/engine/traces_io.h"
+#include "bifa/brush/image_io.h"
+#include "bifa/pipeline/pipeline.h"
 #include "bifa/geometry/file_io.h"
 
 #include <cstdlib>
@@ -84,6 +86,21 @@ bool writeOutput(const std::filesystem::path& path, std::string_view bytes) {
   printDiagnostics(ds);
   if (hasErrors(ds)) return false;
   std::cerr << "bifa: wrote " << path.string() << "\n";
+  return true;
+}
+
+bool checkSizeOption(int& size) {
+  Diagnostics ds;
+  const bool ok = pipeline::checkSize(size, ds);
+  printDiagnostics(ds);
+  return ok;
+}
+
+bool writeImage(const std::filesystem::path& path, const geometry::GreyImage& image) {
+  const Diagnostics ds = brush::writePng(path.string(), image);
+  printDiagnostics(ds);
+  if (hasErrors(ds)) return false;
+  std::cerr << "bifa: wrote " << path.string() << " (" << image.width << "x" << image.height << ")\n";
   return true;
 }
 

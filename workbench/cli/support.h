@@ -7,6 +7,7 @@
 #include "bifa/codes/style_code_list.h"
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/analysis.h"
+#include "bifa/geometry/raster.h"
 
 #include <optional>
 #include <string>
@@ -44,6 +45,13 @@ void printDiagnostics(const Diagnostics& diagnostics, bool quiet = false, const 
 // `file` names (--codes), or Figure 4.5 when `file` is empty. Prints the
 // diagnostics; nullopt when the file has errors.
 std::optional<codes::StyleCodeList> readCodesOption(const std::string& file);
+
+// An output size in px checked at the entry point (pipeline::checkSize):
+// prints its diagnostics (a clamped size's Warning too); false on an Error.
+bool checkSizeOption(int& size);
+
+// Writes `image` as a PNG, prints "bifa: wrote PATH (WxH)" or the error.
+bool writeImage(const std::filesystem::path& path, const geometry::GreyImage& image);
 
 // Writes a whole output file atomically (geometry::writeFileAtomic), prints
 // "bifa: wrote PATH" or the error. Returns false on failure.
