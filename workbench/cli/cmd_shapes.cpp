@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "support.h"
 
+#include "bifa/brush/gif.h"
 #include "bifa/brush/image_io.h"
 #include "bifa/brush/svg.h"
 #include "bifa/geometry/raster.h"
@@ -17,6 +18,11 @@
 
 namespace bifa::cli {
 namespace {
+
+// The animated preview: frames from a to b when --frames is not given, and
+// each frame's time on screen (the round trip of 46 frames takes 3.7 s).
+constexpr int kGifFrames = 24;
+constexpr int kGifDelayCs = 8;
 
 struct InterpolateArgs {
   std::string a, b;
@@ -97,9 +103,9 @@ int runInterpolate(const Context& ctx, const InterpolateArgs& o) {
     std::cerr << "bifa: error: --frames must be 2..100\n";
     return 2;
   }
-  const bool svg = endsWith(o.output, ".svg");
-  if (!svg && !endsWith(o.output, ".png")) {
-    std::cerr << "bifa: error: -o must end in .svg or .png\n";
+  const bool svg = endsWith(o.output, ".svg"), gif = endsWith(o.output, ".gif");
+  if (!svg && !gif && !endsWith(o.output, ".png")) {
+    std::cerr << "bifa: error: -o must end in .svg, .png or .gif\n";
     return 2;
   }
   const auto a = loadStrokes(ctx, o.a);
@@ -110,9 +116,11 @@ int runInterpolate(const Context& ctx, const InterpolateArgs& o) {
               << "; interpolation needs the same count\n";
     return 1;
   }
+  // A GIF is an animation: --frames N of them (24 when not given).
+  const int frames = gif && o.frames == 0 ? kGifFrames : o.frames;
   std::vector<double> ts;
-  if (o.frames >= 2)
-    for (int f = 0; f < o.frames; ++f) ts.push_back(double(f) / (o.frames - 1));
+  if (frames >= 2)
+    for (int f = 0; f < frames; ++f) ts.push_back(double(f) / (frames - 1));
   else
     ts.push_back(o.t);
 
@@ -120,9 +128,10 @@ int runInterpolate(const Context& ctx, const InterpolateArgs& o) {
   for (std::size_t s = 0; s < a->size(); ++s) printCorners(int(s), (*a)[s].axis, (*b)[s].axis);
 
   const int size = 400;
-  const int width = size * int(ts.size());
+  const int width = gif ? size : size * int(ts.size());
   brush::SvgWriter doc(width, size);
   geometry::GreyImage image(width, size);
+  std::vector<geometry::GreyImage> animation;
   bool failed = false;
   for (std::size_t f = 0; f < ts.size(); ++f) {
     std::vector<geometry::Polyline> outlines;
@@ -141,13 +150,29 @@ int runInterpolate(const Context& ctx, const InterpolateArgs& o) {
       sm.index = int(s);
       doc.stroke(sm, {in.outline});
       geometry::Polyline shifted = in.outline;
-      for (auto& p : shifted) p.x += double(f) * size;
+      if (!gif)
+        for (auto& p : shifted) p.x += double(f) * size;
       outlines.push_back(std::move(shifted));
     }
     doc.endCharacter();
-    geometry::fillPolygons(image, outlines);
+    if (gif) {
+      animation.emplace_back(size, size);
+      geometry::fillPolygons(animation.back(), outlines);
+    } else {
+      geometry::fillPolygons(image, outlines);
+    }
   }
   if (svg) return writeOutput(o.output, doc.document()) && !failed ? 0 : 1;
+  if (gif) {
+    // There and back (a..b..a), so the loop has no jump.
+    for (std::size_t f = animation.size() - 1; f-- > 1;) animation.push_back(animation[f]);
+    const Diagnostics ds = brush::writeGif(o.output, animation, {kGifDelayCs, true});
+    printDiagnostics(ds);
+    if (hasErrors(ds)) return 1;
+    std::cerr << "bifa: wrote " << o.output << " (" << animation.size() << " frames of " << size << "x" << size
+              << ", looping a to b and back)\n";
+    return failed ? 1 : 0;
+  }
   const Diagnostics ds = brush::writePng(o.output, image);
   printDiagnostics(ds);
   if (hasErrors(ds)) return 1;
@@ -164,8 +189,11 @@ void addShapesCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("a", o->a, "the first: a character (looked up in the corpus) or CHAR:N for its stroke N")->required();
   cmd->add_option("b", o->b, "the second, with the same stroke count")->required();
   cmd->add_option("--t", o->t, "where between a (0) and b (1)")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "N frames from a to b side by side (2..100), instead of --t");
-  cmd->add_option("-o,--output", o->output, "out.svg or out.png")->required();
+  cmd->add_option("--frames", o->frames,
+                  "N frames from a to b (2..100), instead of --t: side by side in .svg and .png, animated in .gif "
+                  "(default 24 there)");
+  cmd->add_option("-o,--output", o->output, "out.svg, out.png or out.gif (an animation from a to b and back)")
+      ->required();
   cmd->callback([o, &ctx] { ctx.exitCode = runInterpolate(ctx, *o); });
 }
 
