@@ -116,7 +116,7 @@ bool CorpusCharacter::labelled() const {
 engine::CharacterTraces tracesOf(const CorpusCharacter& character) {
   engine::CharacterTraces t;
   t.id = character.text;
-  for (const CorpusStroke& s : character.strokes) t.strokes.push_back({s.median, {}, {}});
+  for (const CorpusStroke& s : character.strokes) t.strokes.push_back({s.median, {}, {}, {}});
   return t;
 }
 

@@ -243,7 +243,7 @@ KanjiVGSet loadKanjiVGSet(const fs::path& dataDir, std::optional<Split> split) {
       const std::optional<StrokeClass> label = engine::strokeClassFromLetter(letters[i]);
       if (!label) typed = false;
       const KanjiVGStroke& s = parsed.character.strokes[i];
-      l.traces.strokes.push_back({s.line, {}, {}});
+      l.traces.strokes.push_back({s.line, {}, {}, {}});
       l.labels.push_back(label.value_or(StrokeClass::Heng));
       const std::vector<StrokeClass> classes = kanjiVGClasses(s.type);
       agreed.push_back(label && std::find(classes.begin(), classes.end(), *label) != classes.end());

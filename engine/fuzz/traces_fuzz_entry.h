@@ -10,8 +10,11 @@
 //   - read with tight limits (a few characters, strokes, points) the
 //     characters kept are a subsequence of those read with the defaults,
 //     and an input within the tight limits reads the same under both;
-//   - a document read with no error has finite points and pressures, and
-//     writeTraces -> parseTraces gives it back exactly (ids, points, pressure);
+//   - a document read with no error has finite points and pressures,
+//     outline polygons of 3 or more points within one frame of the frame and
+//     at most 2 x maxPoints of them a stroke, and
+//     writeTraces -> parseTraces gives it back exactly (ids, points, pressure,
+//     outlines);
 //   - phase 1 gives one StrokeResult per trajectory, segment ranges inside
 //     the segment list, confidences in [0, 1] and every numeric attribute in
 //     its domain (engine/attributes.h).
@@ -33,9 +36,15 @@ namespace bifa::fuzz::traces_fuzz {
 inline constexpr const char* kFile = "fuzz.traces.json";
 
 inline bool sameTrajectory(const engine::Trajectory& a, const engine::Trajectory& b) {
-  if (a.points.size() != b.points.size() || a.pressure != b.pressure) return false;
+  if (a.points.size() != b.points.size() || a.pressure != b.pressure || a.outline.size() != b.outline.size())
+    return false;
   for (std::size_t i = 0; i < a.points.size(); ++i)
     if (a.points[i].x != b.points[i].x || a.points[i].y != b.points[i].y) return false;
+  for (std::size_t k = 0; k < a.outline.size(); ++k) {
+    if (a.outline[k].size() != b.outline[k].size()) return false;
+    for (std::size_t i = 0; i < a.outline[k].size(); ++i)
+      if (a.outline[k][i].x != b.outline[k][i].x || a.outline[k][i].y != b.outline[k][i].y) return false;
+  }
   return true;
 }
 
@@ -123,6 +132,15 @@ inline bool fuzzOne(const std::uint8_t* data, std::size_t size) {
           return broken("a document read with no error holds a non-finite point (id " + ch.id + ")");
       for (double p : tr.pressure)
         if (!std::isfinite(p)) return broken("a document read with no error holds a non-finite pressure");
+      std::size_t outlinePoints = 0;
+      for (const geometry::Polyline& poly : tr.outline) {
+        if (poly.size() < 3) return broken("an outline polygon has fewer than 3 points");
+        outlinePoints += poly.size();
+        for (const geometry::Point& p : poly)
+          if (!(p.x >= -400 && p.x <= 800 && p.y >= -400 && p.y <= 800))
+            return broken("an outline point lies more than one frame outside the frame");
+      }
+      if (outlinePoints > 2 * engine::TracesLimits{}.maxPoints) return broken("an outline flattened into too many points");
     }
   const std::string written = engine::writeTraces(r.document.characters);
   const engine::TracesLoad back = engine::parseTraces(written, kFile);

@@ -2,8 +2,10 @@
 
 #include "bifa/engine/clips_contract.h"
 
+#include "bifa/geometry/path.h"
 #include "bifa/json/reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -51,6 +53,71 @@ bool readFrame(const json& doc, const std::string& fileName, std::array<double, 
     return false;
   }
   frame = {w, h};
+  return true;
+}
+
+// An outline's coordinates, once in the 400 frame, must lie within one
+// frame of it: this bounds how finely a curve is flattened (geometry::flatten
+// splits a curve by its size), so that a short path cannot become millions
+// of points, and nothing a stroke's shape can be lies farther out.
+constexpr double kOutlineMin = -400.0, kOutlineMax = 800.0;
+// A curve in that range flattens at 0.25 px into at most 101 pieces (a cubic
+// whose second difference is 2 x 1200 x sqrt 2); a curve counts this many
+// points against maxPoints, so the flattened points stay within 1.6 x it.
+constexpr std::size_t kPointsPerCurve = 64;
+
+bool inOutlineRange(geometry::Point p) {
+  return p.x >= kOutlineMin && p.x <= kOutlineMax && p.y >= kOutlineMin && p.y <= kOutlineMax;
+}
+
+// The stroke's optional "outline", an SVG path in the file's frame, into
+// t.outline: closed polygons in the 400 frame. False (one diagnostic
+// appended) when it is refused, which drops the character.
+bool readOutline(const json& v, const std::string& path, const std::string& fileName, double sx, double sy,
+                 const TracesLimits& limits, Trajectory& t, Diagnostics& diagnostics) {
+  if (!v.is_string()) {
+    diagnostics.push_back(problem(fileName, "traces.outline", "outline must be an SVG path string such as \"M 10 10 L 90 10 L 90 30 Z\"", path));
+    return false;
+  }
+  const geometry::PathParseResult parsed = geometry::parsePath(v.get<std::string>());
+  if (!parsed.ok()) {
+    const auto bad = std::find_if(parsed.diagnostics.begin(), parsed.diagnostics.end(),
+                                  [](const Diagnostic& d) { return d.severity == Severity::Error; });
+    diagnostics.push_back(problem(fileName, "traces.outline",
+                                  "outline: " + bad->message + " (at character " + std::to_string(bad->where.offset) +
+                                      " of the path) [" + bad->code + "]",
+                                  path));
+    return false;
+  }
+  const geometry::Path scaled = geometry::transformed(parsed.path, geometry::Affine::scale(sx, sy));
+  std::size_t lines = 0, curves = 0;
+  for (const geometry::Contour& c : scaled) {
+    bool inside = inOutlineRange(c.start);
+    for (const geometry::PathSegment& s : c.segments) {
+      inside = inside && inOutlineRange(s.to);
+      if (s.kind == geometry::SegmentKind::Line) {
+        ++lines;
+      } else {
+        ++curves;
+        inside = inside && inOutlineRange(s.c1) && (s.kind == geometry::SegmentKind::Quad || inOutlineRange(s.c2));
+      }
+    }
+    if (!inside) {
+      diagnostics.push_back(problem(fileName, "traces.outline-range",
+                                    "outline: a point lies more than one frame outside the frame", path));
+      return false;
+    }
+  }
+  if (lines + curves * kPointsPerCurve > limits.maxPoints) {
+    diagnostics.push_back(problem(fileName, "traces.too-many-points",
+                                  "outline: " + std::to_string(lines) + " lines and " + std::to_string(curves) +
+                                      " curves (a curve counts " + std::to_string(kPointsPerCurve) +
+                                      "); the limit is " + std::to_string(limits.maxPoints),
+                                  path));
+    return false;
+  }
+  for (geometry::Polyline& poly : geometry::flatten(scaled))
+    if (poly.size() >= 3) t.outline.push_back(std::move(poly));
   return true;
 }
 
@@ -108,6 +175,8 @@ bool readStroke(const json& js, const std::string& path, const std::string& file
     }
     t.statedName = stated;
   }
+  if (const auto ol = js.find("outline"); ol != js.end() && !ol->is_null())
+    return readOutline(*ol, path + "/outline", fileName, sx, sy, limits, t, diagnostics);
   return true;
 }
 
@@ -226,6 +295,19 @@ std::string writeTraces(const std::vector<CharacterTraces>& characters) {
         out += "]";
       }
       if (t.statedName) out += ", \"name\": " + json(std::string(name(*t.statedName))).dump();
+      if (!t.outline.empty()) {
+        out += ", \"outline\": \"";
+        bool first = true;
+        for (const geometry::Polyline& poly : t.outline) {
+          for (std::size_t p = 0; p < poly.size(); ++p) {
+            out += first ? "" : " ";
+            first = false;
+            out += (p ? "L " : "M ") + shortestNumber(poly[p].x) + " " + shortestNumber(poly[p].y);
+          }
+          out += " Z";
+        }
+        out += "\"";
+      }
       out += "}";
     }
     out += "]}";

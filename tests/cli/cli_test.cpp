@@ -1,3 +1,4 @@
+#include "bifa/engine/traces_io.h"
 #include "bifa/json/reader.h"
 
 #include "run_command.h"
@@ -162,7 +163,16 @@ TEST(Cli, InterpolateWritesFramesAndTheCornerMeasure) {
   EXPECT_EQ(runBifa("interpolate A 日 -o " + svg).exitCode, 1);
   EXPECT_EQ(runBifa("interpolate 口 山 --t 1.5 -o " + svg).exitCode, 2);
   EXPECT_EQ(runBifa("interpolate 口 山 --frames 1 -o " + svg).exitCode, 2);
-  EXPECT_EQ(runBifa("interpolate 口 山 -o out.gif").exitCode, 2);
+  EXPECT_EQ(runBifa("interpolate 口 山 -o out.bmp").exitCode, 2);
+  // The animated preview: 4 frames a..b and 2 back, one 400 px frame each.
+  const std::string gif = ::testing::TempDir() + "/ren-ba.gif", err = ::testing::TempDir() + "/ren-ba.err";
+  ASSERT_EQ(runBifa("interpolate 人 八 --frames 4 -o " + gif, err).exitCode, 0) << readAll(err);
+  const std::string bytes = readAll(gif);
+  ASSERT_GT(bytes.size(), 800u);
+  EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
+  EXPECT_EQ(std::uint8_t(bytes[6]) | (std::uint8_t(bytes[7]) << 8), 400);
+  EXPECT_EQ(bytes.back(), ';');
+  EXPECT_NE(readAll(err).find("6 frames of 400x400"), std::string::npos) << readAll(err);
 }
 
 TEST(Cli, StylizeWritesEachCharacterFromALibraryAndEvalScoresIt) {
@@ -221,6 +231,39 @@ TEST(Cli, TraceWritesTracesThatClassifyReads) {
   const auto j = ::bifa::json::parse(c.out).value;
   EXPECT_EQ(j["characters"][0]["strokes"][0]["name"], "横");
   EXPECT_EQ(j["characters"][0]["strokes"][1]["name"], "竖");
+}
+
+TEST(Cli, TracedStrokesKeepTheirOutlinesAndAreAStylizerLibrary) {
+  const std::string out = ::testing::TempDir() + "/cli_trace_lib.json";
+  const std::string err = ::testing::TempDir() + "/cli_trace_lib_err.txt";
+  ASSERT_EQ(runBifa("trace " + kData + "/shapes/trace/plus.png -o " + out, err).exitCode, 0) << readAll(err);
+  const bifa::engine::TracesLoad load = bifa::engine::readTraces(out);
+  ASSERT_TRUE(load.ok());
+  const std::vector<bifa::engine::Trajectory>& strokes = load.document.characters.at(0).strokes;
+  ASSERT_EQ(strokes.size(), 2u);
+  for (const bifa::engine::Trajectory& t : strokes) {
+    // Each stroke's outline is one polygon around its own axis: the axis's
+    // middle point lies inside it (even-odd crossings of a ray to +x).
+    ASSERT_EQ(t.outline.size(), 1u);
+    const bifa::geometry::Point mid = t.points[t.points.size() / 2];
+    int crossings = 0;
+    const bifa::geometry::Polyline& poly = t.outline[0];
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+      if ((poly[i].y > mid.y) != (poly[j].y > mid.y) &&
+          mid.x < poly[j].x + (mid.y - poly[j].y) * (poly[i].x - poly[j].x) / (poly[i].y - poly[j].y))
+        ++crossings;
+    EXPECT_EQ(crossings % 2, 1);
+  }
+  // The traced set is a library: stylizing the plus from it finds its own two strokes.
+  const std::string png = ::testing::TempDir() + "/cli_trace_lib.png";
+  const RunResult r = runBifa("stylize " + out + " --library " + out + " -o " + png, err);
+  ASSERT_EQ(r.exitCode, 0) << readAll(err);
+  EXPECT_NE(r.out.find("1=plus:1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2=plus:2"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  // Traces without outlines are no library.
+  EXPECT_EQ(runBifa("stylize 永 --library " + kData + "/engine/bad-traces/ok-frame-800.json -o " + png, err).exitCode, 1);
+  EXPECT_NE(readAll(err).find("no stroke has a one-polygon"), std::string::npos) << readAll(err);
 }
 
 TEST(Cli, EvalTracePrintsTheFiveFiguresCleanAndDegraded) {

@@ -22,9 +22,9 @@ namespace {
 CharacterTraces twoStrokes() {
   CharacterTraces t;
   t.id = "t";
-  t.strokes.push_back({{{100, 120}, {200, 121}, {300, 122.337}}, {}, {}});
-  t.strokes.push_back({{{200, 50}, {201, 200}, {202, 350}}, {}, {}});
-  t.strokes.push_back({{{1e6, 0}, {2e6, 0}}, {}, {}});  // far outside: rejected
+  t.strokes.push_back({{{100, 120}, {200, 121}, {300, 122.337}}, {}, {}, {}});
+  t.strokes.push_back({{{200, 50}, {201, 200}, {202, 350}}, {}, {}, {}});
+  t.strokes.push_back({{{1e6, 0}, {2e6, 0}}, {}, {}, {}});  // far outside: rejected
   return t;
 }
 

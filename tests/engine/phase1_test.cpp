@@ -39,7 +39,7 @@ bool hasCode(const Diagnostics& d, const std::string& code) {
   return false;
 }
 
-Trajectory line(std::initializer_list<Point> pts) { return Trajectory{Polyline(pts), {}, {}}; }
+Trajectory line(std::initializer_list<Point> pts) { return Trajectory{Polyline(pts), {}, {}, {}}; }
 
 }  // namespace
 
@@ -185,6 +185,38 @@ TEST(Traces, FrameScalesIntoTheCopybookFrameAndRoundTrips) {
   ASSERT_EQ(again.document.characters.size(), 1u);
   EXPECT_EQ(again.document.characters[0].strokes[0].points, c.strokes[0].points);
   EXPECT_EQ(again.document.characters[0].strokes[0].pressure, c.strokes[0].pressure);
+}
+
+TEST(Traces, OutlinesAreScaledFlattenedAndRoundTrip) {
+  // Frame 200: everything doubles into the 400 frame. The first stroke is a
+  // rectangle with a square hole (two subpaths, relative commands too), the
+  // second a curve, the third has no outline.
+  const std::string text = R"({"format": "bifa-traces/1", "frame": [200, 200], "characters": [{"id": "o", "strokes": [
+    {"points": [[10, 10], [90, 10]], "outline": "M 5 5 H 95 V 15 L 5 15 Z m 40 2 l 4 0 l 0 4 l -4 0 z"},
+    {"points": [[10, 50], [90, 50]], "outline": "M 10 45 Q 50 35 90 45 L 90 55 L 10 55 Z"},
+    {"points": [[10, 80], [90, 80]]}]}]})";
+  const TracesLoad load = parseTraces(text, "o.json");
+  ASSERT_TRUE(load.ok()) << (load.diagnostics.empty() ? "" : format(load.diagnostics[0]));
+  const std::vector<Trajectory>& s = load.document.characters.at(0).strokes;
+  ASSERT_EQ(s.size(), 3u);
+  ASSERT_EQ(s[0].outline.size(), 2u);
+  EXPECT_EQ(s[0].outline[0], Polyline({{10, 10}, {190, 10}, {190, 30}, {10, 30}}));
+  EXPECT_EQ(s[0].outline[1], Polyline({{90, 14}, {98, 14}, {98, 22}, {90, 22}}));
+  ASSERT_EQ(s[1].outline.size(), 1u);
+  EXPECT_GT(s[1].outline[0].size(), 6u);  // the curve is flattened into several pieces
+  EXPECT_EQ(s[1].outline[0].front(), Point(20, 90));
+  const auto top = std::min_element(s[1].outline[0].begin(), s[1].outline[0].end(),
+                                    [](Point a, Point b) { return a.y < b.y; });
+  EXPECT_NEAR(top->y, 80.0, 0.5);  // the quadratic's apex: halfway to its control point 70
+  EXPECT_TRUE(s[2].outline.empty());
+  // Written as M/L/Z and read back point for point.
+  const std::string written = writeTraces(load.document.characters);
+  EXPECT_NE(written.find("\"outline\": \"M 10 10 L 190 10 L 190 30 L 10 30 Z M 90 14"), std::string::npos) << written;
+  const TracesLoad again = parseTraces(written);
+  ASSERT_TRUE(again.ok());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    EXPECT_EQ(again.document.characters[0].strokes[i].outline, s[i].outline) << i;
+  EXPECT_EQ(writeTraces(again.document.characters), written);
 }
 
 TEST(Analyzer, TenThousandStrokesAreCappedNotCrashed) {

@@ -26,7 +26,7 @@ Polyline shuGou() {
 
 CharacterTraces one(const Polyline& p) {
   CharacterTraces c;
-  c.strokes.push_back({p, {}, {}});
+  c.strokes.push_back({p, {}, {}, {}});
   return c;
 }
 
@@ -64,7 +64,7 @@ TEST(Stress, HookScaleKeepsTheStemAndScalesTheFlick) {
 
 TEST(Stress, EveryTransformIsDeterministicAndKeepsTheEnds) {
   CharacterTraces c = one(shuGou());
-  c.strokes.push_back({{{100, 200}, {300, 200}}, {}, {}});
+  c.strokes.push_back({{{100, 200}, {300, 200}}, {}, {}, {}});
   const std::vector<StrokeClass> labels = {StrokeClass::ShuGou, StrokeClass::Heng};
   for (const StressTransform& t : kStressTransforms) {
     SCOPED_TRACE(std::string(t.name));

@@ -17,9 +17,9 @@ namespace {
 engine::CharacterTraces sampleTraces() {
   engine::CharacterTraces t;
   t.id = "sample";
-  t.strokes.push_back({{{100, 120}, {200, 118}, {300, 116}}, {}, {}});  // a horizontal
-  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}});   // a vertical
-  t.strokes.push_back({{{180, 220}, {140, 280}, {90, 330}}, {}, {}});   // a left-falling
+  t.strokes.push_back({{{100, 120}, {200, 118}, {300, 116}}, {}, {}, {}});  // a horizontal
+  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}, {}});   // a vertical
+  t.strokes.push_back({{{180, 220}, {140, 280}, {90, 330}}, {}, {}, {}});   // a left-falling
   return t;
 }
 
@@ -61,8 +61,8 @@ TEST(Pipeline, CompoundStrokesCarryTheirJoins) {
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t;
   t.id = "corner";
-  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}, {}});
-  t.strokes.push_back({{{120, 360}, {280, 356}}, {}, {}});
+  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}, {}, {}});
+  t.strokes.push_back({{{120, 360}, {280, 356}}, {}, {}, {}});
   const StyledCharacter s = pipe->style(t);
   ASSERT_EQ(s.segments.size(), 3u);
   EXPECT_EQ(s.segments[0].stroke, 0);
@@ -156,18 +156,18 @@ TEST(PipelineBadInput, ZeroLengthAndBrokenTrajectoriesDoNotCrash) {
   auto pipe = makePipeline("yan");
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t = sampleTraces();
-  t.strokes.push_back({{{150, 150}, {150, 150}, {150, 150}}, {}, {}});  // zero length
-  t.strokes.push_back({{{150, 150}}, {}, {}});                          // one point
-  t.strokes.push_back({{}, {}, {}});                                    // empty
+  t.strokes.push_back({{{150, 150}, {150, 150}, {150, 150}}, {}, {}, {}});  // zero length
+  t.strokes.push_back({{{150, 150}}, {}, {}, {}});                          // one point
+  t.strokes.push_back({{}, {}, {}, {}});                                    // empty
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  t.strokes.push_back({{{nan, 10}, {20, 20}}, {}, {}});  // NaN
+  t.strokes.push_back({{{nan, 10}, {20, 20}}, {}, {}, {}});  // NaN
   const StyledCharacter s = pipe->style(t);
   EXPECT_FALSE(s.diagnostics.empty());
   const Rendered r = renderStyled(s, pipe->styleInfo().profiles, 120);
   EXPECT_EQ(r.image.width, 120);
   // A zero-length segment given to the brush directly: one footprint.
   StyledCharacter dot;
-  dot.segments.push_back({0, "A1", "A1", "", true, {{200, 200}, {200, 200}}, {}, {}});
+  dot.segments.push_back({0, "A1", "A1", "", true, {{200, 200}, {200, 200}}, {}, {}, {}});
   const Rendered rd = renderStyled(dot, pipe->styleInfo().profiles, 100);
   EXPECT_TRUE(hasCode(rd.diagnostics, "brush.zero-length-trajectory"));
   long ink = 0;
@@ -193,7 +193,7 @@ TEST(Fit, RecoversTheWidthOfASyntheticStroke) {
   for (int k = 0; k < 10; ++k) {
     const double y = 60 + 30 * k;
     FitStroke fs;
-    fs.segments.push_back({0, "A1", "A1", "", true, {{110, y}, {290, y}}, {}, {}});
+    fs.segments.push_back({0, "A1", "A1", "", true, {{110, y}, {290, y}}, {}, {}, {}});
     fs.outline = {{{100, y - 12}, {300, y - 12}, {300, y + 12}, {100, y + 12}}};
     strokes.push_back(fs);
   }
@@ -241,7 +241,7 @@ TEST(Fit, LearnsThatCrowdedStrokesAreThinner) {
     auto outlines = std::make_shared<std::vector<Outline>>();
     for (int i = 0; i < 2; ++i) {
       const double y = 100.0 + i * gap;
-      segments->push_back({i, "A1", "A1", "", true, {{110, y}, {290, y}}, {}, {}});
+      segments->push_back({i, "A1", "A1", "", true, {{110, y}, {290, y}}, {}, {}, {}});
       outlines->push_back({{{100, y - half}, {300, y - half}, {300, y + half}, {100, y + half}}});
     }
     for (int i = 0; i < 2; ++i) {

@@ -62,7 +62,7 @@ TEST(SampleBrush, MissingNamedSamplesFileIsAnError) {
 engine::CharacterTraces oneHorizontal() {
   engine::CharacterTraces t;
   t.id = "h";
-  t.strokes.push_back({{{80, 190}, {200, 200}, {320, 210}}, {}, {}});
+  t.strokes.push_back({{{80, 190}, {200, 200}, {320, 210}}, {}, {}, {}});
   return t;
 }
 
@@ -130,7 +130,7 @@ TEST(SampleBrush, MixedCharacterTransfersOnlyTheCodesWithSamples) {
   auto pipe = makePipeline("kai-ref");
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t = oneHorizontal();
-  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}});  // a vertical
+  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}, {}});  // a vertical
   const StyledCharacter styled = pipe->style(t);
   ASSERT_EQ(styled.segments.size(), 2u);
   ASSERT_NE(styled.segments[0].style, styled.segments[1].style);
@@ -152,7 +152,7 @@ TEST(SampleBrush, ASampledStrokeCrossingAProfileStrokeLeavesNoHole) {
   auto pipe = makePipeline("kai-ref");
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t = oneHorizontal();
-  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}});  // a vertical through it
+  t.strokes.push_back({{{200, 60}, {201, 200}, {202, 340}}, {}, {}, {}});  // a vertical through it
   const StyledCharacter styled = pipe->style(t);
   ASSERT_EQ(styled.segments.size(), 2u);
   Style style = pipe->styleInfo();
@@ -175,7 +175,7 @@ TEST(SampleBrush, PiecesOfACompoundStrokeKeepTheirProfiles) {
   ASSERT_TRUE(pipe);
   engine::CharacterTraces t;
   t.id = "hz";
-  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}, {}});  // a 横折
+  t.strokes.push_back({{{100, 100}, {200, 100}, {300, 100}, {300, 200}, {300, 300}}, {}, {}, {}});  // a 横折
   const StyledCharacter styled = pipe->style(t);
   ASSERT_EQ(styled.segments.size(), 2u);
   ASSERT_TRUE(styled.segments[0].end.joined);

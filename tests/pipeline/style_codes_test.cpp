@@ -32,10 +32,10 @@ std::string dump(const Diagnostics& ds) {
 engine::CharacterTraces longHorizontalAmongDots() {
   engine::CharacterTraces t;
   t.id = "fifteen";
-  t.strokes.push_back({{{60, 100}, {200, 98}, {340, 96}}, {}, {}});
+  t.strokes.push_back({{{60, 100}, {200, 98}, {340, 96}}, {}, {}, {}});
   for (int k = 0; k < 14; ++k) {
     const double x = 70 + 40 * (k % 7), y = 220 + 80 * (k / 7);
-    t.strokes.push_back({{{x, y}, {x + 8, y + 10}, {x + 14, y + 18}}, {}, {}});
+    t.strokes.push_back({{{x, y}, {x + 8, y + 10}, {x + 14, y + 18}}, {}, {}, {}});
   }
   return t;
 }

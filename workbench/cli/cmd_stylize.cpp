@@ -7,6 +7,7 @@
 #include "bifa/brush/image_io.h"
 #include "bifa/brush/layout.h"
 #include "bifa/brush/svg.h"
+#include "bifa/engine/traces_io.h"
 #include "bifa/pipeline/fidelity.h"
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/shapes/stylize.h"
@@ -83,11 +84,38 @@ std::optional<shapes::StylizeLibrary> loadLibrary(const Context& ctx, const Libr
       exitCode = 1;
       return std::nullopt;
     }
+  } else if (endsWith(spec.name, ".json")) {
+    // A traces file whose strokes carry outlines (bifa trace writes them):
+    // each character is a library character, each outline a sample on its
+    // stroke's points. A stroke with no outline, or one of several polygons,
+    // stays in its character's graph and is never transferred.
+    const engine::TracesLoad load = engine::readTraces(spec.name);
+    printDiagnostics(load.diagnostics, true);
+    if (!load.ok()) {
+      exitCode = 1;
+      return std::nullopt;
+    }
+    std::size_t outlines = 0;
+    for (const engine::CharacterTraces& t : load.document.characters) {
+      shapes::LibraryCharacter ch;
+      ch.label = t.id;
+      for (const engine::Trajectory& s : t.strokes) {
+        ch.strokes.push_back({s.outline.size() == 1 ? s.outline[0] : geometry::Polyline{}, s.points});
+        outlines += s.outline.size() == 1;
+      }
+      chars.push_back(std::move(ch));
+    }
+    if (outlines == 0) {
+      std::cerr << "bifa: error: " << spec.name
+                << ": no stroke has a one-polygon \"outline\" to stylize with (bifa trace writes them)\n";
+      exitCode = 1;
+      return std::nullopt;
+    }
   } else {
     pipeline::StyleLoad load = pipeline::loadStyle(spec.name, ctx.stylesDir);
     printDiagnostics(load.diagnostics, true);
     if (!load.style) {
-      std::cerr << "bifa: error: --library must be corpus:train or a style pack with samples (got '" << spec.name
+      std::cerr << "bifa: error: --library must be corpus:train, a traces file with outlines or a style pack with samples (got '" << spec.name
                 << "')\n";
       const bool notFound = std::any_of(load.diagnostics.begin(), load.diagnostics.end(),
                                         [](const Diagnostic& d) { return d.code == "pack.not-found"; });
@@ -367,7 +395,8 @@ int runEvalStylize(const Context& ctx, const EvalArgs& a) {
 void addLibraryOptions(CLI::App* cmd, LibrarySpec& spec, std::vector<std::string>& weights) {
   cmd->add_option("--weight", weights, "NAME=VALUE: a weight of the similarity (docs/shapes.md), repeatable");
   cmd->add_option("--library", spec.name,
-                  "corpus:train (the TRAIN characters' outlines and medians) or a style pack with samples (kai-samples)")
+                  "corpus:train (the TRAIN characters' outlines and medians), a traces file whose strokes have outlines "
+                  "(bifa trace -o), or a style pack with samples (kai-samples)")
       ->capture_default_str();
   cmd->add_option("--library-size", spec.size, "corpus:train only: this many TRAIN characters, evenly spread (0: all)")
       ->capture_default_str();

@@ -276,6 +276,12 @@ int runTrace(const TraceArgs& a) {
       }
       engine::Trajectory t;
       for (const geometry::Point& p : s.axis) t.points.push_back(p * scale);
+      // The decomposed stroke's shape rides along (the traces' "outline"):
+      // what `bifa stylize --library` takes as a sample.
+      t.outline.push_back(s.outline.outer);
+      for (const geometry::Polyline& hole : s.outline.holes) t.outline.push_back(hole);
+      for (geometry::Polyline& poly : t.outline)
+        for (geometry::Point& p : poly) p *= scale;
       out.strokes.push_back(std::move(t));
     }
     if (dropped > 0)

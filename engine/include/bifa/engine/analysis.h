@@ -28,6 +28,11 @@ struct Trajectory {
   // phase 1 takes it instead of naming the stroke itself, and so do phase 2
   // and the brush, which read phase 1's names.
   std::optional<StrokeClass> statedName;
+  // The stroke's shape, when the source has one (traces "outline"; a traced
+  // scan's decomposed stroke): closed polygons in the same frame, the
+  // closing edge implied, outer contour first. Phase 1, phase 2 and the
+  // brush never read it; the stylizer takes it as a library sample.
+  std::vector<geometry::Polyline> outline;
 };
 
 // A character's trajectories in writing order. `id` is an opaque label.

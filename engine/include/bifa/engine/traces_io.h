@@ -4,10 +4,13 @@
 //
 //   {"format": "bifa-traces/1", "frame": [400, 400],
 //    "characters": [{"id": "any label",
-//                    "strokes": [{"points": [[x, y], ...], "pressure": [p, ...]}]}]}
+//                    "strokes": [{"points": [[x, y], ...], "pressure": [p, ...],
+//                                 "name": "横", "outline": "M x y L x y ... Z"}]}]}
 //
 // Points are in the given frame, y down; they are scaled into the 400x400
-// copybook frame on reading. `pressure` is optional. `id` is opaque.
+// copybook frame on reading. `pressure`, `name` and `outline` are optional.
+// `outline` is the stroke's shape as SVG path data (M L H V Q C S Z) in the
+// same frame; it is flattened into Trajectory::outline. `id` is opaque.
 #include "bifa/engine/analysis.h"
 #include "bifa/geometry/diagnostic.h"
 
@@ -33,8 +36,11 @@ struct TracesDocument {
 //                            450 MiB at the limit, ~40,000 corpus characters
 //   maxCharacters  100,000   the whole document is refused (traces.too-many-characters)
 //   maxStrokes     256       per character; that character is dropped (traces.too-many-strokes)
-//   maxPoints      100,000   per stroke (a 200 Hz tablet for 8 minutes); that
+//   maxPoints      100,000   per stroke (a 200 Hz tablet for 8 minutes), and per
+//                            outline (a curve counts 64 points); that
 //                            character is dropped (traces.too-many-points)
+// An outline's points must lie within one frame of the frame
+// (traces.outline-range); its path syntax errors are traces.outline.
 // The frame's sides, in the file's units: a tablet's counts or a scan's pixels.
 inline constexpr double kMinFrame = 1e-3;
 inline constexpr double kMaxFrame = 1e9;
@@ -61,7 +67,8 @@ struct TracesLoad {
 [[nodiscard]] TracesLoad parseTraces(std::string_view text, const std::string& fileName = {},
                                      const TracesLimits& limits = {});
 [[nodiscard]] TracesLoad readTraces(const std::filesystem::path& file, const TracesLimits& limits = {});
-// Writes a document in the 400 frame, points with shortest round-trip numbers.
+// Writes a document in the 400 frame, points with shortest round-trip numbers;
+// an outline as M/L/Z path data, one subpath a polygon.
 [[nodiscard]] std::string writeTraces(const std::vector<CharacterTraces>& characters);
 
 }  // namespace bifa::engine
