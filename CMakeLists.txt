@@ -60,7 +60,7 @@ add_subdirectory(embed)
 add_subdirectory(workbench)
 # One folder of libFuzzer targets per reader's module (bifa_add_fuzzer).
 if(BIFA_FUZZ)
-  foreach(module grids engine brush inference project corpus induction)
+  foreach(module grids engine brush inference project corpus induction shapes)
     add_subdirectory(${module}/fuzz)
   endforeach()
 endif()
