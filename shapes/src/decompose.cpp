@@ -647,7 +647,7 @@ bool validOptions(const DecomposeOptions& o) {
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
          o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 &&
-         o.maxCuts >= 0 && o.maxCorners >= 0;
+         o.maxCuts >= 0 && o.maxCorners >= 0 && o.maxWork >= 0;
 }
 
 void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o, Decomposition& out, int& cutsLeft) {
@@ -659,17 +659,34 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
   }
   out.thickness = std::max(out.thickness, thickness);
   const Scales s = scalesFor(thickness, o);
+  // The work budget is checked before resampling: a contour thousands of
+  // times longer than any glyph's would take its length in samples to
+  // resample alone.
+  const double workLeft = o.maxWork - out.work;
+  double length = perimeter(shape.outer);
+  for (const Polyline& h : shape.holes) length += perimeter(h);
+  if (!(length / o.spacing <= workLeft)) {
+    const std::string why = "kept uncut: " + fmt(length, 0) + " px of contour, over the work left (" +
+                            fmt(workLeft, 0) + " samples)";
+    out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, 1, why});
+    out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.work-limit", why));
+    out.strokes.push_back(shape);
+    out.component.push_back(shapeIndex);
+    return;
+  }
   std::vector<Piece> work{toPiece(shape, o.spacing, 0)};
-  bool limitHit = false;
+  bool limitHit = false, workHit = false;
   while (!work.empty()) {
     Piece piece = std::move(work.back());
     work.pop_back();
     DecompositionStep step;
     step.depth = piece.depth;
-    if (cutsLeft <= 0) {
-      limitHit = true;
+    std::size_t samples = 0;
+    for (const Polyline& c : piece.contours) samples += c.size();
+    if (cutsLeft <= 0 || workHit || double(samples) > o.maxWork - out.work) {
+      (cutsLeft <= 0 ? limitHit : workHit) = true;
       step.pieces = 1;
-      step.why = "kept uncut: the cut limit was reached";
+      step.why = cutsLeft <= 0 ? "kept uncut: the cut limit was reached" : "kept uncut: the work limit was reached";
       out.steps.push_back(step);
       out.strokes.push_back(toShape(piece));
       out.component.push_back(shapeIndex);
@@ -686,6 +703,19 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
       out.component.push_back(shapeIndex);
       continue;
     }
+    // The junction search scores pairs among each corner's nearest, and a
+    // bridge's test walks the contour: about samples x corners x nearest.
+    const double cost = double(samples) * (1.0 + double(corners.size()) * double(o.nearestCorners));
+    if (cost > o.maxWork - out.work) {
+      workHit = true;
+      step.pieces = 1;
+      step.why = "kept uncut: the work limit was reached";
+      out.steps.push_back(step);
+      out.strokes.push_back(toShape(piece));
+      out.component.push_back(shapeIndex);
+      continue;
+    }
+    out.work += cost;
     std::vector<CornerInfo> info;
     for (const InwardCorner& c : corners) info.push_back(cornerInfo(piece, c, s, o));
     bool done = false;
@@ -760,6 +790,11 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
     out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.cut-limit",
                                              "the cut limit (" + std::to_string(o.maxCuts) +
                                                  ") was reached: the remaining pieces are kept uncut"));
+  }
+  if (workHit) {
+    out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.work-limit",
+                                             "the work limit (" + fmt(o.maxWork, 0) +
+                                                 " contour samples) was reached: the remaining pieces are kept uncut"));
   }
 }
 

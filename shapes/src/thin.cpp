@@ -35,6 +35,8 @@ struct Contour {
   int n = 0;
 };
 
+constexpr int kCoarseSide = 2048;
+
 Contour prepare(const Polyline& outer, double spacing) {
   Polyline open = outer;
   open.push_back(outer.front());
@@ -137,6 +139,17 @@ CentralAxis centralAxis(const Shape& stroke, const ThinOptions& o) {
         makeDiagnostic(Severity::Error, "thin.degenerate", "the stroke has under 3 points or no area"));
     return result;
   }
+  // Refused before resampling: a contour this long is no stroke, and its
+  // samples would not fit an int (or memory) long before the search ended.
+  Polyline closed = stroke.outer;
+  closed.push_back(stroke.outer.front());
+  if (const double samples = geometry::length(closed) / o.spacing; !(samples <= double(kMaxThinSamples))) {
+    result.diagnostics.push_back(makeDiagnostic(
+        Severity::Error, "thin.too-long",
+        "the stroke's contour is " + std::to_string(std::llround(std::min(samples, 1e15))) +
+            " samples long; the limit is " + std::to_string(kMaxThinSamples)));
+    return result;
+  }
   const Contour c = prepare(stroke.outer, o.spacing);
   const int n = c.n;
 
@@ -144,7 +157,11 @@ CentralAxis centralAxis(const Shape& stroke, const ThinOptions& o) {
   // is searched on a coarse grid of every `step`-th sample first and then
   // refined around the best coarse pair: the plain search, every A against
   // every B, costs n^2 / 2 and was most of the tracing time of a character.
-  const int step = std::max(1, int(std::lround(0.25 * thickness / o.spacing)));
+  // The grid has at most kCoarseSide points a side, so that a long thin
+  // contour (whose thickness gives a step of 1) costs kCoarseSide^2 / 2
+  // pairs at most; a glyph's stroke has a few hundred samples and is not
+  // affected.
+  const int step = std::max({1, int(std::lround(0.25 * thickness / o.spacing)), (n + kCoarseSide - 1) / kCoarseSide});
   double best = std::numeric_limits<double>::infinity();
   int a0 = -1, b0 = -1;
   for (int i = 0; i < n; i += step) {

@@ -187,6 +187,7 @@ Trace traceImage(const geometry::GreyImage& image, const TraceOptions& options) 
   Decomposition d = decompose(v.shapes, options.decompose);
   out.diagnostics.insert(out.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   out.steps = std::move(d.steps);
+  out.decomposeWork = d.work;
   if (hasErrors(d.diagnostics)) return out;
   std::vector<TracedStroke> strokes;
   for (std::size_t k = 0; k < d.strokes.size(); ++k) {

@@ -7,6 +7,6 @@ bifa_add_test(shapes_test
 # fuzz_replay_test.cpp replays decompose_fuzz's and samples_fuzz's inputs (shapes/fuzz, docs/fuzzing.md).
 bifa_add_test(shapes_trace_test
   SOURCES vectorize_test.cpp decompose_test.cpp trace_thin_test.cpp trace_order_test.cpp trace_kai_test.cpp trace_eval_test.cpp
-          fuzz_replay_test.cpp
+          fuzz_replay_test.cpp trace_limits_test.cpp
   DEPS bifa::shapes bifa::brush bifa::corpus bifa::json)
 target_include_directories(shapes_trace_test PRIVATE ${PROJECT_SOURCE_DIR}/shapes/fuzz ${PROJECT_SOURCE_DIR}/geometry/fuzz)

@@ -336,6 +336,7 @@ struct EvalRun {
   shapes::CharacterTraceScore last;  // the score of the character scored last
   std::vector<engine::LabelledCharacter> tracedPhase1, medianPhase1;  // matched strokes only
   std::vector<double> times;
+  std::vector<double> work;  // Trace::decomposeWork per character
 };
 
 void scoreOne(const corpus::CorpusCharacter& character, const geometry::GreyImage& image, const GlyphFrame& frame,
@@ -343,6 +344,7 @@ void scoreOne(const corpus::CorpusCharacter& character, const geometry::GreyImag
   const auto start = std::chrono::steady_clock::now();
   const shapes::Trace trace = shapes::traceImage(image);  // the pixels only
   run.times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  run.work.push_back(trace.decomposeWork);
   // The reference in the image's frame (for a degraded scan, rotated as the
   // scan was, so the scoring undoes the rotation).
   auto place = [&](geometry::Point p) {
@@ -412,6 +414,12 @@ void printRun(const char* title, const EvalRun& run, const engine::Analyzer& ana
               "%.2f%% (%ld/%ld)\n",
               100.0 * traced.accuracy(), traced.right, traced.total, 100.0 * medians.accuracy(), medians.right,
               medians.total);
+  std::vector<double> w = run.work;
+  std::sort(w.begin(), w.end());
+  if (!w.empty())
+    std::printf("  decomposition work per character: median %.3g, max %.3g contour samples (DecomposeOptions::maxWork "
+                "%.3g)\n",
+                w[w.size() / 2], w.back(), shapes::DecomposeOptions{}.maxWork);
   std::vector<double> t = run.times;
   std::sort(t.begin(), t.end());
   if (!t.empty())

@@ -81,6 +81,14 @@ enum class JunctionKind { None, X, K, T, L };
 //                          with corners x contour length, and a character
 //                          has far fewer (a 10 x 10 grid of bars, 400
 //                          corners, took 7 s)
+//   maxWork          1e8   contour samples the search may visit in all, a
+//                          piece costing its samples x (1 + its corners x
+//                          nearestCorners); past it the remaining pieces are
+//                          kept uncut ("decompose.work-limit"). Bounds the
+//                          time on shapes no ink makes (self-crossing
+//                          outlines millions of px long); every 4th TRAIN
+//                          glyph at 256 px needs 2.2e5 (median), 8.2e6 at
+//                          most (bifa eval trace prints it)
 struct DecomposeOptions {
   double spacing = 1.0;
   double cornerAngle = 15.0;
@@ -100,6 +108,7 @@ struct DecomposeOptions {
   double jointReach = 1.0;
   int maxCuts = 1000;
   int maxCorners = 256;
+  double maxWork = 1e8;
 };
 
 // An inward corner (seed 001 §3.2): a local extreme of the turn where the
@@ -127,6 +136,7 @@ struct Decomposition {
   std::vector<int> component;  // for each stroke, the index of the input shape (connected ink) it came from
   std::vector<DecompositionStep> steps;  // in the order the pieces were processed
   double thickness = 0.0;      // the stroke thickness used, px
+  double work = 0.0;           // contour samples the search visited (DecomposeOptions::maxWork)
   Diagnostics diagnostics;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
@@ -145,7 +155,7 @@ struct Decomposition {
 // "decompose.degenerate" (a contour with fewer than 3 points or no area;
 // the shape is then skipped). Graceful results, each with a Warning:
 // "decompose.cut-limit" (maxCuts reached: the pieces not yet processed are
-// returned as they are), "decompose.too-many-corners" (a piece with over
+// returned as they are), "decompose.work-limit" (maxWork reached, likewise), "decompose.too-many-corners" (a piece with over
 // maxCorners inward corners is returned uncut), "decompose.hollow-stroke" (a stroke still has a
 // hole: a ring with no junction, such as a traced O, is one hollow stroke).
 [[nodiscard]] Decomposition decompose(const Shape& shape, const DecomposeOptions& options = {});

@@ -62,8 +62,14 @@ struct CentralAxis {
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
+// The longest contour centralAxis takes, in samples (its length / spacing):
+// 100 times the perimeter of a 1000 px character's ink, far beyond any stroke.
+inline constexpr long kMaxThinSamples = 1L << 18;
+
 // The central axis of one stroke (its outer contour; holes are ignored).
-// Errors: "thin.bad-option", "thin.degenerate" (under 3 points or no area);
+// Errors: "thin.bad-option", "thin.degenerate" (under 3 points or no area),
+// "thin.too-long" (a contour over kMaxThinSamples samples: refused before
+// it is resampled);
 // Warning "thin.no-pair" when no two contour points can be paired (a blob
 // with no sides): the axis is then the stroke's centroid alone.
 [[nodiscard]] CentralAxis centralAxis(const Shape& stroke, const ThinOptions& options = {});

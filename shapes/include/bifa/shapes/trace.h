@@ -58,6 +58,7 @@ struct Trace {
   int level = 0;                      // the threshold used
   std::vector<TracedStroke> strokes;  // in writing order
   std::vector<DecompositionStep> steps;
+  double decomposeWork = 0.0;         // Decomposition::work (DecomposeOptions::maxWork bounds it)
   Diagnostics diagnostics;            // of every stage, in order
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
