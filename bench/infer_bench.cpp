@@ -40,9 +40,8 @@ struct InferData {
     Diagnostics diags;
     auto model = engine::StrokeModel::load(std::string(BIFA_SOURCE_DIR) + "/engine/models/phase1_mlp.txt", diags);
     if (!model) return (error = "no shipped model"), false;
-    engine::AnalyzerOptions o;
-    o.ruleNames = false;  // inference uses the learned names only
-    const engine::Analyzer analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)), o);
+    // The default options, as the CLI, the workbench and the embed API run phase 1.
+    const engine::Analyzer analyzer(std::make_shared<const engine::StrokeModel>(std::move(*model)));
     inference::StylePackLoad pack = inference::loadStylePack("yan", std::string(BIFA_SOURCE_DIR) + "/styles");
     if (!pack.ok()) return (error = "cannot load styles/yan"), false;
     inference::InferencerBuild build = inference::Inferencer::create(std::move(pack.pack), analyzer);

@@ -45,7 +45,7 @@ TEST(Differential, InducedGridAndTreeAgreeOnEveryCorpusSegment) {
   }
   EXPECT_EQ(notOne, 0u);
   EXPECT_EQ(disagreements, 0u);
-  EXPECT_EQ(segments.size(), 89'713u);
+  EXPECT_EQ(segments.size(), 89'729u);
   // The CSV round trip keeps the rows' meaning: the written grid reads back
   // and evaluates the same.
   const grids::CsvImport back = grids::importCsv(grids::exportCsv(in.grid), "induced.csv");

@@ -22,11 +22,9 @@ inline std::shared_ptr<const engine::StrokeModel> shippedModel() {
   return model ? std::make_shared<const engine::StrokeModel>(std::move(*model)) : nullptr;
 }
 
-// The learned namer alone, as inference and rendering use it.
-inline engine::Analyzer shippedAnalyzer() {
-  engine::AnalyzerOptions o;
-  o.ruleNames = false;
-  return engine::Analyzer(shippedModel(), o);
-}
+// The shipped model with the default options, as the CLI, the workbench,
+// the pipeline and the embed API run phase 1 (the hand rules break the
+// learned namer's unsure ties, AnalyzerOptions::ruleTieBreak).
+inline engine::Analyzer shippedAnalyzer() { return engine::Analyzer(shippedModel()); }
 
 }  // namespace bifa::test

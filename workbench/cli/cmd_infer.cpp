@@ -127,9 +127,10 @@ int runCorpus(const Context& ctx, const InferOptions& o) {
   corpus::CorpusLoad load = corpus::loadCorpus(ctx.dataDir, co);
   printDiagnostics(load.diagnostics);
   if (!load.ok()) return 1;
-  engine::AnalyzerOptions ao;
-  ao.ruleNames = false;  // the hand-rule names are not used by inference
-  auto inf = makeInferencer(ctx, o.style, makeAnalyzer(o.handRules, ao));
+  // Phase 1 as `bifa infer 永`, render, the workbench and the embed API run
+  // it (the default options, the hand rules breaking the namer's unsure
+  // ties), so the corpus figures are those of the pipeline users run.
+  auto inf = makeInferencer(ctx, o.style, makeAnalyzer(o.handRules));
   if (!inf) return 1;
 
   inference::CorpusCoverage cov;

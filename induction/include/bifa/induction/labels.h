@@ -56,7 +56,7 @@ struct LabelSet {
 };
 
 // Largest label file accepted (csv.too-large): the CSV reader's 16 MiB,
-// about 130,000 examples (the whole corpus is 89,713 segments).
+// about 130,000 examples (the whole corpus is 89,729 segments).
 inline constexpr std::size_t kMaxLabelBytes = std::size_t(16) << 20;
 
 // Parses a bifa-labels CSV. Never throws. Diagnostics (where = file, line,
