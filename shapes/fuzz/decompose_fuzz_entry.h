@@ -20,8 +20,10 @@
 //     point and finite, components in range, and the same input traced
 //     again gives the same strokes (determinism);
 //   - a decomposition has one component index per stroke, finite stroke
-//     contours, and no more strokes than its cut limit allows;
-//   - a central axis is finite, with one width per point.
+//     contours, no more strokes than its cut limit allows, and work within
+//     maxWork;
+//   - a central axis is finite, with one width per point, and its walks
+//     scored no more than maxPairs.
 #include "fuzz_checks.h"
 
 #include "bifa/shapes/decompose.h"
@@ -100,16 +102,23 @@ inline bool fuzzPolygon(const std::uint8_t* data, std::size_t size) {
     }
     contour->push_back({x / 16.0, y / 16.0});
   }
-  const shapes::DecomposeOptions options;
+  // Budgets a tenth of the defaults keep each run well inside libFuzzer's
+  // timeout under ASan; the bounds work the same way at any budget.
+  shapes::DecomposeOptions options;
+  options.maxWork = 1e7;
+  shapes::ThinOptions thin;
+  thin.maxPairs = 2e6;
   const shapes::Decomposition d = shapes::decompose(shape, options);
   if (!checkDiagnostics(d.diagnostics, size)) return false;
   if (d.component.size() != d.strokes.size()) return broken("decompose: not one component index per stroke");
   if (d.strokes.size() > std::size_t(options.maxCuts) * 8 + 1) return broken("decompose: more strokes than its cuts allow");
+  if (d.work > options.maxWork) return broken("decompose: the work passed maxWork");
   for (const shapes::Shape& s : d.strokes) {
     if (!finiteLine(s.outer)) return broken("decompose: a stroke contour is not finite");
-    const shapes::CentralAxis axis = shapes::centralAxis(s);
+    const shapes::CentralAxis axis = shapes::centralAxis(s, thin);
     if (!checkDiagnostics(axis.diagnostics, size)) return false;
     if (!checkAxis(axis.axis, axis.widths, "centralAxis")) return false;
+    if (axis.pairsScored > thin.maxPairs) return broken("centralAxis: the walks passed maxPairs");
   }
   return true;
 }

@@ -78,8 +78,10 @@ int ahead(int i, int j, int n) { return wrap(j - i, n); }
 
 // Walks from the pair (a, b): direction +1 advances a and retreats b,
 // -1 the reverse. Appends the pairs found (not the start).
+// `pairs` counts the pairs scored; the walk stops (`stopped` set) once it
+// would pass o.maxPairs.
 std::vector<std::pair<int, int>> walk(const Contour& c, int a, int b, int direction, double thickness,
-                                      const ThinOptions& o) {
+                                      const ThinOptions& o, double& pairs, bool& stopped) {
   std::vector<std::pair<int, int>> out;
   const int n = c.n;
   for (int guard = 0; guard < n; ++guard) {
@@ -97,6 +99,14 @@ std::vector<std::pair<int, int>> walk(const Contour& c, int a, int b, int direct
     // thinning the slowest stage of tracing.
     const int shortReach = std::min(reach, std::max(2, int(std::ceil(0.25 * len / o.spacing))));
     for (int window : {shortReach, reach}) {
+      // A window scores about window^2 / 2 pairs: a section hundreds of px
+      // long (no stroke has one) would take minutes to walk.
+      const double windowPairs = 0.5 * (double(window) + 1) * (double(window) + 2);
+      if (pairs + windowPairs > o.maxPairs) {
+        stopped = true;
+        return out;
+      }
+      pairs += windowPairs;
       for (int da = 0; da <= window; ++da) {
         for (int db = 0; db <= window; ++db) {
           if (da == 0 && db == 0) continue;  // at least one must advance
@@ -128,7 +138,7 @@ std::vector<std::pair<int, int>> walk(const Contour& c, int a, int b, int direct
 CentralAxis centralAxis(const Shape& stroke, const ThinOptions& o) {
   CentralAxis result;
   if (!(o.spacing > 0.0) || o.lengthWeight < 0.0 || o.angleWeight < 0.0 || o.perpendicularWeight < 0.0 ||
-      !(o.maxOpposition > 0.0) || !(o.maxSkew > 0.0) || !(o.reach > 0.0)) {
+      !(o.maxOpposition > 0.0) || !(o.maxSkew > 0.0) || !(o.reach > 0.0) || !(o.maxPairs >= 0.0)) {
     result.diagnostics.push_back(
         makeDiagnostic(Severity::Error, "thin.bad-option", "a thinning option is out of its range (thin.h)"));
     return result;
@@ -200,8 +210,15 @@ CentralAxis centralAxis(const Shape& stroke, const ThinOptions& o) {
     return result;
   }
   // The pair (i, j) with i < j: the walk that advances i runs towards j.
-  const auto forward = walk(c, a0, b0, +1, thickness, o);
-  const auto backward = walk(c, a0, b0, -1, thickness, o);
+  double pairs = 0.0;
+  bool stopped = false;
+  const auto forward = walk(c, a0, b0, +1, thickness, o, pairs, stopped);
+  const auto backward = walk(c, a0, b0, -1, thickness, o, pairs, stopped);
+  result.pairsScored = pairs;
+  if (stopped)
+    result.diagnostics.push_back(makeDiagnostic(Severity::Warning, "thin.work-limit",
+                                                "the pairing walk stopped at the work limit (maxPairs): the axis is "
+                                                "the part found before it"));
 
   // Consecutive equal points (a tip on the last midpoint) are kept once.
   auto push = [&](Point p, double width) {

@@ -193,6 +193,7 @@ Trace traceImage(const geometry::GreyImage& image, const TraceOptions& options) 
   for (std::size_t k = 0; k < d.strokes.size(); ++k) {
     Shape& s = d.strokes[k];
     CentralAxis c = centralAxis(s, options.thin);
+    out.thinPairs += c.pairsScored;
     out.diagnostics.insert(out.diagnostics.end(), c.diagnostics.begin(), c.diagnostics.end());
     if (!c.ok() || c.axis.empty()) continue;
     TracedStroke t;

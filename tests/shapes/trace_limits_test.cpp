@@ -82,3 +82,26 @@ TEST(TraceLimits, AContourMillionsOfPixelsLongIsRefusedBeforeResampling) {
   EXPECT_GT(hi->x - lo->x, 1900.0);
   for (const auto& p : b.axis) EXPECT_NEAR(p.y, 2.0, 0.5);
 }
+
+TEST(TraceLimits, ThePairingWalkStopsAtItsBudget) {
+  // A bar 60 px thick and 600 long: its sections are 60 px, so each step of
+  // the walk scores hundreds of pairs. Table-driven budgets.
+  Shape bar;
+  bar.outer = {{0, 0}, {600, 0}, {600, 60}, {0, 60}};
+  struct Case {
+    double maxPairs;
+    bool stopped;
+  };
+  double full = 0;
+  for (const Case c : {Case{2e7, false}, Case{1e3, true}, Case{0, true}}) {
+    bifa::shapes::ThinOptions o;
+    o.maxPairs = c.maxPairs;
+    const bifa::shapes::CentralAxis a = bifa::shapes::centralAxis(bar, o);
+    EXPECT_TRUE(a.ok()) << c.maxPairs;
+    EXPECT_EQ(hasCode(a.diagnostics, "thin.work-limit"), c.stopped) << c.maxPairs;
+    EXPECT_LE(a.pairsScored, c.maxPairs);
+    EXPECT_FALSE(a.axis.empty());  // the first pair at least
+    if (!c.stopped) full = a.pairsScored;
+  }
+  EXPECT_GT(full, 1e3);  // the budget of the stopped case was below the need
+}

@@ -336,7 +336,8 @@ struct EvalRun {
   shapes::CharacterTraceScore last;  // the score of the character scored last
   std::vector<engine::LabelledCharacter> tracedPhase1, medianPhase1;  // matched strokes only
   std::vector<double> times;
-  std::vector<double> work;  // Trace::decomposeWork per character
+  std::vector<double> work;   // Trace::decomposeWork per character
+  std::vector<double> pairs;  // Trace::thinPairs per character
 };
 
 void scoreOne(const corpus::CorpusCharacter& character, const geometry::GreyImage& image, const GlyphFrame& frame,
@@ -345,6 +346,7 @@ void scoreOne(const corpus::CorpusCharacter& character, const geometry::GreyImag
   const shapes::Trace trace = shapes::traceImage(image);  // the pixels only
   run.times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   run.work.push_back(trace.decomposeWork);
+  run.pairs.push_back(trace.thinPairs);
   // The reference in the image's frame (for a degraded scan, rotated as the
   // scan was, so the scoring undoes the rotation).
   auto place = [&](geometry::Point p) {
@@ -420,6 +422,12 @@ void printRun(const char* title, const EvalRun& run, const engine::Analyzer& ana
     std::printf("  decomposition work per character: median %.3g, max %.3g contour samples (DecomposeOptions::maxWork "
                 "%.3g)\n",
                 w[w.size() / 2], w.back(), shapes::DecomposeOptions{}.maxWork);
+  std::vector<double> p = run.pairs;
+  std::sort(p.begin(), p.end());
+  if (!p.empty())
+    std::printf("  thinning work per character: median %.3g, max %.3g pairs scored (ThinOptions::maxPairs %.3g a "
+                "stroke)\n",
+                p[p.size() / 2], p.back(), shapes::ThinOptions{}.maxPairs);
   std::vector<double> t = run.times;
   std::sort(t.begin(), t.end());
   if (!t.empty())

@@ -37,6 +37,13 @@ namespace bifa::shapes {
 //   maxSkew              60    the section line is at most this far from
 //                              perpendicular to either velocity, degrees
 //   reach                3.1416  search distance along the contour, x |D|
+//   maxPairs             2e7   pairs the walks may score in all; past it the
+//                              axis is what was found ("thin.work-limit").
+//                              Every 4th TRAIN glyph at 256 px takes 1.6e4
+//                              pairs (median), 8.9e4 at most, all its strokes
+//                              together (bifa eval trace prints it); a section
+//                              hundreds of px long, which no stroke has,
+//                              would take minutes
 struct ThinOptions {
   double spacing = 1.0;
   double lengthWeight = 1.0;
@@ -45,6 +52,7 @@ struct ThinOptions {
   double maxOpposition = 60.0;
   double maxSkew = 60.0;
   double reach = 3.14159265358979323846;
+  double maxPairs = 2e7;
 };
 
 // One pair: the section line from A to B across the stroke.
@@ -58,6 +66,7 @@ struct CentralAxis {
   std::vector<double> widths;          // |D| at each axis point (0 at the two tips)
   std::vector<SectionLine> sections;   // the pairs, in axis order
   int firstPair = -1;                  // index in `sections` of the initial pair
+  double pairsScored = 0.0;            // by the walks (ThinOptions::maxPairs)
   Diagnostics diagnostics;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
@@ -69,7 +78,7 @@ inline constexpr long kMaxThinSamples = 1L << 18;
 // The central axis of one stroke (its outer contour; holes are ignored).
 // Errors: "thin.bad-option", "thin.degenerate" (under 3 points or no area),
 // "thin.too-long" (a contour over kMaxThinSamples samples: refused before
-// it is resampled);
+// it is resampled); Warning "thin.work-limit" (the walks reached maxPairs);
 // Warning "thin.no-pair" when no two contour points can be paired (a blob
 // with no sides): the axis is then the stroke's centroid alone.
 [[nodiscard]] CentralAxis centralAxis(const Shape& stroke, const ThinOptions& options = {});

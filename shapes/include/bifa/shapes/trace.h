@@ -59,6 +59,7 @@ struct Trace {
   std::vector<TracedStroke> strokes;  // in writing order
   std::vector<DecompositionStep> steps;
   double decomposeWork = 0.0;         // Decomposition::work (DecomposeOptions::maxWork bounds it)
+  double thinPairs = 0.0;             // CentralAxis::pairsScored, summed over the strokes
   Diagnostics diagnostics;            // of every stage, in order
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
