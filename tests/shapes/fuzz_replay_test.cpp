@@ -11,5 +11,5 @@ TEST(FuzzReplay, Decompose) {
 }
 
 TEST(FuzzReplay, Samples) {
-  EXPECT_GE(bifa::test::replayFuzzCorpus("shapes", "samples_fuzz", bifa::fuzz::samples_fuzz::fuzzOne), 19u);
+  EXPECT_GE(bifa::test::replayFuzzCorpus("shapes", "samples_fuzz", bifa::fuzz::samples_fuzz::fuzzOne), 319u);
 }
