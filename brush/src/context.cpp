@@ -24,6 +24,165 @@ double rayToPolyline(Point p, Point dir, const Polyline& line) {
   return best;
 }
 
+// The fast path's pruning slack (px): a box or a point this close to a
+// bound is treated as touching it. The plain loop's own tests round at
+// ~1e-13 px on 400-frame coordinates, so nothing it accepts lies beyond.
+constexpr double kPruneSlack = 1e-6;
+
+// A run of kChunkEdges consecutive edges of a neighbour's trajectory and
+// their bounding box.
+constexpr std::size_t kChunkEdges = 8;
+struct EdgeChunk {
+  double x0, y0, x1, y1;
+  std::size_t first, last;  // edges [first, last): line[i] -> line[i + 1]
+};
+
+void appendChunks(const Polyline& line, std::vector<EdgeChunk>& out) {
+  for (std::size_t first = 0; first + 1 < line.size(); first += kChunkEdges) {
+    const std::size_t last = std::min(first + kChunkEdges, line.size() - 1);
+    EdgeChunk c{line[first].x, line[first].y, line[first].x, line[first].y, first, last};
+    for (std::size_t i = first + 1; i <= last; ++i) {
+      c.x0 = std::min(c.x0, line[i].x), c.x1 = std::max(c.x1, line[i].x);
+      c.y0 = std::min(c.y0, line[i].y), c.y1 = std::max(c.y1, line[i].y);
+    }
+    out.push_back(c);
+  }
+}
+
+// Distance from p to an axis-aligned box (0 inside); NaN for a box with a
+// non-finite corner, which no pruning test then skips.
+double boxDistance(Point p, double x0, double y0, double x1, double y1) {
+  const double dx = std::max({x0 - p.x, 0.0, p.x - x1}), dy = std::max({y0 - p.y, 0.0, p.y - y1});
+  if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1)))
+    return std::numeric_limits<double>::quiet_NaN();
+  return std::hypot(dx, dy);
+}
+
+// Both rays of rayToPolyline, p + t * dir and p - t * dir, over the edges of
+// one chunk, into bestPlus and bestMinus. The same arithmetic as
+// rayToPolyline: for -dir its den, t and u are -den, -t and u exactly
+// (negation commutes with IEEE rounding), so one pass gives both.
+void raysOverChunk(Point p, Point dir, const Polyline& line, const EdgeChunk& c, double& bestPlus, double& bestMinus) {
+  for (std::size_t i = c.first; i < c.last; ++i) {
+    const Point e = line[i + 1] - line[i];
+    const double den = dir.x * e.y - dir.y * e.x;
+    if (std::abs(den) < 1e-12) continue;
+    const Point w = line[i] - p;
+    const double t = (w.x * e.y - w.y * e.x) / den;
+    const double u = (w.x * dir.y - w.y * dir.x) / den;
+    if (!(u >= 0 && u <= 1)) continue;
+    if (t > 0) bestPlus = std::min(bestPlus, t);
+    if (-t > 0) bestMinus = std::min(bestMinus, -t);
+  }
+}
+
+// Whether no edge of the chunk can give either ray a distance below
+// `bound`: the box is farther than that from p, or wholly on one side of
+// the rays' line.
+bool chunkOutOfReach(Point p, Point dir, const EdgeChunk& c, double bound) {
+  if (boxDistance(p, c.x0, c.y0, c.x1, c.y1) > bound + kPruneSlack) return true;
+  int above = 0, below = 0;
+  for (const Point q : {Point{c.x0, c.y0}, Point{c.x1, c.y0}, Point{c.x0, c.y1}, Point{c.x1, c.y1}}) {
+    const double side = dir.x * (q.y - p.y) - dir.y * (q.x - p.x);
+    above += side > kPruneSlack;
+    below += side < -kPruneSlack;
+  }
+  return above == 4 || below == 4;
+}
+
+struct Touch {
+  double arc, gap;
+};
+
+// Touches on the body: other strokes' free ends within the tolerance, away
+// from this segment's own ends (there they are joins or crossings, not a
+// stroke set against this one). `prune`: skip the distance for ends
+// farther than the tolerance from the trajectory's bounding box, and the
+// projection for ends beyond the tolerance (neither can touch).
+std::vector<Touch> bodyTouches(const Polyline& trajectory, double len, std::span<const Neighbour> others, bool prune) {
+  double x0 = trajectory.front().x, y0 = trajectory.front().y, x1 = x0, y1 = y0;
+  for (const Point& q : trajectory) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  std::vector<Touch> touches;
+  for (const Neighbour& n : others) {
+    if (!n.trajectory || n.trajectory->size() < 2) continue;
+    for (int side = 0; side < 2; ++side) {
+      if (!(side ? n.freeEnd : n.freeStart)) continue;
+      const Point e = side ? n.trajectory->back() : n.trajectory->front();
+      if (prune && boxDistance(e, x0, y0, x1, y1) > kTouchGapTolerance + kPruneSlack) continue;
+      const double gap = geometry::distanceToPolyline(e, trajectory);
+      if (prune && !(gap <= kTouchGapTolerance)) continue;
+      const double arc = geometry::projectArcLength(e, trajectory);
+      if (gap <= kTouchGapTolerance && arc > 2.0 && arc < len - 2.0) touches.push_back({arc, gap});
+    }
+  }
+  return touches;
+}
+
+// knotContexts and knotContextsReference: the plain loops (fast = false),
+// or the rays pruned by chunk boxes and both directions solved in one pass.
+std::vector<KnotContext> contexts(const Polyline& trajectory, std::span<const double> fractions,
+                                  std::span<const Neighbour> others, bool fast) {
+  std::vector<KnotContext> out(fractions.size());
+  const double len = geometry::length(trajectory);
+  if (trajectory.size() < 2 || !(len > 0.0)) return out;
+
+  const std::vector<Touch> touches = bodyTouches(trajectory, len, others, fast);
+  double medianGap = 0.0;
+  if (!touches.empty()) {
+    std::vector<double> gaps;
+    for (const Touch& t : touches) gaps.push_back(t.gap);
+    std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
+    medianGap = gaps[gaps.size() / 2];
+  }
+
+  // Per neighbour, its chunks [chunkEnd[j - 1], chunkEnd[j]).
+  std::vector<EdgeChunk> chunks;
+  std::vector<std::size_t> chunkEnd;
+  if (fast) {
+    for (const Neighbour& n : others) {
+      if (n.trajectory) appendChunks(*n.trajectory, chunks);
+      chunkEnd.push_back(chunks.size());
+    }
+  }
+
+  for (std::size_t k = 0; k < fractions.size(); ++k) {
+    KnotContext& c = out[k];
+    const double s = std::clamp(fractions[k], 0.0, 1.0) * len;
+    const Point p = geometry::pointAt(trajectory, s);
+    const Point d = travelDirection(trajectory, s, len);
+    const Point right{-d.y, d.x};  // y down: travel +x -> +y, the +deviation side
+    c.x = p.x, c.y = p.y, c.dx = d.x, c.dy = d.y;
+    if (fast) {
+      // Distances past kRoomCap are capped below, so chunks beyond it (or
+      // beyond both rays' nearest hit so far) cannot change the result.
+      double bestRight = kRoomCap, bestLeft = kRoomCap;
+      for (std::size_t j = 0, from = 0; j < others.size(); from = chunkEnd[j++]) {
+        if (!others[j].trajectory) continue;
+        for (std::size_t q = from; q < chunkEnd[j]; ++q)
+          if (!chunkOutOfReach(p, right, chunks[q], std::max(bestRight, bestLeft)))
+            raysOverChunk(p, right, *others[j].trajectory, chunks[q], bestRight, bestLeft);
+      }
+      c.roomRight = std::min(c.roomRight, bestRight);
+      c.roomLeft = std::min(c.roomLeft, bestLeft);
+    } else {
+      for (const Neighbour& n : others) {
+        if (!n.trajectory) continue;
+        c.roomRight = std::min(c.roomRight, rayToPolyline(p, right, *n.trajectory));
+        c.roomLeft = std::min(c.roomLeft, rayToPolyline(p, -right, *n.trajectory));
+      }
+    }
+    c.roomRight = std::min(c.roomRight, kRoomCap);
+    c.roomLeft = std::min(c.roomLeft, kRoomCap);
+    if (touches.empty()) continue;
+    const Touch* near = nullptr;
+    for (const Touch& t : touches)
+      if (!near || std::fabs(t.arc - s) < std::fabs(near->arc - s)) near = &t;
+    c.touched = true;
+    c.touchGap = std::fabs(near->arc - s) <= kTouchGapReach ? near->gap : medianGap;
+  }
+  return out;
+}
+
 }  // namespace
 
 Point travelDirection(const Polyline& line, double s, double len) {
@@ -47,56 +206,12 @@ std::vector<double> knotFractions(const StrokeProfile& profile, double length) {
 
 std::vector<KnotContext> knotContexts(const Polyline& trajectory, std::span<const double> fractions,
                                       std::span<const Neighbour> others) {
-  std::vector<KnotContext> out(fractions.size());
-  const double len = geometry::length(trajectory);
-  if (trajectory.size() < 2 || !(len > 0.0)) return out;
+  return contexts(trajectory, fractions, others, true);
+}
 
-  // Touches on the body: other strokes' free ends within the tolerance, away
-  // from this segment's own ends (there they are joins or crossings, not a
-  // stroke set against this one).
-  struct Touch {
-    double arc, gap;
-  };
-  std::vector<Touch> touches;
-  for (const Neighbour& n : others) {
-    if (!n.trajectory || n.trajectory->size() < 2) continue;
-    for (int side = 0; side < 2; ++side) {
-      if (!(side ? n.freeEnd : n.freeStart)) continue;
-      const Point e = side ? n.trajectory->back() : n.trajectory->front();
-      const double gap = geometry::distanceToPolyline(e, trajectory), arc = geometry::projectArcLength(e, trajectory);
-      if (gap <= kTouchGapTolerance && arc > 2.0 && arc < len - 2.0) touches.push_back({arc, gap});
-    }
-  }
-  double medianGap = 0.0;
-  if (!touches.empty()) {
-    std::vector<double> gaps;
-    for (const Touch& t : touches) gaps.push_back(t.gap);
-    std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
-    medianGap = gaps[gaps.size() / 2];
-  }
-
-  for (std::size_t k = 0; k < fractions.size(); ++k) {
-    KnotContext& c = out[k];
-    const double s = std::clamp(fractions[k], 0.0, 1.0) * len;
-    const Point p = geometry::pointAt(trajectory, s);
-    const Point d = travelDirection(trajectory, s, len);
-    const Point right{-d.y, d.x};  // y down: travel +x -> +y, the +deviation side
-    c.x = p.x, c.y = p.y, c.dx = d.x, c.dy = d.y;
-    for (const Neighbour& n : others) {
-      if (!n.trajectory) continue;
-      c.roomRight = std::min(c.roomRight, rayToPolyline(p, right, *n.trajectory));
-      c.roomLeft = std::min(c.roomLeft, rayToPolyline(p, -right, *n.trajectory));
-    }
-    c.roomRight = std::min(c.roomRight, kRoomCap);
-    c.roomLeft = std::min(c.roomLeft, kRoomCap);
-    if (touches.empty()) continue;
-    const Touch* near = nullptr;
-    for (const Touch& t : touches)
-      if (!near || std::fabs(t.arc - s) < std::fabs(near->arc - s)) near = &t;
-    c.touched = true;
-    c.touchGap = std::fabs(near->arc - s) <= kTouchGapReach ? near->gap : medianGap;
-  }
-  return out;
+std::vector<KnotContext> knotContextsReference(const Polyline& trajectory, std::span<const double> fractions,
+                                               std::span<const Neighbour> others) {
+  return contexts(trajectory, fractions, others, false);
 }
 
 std::vector<KnotContext> strokeContext(const CharacterInput& character, std::size_t stroke,

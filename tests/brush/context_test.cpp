@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace bifa::brush {
 namespace {
@@ -179,6 +180,76 @@ TEST(KnotContext, AStrokeIsNotItsOwnNeighbour) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_NEAR(c[0].roomRight, 70.0, 1e-9);  // not 40: segment 1 is the same trajectory
   EXPECT_TRUE(strokeContext(ch, 0, StrokeProfile{}).empty());  // a profile without context slopes
+}
+
+// The pruned rays of knotContexts against the plain loops of
+// knotContextsReference, field by field and exactly, on random characters:
+// long wavy neighbours (many chunks), short ones, axis-parallel and
+// collinear ones (flat boxes, edges along the rays' line), neighbours
+// passing through the knots, ends near the body, and far-away strokes.
+TEST(KnotContext, PrunedRaysMatchThePlainLoops) {
+  using geometry::Point;
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> coord(0.0, 400.0), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> points(2, 90), kind(0, 5);
+  long compared = 0, touchedKnots = 0, roomed = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto make = [&](int k) {
+      Polyline line;
+      const int n = points(rng);
+      const Point a{coord(rng), coord(rng)}, b{coord(rng), coord(rng)};
+      for (int i = 0; i < n; ++i) {
+        const double t = double(i) / std::max(1, n - 1);
+        Point q = a + (b - a) * t;
+        if (k == 0) q += Point{6.0 * std::sin(9.0 * t + trial), 6.0 * std::cos(7.0 * t)};  // wavy
+        if (k == 1) q.y = a.y;                                                               // horizontal
+        if (k == 2) q.x = a.x;                                                               // vertical
+        if (k == 3) q = Point{std::round(q.x), std::round(q.y)};                             // on the pixel grid
+        line.push_back(q);
+      }
+      return line;
+    };
+    const Polyline self = make(kind(rng));
+    std::vector<Polyline> lines;
+    const int count = 1 + trial % 14;
+    for (int j = 0; j < count; ++j) {
+      Polyline line = make(kind(rng));
+      if (j % 4 == 1 && line.size() >= 2) {
+        // An end set near the body, or a line through a knot.
+        const Point on = geometry::pointAt(self, unit(rng) * geometry::length(self));
+        line.back() = on + Point{unit(rng) * 10.0 - 5.0, unit(rng) * 10.0 - 5.0};
+      }
+      if (j % 5 == 2) line = {self.front() + Point{0.0, 30.0}, self.back() + Point{0.0, 30.0}};  // parallel
+      if (j % 7 == 3) line = {self[self.size() / 2], self[self.size() / 2] + Point{50.0, 0.0}};  // from the body
+      lines.push_back(std::move(line));
+    }
+    std::vector<Neighbour> others;
+    for (std::size_t j = 0; j < lines.size(); ++j) others.push_back({&lines[j], j % 3 != 0, j % 2 == 0});
+    if (trial % 9 == 0) others.push_back({nullptr, true, true});
+    std::vector<double> fractions;
+    for (int k = 0; k < 12; ++k) fractions.push_back(k < 2 ? double(k) : unit(rng));
+    const std::vector<KnotContext> fast = knotContexts(self, fractions, others);
+    const std::vector<KnotContext> plain = knotContextsReference(self, fractions, others);
+    ASSERT_EQ(fast.size(), plain.size());
+    for (std::size_t k = 0; k < fast.size(); ++k) {
+      const KnotContext &f = fast[k], &r = plain[k];
+      EXPECT_EQ(f.roomRight, r.roomRight) << "trial " << trial << " knot " << k;
+      EXPECT_EQ(f.roomLeft, r.roomLeft) << "trial " << trial << " knot " << k;
+      EXPECT_EQ(f.touched, r.touched) << "trial " << trial << " knot " << k;
+      EXPECT_EQ(f.touchGap, r.touchGap) << "trial " << trial << " knot " << k;
+      EXPECT_EQ(f.x, r.x);
+      EXPECT_EQ(f.y, r.y);
+      EXPECT_EQ(f.dx, r.dx);
+      EXPECT_EQ(f.dy, r.dy);
+      ++compared;
+      touchedKnots += r.touched;
+      roomed += r.roomRight < kRoomCap || r.roomLeft < kRoomCap;
+    }
+  }
+  // Not vacuous: most knots have a neighbour within reach, many a touch.
+  EXPECT_EQ(compared, 400 * 12);
+  EXPECT_GT(roomed, compared / 2);
+  EXPECT_GT(touchedKnots, compared / 10);
 }
 
 }  // namespace

@@ -44,9 +44,17 @@ geometry::Point travelDirection(const Polyline& line, double s, double length);
 [[nodiscard]] std::vector<double> knotFractions(const StrokeProfile& profile, double length);
 
 // The context of `trajectory` at each fraction in `fractions`, against the
-// segments of the character's other trajectories.
+// segments of the character's other trajectories. The rays are pruned by
+// bounding boxes of runs of the neighbours' edges; the result is the same as
+// knotContextsReference's.
 [[nodiscard]] std::vector<KnotContext> knotContexts(const Polyline& trajectory, std::span<const double> fractions,
                                       std::span<const Neighbour> others);
+
+// The same by the plain loops (every knot's rays against every edge of every
+// neighbour): the reference knotContexts is tested against.
+[[nodiscard]] std::vector<KnotContext> knotContextsReference(const Polyline& trajectory,
+                                                             std::span<const double> fractions,
+                                                             std::span<const Neighbour> others);
 
 // The contexts of stroke `stroke` of a character for `profile` (one per
 // range): its neighbours are the strokes of the other trajectories, where a
