@@ -124,27 +124,6 @@ bool commonTangent(const Ellipse& e0, const Ellipse& e1, int side, Point& normal
   return false;
 }
 
-// Convex hull (Andrew's monotone chain), positive orientation.
-Polyline convexHull(Polyline pts) {
-  std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  if (pts.size() < 3) return pts;
-  const auto cross = [](const Point& o, const Point& a, const Point& b) {
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-  };
-  Polyline h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 Polyline ellipsePolygon(const Ellipse& e, double flatness) {
   Polyline out;
   const int n = std::max(8, int(std::ceil(kTwoPi / arcStep(e, flatness))));
@@ -483,6 +462,78 @@ Polyline envelopePolygon(int i0, int i1, const std::vector<Ellipse>& es, const d
 
 namespace detail {
 
+bool lessXY(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+void sortRunsByXY(Polyline& pts) {
+  // Natural merge sort: maximal non-descending runs, or strictly descending
+  // ones reversed (so equal points never swap places needlessly), merged
+  // pairwise until one is left. Any input comes out sorted; the order is
+  // std::sort's up to equal points, which are the same values.
+  std::vector<std::size_t> bounds{0};
+  for (std::size_t i = 0; i < pts.size();) {
+    std::size_t j = i + 1;
+    if (j < pts.size() && lessXY(pts[j], pts[i])) {
+      while (j < pts.size() && lessXY(pts[j], pts[j - 1])) ++j;
+      std::reverse(pts.begin() + std::ptrdiff_t(i), pts.begin() + std::ptrdiff_t(j));
+    } else {
+      while (j < pts.size() && !lessXY(pts[j], pts[j - 1])) ++j;
+    }
+    bounds.push_back(j);
+    i = j;
+  }
+  Polyline buffer(pts.size());
+  while (bounds.size() > 2) {
+    std::vector<std::size_t> merged{0};
+    for (std::size_t r = 0; r + 1 < bounds.size(); r += 2) {
+      const auto first = pts.begin() + std::ptrdiff_t(bounds[r]);
+      const auto mid = pts.begin() + std::ptrdiff_t(bounds[r + 1]);
+      const auto last = r + 2 < bounds.size() ? pts.begin() + std::ptrdiff_t(bounds[r + 2]) : mid;
+      std::merge(first, mid, mid, last, buffer.begin() + std::ptrdiff_t(bounds[r]), lessXY);
+      merged.push_back(std::size_t(last - pts.begin()));
+    }
+    pts.swap(buffer);
+    bounds.swap(merged);
+  }
+}
+
+namespace {
+
+// Andrew's monotone chain over points sorted by lessXY.
+Polyline hullOfSorted(const Polyline& pts) {
+  if (pts.size() < 3) return pts;
+  const auto cross = [](const Point& o, const Point& a, const Point& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  Polyline h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+}  // namespace
+
+Polyline convexHull(Polyline pts) {
+  std::sort(pts.begin(), pts.end(), lessXY);
+  return hullOfSorted(pts);
+}
+
+Polyline hullOfPolygons(const Polyline& a, const Polyline& b) {
+  Polyline pts;
+  pts.reserve(a.size() + b.size());
+  pts.insert(pts.end(), a.begin(), a.end());
+  pts.insert(pts.end(), b.begin(), b.end());
+  sortRunsByXY(pts);
+  return hullOfSorted(pts);
+}
+
 // Stage 1 (seed 000 §4.1: the footprint follows the profile range by range).
 std::vector<double> sampleArcLengths(const Polyline& trajectory, const ArcWalker& walk, const StrokeProfile& profile,
                                      const SweepParams& params, double scale) {
@@ -591,6 +642,8 @@ Tangents solveTangents(const std::vector<Ellipse>& es, const std::vector<KnownTa
   t.minus.resize(m), t.plus.resize(m), t.good.resize(m);
   // Their tangent points: side -1 on footprints i and i+1, side +1 likewise.
   t.minus0.resize(m), t.minus1.resize(m), t.plus0.resize(m), t.plus1.resize(m);
+  Polyline polygon;          // ellipsePolygon(es[polygonOf], flat)
+  std::size_t polygonOf = m;  // none yet
   for (std::size_t i = 0; i < m; ++i) {
     Point a = known[i].minus, b = known[i].plus;
     const bool warm = i > 0 && t.good[i - 1];
@@ -609,10 +662,13 @@ Tangents solveTangents(const std::vector<Ellipse>& es, const std::vector<KnownTa
     t.minus[i] = a;
     t.plus[i] = b;
     if (!ok) {
-      Polyline pts = ellipsePolygon(es[i], flat);
-      const Polyline q = ellipsePolygon(es[i + 1], flat);
-      pts.insert(pts.end(), q.begin(), q.end());
-      pieces.emit(convexHull(std::move(pts)));
+      // Runs of bad intervals share footprints: footprint i's polygon is
+      // the one made for interval i - 1's far end.
+      if (polygonOf != i) polygon = ellipsePolygon(es[i], flat);
+      Polyline next = ellipsePolygon(es[i + 1], flat);
+      pieces.emit(hullOfPolygons(polygon, next));
+      polygon = std::move(next);
+      polygonOf = i + 1;
     }
   }
   return t;

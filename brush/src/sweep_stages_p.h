@@ -119,6 +119,20 @@ struct RefinedSamples {
 RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile, const BrushParams& brush,
                              const SweepParams& params, double scale, const std::vector<double>& at);
 
+// Stage 3's hulls. lessXY orders points by x, then y. sortRunsByXY sorts
+// as std::sort(lessXY) does (the same sequence: points that compare equal
+// are equal), by merging the input's monotone runs: O(n log runs), and a
+// footprint polygon is two runs (its x falls from the rightmost point, then
+// rises), where std::sort spent a third of solveTangents' time. convexHull
+// is Andrew's monotone chain after std::sort, positively oriented, as
+// points sorted by lessXY when fewer than 3; hullOfPolygons(a, b) is
+// convexHull of a's points then b's, sorted by sortRunsByXY: the same
+// polygon.
+bool lessXY(const Point& a, const Point& b);
+void sortRunsByXY(Polyline& pts);
+Polyline convexHull(Polyline pts);
+Polyline hullOfPolygons(const Polyline& a, const Polyline& b);
+
 // Stage 3 output, per interval (m entries each): the unit normals of the two
 // common tangents (side -1, +1), whether the interval is good (both found,
 // both tangent segments running forward along the chord), and the tangent
