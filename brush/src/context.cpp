@@ -37,25 +37,32 @@ struct EdgeChunk {
   std::size_t first, last;  // edges [first, last): line[i] -> line[i + 1]
 };
 
-void appendChunks(const Polyline& line, std::vector<EdgeChunk>& out) {
-  for (std::size_t first = 0; first + 1 < line.size(); first += kChunkEdges) {
-    const std::size_t last = std::min(first + kChunkEdges, line.size() - 1);
-    EdgeChunk c{line[first].x, line[first].y, line[first].x, line[first].y, first, last};
-    for (std::size_t i = first + 1; i <= last; ++i) {
-      c.x0 = std::min(c.x0, line[i].x), c.x1 = std::max(c.x1, line[i].x);
-      c.y0 = std::min(c.y0, line[i].y), c.y1 = std::max(c.y1, line[i].y);
-    }
-    out.push_back(c);
+// The box of points first..last of a line, from line[first] on: a NaN
+// point after the first is left out (min and max keep their first
+// argument against NaN; its edges never hit, as rayToPolyline's tests
+// fail on NaN), a NaN first point makes the box NaN (never pruned).
+EdgeChunk boxOf(const Polyline& line, std::size_t first, std::size_t last) {
+  EdgeChunk c{line[first].x, line[first].y, line[first].x, line[first].y, first, last};
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    c.x0 = std::min(c.x0, line[i].x), c.x1 = std::max(c.x1, line[i].x);
+    c.y0 = std::min(c.y0, line[i].y), c.y1 = std::max(c.y1, line[i].y);
   }
+  return c;
 }
 
-// Distance from p to an axis-aligned box (0 inside); NaN for a box with a
-// non-finite corner, which no pruning test then skips.
-double boxDistance(Point p, double x0, double y0, double x1, double y1) {
-  const double dx = std::max({x0 - p.x, 0.0, p.x - x1}), dy = std::max({y0 - p.y, 0.0, p.y - y1});
-  if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1)))
-    return std::numeric_limits<double>::quiet_NaN();
-  return std::hypot(dx, dy);
+void appendChunks(const Polyline& line, std::vector<EdgeChunk>& out) {
+  for (std::size_t first = 0; first + 1 < line.size(); first += kChunkEdges)
+    out.push_back(boxOf(line, first, std::min(first + kChunkEdges, line.size() - 1)));
+}
+
+// Whether p lies farther than `reach` from an axis-aligned box. False when
+// p or the box's low corner is NaN (the caller then keeps the box, which is
+// always safe); the boxes here have NaN bounds only in pairs (min and max
+// pass a NaN through only from their first point). Squared, without hypot:
+// only the comparison matters, and its rounding is far inside kPruneSlack.
+bool beyond(Point p, double x0, double y0, double x1, double y1, double reach) {
+  const double dx = std::max(std::max(x0 - p.x, p.x - x1), 0.0), dy = std::max(std::max(y0 - p.y, p.y - y1), 0.0);
+  return dx * dx + dy * dy > reach * reach;
 }
 
 // Both rays of rayToPolyline, p + t * dir and p - t * dir, over the edges of
@@ -80,7 +87,7 @@ void raysOverChunk(Point p, Point dir, const Polyline& line, const EdgeChunk& c,
 // `bound`: the box is farther than that from p, or wholly on one side of
 // the rays' line.
 bool chunkOutOfReach(Point p, Point dir, const EdgeChunk& c, double bound) {
-  if (boxDistance(p, c.x0, c.y0, c.x1, c.y1) > bound + kPruneSlack) return true;
+  if (beyond(p, c.x0, c.y0, c.x1, c.y1, bound + kPruneSlack)) return true;
   int above = 0, below = 0;
   for (const Point q : {Point{c.x0, c.y0}, Point{c.x1, c.y0}, Point{c.x0, c.y1}, Point{c.x1, c.y1}}) {
     const double side = dir.x * (q.y - p.y) - dir.y * (q.x - p.x);
@@ -108,7 +115,7 @@ std::vector<Touch> bodyTouches(const Polyline& trajectory, double len, std::span
     for (int side = 0; side < 2; ++side) {
       if (!(side ? n.freeEnd : n.freeStart)) continue;
       const Point e = side ? n.trajectory->back() : n.trajectory->front();
-      if (prune && boxDistance(e, x0, y0, x1, y1) > kTouchGapTolerance + kPruneSlack) continue;
+      if (prune && beyond(e, x0, y0, x1, y1, kTouchGapTolerance + kPruneSlack)) continue;
       const double gap = geometry::distanceToPolyline(e, trajectory);
       if (prune && !(gap <= kTouchGapTolerance)) continue;
       const double arc = geometry::projectArcLength(e, trajectory);
@@ -135,12 +142,15 @@ std::vector<KnotContext> contexts(const Polyline& trajectory, std::span<const do
     medianGap = gaps[gaps.size() / 2];
   }
 
-  // Per neighbour, its chunks [chunkEnd[j - 1], chunkEnd[j]).
-  std::vector<EdgeChunk> chunks;
+  // Per neighbour, its chunks [chunkEnd[j - 1], chunkEnd[j]) and a box
+  // around them all (tested first: most neighbours are out of reach).
+  std::vector<EdgeChunk> chunks, whole;
   std::vector<std::size_t> chunkEnd;
   if (fast) {
     for (const Neighbour& n : others) {
-      if (n.trajectory) appendChunks(*n.trajectory, chunks);
+      const bool edges = n.trajectory && n.trajectory->size() >= 2;
+      if (edges) appendChunks(*n.trajectory, chunks);
+      whole.push_back(edges ? boxOf(*n.trajectory, 0, n.trajectory->size() - 1) : EdgeChunk{});
       chunkEnd.push_back(chunks.size());
     }
   }
@@ -157,7 +167,8 @@ std::vector<KnotContext> contexts(const Polyline& trajectory, std::span<const do
       // beyond both rays' nearest hit so far) cannot change the result.
       double bestRight = kRoomCap, bestLeft = kRoomCap;
       for (std::size_t j = 0, from = 0; j < others.size(); from = chunkEnd[j++]) {
-        if (!others[j].trajectory) continue;
+        if (!others[j].trajectory || from == chunkEnd[j]) continue;
+        if (chunkOutOfReach(p, right, whole[j], std::max(bestRight, bestLeft))) continue;
         for (std::size_t q = from; q < chunkEnd[j]; ++q)
           if (!chunkOutOfReach(p, right, chunks[q], std::max(bestRight, bestLeft)))
             raysOverChunk(p, right, *others[j].trajectory, chunks[q], bestRight, bestLeft);

@@ -221,6 +221,12 @@ TEST(KnotContext, PrunedRaysMatchThePlainLoops) {
       }
       if (j % 5 == 2) line = {self.front() + Point{0.0, 30.0}, self.back() + Point{0.0, 30.0}};  // parallel
       if (j % 7 == 3) line = {self[self.size() / 2], self[self.size() / 2] + Point{50.0, 0.0}};  // from the body
+      if (trial % 11 == 5 && j == 0 && line.size() > 9) {
+        // Unchecked input (only the drawn stroke's own trajectory is
+        // checked): NaN points, one opening an 8-edge run.
+        line[8] = {std::nan(""), line[8].y};
+        line[line.size() / 2 + 1] = {line[1].x, std::nan("")};
+      }
       lines.push_back(std::move(line));
     }
     std::vector<Neighbour> others;
