@@ -219,35 +219,38 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
                        std::string(path) + "/anchoredEnds"));
   for (std::size_t k = 0; k < profile.ranges.size(); ++k) {
     const ProfileRange& r = profile.ranges[k];
-    const std::string p = base + "/" + std::to_string(k);
+    // The range's path, built only for a diagnostic (sweepOutline validates
+    // every stroke's adapted profile; nearly all pass).
+    const auto p = [&] { return base + "/" + std::to_string(k); };
     for (auto [name, v] : {std::pair{"deviation", r.deviation}, std::pair{"angle", r.angle},
                            std::pair{"from", r.from}, std::pair{"to", r.to}})
       if (!std::isfinite(v))
-        out.push_back(diag(Severity::Error, "profile.not-finite", std::string(name) + " is not a finite number", p + "/" + name));
+        out.push_back(diag(Severity::Error, "profile.not-finite", std::string(name) + " is not a finite number", p() + "/" + name));
     for (auto [name, v] : {std::pair{"major", r.major}, std::pair{"minor", r.minor}})
       if (!(std::isfinite(v) && v > 0.0))
         out.push_back(diag(Severity::Error, "profile.bad-radius",
-                           std::string(name) + " radius must be a finite number > 0", p + "/" + name));
+                           std::string(name) + " radius must be a finite number > 0", p() + "/" + name));
     if (std::isfinite(r.from) && std::isfinite(r.to)) {
       if (r.from < -kEps || r.to > 100.0 + kEps)
-        out.push_back(diag(Severity::Error, "profile.range-out-of-bounds", "range must lie within [0, 100] percent", p));
+        out.push_back(diag(Severity::Error, "profile.range-out-of-bounds", "range must lie within [0, 100] percent", p()));
       if (!(r.to > r.from))
-        out.push_back(diag(Severity::Error, "profile.empty-range", "range needs to > from", p));
+        out.push_back(diag(Severity::Error, "profile.empty-range", "range needs to > from", p()));
     }
     if (k == 0 && std::fabs(r.from) > kEps)
-      out.push_back(diag(Severity::Error, "profile.range-hole", "the first range must start at 0%", p + "/from"));
+      out.push_back(diag(Severity::Error, "profile.range-hole", "the first range must start at 0%", p() + "/from"));
     if (k + 1 == profile.ranges.size() && std::fabs(r.to - 100.0) > kEps)
-      out.push_back(diag(Severity::Error, "profile.range-hole", "the last range must end at 100%", p + "/to"));
-    std::vector<std::pair<std::string, const ProfileRange::Slopes*>> slopeSets = {{"byLength", &r.byLength},
-                                                                                   {"byStrokes", &r.byStrokes}};
-    for (std::size_t j = 0; j < kContextTerms; ++j) slopeSets.push_back({std::string(kContextKeys[j]), &r.byContext[j]});
+      out.push_back(diag(Severity::Error, "profile.range-hole", "the last range must end at 100%", p() + "/to"));
+    std::array<std::pair<std::string_view, const ProfileRange::Slopes*>, 2 + kContextTerms> slopeSets;
+    slopeSets[0] = {"byLength", &r.byLength};
+    slopeSets[1] = {"byStrokes", &r.byStrokes};
+    for (std::size_t j = 0; j < kContextTerms; ++j) slopeSets[2 + j] = {kContextKeys[j], &r.byContext[j]};
     for (const auto& [key, sl] : slopeSets)
       for (auto [name, v] : {std::pair{"deviation", sl->deviation}, std::pair{"major", sl->major},
                              std::pair{"minor", sl->minor}, std::pair{"angle", sl->angle}})
         if (!(std::isfinite(v) && std::fabs(v) <= 20.0))
           out.push_back(diag(Severity::Error, "profile.bad-slope",
                              std::string(key) + "." + name + " must be a finite number within [-20, 20] per doubling",
-                             p + "/" + key + "/" + name));
+                             p() + "/" + std::string(key) + "/" + name));
     for (auto [key, sl] : {std::pair{"joinedStart", &r.joinedStart}, std::pair{"joinedEnd", &r.joinedEnd}})
       for (auto [name, v, limit] : {std::tuple{"deviation", sl->deviation, 60.0}, std::tuple{"major", sl->major, 60.0},
                                     std::tuple{"minor", sl->minor, 60.0}, std::tuple{"angle", sl->angle, 180.0}})
@@ -255,17 +258,17 @@ Diagnostics validate(const StrokeProfile& profile, std::string_view path) {
           out.push_back(diag(Severity::Error, "profile.bad-join",
                              std::string(key) + "." + name + " must be a finite number within [-" +
                                  std::to_string(int(limit)) + ", " + std::to_string(int(limit)) + "]",
-                             p + "/" + key + "/" + name));
+                             p() + "/" + std::string(key) + "/" + name));
     if (k > 0) {
       const double prevTo = profile.ranges[k - 1].to;
       if (r.from < prevTo - kEps)
         out.push_back(diag(Severity::Error, "profile.range-overlap",
                            "range starts at " + std::to_string(r.from) + "% before the previous one ends at " +
                                std::to_string(prevTo) + "%",
-                           p + "/from"));
+                           p() + "/from"));
       else if (r.from > prevTo + kEps)
         out.push_back(diag(Severity::Error, "profile.range-hole",
-                           "hole between " + std::to_string(prevTo) + "% and " + std::to_string(r.from) + "%", p + "/from"));
+                           "hole between " + std::to_string(prevTo) + "% and " + std::to_string(r.from) + "%", p() + "/from"));
     }
   }
   return out;
