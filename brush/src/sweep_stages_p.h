@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace bifa::brush::detail {
@@ -67,8 +68,10 @@ struct Ellipse {
 class PieceSink {
 public:
   PieceSink(const geometry::Affine& toOutput, std::vector<Polyline>& out) : m_toOutput(toOutput), m_out(out) {}
-  void emit(const Polyline& poly) {
-    if (poly.size() >= 3) m_out.push_back(m_toOutput.apply(poly));
+  void emit(Polyline poly) {
+    if (poly.size() < 3) return;
+    for (Point& p : poly) p = m_toOutput.apply(p);  // in place: the stages hand over temporaries
+    m_out.push_back(std::move(poly));
   }
 
 private:
