@@ -69,8 +69,16 @@ bool beyond(Point p, double x0, double y0, double x1, double y1, double reach) {
 // one chunk, into bestPlus and bestMinus. The same arithmetic as
 // rayToPolyline: for -dir its den, t and u are -den, -t and u exactly
 // (negation commutes with IEEE rounding), so one pass gives both.
+// Edges with both ends off the rays' line on one side (by kPruneSlack) are
+// skipped before the divisions, as the chunks are.
 void raysOverChunk(Point p, Point dir, const Polyline& line, const EdgeChunk& c, double& bestPlus, double& bestMinus) {
+  const auto sideOf = [&](Point q) { return dir.x * (q.y - p.y) - dir.y * (q.x - p.x); };
+  double sideA = sideOf(line[c.first]);
   for (std::size_t i = c.first; i < c.last; ++i) {
+    const double sideB = sideOf(line[i + 1]);
+    const bool oneSide = (sideA > kPruneSlack && sideB > kPruneSlack) || (sideA < -kPruneSlack && sideB < -kPruneSlack);
+    sideA = sideB;
+    if (oneSide) continue;
     const Point e = line[i + 1] - line[i];
     const double den = dir.x * e.y - dir.y * e.x;
     if (std::abs(den) < 1e-12) continue;
