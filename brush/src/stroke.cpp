@@ -462,8 +462,6 @@ Polyline envelopePolygon(int i0, int i1, const std::vector<Ellipse>& es, const d
 
 namespace detail {
 
-bool lessXY(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
 void sortRunsByXY(Polyline& pts) {
   // Natural merge sort: maximal non-descending runs, or strictly descending
   // ones reversed (so equal points never swap places needlessly), merged
@@ -488,7 +486,7 @@ void sortRunsByXY(Polyline& pts) {
       const auto first = pts.begin() + std::ptrdiff_t(bounds[r]);
       const auto mid = pts.begin() + std::ptrdiff_t(bounds[r + 1]);
       const auto last = r + 2 < bounds.size() ? pts.begin() + std::ptrdiff_t(bounds[r + 2]) : mid;
-      std::merge(first, mid, mid, last, buffer.begin() + std::ptrdiff_t(bounds[r]), lessXY);
+      std::merge(first, mid, mid, last, buffer.begin() + std::ptrdiff_t(bounds[r]), LessXY{});
       merged.push_back(std::size_t(last - pts.begin()));
     }
     pts.swap(buffer);
@@ -521,7 +519,7 @@ Polyline hullOfSorted(const Polyline& pts) {
 }  // namespace
 
 Polyline convexHull(Polyline pts) {
-  std::sort(pts.begin(), pts.end(), lessXY);
+  std::sort(pts.begin(), pts.end(), LessXY{});
   return hullOfSorted(pts);
 }
 

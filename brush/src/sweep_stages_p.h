@@ -123,7 +123,7 @@ RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile
                              const SweepParams& params, double scale, const std::vector<double>& at);
 
 // Stage 3's hulls. lessXY orders points by x, then y. sortRunsByXY sorts
-// as std::sort(lessXY) does (the same sequence: points that compare equal
+// as std::sort with lessXY does (the same sequence: points that compare equal
 // are equal), by merging the input's monotone runs: O(n log runs), and a
 // footprint polygon is two runs (its x falls from the rightmost point, then
 // rises), where std::sort spent a third of solveTangents' time. convexHull
@@ -131,7 +131,10 @@ RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile
 // points sorted by lessXY when fewer than 3; hullOfPolygons(a, b) is
 // convexHull of a's points then b's, sorted by sortRunsByXY: the same
 // polygon.
-bool lessXY(const Point& a, const Point& b);
+inline bool lessXY(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+struct LessXY {  // lessXY as a function object, so that std::merge and std::sort inline it
+  bool operator()(const Point& a, const Point& b) const { return lessXY(a, b); }
+};
 void sortRunsByXY(Polyline& pts);
 Polyline convexHull(Polyline pts);
 Polyline hullOfPolygons(const Polyline& a, const Polyline& b);
