@@ -135,6 +135,9 @@ std::vector<Touch> bodyTouches(const Polyline& trajectory, double len, std::span
 
 // knotContexts and knotContextsReference: the plain loops (fast = false),
 // or the rays pruned by chunk boxes and both directions solved in one pass.
+// The plain loops take 16% of a kai-samples character's time (perf,
+// brush/corpus_samples_profiles_only), O(knots x neighbours x points); the
+// pruned ones are about 4%.
 std::vector<KnotContext> contexts(const Polyline& trajectory, std::span<const double> fractions,
                                   std::span<const Neighbour> others, bool fast) {
   std::vector<KnotContext> out(fractions.size());

@@ -125,10 +125,10 @@ RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile
 // Stage 3's hulls. lessXY orders points by x, then y. sortRunsByXY sorts
 // as std::sort with lessXY does (the same sequence: points that compare equal
 // are equal), by merging the input's monotone runs: O(n log runs), and a
-// footprint polygon is two runs (its x falls from the rightmost point, then
-// rises), where std::sort spent a third of solveTangents' time. convexHull
-// is Andrew's monotone chain after std::sort, positively oriented, as
-// points sorted by lessXY when fewer than 3; hullOfPolygons(a, b) is
+// footprint polygon is about two runs (its x falls from the rightmost point, then
+// rises), where std::sort takes a third of solveTangents' time. convexHull
+// is Andrew's monotone chain after std::sort, positively oriented (the
+// points sorted, when fewer than 3); hullOfPolygons(a, b) is
 // convexHull of a's points then b's, sorted by sortRunsByXY: the same
 // polygon.
 inline bool lessXY(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
