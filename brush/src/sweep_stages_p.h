@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace bifa::brush::detail {
@@ -67,8 +68,10 @@ struct Ellipse {
 class PieceSink {
 public:
   PieceSink(const geometry::Affine& toOutput, std::vector<Polyline>& out) : m_toOutput(toOutput), m_out(out) {}
-  void emit(const Polyline& poly) {
-    if (poly.size() >= 3) m_out.push_back(m_toOutput.apply(poly));
+  void emit(Polyline poly) {
+    if (poly.size() < 3) return;
+    for (Point& p : poly) p = m_toOutput.apply(p);  // in place: the stages hand over temporaries
+    m_out.push_back(std::move(poly));
   }
 
 private:
@@ -118,6 +121,23 @@ struct RefinedSamples {
 // Preconditions: as footprintAt's; at sorted.
 RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile, const BrushParams& brush,
                              const SweepParams& params, double scale, const std::vector<double>& at);
+
+// Stage 3's hulls. lessXY orders points by x, then y. sortRunsByXY sorts
+// as std::sort with lessXY does (the same sequence: points that compare equal
+// are equal), by merging the input's monotone runs: O(n log runs), and a
+// footprint polygon is about two runs (its x falls from the rightmost point, then
+// rises), where std::sort takes a third of solveTangents' time. convexHull
+// is Andrew's monotone chain after std::sort, positively oriented (the
+// points sorted, when fewer than 3); hullOfPolygons(a, b) is
+// convexHull of a's points then b's, sorted by sortRunsByXY: the same
+// polygon.
+inline bool lessXY(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+struct LessXY {  // lessXY as a function object, so that std::merge and std::sort inline it
+  bool operator()(const Point& a, const Point& b) const { return lessXY(a, b); }
+};
+void sortRunsByXY(Polyline& pts);
+Polyline convexHull(Polyline pts);
+Polyline hullOfPolygons(const Polyline& a, const Polyline& b);
 
 // Stage 3 output, per interval (m entries each): the unit normals of the two
 // common tangents (side -1, +1), whether the interval is good (both found,
