@@ -529,6 +529,12 @@ std::vector<Junction> tCandidates(const Piece& piece, const std::vector<CornerIn
       j.kind = JunctionKind::T;
       j.corners = {i, k};
       j.bridged = {true, false};
+      // A shallow dent facing a sharp corner across the stroke: the Kai
+      // shoulder of a 折 (decompose.h, tSoftTurn), not a branch.
+      const double softer = std::min(info[i].corner.turn, info[k].corner.turn);
+      const Point d = info[k].bridgeTo - info[i].bridgeFrom;
+      const double deviation = std::max(angleBetween(info[i].inBridge, d), angleBetween(d, info[k].outBridge));
+      if (softer < o.tSoftTurn && deviation > o.tSoftBridge * kDeg) continue;
       if (!scoreJunction(piece, info, j, s, o)) continue;
       j.why = "T: " + j.why;
       out.push_back(std::move(j));
@@ -570,8 +576,33 @@ std::vector<JointCandidate> jointCandidates(const Piece& piece, const std::vecto
     const Point armIn = unit(p[wrap(c.index - reach, n)] - c.at);   // the ink the contour arrives along
     const Point armOut = unit(p[wrap(c.index + reach, n)] - c.at);  // the ink it leaves along
     const double aIn = screenAngle(armIn), aOut = screenAngle(armOut);
-    if (!inSector(aIn, o.jointSectorFrom, o.jointSectorTo) || !inSector(aOut, o.jointSectorFrom, o.jointSectorTo))
-      continue;
+    const bool joint = inSector(aIn, o.jointSectorFrom, o.jointSectorTo) && inSector(aOut, o.jointSectorFrom, o.jointSectorTo);
+    // A joint with a rising arm needs its arms spread (decompose.h,
+    // jointRisingSpread): the narrow corner a 捺 or 点 makes leaving a
+    // rising 横's side is not where two strokes start.
+    const double spread = angleBetween(armIn, armOut) / kDeg;
+    const bool rising = aIn < 0.0 || aOut < 0.0;
+    if (joint && rising && spread < o.jointRisingSpread) continue;
+    // The foot joint (┘, decompose.h): arms up and left, and still so
+    // footReach along, where a hook's arm has already turned back.
+    bool foot = false;
+    if (!joint && o.footReach > 0.0) {
+      const int longReach = std::max(reach + 1, int(std::lround(o.footReach * s.thickness / o.spacing)));
+      if (n < 4 * longReach) continue;
+      const double lIn = screenAngle(p[wrap(c.index - longReach, n)] - c.at);
+      const double lOut = screenAngle(p[wrap(c.index + longReach, n)] - c.at);
+      auto towards = [&](double angle, double centre) {
+        return inSector(angle, centre - o.footTolerance, centre + o.footTolerance);
+      };
+      auto straight = [&](double near, double far) {
+        return std::abs(std::remainder(far - near, 360.0)) <= o.footStraight;
+      };
+      auto upThenLeft = [&](double up, double upFar, double left, double leftFar) {
+        return towards(up, -90.0) && towards(left, 180.0) && straight(up, upFar) && straight(left, leftFar);
+      };
+      foot = upThenLeft(aIn, lIn, aOut, lOut) || upThenLeft(aOut, lOut, aIn, lIn);
+    }
+    if (!joint && !foot) continue;
     const Point dir = unit(-(armIn + armOut));
     if (glm::length(dir) <= 0.0) continue;
     // Where the ray leaves the ink: the nearest crossing with any contour
@@ -601,6 +632,15 @@ std::vector<JointCandidate> jointCandidates(const Piece& piece, const std::vecto
       }
     }
     if (bestContour < 0) continue;
+    // A foot's cut ends at the ┘'s outer corner, turning outwards; at a
+    // 丄 or a crossing's quadrant it would end on a straight edge.
+    double outward = 0.0;
+    if (foot) {
+      const Polyline& q = piece.contours[bestContour];
+      const int m = int(q.size());
+      outward = signedTurn(q[bestIndex] - q[wrap(bestIndex - reach, m)], q[wrap(bestIndex + reach, m)] - q[bestIndex]) / kDeg;
+      if (outward < o.footOuterTurn) continue;
+    }
     JointCandidate jc;
     jc.far = info[i];
     jc.far.corner = InwardCorner{bestContour, bestIndex, bestAt, 0.0};
@@ -609,10 +649,19 @@ std::vector<JointCandidate> jointCandidates(const Piece& piece, const std::vecto
     jc.junction.corners = {i, int(info.size())};  // the far end is appended to info by the caller
     jc.junction.bridged = {false, false};
     jc.junction.cost = -c.turn * kDeg;  // the sharpest corner first
-    jc.junction.why = "L: corner " + fmtPoint(c.at) + " turns " + fmt(c.turn, 0) + " deg (least " +
-                      fmt(o.jointTurn, 0) + "), arms at " + fmt(aIn, 0) + "/" + fmt(aOut, 0) + " deg, both within " +
-                      fmt(o.jointSectorFrom, 0) + ".." + fmt(o.jointSectorTo, 0) +
-                      " (no stroke turns there); cut across the ink to " + fmtPoint(bestAt) + ", " + fmt(best) + " px";
+    const std::string arms = "L: corner " + fmtPoint(c.at) + " turns " + fmt(c.turn, 0) + " deg (least " +
+                             fmt(o.jointTurn, 0) + "), arms at " + fmt(aIn, 0) + "/" + fmt(aOut, 0) + " deg";
+    const std::string across = "; cut across the ink to " + fmtPoint(bestAt) + ", " + fmt(best) + " px";
+    if (joint) {
+      jc.junction.why = arms + ", both within " + fmt(o.jointSectorFrom, 0) + ".." + fmt(o.jointSectorTo, 0) +
+                        " (no stroke turns there)" +
+                        (rising ? ", " + fmt(spread, 0) + " deg apart (least " + fmt(o.jointRisingSpread, 0) + " with a rising arm)" : "") +
+                        across;
+    } else {
+      jc.junction.why = arms + ", a foot: up and left within " + fmt(o.footTolerance, 0) + " deg, still so " +
+                        fmt(o.footReach) + " t along within " + fmt(o.footStraight, 0) + " deg (no hook), the far side turns out " + fmt(outward, 0) +
+                        " deg (least " + fmt(o.footOuterTurn, 0) + ")" + across;
+    }
     out.push_back(std::move(jc));
   }
   std::stable_sort(out.begin(), out.end(), [](const JointCandidate& a, const JointCandidate& b) {
@@ -646,7 +695,8 @@ bool validOptions(const DecomposeOptions& o) {
   return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.partnerAngle > 0.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
-         o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 &&
+         o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 && o.jointRisingSpread >= 0.0 &&
+         o.footReach >= 0.0 && o.footTolerance > 0.0 && o.footTolerance < 90.0 && o.footStraight > 0.0 && o.tSoftTurn >= 0.0 && o.tSoftBridge > 0.0 &&
          o.maxCuts >= 0 && o.maxCorners >= 0;
 }
 

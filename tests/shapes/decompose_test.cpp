@@ -152,6 +152,84 @@ TEST(DecomposeJoint, KaiMouthIsThreeStrokes) {
   EXPECT_GE(countKind(d, JunctionKind::L), 1) << describe(d);
 }
 
+// The foot joint (decompose.h, footReach): a bottom 横 running into a
+// 横折's foot makes a ┘ whose arms are both long; a hook makes the same
+// corner with a short arm.
+TEST(DecomposeFoot, FootOfATurnIsTwoStrokes) {
+  // The bottom-right of 日: the 折 coming down, the bottom 横 running into it.
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(68, 15, 80, 80), rectangle(15, 68, 80, 80)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
+  bool logged = false;
+  for (const auto& step : d.steps)
+    if (step.kind == JunctionKind::L) logged = step.why.find("a foot") != std::string::npos;
+  EXPECT_TRUE(logged) << describe(d);
+}
+
+TEST(DecomposeFoot, ShortHookIsOneStroke) {
+  // 竖钩: down, then a short hook up and to the left.
+  const auto d = decomposeImage(drawRectangles(100, 110, {rectangle(60, 10, 72, 90), bar(68, 86, 48, 74, 5)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 0) << describe(d);
+}
+
+TEST(DecomposeFoot, DisablingTheFootRuleKeepsTheCorner) {
+  bifa::shapes::DecomposeOptions o;
+  o.footReach = 0.0;
+  const auto v = vectorize(drawRectangles(100, 100, {rectangle(68, 15, 80, 80), rectangle(15, 68, 80, 80)}));
+  const auto d = decompose(v.shapes, o);
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+}
+
+// The Kai shoulder (decompose.h, tSoftTurn): 横折 whose pressed head sticks
+// out to the right, with a dent under it on the outside of the turn.
+struct ShoulderCase {
+  const char* name;
+  double tipX, notchX;  // the pressed head's tip (y 36) and the notch under it (y 46)
+  double softTurn;      // tSoftTurn (0: the rule off)
+  std::size_t strokes;
+};
+
+TEST(DecomposeT, ShoulderDentIsNoBranch) {
+  // The shallow dent turns 16 deg and the bridge from it to the inner
+  // corner deviates 63 deg from the contour; the sharp notch turns 44 deg
+  // (a corner a branch makes), and is cut as the T it looks like.
+  const ShoulderCase cases[] = {
+      {"shallow dent", 114.5, 109.5, 25, 1}, {"shallow dent, rule off", 114.5, 109.5, 0, 2}, {"sharp notch", 118, 108, 25, 2}};
+  for (const ShoulderCase& c : cases) {
+    bifa::geometry::Polyline turn{{15, 30}, {100, 28}, {c.tipX, 36}, {c.notchX, 46}, {110, 120},
+                                  {96, 120}, {96, 44}, {15, 44}};
+    bifa::shapes::DecomposeOptions o;
+    o.tSoftTurn = c.softTurn;
+    const auto v = vectorize(drawRectangles(140, 140, {turn}));
+    const auto d = decompose(v.shapes, o);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
+// A corner joint with a rising arm (decompose.h, jointRisingSpread).
+struct RisingCase {
+  const char* name;
+  double fromX, fromY;  // the second bar leaves a rising bar's left end towards here
+  std::size_t strokes;  // expected with the rule on
+};
+
+TEST(DecomposeJoint, RisingArmNeedsASpread) {
+  // A rising bar from (20, 60) up to (110, 40), and a second bar leaving
+  // its left end: 45 deg below it (a 点 at a narrow corner: not two strokes
+  // starting together) or straight down (口's top-left, tilted: two).
+  const RisingCase cases[] = {{"narrow", 60, 100, 1}, {"square", 28, 110, 2}};
+  for (const RisingCase& c : cases) {
+    const auto image = drawRectangles(130, 130, {bar(20, 60, 110, 40, 6), bar(20, 60, c.fromX, c.fromY, 6)});
+    const auto d = decomposeImage(image);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
 TEST(Decompose, DisablingTheJointRuleKeepsTheCorner) {
   bifa::shapes::DecomposeOptions o;
   o.jointTurn = 0.0;
@@ -209,19 +287,23 @@ TEST(DecomposeBadInput, RingIsOneHollowStrokeWithAWarning) {
   EXPECT_TRUE(hasCode(d.diagnostics, "decompose.hollow-stroke"));
 }
 
-TEST(DecomposeBadInput, SpiralIsCutOnceAtItsUpThenRightTurn) {
+TEST(DecomposeBadInput, SpiralIsCutAtItsJointAndItsFeet) {
   // A square spiral of 12 px wide arms: many convex corners and four
-  // inward ones, none of which forms an X, K or T junction (before corner
-  // joints this test expected one stroke). Any square spiral turns up and
-  // then right somewhere inside (its inner top-left corner), a turn no
-  // stroke makes, so the corner joint cuts it there, once.
+  // inward ones, none of which forms an X, K or T junction. Any square
+  // spiral turns up and then right somewhere inside (its inner top-left
+  // corner), a turn no stroke makes, so the corner joint cuts it there,
+  // once; its two inner ┘ corners, whose arms run long up and left, are
+  // feet (decompose.h, footReach), cut too: four strokes.
   const auto d = decomposeImage(drawRectangles(
       160, 160,
       {rectangle(10, 10, 150, 22), rectangle(138, 10, 150, 150), rectangle(10, 138, 150, 150), rectangle(10, 40, 22, 150),
        rectangle(10, 40, 120, 52), rectangle(108, 40, 120, 120), rectangle(40, 108, 120, 120)}));
   EXPECT_TRUE(d.ok()) << describe(d);
-  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
-  EXPECT_EQ(countKind(d, JunctionKind::L), 1) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 4u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 3) << describe(d);
+  const auto feet = std::count_if(d.steps.begin(), d.steps.end(),
+                                  [](const auto& s) { return s.why.find("a foot") != std::string::npos; });
+  EXPECT_EQ(feet, 2) << describe(d);
 }
 
 TEST(DecomposeBadInput, SelfTouchingContourIsHandled) {

@@ -14,8 +14,9 @@
 //      sorted again into outers and holes, so one cut can open a hole;
 //   5. recurse on each piece until no junction is left;
 //   6. where no X, K or T is found, a corner joint (L): one inward corner
-//      whose two arms both point into the sector no stroke turns from
-//      (see below) is cut straight across, from the corner through the ink.
+//      whose two arms both point into the sector no stroke turns from, or
+//      a foot (┘) whose arms are long and point up and left (see below),
+//      is cut straight across, from the corner through the ink.
 // Every cut, and every piece that is kept because no junction was found,
 // is a DecompositionStep that says why.
 //
@@ -75,6 +76,41 @@ enum class JunctionKind { None, X, K, T, L };
 //                          repertoire, not of any character.
 //   jointReach       1.0   arm directions measured this far along the
 //                          contour from the corner, x thickness
+//   jointRisingSpread 75   a corner joint one of whose arms rises (points
+//                          above the horizontal, as Kai's 横 does) needs its
+//                          arms at least this far apart, degrees; 0 turns
+//                          it off. Two strokes that start together leave
+//                          each other at about a right angle (口's top-
+//                          left) or both fall (人's apex, whose narrow arms
+//                          do not rise); a rising edge meeting a falling one
+//                          at a narrow angle is a 捺 or 点 leaving the side
+//                          of a rising 横, or what a cut left of a junction.
+//   footReach        2.0   the foot joint (┘), x thickness; 0 turns it off.
+//   footTolerance    35    Where no X, K, T or corner joint is found, an
+//   footOuterTurn    70    inward corner whose arms point up and left (each
+//   footStraight     20    within footTolerance degrees), and still do
+//                          footReach along the contour (each within
+//                          footStraight degrees of its direction at
+//                          jointReach), is where a bottom 横 runs into a
+//                          横折's foot (日, 百): two strokes. The hooks that
+//                          make the same corner (竖钩, 横折钩, 乚's hook)
+//                          are short: footReach along, their arm has turned
+//                          round the tip. The cut
+//                          (across the ink as for a corner joint) must end
+//                          where the outside turns outwards by at least
+//                          footOuterTurn degrees (over +-jointReach), the
+//                          ┘'s outer corner: at a 丄, or at a crossing's
+//                          quadrant, the same arms' cut ends on a straight
+//                          edge.
+//   tSoftTurn        25    a T one of whose corners turns less than this
+//   tSoftBridge      60    (degrees) needs its bridge within tSoftBridge
+//                          degrees of the contour at both ends; 0 turns it
+//                          off. A shallow dent on the outside of a 折 (the
+//                          Kai shoulder, where the brush presses before
+//                          turning) faces the turn's inner corner across
+//                          the stroke: the "bridge" between them crosses the
+//                          stroke instead of running along a trunk's edge
+//                          (与, 句, 狗's 横折钩).
 //   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
 //   maxCorners       256   a piece with more inward corners is kept uncut
 //                          ("decompose.too-many-corners"): the search grows
@@ -98,6 +134,13 @@ struct DecomposeOptions {
   double jointSectorFrom = -30.0;
   double jointSectorTo = 155.0;
   double jointReach = 1.0;
+  double jointRisingSpread = 75.0;
+  double footReach = 2.0;
+  double footTolerance = 35.0;
+  double footOuterTurn = 70.0;
+  double footStraight = 20.0;
+  double tSoftTurn = 25.0;
+  double tSoftBridge = 60.0;
   int maxCuts = 1000;
   int maxCorners = 256;
 };
