@@ -281,6 +281,17 @@ double netArea(const Piece& p) {
   return a;
 }
 
+// A hole lies in an outer if its first point does or, failing that, most
+// of its points do: a bridge may graze a hole near the junction, leaving a
+// few of its points (the first among them) just outside. The count runs
+// only when the first point is outside, so the usual case costs one test.
+bool holeInside(const Polyline& hole, const Polyline& outer) {
+  if (geometry::windingNumber(hole.front(), {outer}) != 0) return true;
+  int in = 0;
+  for (const Point& q : hole) in += geometry::windingNumber(q, {outer}) != 0 ? 1 : 0;
+  return 2 * in > int(hole.size());
+}
+
 CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Junction& j, const Scales& s,
               const DecomposeOptions& o) {
   CutResult result;
@@ -377,7 +388,7 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
     int best = -1;
     double bestArea = 0.0;
     for (std::size_t i = 0; i < outers.size(); ++i) {
-      if (geometry::windingNumber(h.front(), {outers[i]}) == 0) continue;
+      if (!holeInside(h, outers[i])) continue;
       const double a = signedArea(outers[i]);
       if (best < 0 || a < bestArea) {
         best = int(i);

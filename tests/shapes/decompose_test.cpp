@@ -239,6 +239,36 @@ TEST(Decompose, DisablingTheJointRuleKeepsTheCorner) {
   EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
 }
 
+// Hollow shapes as Kai closes them (seed 001 §3.2, hollow shapes): the
+// left 丨 running past the bottom, the bottom 横 running flush into the
+// 折's foot (a ┘, decompose.h footReach). Each cut opens or splits a hole,
+// and every hole left goes to the piece that holds it (most of its points:
+// a bridge may graze a hole beside the junction). 田 drawn so is still cut
+// into two (a hole left outside every piece, docs/tracing.md).
+struct HollowCase {
+  const char* name;
+  std::vector<bifa::geometry::Polyline> bars;
+  std::size_t strokes;
+};
+
+TEST(Decompose, KaiBoxesSplitIntoTheirStrokes) {
+  const auto frame = [](std::vector<bifa::geometry::Polyline> inside) {
+    std::vector<bifa::geometry::Polyline> bars{rectangle(20, 20, 32, 118), rectangle(20, 20, 110, 32),
+                                               rectangle(98, 20, 110, 110), rectangle(32, 98, 110, 110)};
+    bars.insert(bars.end(), inside.begin(), inside.end());
+    return bars;
+  };
+  const HollowCase cases[] = {
+      {"口", frame({}), 3},
+      {"日", frame({rectangle(32, 59, 98, 71)}), 4},
+  };
+  for (const HollowCase& c : cases) {
+    const auto d = decomposeImage(drawRectangles(130, 140, c.bars));
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
 TEST(Decompose, HashSignSplitsIntoFourBars) {
   const auto d = decomposeImage(drawRectangles(
       140, 140,
