@@ -372,7 +372,9 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
     if (cy.size() < 3) continue;
     (signedArea(cy) > 0 ? outers : holes).push_back(std::move(cy));
   }
-  const double minArea = 0.5 * s.thickness * s.thickness;
+  // A piece smaller than a square of the stroke's thickness is the tip of a
+  // stroke poking through another (扌's 提 past the 竖钩), not a stroke.
+  const double minArea = o.minPieceArea * s.thickness * s.thickness;
   for (const Polyline& outer : outers) {
     if (signedArea(outer) < minArea) {
       result.reason = "a piece would be a sliver of " + fmt(signedArea(outer)) + " px2";
@@ -707,7 +709,7 @@ bool validOptions(const DecomposeOptions& o) {
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
          o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 && o.jointRisingSpread >= 0.0 &&
-         o.footReach >= 0.0 && o.footTolerance > 0.0 && o.footTolerance < 90.0 && o.footStraight > 0.0 && o.tSoftTurn >= 0.0 && o.tSoftBridge > 0.0 &&
+         o.footReach >= 0.0 && o.footTolerance > 0.0 && o.footTolerance < 90.0 && o.footStraight > 0.0 && o.tSoftTurn >= 0.0 && o.tSoftBridge > 0.0 && o.minPieceArea >= 0.0 &&
          o.maxCuts >= 0 && o.maxCorners >= 0;
 }
 

@@ -269,6 +269,28 @@ TEST(Decompose, KaiBoxesSplitIntoTheirStrokes) {
   }
 }
 
+// A stub less than a square of the stroke's thickness is no stroke
+// (decompose.h, minPieceArea): the tip of a stroke poking through another.
+struct StubCase {
+  const char* name;
+  double stubHeight;  // above a 12 px bar, 12 px wide
+  double minPieceArea;
+  std::size_t strokes;
+};
+
+TEST(Decompose, AStubUnderASquareOfTheThicknessIsNoPiece) {
+  const StubCase cases[] = {
+      {"stub 8 px", 8, 1.0, 1}, {"stub 8 px, half a square allowed", 8, 0.5, 2}, {"branch 30 px", 30, 1.0, 2}};
+  for (const StubCase& c : cases) {
+    bifa::shapes::DecomposeOptions o;
+    o.minPieceArea = c.minPieceArea;
+    const auto v = vectorize(drawRectangles(120, 100, {rectangle(10, 50, 110, 62), rectangle(54, 50 - c.stubHeight, 66, 50)}));
+    const auto d = decompose(v.shapes, o);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
 TEST(Decompose, HashSignSplitsIntoFourBars) {
   const auto d = decomposeImage(drawRectangles(
       140, 140,

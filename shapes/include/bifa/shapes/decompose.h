@@ -111,6 +111,10 @@ enum class JunctionKind { None, X, K, T, L };
 //                          the stroke: the "bridge" between them crosses the
 //                          stroke instead of running along a trunk's edge
 //                          (与, 句, 狗's 横折钩).
+//   minPieceArea     1.0   a cut is refused if a piece (or a hole left
+//                          outside every piece) is smaller than this x
+//                          thickness^2: the tip of a stroke poking through
+//                          another (扌's 提 just past the 竖钩) is no stroke
 //   maxCuts          1000  cuts before giving up ("decompose.cut-limit")
 //   maxCorners       256   a piece with more inward corners is kept uncut
 //                          ("decompose.too-many-corners"): the search grows
@@ -141,6 +145,7 @@ struct DecomposeOptions {
   double footStraight = 20.0;
   double tSoftTurn = 25.0;
   double tSoftBridge = 60.0;
+  double minPieceArea = 1.0;
   int maxCuts = 1000;
   int maxCorners = 256;
 };
