@@ -86,8 +86,9 @@ enum class JunctionKind { None, X, K, T, L };
 //                          at a narrow angle is a 捺 or 点 leaving the side
 //                          of a rising 横, or what a cut left of a junction.
 //   footReach        2.0   the foot joint (┘), x thickness; 0 turns it off.
-//   footTolerance    35    Where no X, K, T or corner joint is found, an
-//   footOuterTurn    70    inward corner whose arms point up and left (each
+//   footTolerance    35    Where no X, K or T is found (with the corner
+//   footOuterTurn    70    joints, sharpest corner first), an inward
+//                          corner whose arms point up and left (each
 //   footStraight     20    within footTolerance degrees), and still do
 //                          footReach along the contour (each within
 //                          footStraight degrees of its direction at
