@@ -152,6 +152,84 @@ TEST(DecomposeJoint, KaiMouthIsThreeStrokes) {
   EXPECT_GE(countKind(d, JunctionKind::L), 1) << describe(d);
 }
 
+// The foot joint (decompose.h, footReach): a bottom 横 running into a
+// 横折's foot makes a ┘ whose arms are both long; a hook makes the same
+// corner with a short arm.
+TEST(DecomposeFoot, FootOfATurnIsTwoStrokes) {
+  // The bottom-right of 日: the 折 coming down, the bottom 横 running into it.
+  const auto d = decomposeImage(drawRectangles(100, 100, {rectangle(68, 15, 80, 80), rectangle(15, 68, 80, 80)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
+  bool logged = false;
+  for (const auto& step : d.steps)
+    if (step.kind == JunctionKind::L) logged = step.why.find("a foot") != std::string::npos;
+  EXPECT_TRUE(logged) << describe(d);
+}
+
+TEST(DecomposeFoot, ShortHookIsOneStroke) {
+  // 竖钩: down, then a short hook up and to the left.
+  const auto d = decomposeImage(drawRectangles(100, 110, {rectangle(60, 10, 72, 90), bar(68, 86, 48, 74, 5)}));
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 0) << describe(d);
+}
+
+TEST(DecomposeFoot, DisablingTheFootRuleKeepsTheCorner) {
+  bifa::shapes::DecomposeOptions o;
+  o.footReach = 0.0;
+  const auto v = vectorize(drawRectangles(100, 100, {rectangle(68, 15, 80, 80), rectangle(15, 68, 80, 80)}));
+  const auto d = decompose(v.shapes, o);
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+}
+
+// The Kai shoulder (decompose.h, tSoftTurn): 横折 whose pressed head sticks
+// out to the right, with a dent under it on the outside of the turn.
+struct ShoulderCase {
+  const char* name;
+  double tipX, notchX;  // the pressed head's tip (y 36) and the notch under it (y 46)
+  double softTurn;      // tSoftTurn (0: the rule off)
+  std::size_t strokes;
+};
+
+TEST(DecomposeT, ShoulderDentIsNoBranch) {
+  // The shallow dent turns 16 deg and the bridge from it to the inner
+  // corner deviates 63 deg from the contour; the sharp notch turns 44 deg
+  // (a corner a branch makes), and is cut as the T it looks like.
+  const ShoulderCase cases[] = {
+      {"shallow dent", 114.5, 109.5, 25, 1}, {"shallow dent, rule off", 114.5, 109.5, 0, 2}, {"sharp notch", 118, 108, 25, 2}};
+  for (const ShoulderCase& c : cases) {
+    bifa::geometry::Polyline turn{{15, 30}, {100, 28}, {c.tipX, 36}, {c.notchX, 46}, {110, 120},
+                                  {96, 120}, {96, 44}, {15, 44}};
+    bifa::shapes::DecomposeOptions o;
+    o.tSoftTurn = c.softTurn;
+    const auto v = vectorize(drawRectangles(140, 140, {turn}));
+    const auto d = decompose(v.shapes, o);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
+// A corner joint with a rising arm (decompose.h, jointRisingSpread).
+struct RisingCase {
+  const char* name;
+  double fromX, fromY;  // the second bar leaves a rising bar's left end towards here
+  std::size_t strokes;  // expected with the rule on
+};
+
+TEST(DecomposeJoint, RisingArmNeedsASpread) {
+  // A rising bar from (20, 60) up to (110, 40), and a second bar leaving
+  // its left end: 45 deg below it (a 点 at a narrow corner: not two strokes
+  // starting together) or straight down (口's top-left, tilted: two).
+  const RisingCase cases[] = {{"narrow", 60, 100, 1}, {"square", 28, 110, 2}};
+  for (const RisingCase& c : cases) {
+    const auto image = drawRectangles(130, 130, {bar(20, 60, 110, 40, 6), bar(20, 60, c.fromX, c.fromY, 6)});
+    const auto d = decomposeImage(image);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
 TEST(Decompose, DisablingTheJointRuleKeepsTheCorner) {
   bifa::shapes::DecomposeOptions o;
   o.jointTurn = 0.0;
@@ -159,6 +237,58 @@ TEST(Decompose, DisablingTheJointRuleKeepsTheCorner) {
   const auto d = decompose(v.shapes, o);
   ASSERT_TRUE(d.ok()) << describe(d);
   EXPECT_EQ(d.strokes.size(), 1u) << describe(d);
+}
+
+// Hollow shapes as Kai closes them (seed 001 §3.2, hollow shapes): the
+// left 丨 running past the bottom, the bottom 横 running flush into the
+// 折's foot (a ┘, decompose.h footReach). Each cut opens or splits a hole,
+// and every hole left goes to the piece that holds it (most of its points:
+// a bridge may graze a hole beside the junction). 田 drawn so is still cut
+// into two (a hole left outside every piece, docs/tracing.md).
+struct HollowCase {
+  const char* name;
+  std::vector<bifa::geometry::Polyline> bars;
+  std::size_t strokes;
+};
+
+TEST(Decompose, KaiBoxesSplitIntoTheirStrokes) {
+  const auto frame = [](std::vector<bifa::geometry::Polyline> inside) {
+    std::vector<bifa::geometry::Polyline> bars{rectangle(20, 20, 32, 118), rectangle(20, 20, 110, 32),
+                                               rectangle(98, 20, 110, 110), rectangle(32, 98, 110, 110)};
+    bars.insert(bars.end(), inside.begin(), inside.end());
+    return bars;
+  };
+  const HollowCase cases[] = {
+      {"口", frame({}), 3},
+      {"日", frame({rectangle(32, 59, 98, 71)}), 4},
+  };
+  for (const HollowCase& c : cases) {
+    const auto d = decomposeImage(drawRectangles(130, 140, c.bars));
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
+// A stub less than a square of the stroke's thickness is no stroke
+// (decompose.h, minPieceArea): the tip of a stroke poking through another.
+struct StubCase {
+  const char* name;
+  double stubHeight;  // above a 12 px bar, 12 px wide
+  double minPieceArea;
+  std::size_t strokes;
+};
+
+TEST(Decompose, AStubUnderASquareOfTheThicknessIsNoPiece) {
+  const StubCase cases[] = {
+      {"stub 8 px", 8, 1.0, 1}, {"stub 8 px, half a square allowed", 8, 0.5, 2}, {"branch 30 px", 30, 1.0, 2}};
+  for (const StubCase& c : cases) {
+    bifa::shapes::DecomposeOptions o;
+    o.minPieceArea = c.minPieceArea;
+    const auto v = vectorize(drawRectangles(120, 100, {rectangle(10, 50, 110, 62), rectangle(54, 50 - c.stubHeight, 66, 50)}));
+    const auto d = decompose(v.shapes, o);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
 }
 
 TEST(Decompose, HashSignSplitsIntoFourBars) {
@@ -209,19 +339,23 @@ TEST(DecomposeBadInput, RingIsOneHollowStrokeWithAWarning) {
   EXPECT_TRUE(hasCode(d.diagnostics, "decompose.hollow-stroke"));
 }
 
-TEST(DecomposeBadInput, SpiralIsCutOnceAtItsUpThenRightTurn) {
+TEST(DecomposeBadInput, SpiralIsCutAtItsJointAndItsFeet) {
   // A square spiral of 12 px wide arms: many convex corners and four
-  // inward ones, none of which forms an X, K or T junction (before corner
-  // joints this test expected one stroke). Any square spiral turns up and
-  // then right somewhere inside (its inner top-left corner), a turn no
-  // stroke makes, so the corner joint cuts it there, once.
+  // inward ones, none of which forms an X, K or T junction. Any square
+  // spiral turns up and then right somewhere inside (its inner top-left
+  // corner), a turn no stroke makes, so the corner joint cuts it there,
+  // once; its two inner ┘ corners, whose arms run long up and left, are
+  // feet (decompose.h, footReach), cut too: four strokes.
   const auto d = decomposeImage(drawRectangles(
       160, 160,
       {rectangle(10, 10, 150, 22), rectangle(138, 10, 150, 150), rectangle(10, 138, 150, 150), rectangle(10, 40, 22, 150),
        rectangle(10, 40, 120, 52), rectangle(108, 40, 120, 120), rectangle(40, 108, 120, 120)}));
   EXPECT_TRUE(d.ok()) << describe(d);
-  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
-  EXPECT_EQ(countKind(d, JunctionKind::L), 1) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 4u) << describe(d);
+  EXPECT_EQ(countKind(d, JunctionKind::L), 3) << describe(d);
+  const auto feet = std::count_if(d.steps.begin(), d.steps.end(),
+                                  [](const auto& s) { return s.why.find("a foot") != std::string::npos; });
+  EXPECT_EQ(feet, 2) << describe(d);
 }
 
 TEST(DecomposeBadInput, SelfTouchingContourIsHandled) {
