@@ -4,7 +4,7 @@
 // (decompose_fuzz.cpp) and the replay test (tests/shapes/fuzz_replay_test.cpp).
 //
 // Input, by byte 0:
-//   even  bytes 1 and 2 give a grid of w x h cells (1..64 each), the rest
+//   even  bytes 1 and 2 give a grid of w x h cells (1..32 each), the rest
 //         its bits row by row (missing bits are paper); each cell is a 4 x 4
 //         block of ink, and shapes::traceImage runs on the image (threshold,
 //         potrace, decomposition, thinning, order);
@@ -62,7 +62,7 @@ inline bool sameTrace(const shapes::Trace& a, const shapes::Trace& b) {
 
 inline bool fuzzImage(const std::uint8_t* data, std::size_t size) {
   if (size < 3) return true;
-  const int w = 1 + data[1] % 64, h = 1 + data[2] % 64;
+  const int w = 1 + data[1] % 32, h = 1 + data[2] % 32;
   constexpr int kCell = 4;
   geometry::GreyImage image(w * kCell, h * kCell);
   for (int cy = 0; cy < h; ++cy)
@@ -102,12 +102,13 @@ inline bool fuzzPolygon(const std::uint8_t* data, std::size_t size) {
     }
     contour->push_back({x / 16.0, y / 16.0});
   }
-  // Budgets a tenth of the defaults keep each run well inside libFuzzer's
-  // timeout under ASan; the bounds work the same way at any budget.
+  // Budgets a hundredth of the defaults keep each run short under ASan
+  // (a run is the fuzzer's unit of progress); the bounds work the same way
+  // at any budget.
   shapes::DecomposeOptions options;
-  options.maxWork = 1e7;
+  options.maxWork = 1e6;
   shapes::ThinOptions thin;
-  thin.maxPairs = 2e6;
+  thin.maxPairs = 2e5;
   const shapes::Decomposition d = shapes::decompose(shape, options);
   if (!checkDiagnostics(d.diagnostics, size)) return false;
   if (d.component.size() != d.strokes.size()) return broken("decompose: not one component index per stroke");

@@ -284,12 +284,16 @@ double netArea(const Piece& p) {
 // A hole lies in an outer if its first point does or, failing that, most
 // of its points do: a bridge may graze a hole near the junction, leaving a
 // few of its points (the first among them) just outside. The count runs
-// only when the first point is outside, so the usual case costs one test.
+// only when the first point is outside, so the usual case costs one test;
+// it takes at most 256 of the hole's points, evenly spread, so that a hole of
+// thousands (no glyph's at 256 px; a fuzzed polygon's) costs 256 tests.
 bool holeInside(const Polyline& hole, const Polyline& outer) {
   if (geometry::windingNumber(hole.front(), {outer}) != 0) return true;
-  int in = 0;
-  for (const Point& q : hole) in += geometry::windingNumber(q, {outer}) != 0 ? 1 : 0;
-  return 2 * in > int(hole.size());
+  const std::size_t stride = (hole.size() + 255) / 256;
+  int in = 0, tested = 0;
+  for (std::size_t i = 0; i < hole.size(); i += stride, ++tested)
+    in += geometry::windingNumber(hole[i], {outer}) != 0 ? 1 : 0;
+  return 2 * in > tested;
 }
 
 CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Junction& j, const Scales& s,

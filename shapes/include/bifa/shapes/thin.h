@@ -40,7 +40,7 @@ namespace bifa::shapes {
 //   maxPairs             2e7   pairs the walks may score in all; past it the
 //                              axis is what was found ("thin.work-limit").
 //                              Every 4th TRAIN glyph at 256 px takes 1.6e4
-//                              pairs (median), 8.9e4 at most, all its strokes
+//                              pairs (median), 7.0e4 at most, all its strokes
 //                              together (bifa eval trace prints it); a section
 //                              hundreds of px long, which no stroke has,
 //                              would take minutes
