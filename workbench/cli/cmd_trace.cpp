@@ -416,18 +416,17 @@ void printRun(const char* title, const EvalRun& run, const engine::Analyzer& ana
               "%.2f%% (%ld/%ld)\n",
               100.0 * traced.accuracy(), traced.right, traced.total, 100.0 * medians.accuracy(), medians.right,
               medians.total);
-  std::vector<double> w = run.work;
-  std::sort(w.begin(), w.end());
-  if (!w.empty())
-    std::printf("  decomposition work per character: median %.3g, max %.3g contour samples (DecomposeOptions::maxWork "
-                "%.3g)\n",
-                w[w.size() / 2], w.back(), shapes::DecomposeOptions{}.maxWork);
-  std::vector<double> p = run.pairs;
-  std::sort(p.begin(), p.end());
-  if (!p.empty())
-    std::printf("  thinning work per character: median %.3g, max %.3g pairs scored (ThinOptions::maxPairs %.3g a "
-                "stroke)\n",
-                p[p.size() / 2], p.back(), shapes::ThinOptions{}.maxPairs);
+  const auto printWork = [](const char* what, std::vector<double> v, const char* unit, const char* limit,
+                            double limitValue, const char* per) {
+    std::sort(v.begin(), v.end());
+    if (!v.empty())
+      std::printf("  %s per character: median %.3g, max %.3g %s (%s %.3g%s)\n", what, v[v.size() / 2], v.back(), unit,
+                  limit, limitValue, per);
+  };
+  printWork("decomposition work", run.work, "contour samples", "DecomposeOptions::maxWork",
+            shapes::DecomposeOptions{}.maxWork, "");
+  printWork("thinning work", run.pairs, "pairs scored", "ThinOptions::maxPairs", shapes::ThinOptions{}.maxPairs,
+            " a stroke");
   std::vector<double> t = run.times;
   std::sort(t.begin(), t.end());
   if (!t.empty())
