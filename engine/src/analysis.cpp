@@ -411,6 +411,7 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
     }
   }
   if (m_options.contextChecks) checkNamesakes(geometries, result);
+  bool segmentsCapped = false;
   for (int i = 0; i < count; ++i) {
     StrokeResult& r = result.strokes[std::size_t(i)];
     if (!r.valid) continue;
@@ -418,6 +419,20 @@ CharacterAnalysis Analyzer::analyze(const CharacterTraces& traces) const {
     const SegmentRange range = segmentRange(r.name);
     assert(range.max - 1 <= detail::kMaxCorners);
     r.segmentCount = 1 + detail::chooseCornersInto(g, range.min, range.max, byStrength, corners[std::size_t(i)].data());
+    // STRKN and NTH live in [1, kMaxSegments] (attributes.h): maxStrokes caps
+    // the strokes, and this the segments that compound strokes add.
+    if (segmentCount + std::size_t(r.segmentCount) > std::size_t(kMaxSegments)) {
+      if (!segmentsCapped)
+        result.diagnostics.push_back(strokeError(i, "traces.too-many-segments",
+                                                 "more than " + std::to_string(int(kMaxSegments)) +
+                                                     " segments; this stroke and the rest are not analysed"));
+      segmentsCapped = true;
+    }
+    if (segmentsCapped) {
+      r.valid = false;
+      r.segmentCount = 0;
+      continue;
+    }
     segmentCount += std::size_t(r.segmentCount);
   }
   result.segments.reserve(segmentCount);

@@ -219,6 +219,28 @@ TEST(Traces, OutlinesAreScaledFlattenedAndRoundTrip) {
   EXPECT_EQ(writeTraces(again.document.characters), written);
 }
 
+TEST(Analyzer, SegmentsAreCappedAtTheAttributeDomain) {
+  // 40 横折 (two segments each): 32 fill the 64 segments STRKN and NTH may
+  // count (attributes.h kMaxSegments); the rest are not analysed, with one
+  // diagnostic, and no attribute leaves its domain.
+  CharacterTraces many;
+  for (int i = 0; i < 40; ++i) {
+    const double d = 2.0 * i;
+    many.strokes.push_back(line({{40 + d, 40 + d}, {200 + d, 40 + d}, {280 + d, 40 + d}, {280 + d, 200 + d}, {280 + d, 340}}));
+    many.strokes.back().statedName = StrokeClass::HengZhe;
+  }
+  const CharacterAnalysis a = Analyzer().analyze(many);
+  EXPECT_TRUE(hasCode(a.diagnostics, "traces.too-many-segments"));
+  ASSERT_EQ(a.strokes.size(), 40u);
+  EXPECT_TRUE(a.strokes[31].valid);
+  EXPECT_FALSE(a.strokes[32].valid);
+  EXPECT_EQ(a.segments.size(), 64u);
+  for (const Segment& s : a.segments) {
+    EXPECT_LE(s.attributes.strkn, kMaxSegments);
+    EXPECT_LE(s.attributes.nth, kMaxSegments);
+  }
+}
+
 TEST(Analyzer, TenThousandStrokesAreCappedNotCrashed) {
   CharacterTraces many;
   for (int i = 0; i < 10000; ++i) many.strokes.push_back(line({{10.0 + i % 300, 10}, {10.0 + i % 300, 100}}));
