@@ -176,20 +176,7 @@ int runRender(const Context& ctx, const RenderArgs& a) {
     return hasErrors(ds) || failed ? 1 : 0;
   }
   if (images.empty()) return 1;
-  GreyImage out;
-  if (images.size() == 1) out = std::move(images.front());
-  else if (a.sheet) out = brush::stackVertically(images);
-  else {
-    brush::PageLayout layout;
-    layout.cellSize = size;
-    layout.flow = brush::PageFlow::RowsLeftToRight;
-    layout.perLine = int(images.size());
-    layout.margin = 0;
-    layout.gap = 0;
-    Diagnostics ds;
-    out = brush::composePage(images, layout, ds);
-    printDiagnostics(ds);
-  }
+  GreyImage out = a.sheet && images.size() > 1 ? brush::stackVertically(images) : characterRow(std::move(images), size);
   return writeImage(a.output, out) && !failed ? 0 : 1;
 }
 

@@ -274,16 +274,7 @@ int runStylize(const Context& ctx, const StylizeArgs& a) {
   if (toDir) return bad ? 1 : 0;
   if (svg) return writeOutput(a.output, doc.document()) && !bad ? 0 : 1;
   if (images.empty()) return 1;
-  brush::PageLayout layout;
-  layout.cellSize = size;
-  layout.flow = brush::PageFlow::RowsLeftToRight;
-  layout.perLine = int(images.size());
-  layout.margin = 0;
-  layout.gap = 0;
-  Diagnostics ds;
-  const GreyImage out = images.size() == 1 ? images.front() : brush::composePage(images, layout, ds);
-  printDiagnostics(ds);
-  return writeImage(a.output, out) && !bad ? 0 : 1;
+  return writeImage(a.output, characterRow(std::move(images), size)) && !bad ? 0 : 1;
 }
 
 struct EvalArgs {

@@ -5,6 +5,7 @@
 #include "bifa/engine/stroke_model.h"
 #include "bifa/engine/traces_io.h"
 #include "bifa/brush/image_io.h"
+#include "bifa/brush/layout.h"
 #include "bifa/pipeline/pipeline.h"
 #include "bifa/geometry/file_io.h"
 
@@ -94,6 +95,20 @@ bool checkSizeOption(int& size) {
   const bool ok = pipeline::checkSize(size, ds);
   printDiagnostics(ds);
   return ok;
+}
+
+geometry::GreyImage characterRow(std::vector<geometry::GreyImage> images, int size) {
+  if (images.size() == 1) return std::move(images.front());
+  brush::PageLayout layout;
+  layout.cellSize = size;
+  layout.flow = brush::PageFlow::RowsLeftToRight;
+  layout.perLine = int(images.size());
+  layout.margin = 0;
+  layout.gap = 0;
+  Diagnostics ds;
+  geometry::GreyImage out = brush::composePage(images, layout, ds);
+  printDiagnostics(ds);
+  return out;
 }
 
 bool writeImage(const std::filesystem::path& path, const geometry::GreyImage& image) {

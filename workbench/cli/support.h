@@ -50,6 +50,10 @@ std::optional<codes::StyleCodeList> readCodesOption(const std::string& file);
 // prints its diagnostics (a clamped size's Warning too); false on an Error.
 bool checkSizeOption(int& size);
 
+// Characters of `size` px side by side in one row, no margin or gap (one
+// character is returned as it is); prints the layout's diagnostics.
+geometry::GreyImage characterRow(std::vector<geometry::GreyImage> images, int size);
+
 // Writes `image` as a PNG, prints "bifa: wrote PATH (WxH)" or the error.
 bool writeImage(const std::filesystem::path& path, const geometry::GreyImage& image);
 
