@@ -55,6 +55,42 @@ TEST(Cli, BadInputGivesAnErrorNotACrash) {
   EXPECT_NE(readAll(err).find("corpus.unknown-character"), std::string::npos);
 }
 
+// Every bad grid of the CSV reader's folder, through `bifa validate` as a CI
+// gate would run it: a file the reader refuses (whole or a row or a cell of
+// it) exits non-zero and names the place and the code on stderr; a file it
+// loads with a warning exits 0. Table: tests/data/grids/bad/MANIFEST.tsv.
+TEST(Cli, ValidateFailsOnEveryGridTheReaderRefuses) {
+  const std::string dir = kData + "/grids/bad/";
+  const std::string err = ::testing::TempDir() + "/cli_validate_bad.txt";
+  std::ifstream manifest(dir + "MANIFEST.tsv");
+  ASSERT_TRUE(manifest) << dir;
+  std::string line;
+  int failing = 0, loading = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string file, expect, code, row, column;
+    std::getline(fields, file, '\t');
+    std::getline(fields, expect, '\t');
+    std::getline(fields, code, '\t');
+    std::getline(fields, row, '\t');
+    std::getline(fields, column, '\t');
+    const RunResult r = runBifa("validate " + dir + file, err);
+    const std::string text = readAll(err);
+    if (expect == "should-fail") {
+      ++failing;
+      EXPECT_NE(r.exitCode, 0) << file << "\n" << text;
+      EXPECT_NE(text.find(file + ":" + row + ":" + column + ":"), std::string::npos) << file << "\n" << text;
+      EXPECT_NE(text.find("[" + code + "]"), std::string::npos) << file << "\n" << text;
+    } else {
+      ++loading;
+      EXPECT_EQ(r.exitCode, 0) << file << "\n" << text;
+    }
+  }
+  EXPECT_EQ(failing, 21);
+  EXPECT_EQ(loading, 5);
+}
+
 TEST(Cli, SheetTakesTheCopybookFromAScan) {
   const std::string err = ::testing::TempDir() + "/cli_scan_err.txt";
   const std::string out = ::testing::TempDir() + "/cli_scan_sheet.png";

@@ -55,7 +55,8 @@ TEST(CliCodes, AGridConcludingADeclaredCodeValidatesCompilesAndInfers) {
   // The pack folder: its own codes.
   EXPECT_EQ(runBifa("validate " + pack).exitCode, 0);
   EXPECT_EQ(runBifa("validate " + pack + "/grid.csv --codes " + pack + "/codes.csv").exitCode, 0);
-  runBifa("validate " + pack + "/grid.csv", err);  // validates the rows, and says what the import refused
+  // Validates the rows it kept, says what the import refused, and fails.
+  EXPECT_EQ(runBifa("validate " + pack + "/grid.csv", err).exitCode, 1);
   EXPECT_NE(bifa::test::readBytes(err).find("[grid.unknown-style]"), std::string::npos) << bifa::test::readBytes(err);
   // bifa-pack/2: exported with codes.csv in the manifest, verified, used.
   ASSERT_EQ(runBifa("pack export " + pack + " -o " + dir + "/liu-x.bifapack").exitCode, 0);

@@ -1,7 +1,10 @@
 // bifa validate <grid.csv | pack dir> [--corpus] [--json] [--fix-proposals]
 //               [--apply-fixes -o fixed.csv] [--epsilon 2]
 //               [--draw-witnesses DIR [--draw-top 10] [--profiles FILE]]
-// Issue 5: exits 1 when the report has errors, so it can gate CI.
+// Issue 5: exits 1 when the report has errors, so it can gate CI; also when
+// the grid's import refused something (a row, a cell), though the rows it
+// kept are validated and reported: a grid that lost a row is not clean.
+// Exits 2 when nothing could be read.
 // JSON schema: docs/validation.md.
 #include "commands.h"
 #include "support.h"
@@ -124,14 +127,14 @@ int run(const Context& ctx, const ValidateOptions& o) {
                 << " errors left\n";
     }
   }
-  return report.ok() ? 0 : 1;
+  return report.ok() && !hasErrors(imp.diagnostics) ? 0 : 1;
 }
 
 }  // namespace
 
 void addValidateCommands(CLI::App& app, Context& ctx) {
   auto o = std::make_shared<ValidateOptions>();
-  CLI::App* cmd = app.add_subcommand("validate", "check a grid's rules for overlaps, gaps and redundancy (exit 1 on errors)");
+  CLI::App* cmd = app.add_subcommand("validate", "check a grid's rules for overlaps, gaps and redundancy (exit 1 on errors, the import's included)");
   cmd->add_option("grid", o->path, "grid.csv or a style pack folder holding grid.csv")->required();
   cmd->add_flag("--corpus", o->corpus, "rank findings by the corpus segments inside them; boundary sensitivity");
   cmd->add_flag("--json", o->json, "JSON report (schema: docs/validation.md)");
