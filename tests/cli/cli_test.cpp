@@ -368,6 +368,28 @@ TEST(Cli, BuildSamplesIsDeterministicAndItsPackDraws) {
   EXPECT_EQ(runBifa("build-samples --per-code 0 -o " + a).exitCode, 2);
 }
 
+// The shipped styles/kai-samples is what its README command builds from the
+// corpus today: the same samples, byte for byte, and the same table as
+// BUILD.txt (after its comment line). A change to phase 1, the rules or the
+// corpus reader that moves a stroke's code fails here until the pack is
+// rebuilt (docs/shapes.md, "bifa build-samples").
+TEST(Cli, TheShippedSamplePackIsWhatBuildSamplesBuilds) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "cli_shipped_samples";
+  std::filesystem::remove_all(dir);
+  const std::string err = (dir.parent_path() / "cli_shipped_samples_err.txt").string();
+  const RunResult built = runBifa("build-samples --style-rules yan -o " + (dir / "kai-samples").string(), err);
+  ASSERT_EQ(built.exitCode, 0) << readAll(err);
+  const std::string shipped = kSource + "/styles/kai-samples";
+  EXPECT_TRUE(readAll((dir / "kai-samples" / "samples" / "samples.json").string()) ==
+              readAll(shipped + "/samples/samples.json"))
+      << "styles/kai-samples is stale: rebuild it with the command in its BUILD.txt";
+  const std::string table = readAll(shipped + "/BUILD.txt");
+  ASSERT_NE(table.find('\n'), std::string::npos);
+  EXPECT_EQ(built.out, table.substr(table.find('\n') + 1));
+  EXPECT_EQ(readAll((dir / "kai-samples" / "LICENSE.md").string()), readAll(shipped + "/LICENSE.md"));
+  std::filesystem::remove_all(dir);
+}
+
 // Issue 15: a pack goes out as bifa-pack/2 (folder and zip), verifies,
 // comes back in (as a folder and into a project) and gives the same answers;
 // a hostile pack is refused with its code and line; bifa facts numbers the
