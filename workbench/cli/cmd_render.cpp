@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 namespace bifa::cli {
 namespace {
@@ -308,27 +309,33 @@ struct BuildSamplesArgs {
   std::string profiles = "kai-ref";
   std::string output = "styles/kai-samples";
   int perCode = 8;
-  int limit = 0;  // the first N TRAIN characters only (0: all); for tests
+  int check = 64;  // TRAIN characters per code in the check
+  int limit = 0;   // the first N TRAIN characters only (0: all); for tests
 };
 
 // A TRAIN stroke that could serve as a sample (runBuildSamples).
 struct SampleCandidate {
   shapes::SampleEntry entry;
-  pipeline::StyledSegment segment;
-  int trajectories = 0;
-  geometry::Polyline outline;
+  std::size_t character = 0;  // into TrainCharacters
 };
 using SampleCandidates = std::map<std::string, std::vector<SampleCandidate>>;
+// The TRAIN characters the candidates come from, styled by the rules, with
+// their reference outlines: the check draws them whole.
+struct TrainCharacter {
+  pipeline::StyledCharacter styled;
+  std::vector<pipeline::Outline> outlines;
+};
+using TrainCharacters = std::vector<TrainCharacter>;
 
 // Every TRAIN stroke that phase 1 leaves one segment, whose outline is one
 // simple polygon that checkSample accepts, by the rules' style code.
 SampleCandidates collectCandidates(pipeline::Pipeline& pipe, const corpus::CorpusLoad& load, int limit,
-                                   std::size_t& used, std::size_t& strokes) {
+                                   TrainCharacters& characters, std::size_t& strokes) {
   SampleCandidates candidates;
   for (const corpus::CorpusCharacter& ch : load.characters) {
-    if (limit > 0 && used >= std::size_t(limit)) break;
-    ++used;
-    const pipeline::StyledCharacter styled = pipe.style(tracesOf(ch));
+    if (limit > 0 && characters.size() >= std::size_t(limit)) break;
+    characters.push_back({pipe.style(tracesOf(ch)), outlinesOf(ch)});
+    const pipeline::StyledCharacter& styled = characters.back().styled;
     for (std::size_t i = 0; i < ch.strokes.size(); ++i) {
       ++strokes;
       const pipeline::StyledSegment* only = nullptr;
@@ -348,8 +355,7 @@ SampleCandidates collectCandidates(pipeline::Pipeline& pipe, const corpus::Corpu
       char id[32];
       std::snprintf(id, sizeof id, "U+%04X:%zu", unsigned(ch.codePoint), i + 1);
       e.id = id;
-      SampleCandidate c{e, *only, styled.trajectories, polys[0]};
-      candidates[e.code].push_back(std::move(c));
+      candidates[e.code].push_back({std::move(e), characters.size() - 1});
     }
   }
   return candidates;
@@ -357,40 +363,47 @@ SampleCandidates collectCandidates(pipeline::Pipeline& pipe, const corpus::Corpu
 
 // Chooses each code's samples into `doc` and prints the table; returns the
 // codes that keep them. `style` draws the check (its samples are replaced).
-std::size_t chooseSamples(SampleCandidates& candidates, pipeline::Style& check, int perCode, shapes::SamplesDocument& doc) {
-  // Per code: k samples evenly spread; then up to 24 of the other
-  // candidates, evenly spread, are drawn both ways at 256 px (the sample
-  // brush, the fallback's profile) against their outlines. The code keeps
-  // its samples only when they score higher there; with no other candidate
-  // there is no evidence and the profile stays.
-  std::printf("%-6s %10s %6s %8s %8s  %s\n", "code", "candidates", "chosen", "sample", "profile", "kept");
+std::size_t chooseSamples(const SampleCandidates& candidates, const TrainCharacters& characters, pipeline::Style& check,
+                          int perCode, int checkCount, shapes::SamplesDocument& doc) {
+  // Per code: k samples evenly spread. Then the check, on TRAIN still: up to
+  // `checkCount` TRAIN characters that hold one of the code's other
+  // candidates (evenly spread; none that holds a chosen sample, which would
+  // be drawn by its own outline) are drawn whole at 256 px twice, with the
+  // code's samples and with the fallback's profiles alone, and scored like
+  // the goal (bifa eval fidelity: character IoU against the union of the
+  // reference outlines). The code keeps its samples only when they score
+  // higher. A stroke scored alone misses what a character sees: a sampled
+  // stroke as thick as its source's may beat the profile on its own outline
+  // and still spill over its neighbours' (corpus 什: 0.867 against 0.930).
+  std::printf("%-6s %10s %6s %6s %8s %8s  %s\n", "code", "candidates", "chosen", "check", "sample", "profile", "kept");
   std::size_t codesKept = 0;
-  for (auto& [code, list] : candidates) {
+  for (const auto& [code, list] : candidates) {
     const std::size_t n = list.size(), k = std::min(n, std::size_t(perCode));
     std::vector<std::size_t> chosen;
     for (std::size_t j = 0; j < k; ++j) chosen.push_back((2 * j + 1) * n / (2 * k));
-    std::vector<std::size_t> others;
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::find(chosen.begin(), chosen.end(), i) == chosen.end()) others.push_back(i);
-    const std::size_t h = std::min<std::size_t>(others.size(), 24);
+    std::set<std::size_t> chosenCharacters;
+    for (std::size_t i : chosen) chosenCharacters.insert(list[i].character);
+    std::vector<std::size_t> others;  // characters, each once, in corpus order
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t c = list[i].character;
+      if (!chosenCharacters.count(c) && (others.empty() || others.back() != c)) others.push_back(c);
+    }
+    const std::size_t h = std::min<std::size_t>(others.size(), std::size_t(checkCount));
     pipeline::Style& style = check;
     style.samples.clear();
     for (std::size_t i : chosen) style.samples[code].push_back(list[i].entry.stroke);
     double bySample = 0, byProfile = 0;
     for (std::size_t j = 0; j < h; ++j) {
-      const SampleCandidate& c = list[others[(2 * j + 1) * others.size() / (2 * h)]];
-      pipeline::StyledCharacter one;
-      one.trajectories = c.trajectories;
-      one.segments.push_back(c.segment);
-      bySample += pipeline::scoreCharacter(one, style, {{c.outline}}, 256).iou;
-      byProfile += pipeline::scoreCharacter(one, style.profiles, {{c.outline}}, 256).iou;
+      const TrainCharacter& c = characters[others[(2 * j + 1) * others.size() / (2 * h)]];
+      bySample += pipeline::scoreCharacter(c.styled, style, c.outlines, 256).iou;
+      byProfile += pipeline::scoreCharacter(c.styled, style.profiles, c.outlines, 256).iou;
     }
     const bool keep = h > 0 && bySample > byProfile;
     if (keep) {
       ++codesKept;
       for (std::size_t i : chosen) doc.samples.push_back(list[i].entry);
     }
-    std::printf("%-6s %10zu %6zu %8.4f %8.4f  %s\n", code.c_str(), n, k, h ? bySample / double(h) : 0.0,
+    std::printf("%-6s %10zu %6zu %6zu %8.4f %8.4f  %s\n", code.c_str(), n, k, h, h ? bySample / double(h) : 0.0,
                 h ? byProfile / double(h) : 0.0, keep ? "samples" : "profile");
   }
   return codesKept;
@@ -439,11 +452,16 @@ bool writeSamplesPack(const BuildSamplesArgs& a, const shapes::SamplesDocument& 
 // serves, the segment's points its axis. Per code, at most `perCode` of the
 // candidates (in corpus order) are chosen, evenly spread: candidate
 // floor((2j+1)·n / (2k)) for j < k = min(perCode, n); a code keeps them only
-// when they beat the fallback's profile on up to 24 of its other TRAIN
-// candidates (mean stroke IoU at 256 px).
+// when they beat the fallback's profile on up to `check` TRAIN characters
+// holding its other candidates (mean character IoU at 256 px, the measure of
+// bifa eval fidelity).
 int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
   if (a.perCode < 1 || a.perCode > 1000) {
     std::cerr << "bifa: error: --per-code must be in 1..1000\n";
+    return 2;
+  }
+  if (a.check < 1 || a.check > 100000) {
+    std::cerr << "bifa: error: --check must be in 1..100000\n";
     return 2;
   }
   int styleFailed = 0;
@@ -467,15 +485,18 @@ int runBuildSamples(const Context& ctx, const BuildSamplesArgs& a) {
   pipeline::StyleLoad check = pipeline::loadStyle(a.profiles, ctx.stylesDir);
   printDiagnostics(check.diagnostics);
   if (!check.style) return 1;
-  std::size_t used = 0, strokes = 0;
-  SampleCandidates candidates = collectCandidates(*pipe, load, a.limit, used, strokes);
+  TrainCharacters characters;
+  std::size_t strokes = 0;
+  const SampleCandidates candidates = collectCandidates(*pipe, load, a.limit, characters, strokes);
   shapes::SamplesDocument doc;
   doc.source = "hanzi-writer-data (outlines and medians from the AR PL KaitiM GB / Big5 fonts, Arphic Public "
                "License; see LICENSE.md): TRAIN strokes only, one segment each, coded by the rules of '" +
                a.rules + "'; built by bifa build-samples --per-code " + std::to_string(a.perCode) +
+               " --check " + std::to_string(a.check) +
                (a.limit > 0 ? " --limit " + std::to_string(a.limit) : "");
-  const std::size_t codesKept = chooseSamples(candidates, *check.style, a.perCode, doc);
-  std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes; %zu samples for %zu of %zu style codes\n", used,
+  const std::size_t codesKept = chooseSamples(candidates, characters, *check.style, a.perCode, a.check, doc);
+  std::fprintf(stderr, "bifa: %zu TRAIN characters, %zu strokes; %zu samples for %zu of %zu style codes\n",
+               characters.size(),
                strokes, doc.samples.size(), codesKept, candidates.size());
   return writeSamplesPack(a, doc, *pipe, fallback) ? 0 : 1;
 }
@@ -606,6 +627,8 @@ void addRenderCommands(CLI::App& app, Context& ctx) {
   bs->add_option("-o,--output", ba->output, "pack folder to write (pack.json, samples/samples.json, LICENSE.md)")
       ->capture_default_str();
   bs->add_option("--per-code", ba->perCode, "samples kept per style code")->capture_default_str();
+  bs->add_option("--check", ba->check, "TRAIN characters per code that decide whether it keeps its samples")
+      ->capture_default_str();
   bs->add_option("--limit", ba->limit, "use only the first N TRAIN characters (0: all)")->capture_default_str();
   bs->callback([&ctx, ba] { ctx.exitCode = runBuildSamples(ctx, *ba); });
 
