@@ -17,31 +17,59 @@ Diagnostic writeError(const std::filesystem::path& path, const std::string& why)
   return d;
 }
 
+// Writes straight into an existing file that is not a regular one.
+Diagnostics writeInPlace(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return {writeError(path, std::strerror(errno))};
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  out.flush();
+  if (!out) return {writeError(path, std::strerror(errno))};
+  return {};
+}
+
 }  // namespace
 
-Diagnostics writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
+Diagnostics writeFileAtomic(const std::filesystem::path& given, std::string_view bytes) {
+  std::error_code ec;
+  // What `given` is, symlinks followed. A device or a FIFO (`-o /dev/null`,
+  // `-o /dev/stdout`, a pipe) is written in place: renaming a temporary over
+  // it would replace the device node with a plain file (as root, /dev/null
+  // itself). A symlink is kept: the file it points to is replaced.
+  const std::filesystem::file_status status = std::filesystem::status(given, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    if (std::filesystem::is_directory(status)) return {writeError(given, "it is a folder")};
+    return writeInPlace(given, bytes);
+  }
+  // Symlinks are followed link by link (a dangling one names the file to
+  // make), at most 40 deep as the kernel allows.
+  std::filesystem::path path = given;
+  for (int depth = 0; std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)); ++depth) {
+    if (depth == 40) return {writeError(given, "too many levels of symbolic links")};
+    const std::filesystem::path target = std::filesystem::read_symlink(path, ec);
+    if (ec) return {writeError(given, ec.message())};
+    path = target.is_absolute() ? target : path.parent_path() / target;
+  }
   // The temporary sits beside the target so the rename stays on one file
   // system (rename(2) is atomic only there).
   std::filesystem::path tmp = path;
   tmp += ".tmp";
-  std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return {writeError(path, std::strerror(errno))};
+    if (!out) return {writeError(given, std::strerror(errno))};
     out.write(bytes.data(), std::streamsize(bytes.size()));
     out.flush();
     if (!out) {
       const std::string why = std::strerror(errno);
       out.close();
       std::filesystem::remove(tmp, ec);
-      return {writeError(path, why)};
+      return {writeError(given, why)};
     }
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     const std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    return {writeError(path, why)};
+    return {writeError(given, why)};
   }
   return {};
 }

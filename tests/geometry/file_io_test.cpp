@@ -47,3 +47,31 @@ TEST(FileIo, AFailedWriteNamesTheFileAndKeepsTheOldOne) {
   EXPECT_NE(missing[0].message.find("such"), std::string::npos);
   EXPECT_EQ(bifa::test::readBytes(p), "keep me");
 }
+
+// `-o /dev/null` and the like: a device is written in place, never replaced
+// by a renamed temporary (as root that turned /dev/null into a plain file).
+TEST(FileIo, ADeviceIsWrittenInPlaceAndStaysADevice) {
+  ASSERT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(bifa::geometry::writeFileAtomic("/dev/null", "gone\n").empty());
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_FALSE(fs::exists("/dev/null.tmp"));
+}
+
+// A symlink stays a symlink; the file it points to gets the bytes, and a
+// dangling one creates its target, as a shell's `>` does.
+TEST(FileIo, ASymlinkIsKeptAndItsTargetReplaced) {
+  const fs::path target = scratch("target.txt"), link = scratch("link.txt");
+  fs::remove(link);
+  ASSERT_TRUE(bifa::geometry::writeFileAtomic(target, "old").empty());
+  fs::create_symlink(target, link);
+  ASSERT_TRUE(bifa::geometry::writeFileAtomic(link, "new").empty());
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(bifa::test::readBytes(target), "new");
+  const fs::path dangling = scratch("dangling.txt"), missing = scratch("made-by-link.txt");
+  fs::remove(dangling);
+  fs::remove(missing);
+  fs::create_symlink(missing, dangling);
+  ASSERT_TRUE(bifa::geometry::writeFileAtomic(dangling, "made").empty());
+  EXPECT_TRUE(fs::is_symlink(dangling));
+  EXPECT_EQ(bifa::test::readBytes(missing), "made");
+}
