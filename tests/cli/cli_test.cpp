@@ -1,6 +1,7 @@
 #include "bifa/engine/traces_io.h"
 #include "bifa/json/reader.h"
 
+#include "bad_manifest.h"
 #include "run_command.h"
 
 #include <gtest/gtest.h>
@@ -62,26 +63,18 @@ TEST(Cli, BadInputGivesAnErrorNotACrash) {
 TEST(Cli, ValidateFailsOnEveryGridTheReaderRefuses) {
   const std::string dir = kData + "/grids/bad/";
   const std::string err = ::testing::TempDir() + "/cli_validate_bad.txt";
-  std::ifstream manifest(dir + "MANIFEST.tsv");
-  ASSERT_TRUE(manifest) << dir;
-  std::string line;
   int failing = 0, loading = 0;
-  while (std::getline(manifest, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string file, expect, code, row, column;
-    std::getline(fields, file, '\t');
-    std::getline(fields, expect, '\t');
-    std::getline(fields, code, '\t');
-    std::getline(fields, row, '\t');
-    std::getline(fields, column, '\t');
+  for (const bifa::test::ManifestEntry& row : bifa::test::readManifest(dir + "MANIFEST.tsv")) {
+    const std::string& file = row.file;
     const RunResult r = runBifa("validate " + dir + file, err);
     const std::string text = readAll(err);
-    if (expect == "should-fail") {
+    if (row.expect == "should-fail") {
       ++failing;
       EXPECT_NE(r.exitCode, 0) << file << "\n" << text;
-      EXPECT_NE(text.find(file + ":" + row + ":" + column + ":"), std::string::npos) << file << "\n" << text;
-      EXPECT_NE(text.find("[" + code + "]"), std::string::npos) << file << "\n" << text;
+      EXPECT_NE(text.find(file + ":" + std::to_string(row.line) + ":" + std::to_string(row.column) + ":"),
+                std::string::npos)
+          << file << "\n" << text;
+      EXPECT_NE(text.find("[" + row.code + "]"), std::string::npos) << file << "\n" << text;
     } else {
       ++loading;
       EXPECT_EQ(r.exitCode, 0) << file << "\n" << text;

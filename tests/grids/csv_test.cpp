@@ -2,6 +2,7 @@
 // (tests/data/grids/bad/MANIFEST.tsv), and the shipped Yan grid.
 #include "bifa/grids/csv.h"
 
+#include "bad_manifest.h"
 #include "test_files.h"
 
 #include <gtest/gtest.h>
@@ -84,31 +85,9 @@ TEST(Csv, CrlfInputLoadsLossFreeAndExportsLf) {
   EXPECT_EQ(exportCsv(b.grid), lf);
 }
 
-struct ManifestEntry {
-  std::string file, expect, code;
-  int line = 0, column = 0;
-};
+using bifa::test::ManifestEntry;
 
-std::vector<ManifestEntry> manifest() {
-  std::vector<ManifestEntry> out;
-  std::istringstream in(readBytes(kData / "bad" / "MANIFEST.tsv"));
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream f(line);
-    ManifestEntry e;
-    std::string l, c;
-    std::getline(f, e.file, '\t');
-    std::getline(f, e.expect, '\t');
-    std::getline(f, e.code, '\t');
-    std::getline(f, l, '\t');
-    std::getline(f, c, '\t');
-    e.line = std::stoi(l);
-    e.column = std::stoi(c);
-    out.push_back(e);
-  }
-  return out;
-}
+std::vector<ManifestEntry> manifest() { return bifa::test::readManifest(kData / "bad" / "MANIFEST.tsv"); }
 
 TEST(Csv, BadInputFolder) {
   const auto entries = manifest();

@@ -8,6 +8,7 @@
 #include "bifa/grids/csv.h"
 #include "bifa/grids/style_codes_csv.h"
 
+#include "bad_manifest.h"
 #include "test_files.h"
 
 #include <gtest/gtest.h>
@@ -123,23 +124,15 @@ TEST(StyleCodesCsv, RoundTripsAndShipsYan) {
 }
 
 TEST(StyleCodesCsv, BadInputFolder) {
-  std::istringstream in(bifa::test::readBytes(kBad / "MANIFEST.tsv"));
-  std::string line;
   std::set<std::string> listed;
   int cases = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream f(line);
-    std::string file, expect, code, l, c;
-    std::getline(f, file, '\t');
-    std::getline(f, expect, '\t');
-    std::getline(f, code, '\t');
-    std::getline(f, l, '\t');
-    std::getline(f, c, '\t');
+  for (const bifa::test::ManifestEntry& row : bifa::test::readManifest(kBad / "MANIFEST.tsv")) {
+    const std::string& file = row.file;
+    const std::string& code = row.code;
     listed.insert(file);
     ++cases;
     const bifa::grids::StyleCodesRead r = bifa::grids::readStyleCodesFile(kBad / file);
-    if (expect == "should-load") {
+    if (row.expect == "should-load") {
       EXPECT_TRUE(r.ok()) << file << ": " << (r.diagnostics.empty() ? "" : bifa::format(r.diagnostics[0]));
       EXPECT_FALSE(r.codes.empty()) << file;
       continue;
@@ -149,8 +142,8 @@ TEST(StyleCodesCsv, BadInputFolder) {
     for (const bifa::Diagnostic& d : r.diagnostics)
       if (d.code == code) {
         found = true;
-        EXPECT_EQ(d.where.line, std::stoi(l)) << file;
-        EXPECT_EQ(d.where.column, std::stoi(c)) << file;
+        EXPECT_EQ(d.where.line, row.line) << file;
+        EXPECT_EQ(d.where.column, row.column) << file;
         EXPECT_NE(d.where.file.find(file), std::string::npos) << file;
       }
     EXPECT_TRUE(found) << file << " should report " << code;

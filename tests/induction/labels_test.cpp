@@ -3,6 +3,7 @@
 // byte column) and the writer's round trip.
 #include "bifa/induction/labels.h"
 
+#include "bad_manifest.h"
 #include "test_files.h"
 
 #include <gtest/gtest.h>
@@ -17,30 +18,9 @@ namespace {
 
 const std::filesystem::path kBad = std::filesystem::path(BIFA_TEST_DATA) / "induction" / "bad";
 
-struct ManifestEntry {
-  std::string file, expect, code;
-  int line = 0, column = 0;
-};
+using test::ManifestEntry;
 
-std::vector<ManifestEntry> manifest() {
-  std::vector<ManifestEntry> out;
-  std::ifstream in(kBad / "MANIFEST.tsv");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    ManifestEntry e;
-    std::string l, c;
-    std::getline(fields, e.file, '\t');
-    std::getline(fields, e.expect, '\t');
-    std::getline(fields, e.code, '\t');
-    std::getline(fields, l, '\t');
-    std::getline(fields, c, '\t');
-    e.line = std::stoi(l), e.column = std::stoi(c);
-    out.push_back(e);
-  }
-  return out;
-}
+std::vector<ManifestEntry> manifest() { return test::readManifest(kBad / "MANIFEST.tsv"); }
 
 TEST(LabelsBad, EveryFileAsTheManifestSays) {
   const std::vector<ManifestEntry> entries = manifest();
