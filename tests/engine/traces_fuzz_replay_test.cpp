@@ -5,5 +5,5 @@
 #include "traces_fuzz_entry.h"
 
 TEST(FuzzReplay, Traces) {
-  EXPECT_GE(bifa::test::replayFuzzCorpus("engine", "traces_fuzz", bifa::fuzz::traces_fuzz::fuzzOne), 342u);
+  EXPECT_GE(bifa::test::replayFuzzCorpus("engine", "traces_fuzz", bifa::fuzz::traces_fuzz::fuzzOne), 347u);
 }
