@@ -58,6 +58,21 @@ TEST(CliCodes, AGridConcludingADeclaredCodeValidatesCompilesAndInfers) {
   // Validates the rows it kept, says what the import refused, and fails.
   EXPECT_EQ(runBifa("validate " + pack + "/grid.csv", err).exitCode, 1);
   EXPECT_NE(bifa::test::readBytes(err).find("[grid.unknown-style]"), std::string::npos) << bifa::test::readBytes(err);
+  // bifa grid label --with: the pack folder prefills with its own codes; a
+  // bare grid CSV is refused against Figure 4.5 and read with --codes.
+  const bifa::test::CommandResult labelled = runBifa("grid label 三 --with " + pack);
+  ASSERT_EQ(labelled.exitCode, 0);
+  EXPECT_EQ(runBifa("grid label 三 --with " + pack + "/grid.csv --codes " + pack + "/codes.csv").out, labelled.out);
+  EXPECT_EQ(runBifa("grid label 三 --with " + pack + "/grid.csv", err).exitCode, 1);
+  EXPECT_NE(bifa::test::readBytes(err).find("'A1x' is not a style code of seed Figure 4.5"), std::string::npos);
+  // bifa grid induce --with the pack folder keeps its rows, as with the CSV and its codes.
+  const std::string labels = dir + "/labels.csv";
+  ASSERT_EQ(runBifa("grid label 三 --with " + pack + " -o " + labels).exitCode, 0);
+  const bifa::test::CommandResult merged =
+      runBifa("grid induce " + labels + " --codes " + pack + "/codes.csv --with " + pack);
+  ASSERT_EQ(merged.exitCode, 0);
+  EXPECT_NE(merged.out.find("0 styled otherwise"), std::string::npos) << merged.out;
+  EXPECT_NE(merged.out.find("A1x"), std::string::npos) << merged.out;
   // bifa-pack/2: exported with codes.csv in the manifest, verified, used.
   ASSERT_EQ(runBifa("pack export " + pack + " -o " + dir + "/liu-x.bifapack").exitCode, 0);
   EXPECT_NE(bifa::test::readBytes(dir + "/liu-x.bifapack/manifest.json").find("\"codes.csv\""), std::string::npos);

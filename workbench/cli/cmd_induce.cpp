@@ -1,9 +1,9 @@
-// bifa grid label <chars | traces.json> [--with grid.csv] [-o labels.csv]
+// bifa grid label <chars | traces.json> [--with grid.csv | pack] [--codes codes.csv] [-o labels.csv]
 // bifa labels import <labels.csv> --project p.bifa [--replace]
 // bifa labels export --project p.bifa [-o labels.csv]
 // bifa grid induce <labels.csv | --project p.bifa> [--input A1] [-o proposed.csv] [--with grid.csv]
 //                  [--explain] [--ask N [--ask-out queue.csv]] [--leaf-cost C] [--no-snap]
-// bifa eval induce [--split test] [--expert grid.csv] [--flip 0.02] [--seed 1]
+// bifa eval induce [--split test] [--expert grid.csv | pack] [--codes codes.csv] [--flip 0.02] [--seed 1]
 //                  [--chart out/induce-curve.png] [--no-curve] [-o induced.csv]
 // Issue 19: knowledge acquisition from examples. The work is in
 // bifa::induction (docs/induction.md); this file parses, calls and prints.
@@ -49,6 +49,7 @@ struct InduceOptions {
 struct EvalInduceOptions {
   std::string split = "test";
   std::string expert;
+  std::string codes;
   double flip = 0.02;
   std::uint64_t seed = 1;
   std::string chart = "out/induce-curve.png";
@@ -133,7 +134,9 @@ int askQueue(const Context& ctx, const InduceOptions& o, const induction::Induct
 
 int runMerge(const InduceOptions& o, const induction::LabelSet& set, const induction::InductionOptions& io,
              const codes::StyleCodeList& codes) {
-  const grids::CsvImport expert = grids::importCsvFile(o.with, {}, codes);
+  // A pack folder: its grid with the pack's own style codes; a CSV: --codes.
+  const grids::CsvImport expert =
+      std::filesystem::is_directory(o.with) ? *importGridArgument(o.with, {}) : grids::importCsvFile(o.with, {}, codes);
   printDiagnostics(expert.diagnostics, true);
   if (!expert.ok()) return 1;
   const induction::MergeResult m = induction::mergeWithGrid(expert.grid, set.examples, io);
@@ -271,6 +274,7 @@ int runLabelsExport(const LabelsIoOptions& o) {
 struct LabelOptions {
   std::string input;
   std::string with;
+  std::string codes;  // --codes: the codes.csv a bare --with grid is read against (default: Figure 4.5)
   std::string output;
 };
 
@@ -281,10 +285,11 @@ int runLabel(const Context& ctx, const LabelOptions& o) {
   if (!loadInput(ctx, o.input, input)) return 1;
   std::optional<grids::Grid> grid;
   if (!o.with.empty()) {
-    const grids::CsvImport imp = grids::importCsvFile(o.with);
-    printDiagnostics(imp.diagnostics, true);
-    if (!imp.ok()) return 1;
-    grid = imp.grid;
+    const std::optional<grids::CsvImport> imp = importGridArgument(o.with, o.codes);
+    if (!imp) return 1;
+    printDiagnostics(imp->diagnostics, true);
+    if (!imp->ok()) return 1;
+    grid = imp->grid;
   }
   const engine::Analyzer analyzer = makeAnalyzer();
   std::vector<induction::Example> examples;
@@ -396,8 +401,11 @@ int runEvalInduce(const Context& ctx, const EvalInduceOptions& o) {
     std::cerr << "bifa: error: --split must be test, train or holdout\n";
     return 2;
   }
-  const std::filesystem::path expertPath = o.expert.empty() ? ctx.stylesDir / "yan" / "grid.csv" : std::filesystem::path(o.expert);
-  const grids::CsvImport expert = grids::importCsvFile(expertPath, "yan");
+  // A pack folder's grid is read against the pack's own style codes.
+  const std::string expertPath = o.expert.empty() ? (ctx.stylesDir / "yan").string() : o.expert;
+  const std::optional<grids::CsvImport> read = importGridArgument(expertPath, o.codes);
+  if (!read) return 1;
+  const grids::CsvImport& expert = *read;
   printDiagnostics(expert.diagnostics, true);
   if (!expert.ok()) return 1;
   std::vector<validation::LabeledVector> train, test;
@@ -433,7 +441,9 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   cmd->add_option("--codes", o->codes, "the style codes the labels may name (a pack's codes.csv; default: seed Figure 4.5)");
   cmd->add_option("--input", o->input, "only the examples of this phase-1 code (e.g. A1)");
   cmd->add_option("-o,--output", o->output, "write the proposed grid here (default: standard output)");
-  cmd->add_option("--with", o->with, "keep this grid's rows; propose rows only where it styles examples wrongly or not at all");
+  cmd->add_option("--with", o->with,
+                  "keep this grid's rows (a grid CSV or a style pack folder); propose rows only where it styles "
+                  "examples wrongly or not at all");
   cmd->add_flag("--explain", o->explain, "per row: examples covered, nearest counter-example, threshold slack");
   cmd->add_option("--ask", o->ask, "list the N unlabelled TRAIN corpus segments whose label would most change the proposal");
   cmd->add_option("--ask-out", o->askOut, "write the --ask queue as a bifa-labels CSV to confirm or correct: STYLE = the proposal's guess, empty for a gap");
@@ -444,7 +454,11 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   auto l = std::make_shared<LabelOptions>();
   CLI::App* lab = grid->add_subcommand("label", "write the segments of characters or a traces file as bifa-labels to fill in");
   lab->add_option("input", l->input, "characters (looked up in the corpus) or a traces .json file")->required();
-  lab->add_option("--with", l->with, "prefill STYLE with this grid's style (empty where it gives none or several)");
+  lab->add_option("--with", l->with,
+                  "prefill STYLE with this grid's style (empty where it gives none or several): a grid CSV or a "
+                  "style pack folder (read with the pack's own style codes)");
+  lab->add_option("--codes", l->codes, "the style codes a --with grid CSV may conclude (a pack's codes.csv; default: "
+                                       "seed Figure 4.5)");
   lab->add_option("-o,--output", l->output, "the labels CSV (default: standard output)");
   lab->callback([l, &ctx] { ctx.exitCode = runLabel(ctx, *l); });
 
@@ -465,7 +479,8 @@ void addInduceCommands(CLI::App& app, Context& ctx) {
   auto e = std::make_shared<EvalInduceOptions>();
   CLI::App* ev = evalCommand(app)->add_subcommand("induce", "recover the Yan grid from its own labels of TRAIN, compared on TEST");
   ev->add_option("--split", e->split, "compare on test, train, or holdout (fit on 4/5 of TRAIN, compare on the rest)")->capture_default_str();
-  ev->add_option("--expert", e->expert, "the expert grid (default: styles/yan/grid.csv)");
+  ev->add_option("--expert", e->expert, "the expert grid: a grid CSV or a style pack folder (default: styles/yan)");
+  ev->add_option("--codes", e->codes, "the style codes an --expert grid CSV may conclude (default: seed Figure 4.5)");
   ev->add_option("--flip", e->flip, "share of TRAIN labels flipped for the noise run")->capture_default_str();
   ev->add_option("--seed", e->seed, "seed of the flips and picks")->capture_default_str();
   ev->add_option("--chart", e->chart, "learning-curve PNG")->capture_default_str();

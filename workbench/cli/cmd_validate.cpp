@@ -38,22 +38,10 @@ struct ValidateOptions {
 };
 
 int run(const Context& ctx, const ValidateOptions& o) {
-  std::filesystem::path path = o.path;
-  grids::CsvImport imp;
-  if (std::filesystem::is_directory(path)) {
-    // A pack folder: its grid (pack.json may point elsewhere, "../yan/grid.csv")
-    // read against its own style codes (issue 19).
-    inference::StylePackLoad load = inference::loadStylePack(path);
-    for (Diagnostic& d : load.diagnostics)
-      if (d.code != "pack.no-profiles") imp.diagnostics.push_back(std::move(d));  // validation draws without them
-    imp.grid = std::move(load.pack.grid);
-  } else {
-    std::string gridName = path.stem().string();
-    if (gridName == "grid") gridName = path.parent_path().filename().string();
-    const std::optional<codes::StyleCodeList> codes = readCodesOption(o.codes);
-    if (!codes) return 1;
-    imp = grids::importCsvFile(path, gridName, *codes);
-  }
+  // A pack folder: its grid read against its own style codes (issue 19).
+  std::optional<grids::CsvImport> read = importGridArgument(o.path, o.codes);
+  if (!read) return 1;
+  grids::CsvImport& imp = *read;
   printDiagnostics(imp.diagnostics, true);
   if (imp.grid.rows.empty()) return 2;
 

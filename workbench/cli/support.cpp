@@ -1,6 +1,7 @@
 #include "support.h"
 
 #include "bifa/grids/style_codes_csv.h"
+#include "bifa/inference/style_pack.h"
 
 #include "bifa/engine/stroke_model.h"
 #include "bifa/engine/traces_io.h"
@@ -125,6 +126,23 @@ std::optional<codes::StyleCodeList> readCodesOption(const std::string& file) {
   printDiagnostics(read.diagnostics);
   if (!read.ok()) return std::nullopt;
   return std::move(read.codes);
+}
+
+std::optional<grids::CsvImport> importGridArgument(const std::string& path, const std::string& codesFile) {
+  const std::filesystem::path p = path;
+  grids::CsvImport imp;
+  if (std::filesystem::is_directory(p)) {
+    inference::StylePackLoad load = inference::loadStylePack(p);
+    for (Diagnostic& d : load.diagnostics)
+      if (d.code != "pack.no-profiles") imp.diagnostics.push_back(std::move(d));  // the grid is what is asked for
+    imp.grid = std::move(load.pack.grid);
+    return imp;
+  }
+  std::string gridName = p.stem().string();
+  if (gridName == "grid") gridName = p.parent_path().filename().string();
+  const std::optional<codes::StyleCodeList> codes = readCodesOption(codesFile);
+  if (!codes) return std::nullopt;
+  return grids::importCsvFile(p, gridName, *codes);
 }
 
 }  // namespace bifa::cli

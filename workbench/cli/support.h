@@ -8,6 +8,7 @@
 #include "bifa/corpus/corpus.h"
 #include "bifa/engine/analysis.h"
 #include "bifa/geometry/raster.h"
+#include "bifa/grids/csv.h"
 
 #include <optional>
 #include <string>
@@ -45,6 +46,14 @@ void printDiagnostics(const Diagnostics& diagnostics, bool quiet = false, const 
 // `file` names (--codes), or Figure 4.5 when `file` is empty. Prints the
 // diagnostics; nullopt when the file has errors.
 std::optional<codes::StyleCodeList> readCodesOption(const std::string& file);
+
+// A grid named on the command line (bifa validate, bifa grid label --with):
+// a style pack folder, whose grid (pack.json may point elsewhere) is read
+// against the pack's own style codes, or a grid CSV read against --codes
+// (`codesFile`; Figure 4.5 when empty). Does not print the import's
+// diagnostics (the caller does); nullopt, printed, when --codes cannot be
+// read.
+std::optional<grids::CsvImport> importGridArgument(const std::string& path, const std::string& codesFile);
 
 // An output size in px checked at the entry point (pipeline::checkSize):
 // prints its diagnostics (a clamped size's Warning too); false on an Error.
