@@ -3,7 +3,12 @@
 namespace bifa::json {
 
 nlohmann::json diagnosticJson(const Diagnostic& d) {
-  return {{"severity", severityName(d.severity)}, {"code", d.code}, {"message", d.message}, {"path", d.where.path}};
+  nlohmann::json j = {{"severity", severityName(d.severity)}, {"code", d.code}, {"message", d.message}, {"path", d.where.path}};
+  if (!d.where.file.empty()) j["file"] = d.where.file;
+  if (d.where.line >= 0) j["line"] = d.where.line;
+  if (d.where.column >= 0) j["column"] = d.where.column;
+  if (d.where.offset >= 0) j["offset"] = d.where.offset;
+  return j;
 }
 
 nlohmann::json diagnosticsJson(const Diagnostics& diagnostics) {

@@ -82,6 +82,16 @@ TEST(Cli, ValidateFailsOnEveryGridTheReaderRefuses) {
   }
   EXPECT_EQ(failing, 21);
   EXPECT_EQ(loading, 5);
+  // --json says so too: "ok" false and the refused row's place under "import".
+  const RunResult json = runBifa("validate " + dir + "wrong-field-count.csv --json", err);
+  EXPECT_EQ(json.exitCode, 1);
+  const auto report = ::bifa::json::parse(json.out).value;
+  EXPECT_EQ(report["ok"], false);
+  ASSERT_TRUE(report.contains("import")) << json.out.substr(0, 400);
+  EXPECT_EQ(report["import"][0]["code"], "csv.field-count");
+  EXPECT_EQ(report["import"][0]["line"], 3);
+  EXPECT_EQ(report["import"][0]["column"], 1);
+  EXPECT_EQ(runBifa("validate " + kSource + "/styles/yan --json").out.find("\"import\""), std::string::npos);
 }
 
 TEST(Cli, SheetTakesTheCopybookFromAScan) {

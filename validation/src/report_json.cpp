@@ -1,6 +1,7 @@
 #include "bifa/validation/report_json.h"
 
 #include "bifa/engine/analysis_json.h"
+#include "bifa/json/writer.h"
 
 namespace bifa::validation {
 
@@ -48,11 +49,12 @@ nlohmann::json findingJson(const Finding& f, bool ranked) {
 
 }  // namespace
 
-nlohmann::json toJson(const ValidationReport& report, const CorpusCheck* corpus, const std::vector<FixProposal>* fixes) {
+nlohmann::json toJson(const ValidationReport& report, const CorpusCheck* corpus, const std::vector<FixProposal>* fixes,
+                      const Diagnostics* import) {
   nlohmann::json j;
   j["schema"] = "bifa.validation/1";
   j["grid"] = report.gridName;
-  j["ok"] = report.ok();
+  j["ok"] = report.ok() && !(import && hasErrors(*import));
   j["truncated"] = report.truncated;
   j["summary"] = {{"groups", report.groups},
                   {"errors", report.count(Severity::Error)},
@@ -61,6 +63,7 @@ nlohmann::json toJson(const ValidationReport& report, const CorpusCheck* corpus,
                   {"overlapSets", report.count(FindingKind::Overlap)},
                   {"gapBoxes", report.count(FindingKind::Gap)}};
   if (corpus) j["corpus"] = {{"segments", corpus->segments}, {"epsilon", corpus->epsilon}};
+  if (import && !import->empty()) j["import"] = json::diagnosticsJson(*import);
   j["findings"] = nlohmann::json::array();
   for (const Finding& f : report.findings) j["findings"].push_back(findingJson(f, report.ranked));
   if (corpus) {

@@ -69,7 +69,9 @@ int run(const Context& ctx, const ValidateOptions& o) {
 
   if (o.json) {
     const validation::CorpusCheck check{corpusSegments, o.epsilon, sensitive};
-    std::cout << validation::toJson(report, o.corpus ? &check : nullptr, o.fixProposals ? &fixes : nullptr).dump(2)
+    std::cout << validation::toJson(report, o.corpus ? &check : nullptr, o.fixProposals ? &fixes : nullptr,
+                                    &imp.diagnostics)
+                     .dump(2)
               << "\n";
   } else {
     std::cout << validation::formatReport(report);

@@ -9,7 +9,10 @@ namespace bifa::json {
 
 // {"severity": "error", "code": ..., "message": ..., "path": ...}: the
 // fields of machine output. `path` is the JSON pointer or logical path ("" if
-// none); file, line and column stay in the human form (bifa::format).
+// none). "file", "line", "column" (1-based, bytes) and "offset" (0-based,
+// bytes) follow only where the diagnostic knows them (a CSV cell, a JSON
+// token), so a program reading the report finds the place as a person
+// reading bifa::format does.
 [[nodiscard]] nlohmann::json diagnosticJson(const Diagnostic& diagnostic);
 // One diagnosticJson per diagnostic, in order.
 [[nodiscard]] nlohmann::json diagnosticsJson(const Diagnostics& diagnostics);

@@ -19,9 +19,13 @@ struct CorpusCheck {
   std::vector<SensitiveVector> sensitive;
 };
 
-// `corpus` and `fixes` are optional parts: null leaves their keys out.
+// `corpus`, `fixes` and `import` are optional parts: null leaves their keys
+// out. `import`: what reading the grid reported (bifa validate: a refused row
+// or cell), written as "import" when non-empty; an Error there makes "ok"
+// false, since the grid validated lost that row.
 [[nodiscard]] nlohmann::json toJson(const ValidationReport& report, const CorpusCheck* corpus = nullptr,
-                                    const std::vector<FixProposal>* fixes = nullptr);
+                                    const std::vector<FixProposal>* fixes = nullptr,
+                                    const Diagnostics* import = nullptr);
 
 // The segments of one analysed character as labelled vectors for
 // rankByCorpus and boundarySensitivity: "<label>#<k>", k from 1 in
