@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -68,9 +69,18 @@ Polyline resampleClosed(const Polyline& contour, double spacing) {
 }
 
 // A piece in work: contour 0 the outer, the rest holes, all resampled.
+// One end of a crossing stroke that a cut through a ring split in two
+// (see cut()): the two ends of a join are the same stroke, and the final
+// pieces that hold them are united again.
+struct JoinEnd {
+  int join = 0;     // the join's number; in a cut's result, 0 or 1 for its new join
+  Point probe{};    // a point of the stroke just past the cut
+};
+
 struct Piece {
   std::vector<Polyline> contours;
   int depth = 0;
+  std::vector<JoinEnd> ends;  // ends of joins this piece holds
 };
 
 Shape toShape(const Piece& piece) {
@@ -256,6 +266,7 @@ struct CutResult {
   bool valid = false;
   std::vector<Piece> pieces;
   std::string reason;
+  bool joins = false;  // the cut split a crossing stroke: pieces hold the two ends of a new join (-1)
 };
 
 void appendBezier(Polyline& out, Point p0, Point u0, Point p3, Point u3, double spacing) {
@@ -335,34 +346,104 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
       sectionSpan[from] = span;
     }
   }
+  // A hole the junction touches at one corner only, entered and left there
+  // by bridges (an X's corner), is passed by the cut, not necessarily
+  // opened. If the ring around it stays closed (the stroke that crosses
+  // it goes on, as 虫's 竖 through its box), the hole stays a hole of the
+  // piece around it and the cycle runs round its corner; inlined, its loop
+  // would hang off that cycle as a lobe of the wrong sense (a piece wrapped
+  // round a hole it does not hold, and a hole-less piece beside it). If
+  // the cut opens the ring (the strokes of the X are the ring's, as 女's),
+  // no new outer holds the hole, and its loop becomes part of the cut
+  // piece's outer boundary. A hole entered or left by a branch's closing
+  // line or a joint's cut is always opened so.
+  std::vector<bool> passes(m, false);
+  for (int k = 0; k < m; ++k) {
+    const int c = info[j.corners[k]].corner.contour;
+    passes[k] = c > 0 && onContour[c].size() == 1 && j.bridged[k] && j.bridged[(k + m - 1) % m];
+  }
   // Trace the cycles: section from k, its end corner e, the link e -> next(e).
-  std::vector<Polyline> cycles;
-  std::vector<bool> used(m, false);
-  for (int start = 0; start < m; ++start) {
-    if (used[start]) continue;
-    Polyline cycle;
-    int k = start;
-    int guard = 0;
-    while (!used[k]) {
-      used[k] = true;
-      const int c = info[j.corners[k]].corner.contour;
-      const Polyline& p = piece.contours[c];
-      const int n = int(p.size());
-      const int e = sectionEnd[k];
-      const int span = sectionSpan[k];
-      for (int t = 0; t <= span; ++t) cycle.push_back(p[wrap(depart[k] + t, n)]);
-      const int next = (e + 1) % m;  // the junction's cycle: e links to the next corner
-      const CornerInfo& a = info[j.corners[e]];
-      const CornerInfo& b = info[j.corners[next]];
-      if (j.bridged[e]) {
-        appendBezier(cycle, a.bridgeFrom, a.inBridge, b.bridgeTo, b.outBridge, o.spacing);
-      } else {
-        appendLine(cycle, a.corner.at, b.corner.at, o.spacing);
+  std::vector<int> cycleOf(m, -1);  // the cycle that runs through corner k
+  std::optional<int> joinCycle;     // the crossing stroke's cycle, if the X split one
+  int joinHole = -1;
+  Point probeIn{}, probeOut{};
+  auto trace = [&](const std::vector<bool>& keepWhole) {
+    std::vector<Polyline> cycles;
+    std::vector<bool> used(m, false);
+    for (int start = 0; start < m; ++start) {
+      if (used[start]) continue;
+      Polyline cycle;
+      int k = start;
+      int guard = 0;
+      while (!used[k]) {
+        used[k] = true;
+        cycleOf[k] = int(cycles.size());
+        const int c = info[j.corners[k]].corner.contour;
+        const Polyline& p = piece.contours[c];
+        const int n = int(p.size());
+        const int e = sectionEnd[k];
+        const int span = sectionSpan[k];
+        if (keepWhole[k]) {
+          cycle.push_back(p[wrap(depart[k], n)]);
+          cycle.push_back(p[wrap(info[j.corners[k]].corner.index, n)]);
+          cycle.push_back(p[wrap(depart[k] + span, n)]);
+        } else {
+          for (int t = 0; t <= span; ++t) cycle.push_back(p[wrap(depart[k] + t, n)]);
+        }
+        const int next = (e + 1) % m;  // the junction's cycle: e links to the next corner
+        const CornerInfo& a = info[j.corners[e]];
+        const CornerInfo& b = info[j.corners[next]];
+        if (j.bridged[e]) {
+          appendBezier(cycle, a.bridgeFrom, a.inBridge, b.bridgeTo, b.outBridge, o.spacing);
+        } else {
+          appendLine(cycle, a.corner.at, b.corner.at, o.spacing);
+        }
+        k = next;
+        if (++guard > m + 1) break;
       }
-      k = next;
-      if (++guard > m + 1) break;
+      cycles.push_back(std::move(cycle));
     }
-    cycles.push_back(std::move(cycle));
+    for (int k = 0; k < m; ++k)
+      if (keepWhole[k]) cycles.push_back(piece.contours[info[j.corners[k]].corner.contour]);
+    return cycles;
+  };
+  std::vector<Polyline> cycles = trace(passes);
+  if (std::find(passes.begin(), passes.end(), true) != passes.end()) {
+    // A passed hole that no other new outer holds is opened after all: the
+    // cycle through its corner goes round it (the ring is cut open there).
+    std::vector<bool> keep = passes;
+    bool changed = false;
+    for (int k = 0; k < m; ++k) {
+      if (!passes[k]) continue;
+      const Polyline& h = piece.contours[info[j.corners[k]].corner.contour];
+      bool held = false;
+      for (int q = 0; q < int(cycles.size()) && !held; ++q)
+        held = q != cycleOf[k] && cycles[q].size() >= 3 && signedArea(cycles[q]) > 0 && holeInside(h, cycles[q]);
+      if (!held) {
+        keep[k] = false;
+        changed = true;
+      }
+    }
+    if (changed) cycles = trace(keep);
+    // Two kept holes' corners linked by a bridge in one cycle: the X cut a
+    // stroke that crosses the ring between the two holes (虫's 竖 through
+    // its box, between the 口's two halves). The cycle is the crossing
+    // stroke's part outside the ring, closed by that bridge; its part
+    // inside goes on in the piece that holds the holes. The two are one
+    // stroke: probes just either side of the bridge name them.
+    for (int k = 0; k < m && !joinCycle.has_value(); ++k) {
+      const int nx = (k + 1) % m;
+      if (!keep[k] || !keep[nx] || !j.bridged[k] || cycleOf[k] != cycleOf[nx]) continue;
+      const CornerInfo& a = info[j.corners[k]];
+      const CornerInfo& b = info[j.corners[nx]];
+      const Point d = b.bridgeTo - a.bridgeFrom;
+      const Point normal = unit(Point{d.y, -d.x});  // away from the cycle's ink (ink on the right)
+      const Point mid = 0.5 * (a.bridgeFrom + b.bridgeTo);
+      joinCycle = cycleOf[k];
+      joinHole = info[j.corners[k]].corner.contour;
+      probeIn = mid - 0.5 * s.thickness * normal;
+      probeOut = mid + 0.5 * s.thickness * normal;
+    }
   }
   // Contours the junction does not touch are kept whole.
   for (int c = 0; c < nc; ++c)
@@ -371,10 +452,17 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
   // Sort into outers (clockwise) and holes; a hole goes to the smallest
   // outer around it.
   std::vector<Polyline> outers, holes;
-  for (Polyline& cy : cycles) {
+  int joinOuter = -1;
+  const Polyline* joinHoleContour = joinHole >= 0 ? &piece.contours[joinHole] : nullptr;
+  int joinHoleIndex = -1;
+  for (std::size_t q = 0; q < cycles.size(); ++q) {
+    Polyline& cy = cycles[q];
     cy = geometry::dedupe(cy, 1e-9);
     if (cy.size() < 3) continue;
-    (signedArea(cy) > 0 ? outers : holes).push_back(std::move(cy));
+    const bool isOuter = signedArea(cy) > 0;
+    if (isOuter && joinCycle && int(q) == *joinCycle) joinOuter = int(outers.size());
+    if (!isOuter && joinHoleContour && joinHoleIndex < 0 && cy == *joinHoleContour) joinHoleIndex = int(holes.size());
+    (isOuter ? outers : holes).push_back(std::move(cy));
   }
   // A piece smaller than a square of the stroke's thickness is the tip of a
   // stroke poking through another (扌's 提 past the 竖钩), not a stroke.
@@ -390,7 +478,9 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
     pieces[i].contours.push_back(outers[i]);
     pieces[i].depth = piece.depth + 1;
   }
-  for (Polyline& h : holes) {
+  int joinHolder = -1;
+  for (std::size_t hi = 0; hi < holes.size(); ++hi) {
+    Polyline& h = holes[hi];
     int best = -1;
     double bestArea = 0.0;
     for (std::size_t i = 0; i < outers.size(); ++i) {
@@ -406,6 +496,7 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
       result.reason = "a hole would lie outside every piece";
       return result;
     }
+    if (int(hi) == joinHoleIndex) joinHolder = best;
     pieces[best].contours.push_back(std::move(h));
   }
   if (pieces.size() < 2 && (pieces.empty() || pieces[0].contours.size() >= piece.contours.size())) {
@@ -422,6 +513,21 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
   }
   for (Piece& p : pieces)
     for (Polyline& c : p.contours) c = resampleClosed(c, o.spacing);
+  // The ends of the parent's joins go to the pieces that hold their probes.
+  for (const JoinEnd& e : piece.ends)
+    for (Piece& p : pieces)
+      if (geometry::windingNumber(e.probe, p.contours) != 0) {
+        p.ends.push_back(e);
+        break;
+      }
+  if (joinOuter >= 0 && joinHolder >= 0 && joinOuter != joinHolder &&
+      geometry::windingNumber(probeIn, pieces[joinOuter].contours) != 0 &&
+      geometry::windingNumber(probeOut, pieces[joinOuter].contours) == 0 &&
+      geometry::windingNumber(probeOut, pieces[joinHolder].contours) != 0) {
+    pieces[joinOuter].ends.push_back({-1, probeIn});
+    pieces[joinHolder].ends.push_back({-1, probeOut});
+    result.joins = true;
+  }
   result.valid = true;
   result.pieces = std::move(pieces);
   return result;
@@ -717,6 +823,45 @@ bool validOptions(const DecomposeOptions& o) {
          o.maxCuts >= 0 && o.maxCorners >= 0 && o.maxWork >= 0;
 }
 
+// The union of strokes that overlap or touch, filled at 4x and traced
+// again: the pieces of one crossing stroke (cut()'s joins).
+Shape unite(const std::vector<Shape>& parts, double spacing) {
+  constexpr double kScale = 4.0;
+  geometry::Box box = geometry::bounds(parts.front().outer);
+  for (const Shape& p : parts) {
+    const geometry::Box b = geometry::bounds(p.outer);
+    box.min = glm::min(box.min, b.min);
+    box.max = glm::max(box.max, b.max);
+  }
+  const Point origin = box.min - Point{2.0, 2.0};
+  const int w = int(std::ceil((box.max.x - origin.x + 2.0) * kScale));
+  const int h = int(std::ceil((box.max.y - origin.y + 2.0) * kScale));
+  if (w <= 0 || h <= 0 || std::int64_t(w) * h > kMaxTracePixels) return parts.front();
+  geometry::GreyImage image(w, h);
+  for (const Shape& p : parts) {
+    std::vector<Polyline> polys{p.outer};
+    polys.insert(polys.end(), p.holes.begin(), p.holes.end());
+    for (Polyline& q : polys)
+      for (Point& v : q) v = (v - origin) * kScale;
+    fillPolygons(image, polys, 2);
+  }
+  VectorizeOptions vo;
+  vo.level = 128;
+  const Vectorization v = vectorize(image, vo);
+  const Shape* best = nullptr;
+  for (const Shape& sh : v.shapes)
+    if (!best || signedArea(sh.outer) > signedArea(best->outer)) best = &sh;
+  if (!best) return parts.front();
+  Shape out = *best;
+  auto back = [&](Polyline& q) {
+    for (Point& p : q) p = p / kScale + origin;
+    q = resampleClosed(q, spacing);
+  };
+  back(out.outer);
+  for (Polyline& q : out.holes) back(q);
+  return out;
+}
+
 void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o, Decomposition& out, int& cutsLeft) {
   const double thickness = strokeThickness(shape);
   if (!(thickness > 0.0) || shape.outer.size() < 3) {
@@ -743,6 +888,63 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
   }
   std::vector<Piece> work{toPiece(shape, o.spacing, 0)};
   bool limitHit = false, workHit = false;
+  // Joins (cut()): a crossing stroke split where it crosses a ring. Each
+  // join's two ends are followed down to the strokes that hold them, and
+  // those strokes are united again at the end.
+  int joins = 0;
+  std::vector<std::vector<int>> joinStrokes;
+  auto adopt = [&](CutResult& r) {
+    if (r.joins) joinStrokes.emplace_back();
+    for (Piece& p : r.pieces) {
+      for (JoinEnd& e : p.ends)
+        if (e.join < 0) e.join = joins;
+      work.push_back(std::move(p));
+    }
+    if (r.joins) ++joins;
+  };
+  auto keepStroke = [&](const Piece& piece) {
+    for (const JoinEnd& e : piece.ends) joinStrokes[e.join].push_back(int(out.strokes.size()));
+    out.strokes.push_back(toShape(piece));
+    out.component.push_back(shapeIndex);
+  };
+  auto uniteJoined = [&]() {
+    const int n = int(out.strokes.size());
+    std::vector<int> root(n);
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int x) {
+      while (root[x] != x) x = root[x] = root[root[x]];
+      return x;
+    };
+    bool any = false;
+    for (const std::vector<int>& js : joinStrokes) {
+      if (js.size() != 2 || js[0] == js[1]) continue;
+      const int a = find(js[0]), b = find(js[1]);
+      if (a == b) continue;
+      root[std::max(a, b)] = std::min(a, b);
+      any = true;
+    }
+    if (!any) return;
+    std::vector<std::vector<int>> groups(n);
+    for (int i = 0; i < n; ++i) groups[find(i)].push_back(i);
+    std::vector<Shape> strokes;
+    std::vector<int> component;
+    for (int i = 0; i < n; ++i) {
+      if (groups[i].empty()) continue;
+      if (groups[i].size() == 1) {
+        strokes.push_back(std::move(out.strokes[i]));
+      } else {
+        std::vector<Shape> parts;
+        for (int k : groups[i]) parts.push_back(out.strokes[k]);
+        strokes.push_back(unite(parts, o.spacing));
+        std::string why = "joined " + std::to_string(groups[i].size()) +
+                          " pieces of one stroke crossing a ring (split by its crossings)";
+        out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, 1, why});
+      }
+      component.push_back(out.component[i]);
+    }
+    out.strokes = std::move(strokes);
+    out.component = std::move(component);
+  };
   while (!work.empty()) {
     Piece piece = std::move(work.back());
     work.pop_back();
@@ -755,8 +957,7 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
       step.pieces = 1;
       step.why = cutsLeft <= 0 ? "kept uncut: the cut limit was reached" : "kept uncut: the work limit was reached";
       out.steps.push_back(step);
-      out.strokes.push_back(toShape(piece));
-      out.component.push_back(shapeIndex);
+      keepStroke(piece);
       continue;
     }
     const std::vector<InwardCorner> corners = findCorners(piece, s, o);
@@ -766,8 +967,7 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
                  std::to_string(o.maxCorners);
       out.steps.push_back(step);
       out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.too-many-corners", step.why));
-      out.strokes.push_back(toShape(piece));
-      out.component.push_back(shapeIndex);
+      keepStroke(piece);
       continue;
     }
     // The junction search scores pairs among each corner's nearest, and a
@@ -778,8 +978,7 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
       step.pieces = 1;
       step.why = "kept uncut: the work limit was reached";
       out.steps.push_back(step);
-      out.strokes.push_back(toShape(piece));
-      out.component.push_back(shapeIndex);
+      keepStroke(piece);
       continue;
     }
     out.work += cost;
@@ -812,7 +1011,7 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
                    std::to_string(candidates.size()) + " " + junctionName(j.kind) + " candidate(s)";
         out.steps.push_back(step);
         --cutsLeft;
-        for (Piece& p : r.pieces) work.push_back(std::move(p));
+        adopt(r);
         done = true;
         break;
       }
@@ -834,7 +1033,7 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
         step.why = jc.junction.why + " -> " + std::to_string(r.pieces.size()) + " piece(s)";
         out.steps.push_back(step);
         --cutsLeft;
-        for (Piece& p : r.pieces) work.push_back(std::move(p));
+        adopt(r);
         done = true;
         break;
       }
@@ -850,9 +1049,9 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
           "a stroke still has " + std::to_string(piece.contours.size() - 1) +
               " hole(s): no junction opens it, so it is kept as one hollow stroke"));
     }
-    out.strokes.push_back(toShape(piece));
-    out.component.push_back(shapeIndex);
+    keepStroke(piece);
   }
+  uniteJoined();
   if (limitHit) {
     out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.cut-limit",
                                              "the cut limit (" + std::to_string(o.maxCuts) +
