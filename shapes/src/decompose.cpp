@@ -267,6 +267,7 @@ struct CutResult {
   std::vector<Piece> pieces;
   std::string reason;
   bool joins = false;  // the cut split a crossing stroke: pieces hold the two ends of a new join (-1)
+  Polyline seam;       // then the band of that stroke along the cut, ink on both sides
 };
 
 void appendBezier(Polyline& out, Point p0, Point u0, Point p3, Point u3, double spacing) {
@@ -367,6 +368,7 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
   std::optional<int> joinCycle;     // the crossing stroke's cycle, if the X split one
   int joinHole = -1;
   Point probeIn{}, probeOut{};
+  Polyline seam;
   auto trace = [&](const std::vector<bool>& keepWhole) {
     std::vector<Polyline> cycles;
     std::vector<bool> used(m, false);
@@ -443,6 +445,8 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
       joinHole = info[j.corners[k]].corner.contour;
       probeIn = mid - 0.5 * s.thickness * normal;
       probeOut = mid + 0.5 * s.thickness * normal;
+      const Point band = 0.4 * s.thickness * normal;
+      seam = {a.bridgeFrom - band, a.bridgeFrom + band, b.bridgeTo + band, b.bridgeTo - band};
     }
   }
   // Contours the junction does not touch are kept whole.
@@ -527,6 +531,7 @@ CutResult cut(const Piece& piece, const std::vector<CornerInfo>& info, const Jun
     pieces[joinOuter].ends.push_back({-1, probeIn});
     pieces[joinHolder].ends.push_back({-1, probeOut});
     result.joins = true;
+    result.seam = seam;
   }
   result.valid = true;
   result.pieces = std::move(pieces);
@@ -823,9 +828,10 @@ bool validOptions(const DecomposeOptions& o) {
          o.maxCuts >= 0 && o.maxCorners >= 0 && o.maxWork >= 0;
 }
 
-// The union of strokes that overlap or touch, filled at 4x and traced
-// again: the pieces of one crossing stroke (cut()'s joins).
-Shape unite(const std::vector<Shape>& parts, double spacing) {
+// The union of strokes that overlap or touch, filled at 4x with the bands
+// along the cuts between them (the cuts' two sides need not meet exactly)
+// and traced again: the pieces of one crossing stroke (cut()'s joins).
+Shape unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams, double spacing) {
   constexpr double kScale = 4.0;
   geometry::Box box = geometry::bounds(parts.front().outer);
   for (const Shape& p : parts) {
@@ -844,6 +850,10 @@ Shape unite(const std::vector<Shape>& parts, double spacing) {
     for (Polyline& q : polys)
       for (Point& v : q) v = (v - origin) * kScale;
     fillPolygons(image, polys, 2);
+  }
+  for (Polyline q : seams) {
+    for (Point& v : q) v = (v - origin) * kScale;
+    fillPolygons(image, {q}, 2);
   }
   VectorizeOptions vo;
   vo.level = 128;
@@ -893,8 +903,12 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
   // those strokes are united again at the end.
   int joins = 0;
   std::vector<std::vector<int>> joinStrokes;
+  std::vector<Polyline> seams;
   auto adopt = [&](CutResult& r) {
-    if (r.joins) joinStrokes.emplace_back();
+    if (r.joins) {
+      joinStrokes.emplace_back();
+      seams.push_back(r.seam);
+    }
     for (Piece& p : r.pieces) {
       for (JoinEnd& e : p.ends)
         if (e.join < 0) e.join = joins;
@@ -926,6 +940,9 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
     if (!any) return;
     std::vector<std::vector<int>> groups(n);
     for (int i = 0; i < n; ++i) groups[find(i)].push_back(i);
+    std::vector<std::vector<Polyline>> groupSeams(n);
+    for (std::size_t q = 0; q < joinStrokes.size(); ++q)
+      if (joinStrokes[q].size() == 2) groupSeams[find(joinStrokes[q][0])].push_back(seams[q]);
     std::vector<Shape> strokes;
     std::vector<int> component;
     for (int i = 0; i < n; ++i) {
@@ -935,7 +952,7 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
       } else {
         std::vector<Shape> parts;
         for (int k : groups[i]) parts.push_back(out.strokes[k]);
-        strokes.push_back(unite(parts, o.spacing));
+        strokes.push_back(unite(parts, groupSeams[i], o.spacing));
         std::string why = "joined " + std::to_string(groups[i].size()) +
                           " pieces of one stroke crossing a ring (split by its crossings)";
         out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, 1, why});

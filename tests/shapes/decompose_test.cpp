@@ -244,7 +244,8 @@ TEST(Decompose, DisablingTheJointRuleKeepsTheCorner) {
 // 折's foot (a ┘, decompose.h footReach). Each cut opens or splits a hole,
 // and every hole left goes to the piece that holds it (most of its points:
 // a bridge may graze a hole beside the junction). 田 drawn so is still cut
-// into two (a hole left outside every piece, docs/tracing.md).
+// into three (its centre X crosses two strokes that both run on into the
+// ring, docs/tracing.md).
 struct HollowCase {
   const char* name;
   std::vector<bifa::geometry::Polyline> bars;
@@ -266,6 +267,62 @@ TEST(Decompose, KaiBoxesSplitIntoTheirStrokes) {
     const auto d = decomposeImage(drawRectangles(130, 140, c.bars));
     ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
     EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+  }
+}
+
+// A stroke crossing a ring (decompose.cpp, cut()): an X at each crossing
+// passes a hole's corner on either side of the crossing stroke, the holes
+// stay with the ring that still holds them, and the crossing stroke, split
+// at its crossings, is united again into one stroke. The ring is then cut
+// into its strokes as an empty box is.
+struct CrossingCase {
+  const char* name;
+  std::vector<bifa::geometry::Polyline> inside;  // bars added to the Kai box
+  std::size_t strokes;
+  double crossingLength;  // the crossing stroke's length, px (whole)
+};
+
+TEST(Decompose, AStrokeCrossingABoxIsOneStroke) {
+  const CrossingCase cases[] = {
+      {"中: a 丨 through a box", {rectangle(59, 5, 71, 135)}, 4, 130.0},
+      {"由: a 丨 out of the top only", {rectangle(59, 5, 71, 98)}, 4, 93.0},
+      {"甲: a 丨 out of the bottom only", {rectangle(59, 32, 71, 135)}, 4, 103.0},
+      {"a 一 through a box", {rectangle(5, 59, 125, 71)}, 4, 120.0},
+  };
+  for (const CrossingCase& c : cases) {
+    std::vector<bifa::geometry::Polyline> bars{rectangle(20, 20, 32, 118), rectangle(20, 20, 110, 32),
+                                               rectangle(98, 20, 110, 110), rectangle(32, 98, 110, 110)};
+    bars.insert(bars.end(), c.inside.begin(), c.inside.end());
+    const GreyImage image = drawRectangles(130, 140, bars);
+    const auto d = decomposeImage(image);
+    ASSERT_TRUE(d.ok()) << c.name << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), c.strokes) << c.name << "\n" << describe(d);
+    // Every stroke lies on the ink: none is wrapped round a hole of the box.
+    for (const auto& s : d.strokes) {
+      GreyImage fill(image.width, image.height);
+      std::vector<bifa::geometry::Polyline> outline{s.outer};
+      outline.insert(outline.end(), s.holes.begin(), s.holes.end());
+      bifa::geometry::fillPolygons(fill, outline, 2);
+      int filled = 0, offInk = 0;
+      for (std::size_t i = 0; i < fill.pixels.size(); ++i) {
+        if (fill.pixels[i] < 128) continue;
+        ++filled;
+        if (image.pixels[i] < 128) ++offInk;
+      }
+      EXPECT_LT(offInk, 0.05 * filled) << c.name << "\n" << describe(d);
+    }
+    // The crossing stroke is one stroke, as long as drawn: the 丨 (x 59..71)
+    // or the 一 (y 59..71).
+    int crossing = 0;
+    for (const auto& s : d.strokes) {
+      EXPECT_TRUE(s.holes.empty()) << c.name << "\n" << describe(d);
+      const bifa::geometry::Box b = bifa::geometry::bounds(s.outer);
+      const bool vertical = b.min.x > 55.0 && b.max.x < 75.0, horizontal = b.min.y > 55.0 && b.max.y < 75.0;
+      if (!vertical && !horizontal) continue;
+      ++crossing;
+      EXPECT_NEAR(std::max(b.width(), b.height()), c.crossingLength, 4.0) << c.name << "\n" << describe(d);
+    }
+    EXPECT_EQ(crossing, 1) << c.name << "\n" << describe(d);
   }
 }
 
