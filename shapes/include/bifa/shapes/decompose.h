@@ -11,7 +11,12 @@
 //      for a branch, a closing line;
 //   4. hollow shapes: a junction's corners may lie on the outer contour and
 //      on holes; the sections are joined across contours and the result
-//      sorted again into outers and holes, so one cut can open a hole;
+//      sorted again into outers and holes, so one cut can open a hole.
+//      A hole an X only passes (one corner, bridges on both sides) stays a
+//      hole of the piece that still rings it, unless none does (the X opens
+//      the ring); the stroke crossing a ring between two such holes is cut
+//      at each crossing, and its pieces are united again at the end (one
+//      stroke: 虫's 竖 through its 口);
 //   5. recurse on each piece until no junction is left;
 //   6. where no X, K or T is found, a corner joint (L): one inward corner
 //      whose two arms both point into the sector no stroke turns from, or
