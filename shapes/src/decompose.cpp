@@ -68,15 +68,15 @@ Polyline resampleClosed(const Polyline& contour, double spacing) {
   return out;
 }
 
-// A piece in work: contour 0 the outer, the rest holes, all resampled.
 // One end of a crossing stroke that a cut through a ring split in two
 // (see cut()): the two ends of a join are the same stroke, and the final
 // pieces that hold them are united again.
 struct JoinEnd {
-  int join = 0;     // the join's number; in a cut's result, 0 or 1 for its new join
+  int join = 0;     // the join's number; -1 in a cut's result for the cut's own new join
   Point probe{};    // a point of the stroke just past the cut
 };
 
+// A piece in work: contour 0 the outer, the rest holes, all resampled.
 struct Piece {
   std::vector<Polyline> contours;
   int depth = 0;
@@ -831,8 +831,9 @@ bool validOptions(const DecomposeOptions& o) {
 // The union of strokes that overlap or touch, filled at 4x with the bands
 // along the cuts between them (the cuts' two sides need not meet exactly)
 // and traced again: the pieces of one crossing stroke (cut()'s joins).
-Shape unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams, double spacing) {
-  constexpr double kScale = 4.0;
+// Nothing if the union is not one shape (the parts are then kept apart) or
+// would need a raster of over 4 Mpx even at 1x (no glyph's stroke does).
+std::optional<Shape> unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams, double spacing) {
   geometry::Box box = geometry::bounds(parts.front().outer);
   for (const Shape& p : parts) {
     const geometry::Box b = geometry::bounds(p.outer);
@@ -840,9 +841,11 @@ Shape unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams,
     box.max = glm::max(box.max, b.max);
   }
   const Point origin = box.min - Point{2.0, 2.0};
+  const double area = (box.max.x - origin.x + 2.0) * (box.max.y - origin.y + 2.0);
+  if (!(area > 0.0) || area > 4e6) return std::nullopt;
+  const double kScale = std::min(4.0, std::floor(std::sqrt(4e6 / area)));
   const int w = int(std::ceil((box.max.x - origin.x + 2.0) * kScale));
   const int h = int(std::ceil((box.max.y - origin.y + 2.0) * kScale));
-  if (w <= 0 || h <= 0 || std::int64_t(w) * h > kMaxTracePixels) return parts.front();
   geometry::GreyImage image(w, h);
   for (const Shape& p : parts) {
     std::vector<Polyline> polys{p.outer};
@@ -858,11 +861,8 @@ Shape unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams,
   VectorizeOptions vo;
   vo.level = 128;
   const Vectorization v = vectorize(image, vo);
-  const Shape* best = nullptr;
-  for (const Shape& sh : v.shapes)
-    if (!best || signedArea(sh.outer) > signedArea(best->outer)) best = &sh;
-  if (!best) return parts.front();
-  Shape out = *best;
+  if (v.shapes.size() != 1) return std::nullopt;
+  Shape out = v.shapes.front();
   auto back = [&](Polyline& q) {
     for (Point& p : q) p = p / kScale + origin;
     q = resampleClosed(q, spacing);
@@ -952,10 +952,23 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
       } else {
         std::vector<Shape> parts;
         for (int k : groups[i]) parts.push_back(out.strokes[k]);
-        strokes.push_back(unite(parts, groupSeams[i], o.spacing));
-        std::string why = "joined " + std::to_string(groups[i].size()) +
-                          " pieces of one stroke crossing a ring (split by its crossings)";
-        out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, 1, why});
+        std::optional<Shape> united = unite(parts, groupSeams[i], o.spacing);
+        if (united) {
+          strokes.push_back(std::move(*united));
+          component.push_back(out.component[i]);
+          out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, 1,
+                                                "joined " + std::to_string(groups[i].size()) +
+                                                    " pieces of one stroke crossing a ring (split by its crossings)"});
+          continue;
+        }
+        for (int k : groups[i]) {
+          strokes.push_back(std::move(out.strokes[k]));
+          component.push_back(out.component[k]);
+        }
+        out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, int(groups[i].size()),
+                                              "kept apart: " + std::to_string(groups[i].size()) +
+                                                  " pieces of one stroke crossing a ring do not unite into one shape"});
+        continue;
       }
       component.push_back(out.component[i]);
     }
