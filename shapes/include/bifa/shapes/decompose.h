@@ -23,7 +23,9 @@
 //      a foot (┘) whose arms are long and point up and left (see below),
 //      is cut straight across, from the corner through the ink.
 // Every cut, and every piece that is kept because no junction was found,
-// is a DecompositionStep that says why.
+// is a DecompositionStep that says why; so is each union of a crossing
+// stroke's pieces (step 4: kind None, depth 0, "joined N pieces", or
+// "kept apart" when they do not unite into one shape).
 //
 // Frame and orientation as in vectorize.h: pixels, y down, outer contours
 // clockwise, holes anticlockwise, ink on the right of the running sense.
