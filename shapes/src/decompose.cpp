@@ -833,7 +833,11 @@ bool validOptions(const DecomposeOptions& o) {
 // and traced again: the pieces of one crossing stroke (cut()'s joins).
 // Nothing if the union is not one shape (the parts are then kept apart) or
 // would need a raster of over 4 Mpx even at 1x (no glyph's stroke does).
-std::optional<Shape> unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams, double spacing) {
+// `work` counts the raster's pixels against `maxWork` (DecomposeOptions):
+// over it, nothing is drawn, `overBudget` is set and the parts are kept
+// apart.
+std::optional<Shape> unite(const std::vector<Shape>& parts, const std::vector<Polyline>& seams, double spacing,
+                           double& work, double maxWork, bool& overBudget) {
   geometry::Box box = geometry::bounds(parts.front().outer);
   for (const Shape& p : parts) {
     const geometry::Box b = geometry::bounds(p.outer);
@@ -846,6 +850,11 @@ std::optional<Shape> unite(const std::vector<Shape>& parts, const std::vector<Po
   const double kScale = std::min(4.0, std::floor(std::sqrt(4e6 / area)));
   const int w = int(std::ceil((box.max.x - origin.x + 2.0) * kScale));
   const int h = int(std::ceil((box.max.y - origin.y + 2.0) * kScale));
+  if (work + double(w) * double(h) > maxWork) {
+    overBudget = true;
+    return std::nullopt;
+  }
+  work += double(w) * double(h);
   geometry::GreyImage image(w, h);
   for (const Shape& p : parts) {
     std::vector<Polyline> polys{p.outer};
@@ -952,7 +961,8 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
       } else {
         std::vector<Shape> parts;
         for (int k : groups[i]) parts.push_back(out.strokes[k]);
-        std::optional<Shape> united = unite(parts, groupSeams[i], o.spacing);
+        bool overBudget = false;
+        std::optional<Shape> united = unite(parts, groupSeams[i], o.spacing, out.work, o.maxWork, overBudget);
         if (united) {
           strokes.push_back(std::move(*united));
           component.push_back(out.component[i]);
@@ -965,9 +975,11 @@ void decomposeInto(const Shape& shape, int shapeIndex, const DecomposeOptions& o
           strokes.push_back(std::move(out.strokes[k]));
           component.push_back(out.component[k]);
         }
-        out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, int(groups[i].size()),
-                                              "kept apart: " + std::to_string(groups[i].size()) +
-                                                  " pieces of one stroke crossing a ring do not unite into one shape"});
+        const std::string why =
+            "kept apart: " + std::to_string(groups[i].size()) + " pieces of one stroke crossing a ring " +
+            (overBudget ? "would need a raster over the work left" : "do not unite into one shape");
+        out.steps.push_back(DecompositionStep{0, JunctionKind::None, {}, 0.0, int(groups[i].size()), why});
+        if (overBudget) out.diagnostics.push_back(makeDiagnostic(Severity::Warning, "decompose.work-limit", why));
         continue;
       }
       component.push_back(out.component[i]);

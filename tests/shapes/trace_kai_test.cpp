@@ -252,3 +252,32 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
 }
 
 }  // namespace
+
+// The union of a crossing stroke's pieces (decompose.h, maxWork) draws a
+// raster whose pixels count against the work limit: with the budget one
+// short of what 虫's decomposition spends, the search still fits, the union
+// does not, and its pieces stay apart with decompose.work-limit.
+TEST(TraceKai, AUnionOverTheWorkLeftKeepsItsPiecesApart) {
+  auto font = bifa::brush::openKaiFont("gkai00mp");
+  if (!font) GTEST_SKIP() << "no Kai font installed";
+  bifa::brush::GlyphOptions glyph;
+  glyph.size = 256;
+  bifa::geometry::GreyImage image;
+  ASSERT_TRUE(font->renderGlyph(0x866B, image, glyph).empty());  // 虫
+  const bifa::shapes::Vectorization v = bifa::shapes::vectorize(image);
+  ASSERT_TRUE(v.ok());
+  const bifa::shapes::Decomposition whole = bifa::shapes::decompose(v.shapes);
+  const auto said = [](const bifa::shapes::Decomposition& d, const std::string& text) {
+    return std::any_of(d.steps.begin(), d.steps.end(), [&](const auto& s) { return s.why.find(text) == 0; });
+  };
+  ASSERT_TRUE(said(whole, "joined")) << "虫's 竖 is no longer split at its box";
+  bifa::shapes::DecomposeOptions tight;
+  tight.maxWork = whole.work - 1.0;
+  const bifa::shapes::Decomposition apart = bifa::shapes::decompose(v.shapes, tight);
+  EXPECT_TRUE(said(apart, "kept apart"));
+  EXPECT_FALSE(said(apart, "joined"));
+  EXPECT_GT(apart.strokes.size(), whole.strokes.size());
+  EXPECT_TRUE(std::any_of(apart.diagnostics.begin(), apart.diagnostics.end(),
+                          [](const bifa::Diagnostic& d) { return d.code == "decompose.work-limit"; }));
+  EXPECT_LE(apart.work, tight.maxWork);
+}

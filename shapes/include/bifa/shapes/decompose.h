@@ -132,9 +132,12 @@ enum class JunctionKind { None, X, K, T, L };
 //   maxWork          1e8   contour samples the search may visit in all, a
 //                          piece costing its samples x (1 + its corners x
 //                          nearestCorners); past it the remaining pieces are
-//                          kept uncut ("decompose.work-limit"). Bounds the
-//                          time on shapes no ink makes (self-crossing
-//                          outlines millions of px long); every 4th TRAIN
+//                          kept uncut ("decompose.work-limit"). The pixels
+//                          of the rasters that unite a crossing stroke's
+//                          pieces count too (past it they stay apart, with
+//                          the same warning). Bounds the time on shapes no
+//                          ink makes (self-crossing outlines millions of px
+//                          long, or a thousand rings crossed); every 4th TRAIN
 //                          glyph at 256 px needs 2.2e5 (median), 8.2e6 at
 //                          most (bifa eval trace prints it)
 struct DecomposeOptions {
@@ -192,7 +195,7 @@ struct Decomposition {
   std::vector<int> component;  // for each stroke, the index of the input shape (connected ink) it came from
   std::vector<DecompositionStep> steps;  // in the order the pieces were processed
   double thickness = 0.0;      // the stroke thickness used, px
-  double work = 0.0;           // contour samples the search visited (DecomposeOptions::maxWork)
+  double work = 0.0;           // contour samples the search visited, and pixels the unions drew (DecomposeOptions::maxWork)
   Diagnostics diagnostics;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
