@@ -72,8 +72,16 @@ inline bool fuzzImage(const std::uint8_t* data, std::size_t size) {
       for (int y = 0; y < kCell; ++y)
         for (int x = 0; x < kCell; ++x) image.at(cx * kCell + x, cy * kCell + y) = 255;
     }
-  const shapes::Trace t = shapes::traceImage(image);
+  // The polygon path's budgets (below), for the same reason: with the
+  // defaults a 92 px grid of specks and bars (crashes/timeout-6e1a06d5…)
+  // traces in about 0.3 s, 4-9 s under ASan, and traced twice it passed
+  // libFuzzer's 10 s timeout on a busy machine.
+  shapes::TraceOptions options;
+  options.decompose.maxWork = 1e6;
+  options.thin.maxPairs = 2e5;
+  const shapes::Trace t = shapes::traceImage(image, options);
   if (!checkDiagnostics(t.diagnostics, size)) return false;
+  if (t.decomposeWork > options.decompose.maxWork) return broken("traceImage: the decomposition passed maxWork");
   if (!t.ok()) return true;
   const double W = image.width, H = image.height;
   int components = 0;
@@ -85,7 +93,7 @@ inline bool fuzzImage(const std::uint8_t* data, std::size_t size) {
       if (p.x < -W || p.x > 2 * W || p.y < -H || p.y > 2 * H) return broken("a traced axis leaves the image far behind");
     if (s.component < 0 || s.component >= components) return broken("a stroke's component is out of range");
   }
-  if (!sameTrace(t, shapes::traceImage(image))) return broken("the same image traced twice gives different strokes");
+  if (!sameTrace(t, shapes::traceImage(image, options))) return broken("the same image traced twice gives different strokes");
   return true;
 }
 
