@@ -153,8 +153,9 @@ TEST(JsonReader, IsTheOnlyCallerOfTheParser) {
                         (at < 8 || line.compare(at - 8, 8, "nlohmann") != 0))
                 << e.path() << ":" << n << " calls " << b;
         }
-        // `in >> someJson` is the library's stream parser.
-        EXPECT_EQ(line.find(">> j"), std::string::npos) << e.path() << ":" << n;
+        // `in >> someJson` is the library's stream parser (a space before
+        // the operator: `vector<vector<int>> joins` closes two templates).
+        EXPECT_EQ(line.find(" >> j"), std::string::npos) << e.path() << ":" << n;
       }
       ++files;
     }
