@@ -7,7 +7,7 @@
 #include "samples_fuzz_entry.h"
 
 TEST(FuzzReplay, Decompose) {
-  EXPECT_GE(bifa::test::replayFuzzCorpus("shapes", "decompose_fuzz", bifa::fuzz::decompose_fuzz::fuzzOne), 117u);
+  EXPECT_GE(bifa::test::replayFuzzCorpus("shapes", "decompose_fuzz", bifa::fuzz::decompose_fuzz::fuzzOne), 134u);
 }
 
 TEST(FuzzReplay, Samples) {
