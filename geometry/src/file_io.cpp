@@ -17,14 +17,14 @@ Diagnostic writeError(const std::filesystem::path& path, const std::string& why)
   return d;
 }
 
-// Writes straight into an existing file that is not a regular one.
-Diagnostics writeInPlace(const std::filesystem::path& path, std::string_view bytes) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) return {writeError(path, std::strerror(errno))};
+// Writes `bytes` into `file` (truncating a regular one); "" or the
+// system's reason.
+std::string writeBytes(const std::filesystem::path& file, std::string_view bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) return std::strerror(errno);
   out.write(bytes.data(), std::streamsize(bytes.size()));
   out.flush();
-  if (!out) return {writeError(path, std::strerror(errno))};
-  return {};
+  return out ? std::string() : std::string(std::strerror(errno));
 }
 
 }  // namespace
@@ -38,7 +38,9 @@ Diagnostics writeFileAtomic(const std::filesystem::path& given, std::string_view
   const std::filesystem::file_status status = std::filesystem::status(given, ec);
   if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
     if (std::filesystem::is_directory(status)) return {writeError(given, "it is a folder")};
-    return writeInPlace(given, bytes);
+    const std::string why = writeBytes(given, bytes);
+    if (!why.empty()) return {writeError(given, why)};
+    return {};
   }
   // Symlinks are followed link by link (a dangling one names the file to
   // make), at most 40 deep as the kernel allows.
@@ -53,17 +55,9 @@ Diagnostics writeFileAtomic(const std::filesystem::path& given, std::string_view
   // system (rename(2) is atomic only there).
   std::filesystem::path tmp = path;
   tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return {writeError(given, std::strerror(errno))};
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    out.flush();
-    if (!out) {
-      const std::string why = std::strerror(errno);
-      out.close();
-      std::filesystem::remove(tmp, ec);
-      return {writeError(given, why)};
-    }
+  if (const std::string why = writeBytes(tmp, bytes); !why.empty()) {
+    std::filesystem::remove(tmp, ec);
+    return {writeError(given, why)};
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {

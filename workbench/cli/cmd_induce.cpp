@@ -135,8 +135,7 @@ int askQueue(const Context& ctx, const InduceOptions& o, const induction::Induct
 int runMerge(const InduceOptions& o, const induction::LabelSet& set, const induction::InductionOptions& io,
              const codes::StyleCodeList& codes) {
   // A pack folder: its grid with the pack's own style codes; a CSV: --codes.
-  const grids::CsvImport expert =
-      std::filesystem::is_directory(o.with) ? *importGridArgument(o.with, {}) : grids::importCsvFile(o.with, {}, codes);
+  const grids::CsvImport expert = importGridArgument(o.with, codes);
   printDiagnostics(expert.diagnostics, true);
   if (!expert.ok()) return 1;
   const induction::MergeResult m = induction::mergeWithGrid(expert.grid, set.examples, io);

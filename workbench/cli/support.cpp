@@ -128,10 +128,10 @@ std::optional<codes::StyleCodeList> readCodesOption(const std::string& file) {
   return std::move(read.codes);
 }
 
-std::optional<grids::CsvImport> importGridArgument(const std::string& path, const std::string& codesFile) {
+grids::CsvImport importGridArgument(const std::string& path, const codes::StyleCodeList& codes) {
   const std::filesystem::path p = path;
-  grids::CsvImport imp;
   if (std::filesystem::is_directory(p)) {
+    grids::CsvImport imp;
     inference::StylePackLoad load = inference::loadStylePack(p);
     for (Diagnostic& d : load.diagnostics)
       if (d.code != "pack.no-profiles") imp.diagnostics.push_back(std::move(d));  // the grid is what is asked for
@@ -140,9 +140,15 @@ std::optional<grids::CsvImport> importGridArgument(const std::string& path, cons
   }
   std::string gridName = p.stem().string();
   if (gridName == "grid") gridName = p.parent_path().filename().string();
+  return grids::importCsvFile(p, gridName, codes);
+}
+
+std::optional<grids::CsvImport> importGridArgument(const std::string& path, const std::string& codesFile) {
+  // A pack folder brings its own codes: --codes is read only for a bare CSV.
+  if (std::filesystem::is_directory(path)) return importGridArgument(path, codes::StyleCodeList::figure45());
   const std::optional<codes::StyleCodeList> codes = readCodesOption(codesFile);
   if (!codes) return std::nullopt;
-  return grids::importCsvFile(p, gridName, *codes);
+  return importGridArgument(path, *codes);
 }
 
 }  // namespace bifa::cli

@@ -54,6 +54,8 @@ std::optional<codes::StyleCodeList> readCodesOption(const std::string& file);
 // diagnostics (the caller does); nullopt, printed, when --codes cannot be
 // read.
 std::optional<grids::CsvImport> importGridArgument(const std::string& path, const std::string& codesFile);
+// The same with the bare CSV's style codes already read.
+grids::CsvImport importGridArgument(const std::string& path, const codes::StyleCodeList& codes);
 
 // An output size in px checked at the entry point (pipeline::checkSize):
 // prints its diagnostics (a clamped size's Warning too); false on an Error.
