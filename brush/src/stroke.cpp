@@ -462,42 +462,8 @@ Polyline envelopePolygon(int i0, int i1, const std::vector<Ellipse>& es, const d
 
 namespace detail {
 
-void sortRunsByXY(Polyline& pts) {
-  // Natural merge sort: maximal non-descending runs, or strictly descending
-  // ones reversed (so equal points never swap places needlessly), merged
-  // pairwise until one is left. Any input comes out sorted; the order is
-  // std::sort's up to equal points, which are the same values.
-  std::vector<std::size_t> bounds{0};
-  for (std::size_t i = 0; i < pts.size();) {
-    std::size_t j = i + 1;
-    if (j < pts.size() && lessXY(pts[j], pts[i])) {
-      while (j < pts.size() && lessXY(pts[j], pts[j - 1])) ++j;
-      std::reverse(pts.begin() + std::ptrdiff_t(i), pts.begin() + std::ptrdiff_t(j));
-    } else {
-      while (j < pts.size() && !lessXY(pts[j], pts[j - 1])) ++j;
-    }
-    bounds.push_back(j);
-    i = j;
-  }
-  Polyline buffer(pts.size());
-  while (bounds.size() > 2) {
-    std::vector<std::size_t> merged{0};
-    for (std::size_t r = 0; r + 1 < bounds.size(); r += 2) {
-      const auto first = pts.begin() + std::ptrdiff_t(bounds[r]);
-      const auto mid = pts.begin() + std::ptrdiff_t(bounds[r + 1]);
-      const auto last = r + 2 < bounds.size() ? pts.begin() + std::ptrdiff_t(bounds[r + 2]) : mid;
-      std::merge(first, mid, mid, last, buffer.begin() + std::ptrdiff_t(bounds[r]), LessXY{});
-      merged.push_back(std::size_t(last - pts.begin()));
-    }
-    pts.swap(buffer);
-    bounds.swap(merged);
-  }
-}
-
-namespace {
-
-// Andrew's monotone chain over points sorted by lessXY.
-Polyline hullOfSorted(const Polyline& pts) {
+Polyline convexHull(Polyline pts) {
+  std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   if (pts.size() < 3) return pts;
   const auto cross = [](const Point& o, const Point& a, const Point& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -514,22 +480,6 @@ Polyline hullOfSorted(const Polyline& pts) {
   }
   h.resize(k - 1);
   return h;
-}
-
-}  // namespace
-
-Polyline convexHull(Polyline pts) {
-  std::sort(pts.begin(), pts.end(), LessXY{});
-  return hullOfSorted(pts);
-}
-
-Polyline hullOfPolygons(const Polyline& a, const Polyline& b) {
-  Polyline pts;
-  pts.reserve(a.size() + b.size());
-  pts.insert(pts.end(), a.begin(), a.end());
-  pts.insert(pts.end(), b.begin(), b.end());
-  sortRunsByXY(pts);
-  return hullOfSorted(pts);
 }
 
 // Stage 1 (seed 000 §4.1: the footprint follows the profile range by range).
@@ -556,16 +506,25 @@ std::vector<double> sampleArcLengths(const Polyline& trajectory, const ArcWalker
     if (la > 1e-12 && lb > 1e-12 && glm::dot(a, b) < std::cos(kCornerTurn) * la * lb) corners.push_back(cum[i]);
   }
   const int grid = std::clamp(int(std::ceil(total / coarse)) + 1, kMinSamples, std::max(kMinSamples, params.maxSamples));
-  at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + corners.size());
+  at.reserve(std::size_t(grid) + 2 * profile.ranges.size() + 3 * corners.size());
   for (int i = 0; i < grid; ++i) at.push_back(total * i / (grid - 1));
   at.insert(at.end(), corners.begin(), corners.end());
   // Where the trace zig-zags (corners closer than two steps), the 1 px
   // grid between them: there the coarse grid disagreed with the stamping
-  // reference (IoU 0.97 on the dense-jitter test stroke).
-  const double fine = 1.0 / scale;
+  // reference (IoU 0.97 on the dense-jitter test stroke). There too the
+  // footprint turns back and forth between samples: the travel direction
+  // at s comes from P(s + h) - P(s - h), so it turns fastest when s + h or
+  // s - h passes a corner; those points are sampled as well (the jitter
+  // stroke rose from 0.979 to 0.989-0.998 against the reference that stamps
+  // wherever a footprint point moves 0.25 px).
+  const double fine = 1.0 / scale, h = params.directionWindow;
   for (std::size_t i = 1; i < corners.size(); ++i)
-    if (corners[i] - corners[i - 1] < 2.0 * step)
+    if (corners[i] - corners[i - 1] < 2.0 * step) {
       for (double t = corners[i - 1] + fine; t < corners[i]; t += fine) at.push_back(t);
+      for (const double c : {corners[i - 1], corners[i]})
+        for (const double t : {c - h, c + h})
+          if (h > 0.0 && t > 0.0 && t < total) at.push_back(t);
+    }
   // Also sample at every profile knot (range midpoints; both range ends
   // for Step), so that short strokes keep their profile's extremes
   // (docs/stroke-profile.md "Interpolation").
@@ -627,21 +586,166 @@ RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile
   return out;
 }
 
+// Stage 3's hulls of bad runs. The normals: the finest any footprint of
+// the run needs at `flat` (as ellipsePolygon's), a full turn from (1, 0).
+std::vector<Point> runDirections(const std::vector<Ellipse>& es, std::size_t first, std::size_t last, double flat) {
+  int n = 8;
+  for (std::size_t r = first; r <= last; ++r) n = std::max(n, int(std::ceil(kTwoPi / arcStep(es[r], flat))));
+  std::vector<Point> dirs(static_cast<std::size_t>(n));
+  const double cd = std::cos(kTwoPi / n), sd = std::sin(kTwoPi / n);
+  Point nrm{1.0, 0.0};
+  for (Point& d : dirs) {
+    d = nrm;
+    nrm = Point{cd * nrm.x - sd * nrm.y, sd * nrm.x + cd * nrm.y};
+  }
+  return dirs;
+}
+
+namespace {
+
+// The support function of a group of footprints sampled at the run's
+// normals: per normal, how far the group reaches and which footprint does.
+struct GroupSupport {
+  std::vector<double> reach;
+  std::vector<std::size_t> owner;
+
+  void start(const std::vector<Ellipse>& es, std::size_t r, const std::vector<Point>& dirs) {
+    reach.resize(dirs.size());
+    owner.assign(dirs.size(), r);
+    for (std::size_t t = 0; t < dirs.size(); ++t) reach[t] = glm::dot(dirs[t], es[r].c) + es[r].width(dirs[t]);
+  }
+  void add(const std::vector<Ellipse>& es, std::size_t r, const std::vector<Point>& dirs) {
+    for (std::size_t t = 0; t < dirs.size(); ++t) {
+      const double h = glm::dot(dirs[t], es[r].c) + es[r].width(dirs[t]);
+      if (h > reach[t]) reach[t] = h, owner[t] = r;
+    }
+  }
+
+  // The normal between dirs[t] and the next where footprints p = owner[t]
+  // and q = owner of the next reach equally: their common tangent's. By
+  // false position on the angle a past dirs[t] (Illinois: the retained
+  // end's value is halved); a <= step <= 0.5 rad, so cos and sin by their
+  // series to a^6 (error 2e-5, then normalised).
+  Point switchNormal(const std::vector<Ellipse>& es, const std::vector<Point>& dirs, std::size_t t) const {
+    const std::size_t n = dirs.size(), t1 = t + 1 == n ? 0 : t + 1;
+    const Ellipse &p = es[owner[t]], &q = es[owner[t1]];
+    const Point n0 = dirs[t], n0p{-n0.y, n0.x};
+    const auto at = [&](double a) {
+      const double a2 = a * a;
+      const Point v = n0 * (1.0 - a2 / 2.0 + a2 * a2 / 24.0 - a2 * a2 * a2 / 720.0) +
+                      n0p * (a * (1.0 - a2 / 6.0 + a2 * a2 / 120.0));
+      return v / glm::length(v);
+    };
+    const auto gap = [&](Point nrm) { return glm::dot(nrm, p.c - q.c) + p.width(nrm) - q.width(nrm); };
+    double lo = 0.0, hi = kTwoPi / double(n), flo = gap(n0), fhi = gap(dirs[t1]);
+    double mid = 0.5 * hi;
+    for (int it = 0; it < 4 && flo > 0.0 && fhi < 0.0; ++it) {
+      mid = lo + (hi - lo) * flo / (flo - fhi);
+      const double fm = gap(at(mid));
+      if (fm > 0.0) lo = mid, flo = fm, fhi *= 0.5;
+      else hi = mid, fhi = fm, flo *= 0.5;
+    }
+    return at(mid);
+  }
+
+  // The hull polygon: the support points at the normals, and where the
+  // owner changes between two normals, both ends of the two footprints'
+  // common tangent. Without those the edge from one footprint's last
+  // support point to the next's first cut the hull's corner by up to half
+  // the normals' step squared times the radius: 4x the flatness the arcs
+  // keep.
+  Polyline polygon(const std::vector<Ellipse>& es, const std::vector<Point>& dirs) const {
+    Polyline pts;
+    const std::size_t n = dirs.size();
+    pts.reserve(n + 8);
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t p = owner[t], q = owner[t + 1 == n ? 0 : t + 1];
+      pts.push_back(es[p].support(dirs[t]));
+      if (p == q) continue;
+      const Point nrm = switchNormal(es, dirs, t);
+      pts.push_back(es[p].support(nrm));
+      pts.push_back(es[q].support(nrm));
+    }
+    return pts;
+  }
+
+  // Every common tangent between footprints two or more apart (a bridge
+  // over the ones between) within tol of each footprint it passes. Why
+  // that is enough: the support points of footprints p..q along the
+  // bridge's normal, joined in order, make a path inside the pair hulls
+  // from one end of the bridge to the other; each point within tol of the
+  // bridge's line, so no point of the bridge is further than tol from the
+  // union.
+  bool bridgesHold(const std::vector<Ellipse>& es, const std::vector<Point>& dirs, double tol) const {
+    const std::size_t n = dirs.size();
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t t1 = t + 1 == n ? 0 : t + 1;
+      const std::size_t p = std::min(owner[t], owner[t1]), q = std::max(owner[t], owner[t1]);
+      if (q < p + 2) continue;
+      const Point out = switchNormal(es, dirs, t);
+      const double line = glm::dot(out, es[owner[t]].c) + es[owner[t]].width(out);
+      for (std::size_t r = p + 1; r < q; ++r)
+        if (line - glm::dot(out, es[r].c) - es[r].width(out) > tol) return false;
+    }
+    return true;
+  }
+};
+
+// Footprints a hull may group at most: bounds the bridge checks' work
+// (O(group) per bridge) on long runs.
+constexpr std::size_t kMaxGroup = 48;
+
+}  // namespace
+
+Polyline supportHull(const std::vector<Ellipse>& es, std::size_t first, std::size_t last,
+                     const std::vector<Point>& dirs) {
+  GroupSupport g;
+  g.start(es, first, dirs);
+  for (std::size_t r = first + 1; r <= last; ++r) g.add(es, r, dirs);
+  return g.polygon(es, dirs);
+}
+
+void emitBadRun(const std::vector<Ellipse>& es, std::size_t j0, std::size_t j1, double flat, double tol,
+                PieceSink& pieces) {
+  const std::vector<Point> dirs = runDirections(es, j0, j1 + 1, flat);
+  GroupSupport group, grown;
+  std::size_t first = j0;
+  group.start(es, j0, dirs);
+  group.add(es, j0 + 1, dirs);
+  // Greedy: the group (first..r) takes footprint r + 1 while its bridges
+  // hold; otherwise it is emitted and the next starts at footprint r, so
+  // that consecutive hulls share it as the pair hulls do.
+  for (std::size_t r = j0 + 1; r <= j1; ++r) {
+    grown = group;
+    grown.add(es, r + 1, dirs);
+    if (r + 1 - first < kMaxGroup && grown.bridgesHold(es, dirs, tol)) {
+      std::swap(group, grown);
+      continue;
+    }
+    pieces.emit(group.polygon(es, dirs));
+    first = r;
+    group.start(es, r, dirs);
+    group.add(es, r + 1, dirs);
+  }
+  pieces.emit(group.polygon(es, dirs));
+}
+
 // Stage 3 (seed 001 §7.1, slope theorem: per interval, the lines touching
 // both footprints). An interval without both common tangents ("bad": one
-// footprint nests in the next, or the chord vanished) is drawn as the
-// convex hull of its two footprints, which is always correct; runs of good
-// intervals become one envelope polygon (stages 4 and 5).
+// footprint nests in the next, or the chord vanished) is covered by the
+// convex hull of its two footprints, which is always correct; runs of bad
+// intervals share hulls (emitBadRun), runs of good intervals become one
+// envelope polygon (stages 4 and 5). Fitted Kai profiles turn thin
+// footprints along short chords (kai-ref: 6.2 bad intervals a stroke,
+// mostly in runs), where one hull per interval was 40% of the time.
 Tangents solveTangents(const std::vector<Ellipse>& es, const std::vector<KnownTangents>& known, double flat,
-                       PieceSink& pieces) {
+                       double tol, PieceSink& pieces) {
   const std::size_t m = es.size() - 1;
   Tangents t;
   // Tangent normals as unit vectors (support points need no sincos).
   t.minus.resize(m), t.plus.resize(m), t.good.resize(m);
   // Their tangent points: side -1 on footprints i and i+1, side +1 likewise.
   t.minus0.resize(m), t.minus1.resize(m), t.plus0.resize(m), t.plus1.resize(m);
-  Polyline polygon;          // ellipsePolygon(es[polygonOf], flat)
-  std::size_t polygonOf = m;  // none yet
   for (std::size_t i = 0; i < m; ++i) {
     Point a = known[i].minus, b = known[i].plus;
     const bool warm = i > 0 && t.good[i - 1];
@@ -659,15 +763,13 @@ Tangents solveTangents(const std::vector<Ellipse>& es, const std::vector<KnownTa
     t.good[i] = ok;
     t.minus[i] = a;
     t.plus[i] = b;
-    if (!ok) {
-      // Runs of bad intervals share footprints: footprint i's polygon is
-      // the one made for interval i - 1's far end.
-      if (polygonOf != i) polygon = ellipsePolygon(es[i], flat);
-      Polyline next = ellipsePolygon(es[i + 1], flat);
-      pieces.emit(hullOfPolygons(polygon, next));
-      polygon = std::move(next);
-      polygonOf = i + 1;
-    }
+  }
+  for (std::size_t i = 0; i < m;) {
+    if (t.good[i]) { ++i; continue; }
+    std::size_t j = i;
+    while (j + 1 < m && !t.good[j + 1]) ++j;
+    emitBadRun(es, i, j, flat, tol, pieces);
+    i = j + 1;
   }
   return t;
 }
@@ -792,7 +894,7 @@ std::vector<Polyline> sweepOutline(const Polyline& trajectory, const StrokeProfi
     return pieces;
   }
   // Bad intervals' hulls first, then the envelopes of the good runs.
-  const detail::Tangents tangents = detail::solveTangents(es, refined.known, flat, sink);
+  const detail::Tangents tangents = detail::solveTangents(es, refined.known, flat, kStickOut / scale, sink);
   const detail::JoinPlan joins = detail::planJoins(es, tangents, flat);
   detail::emitEnvelopes(es, tangents, joins, flat, sink);
   return pieces;
@@ -819,13 +921,36 @@ void stampReference(geometry::GreyImage& image, const Polyline& trajectory, cons
 
   const double step = std::max(1e-3, params.stampStep) / scale;
   // At least 201 stamps (every 0.5% of the stroke), so that short strokes
-  // are as densely stamped in profile terms as long ones.
+  // are as densely stamped in profile terms as long ones. Between two grid
+  // stamps more are added where any point of the footprint moves further
+  // than the step: a thin footprint turning sweeps its tips round faster
+  // than its centre moves (kai-ref's fitted needles, 30 px long and 1 px
+  // wide, turning at a stroke's end: with the grid alone the reference
+  // left the fan between stamps grey, IoU 0.945 against stamping every
+  // 0.02 px).
   const int n = total <= 1e-9 ? 1 : std::max(201, int(std::ceil(total / step)) + 1);
-  for (int i = 0; i < n; ++i) {
+  const auto at = [&](double s) { return footprintFromWalker(walk, profile, brush, s, params.directionWindow); };
+  // How far any point of the footprint can move from f0 to f1: the
+  // centre's move, the tips' turn, the radii's change.
+  const auto moves = [](const Footprint& f0, const Footprint& f1) {
+    return glm::length(f1.centre - f0.centre) + std::max(f0.major, f1.major) * std::fabs(wrapAngle(f1.angle - f0.angle)) +
+           std::fabs(f1.major - f0.major) + std::fabs(f1.minor - f0.minor);
+  };
+  std::vector<Footprint> stamps;
+  stamps.reserve(std::size_t(n));
+  Footprint prev = at(0.0);
+  stamps.push_back(prev);
+  for (int i = 1; i < n; ++i) {
+    const double s0 = total * (i - 1) / (n - 1), s1 = total * i / (n - 1);
+    const Footprint next = at(s1);
+    const int extra = std::min(64, int(std::ceil(moves(prev, next) / step)) - 1);
+    for (int k = 1; k <= extra; ++k) stamps.push_back(at(s0 + (s1 - s0) * k / (extra + 1)));
+    stamps.push_back(next);
+    prev = next;
+  }
+  for (const Footprint& f : stamps) {
     // Seed 000 §4.1 / §3.1: the seed drew every footprint with glDrawPixels;
     // this is that stamping, done on a super-sampled mask.
-    const Footprint f = footprintFromWalker(walk, profile, brush, n == 1 ? 0.0 : total * i / (n - 1),
-                                            params.directionWindow);
     const Point u = dirOf(f.angle), v{-u.y, u.x};
     // Axis-aligned half extents of the ellipse, then of its affine image.
     const double ex = std::hypot(f.major * u.x, f.minor * v.x), ey = std::hypot(f.major * u.y, f.minor * v.y);

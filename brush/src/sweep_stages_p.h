@@ -122,22 +122,38 @@ struct RefinedSamples {
 RefinedSamples refineSamples(const ArcWalker& walk, const StrokeProfile& profile, const BrushParams& brush,
                              const SweepParams& params, double scale, const std::vector<double>& at);
 
-// Stage 3's hulls. lessXY orders points by x, then y. sortRunsByXY sorts
-// as std::sort with lessXY does (the same sequence: points that compare equal
-// are equal), by merging the input's monotone runs: O(n log runs), and a
-// footprint polygon is about two runs (its x falls from the rightmost point, then
-// rises), where std::sort takes a third of solveTangents' time. convexHull
-// is Andrew's monotone chain after std::sort, positively oriented (the
-// points sorted, when fewer than 3); hullOfPolygons(a, b) is
-// convexHull of a's points then b's, sorted by sortRunsByXY: the same
-// polygon.
-inline bool lessXY(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-struct LessXY {  // lessXY as a function object, so that std::merge and std::sort inline it
-  bool operator()(const Point& a, const Point& b) const { return lessXY(a, b); }
-};
-void sortRunsByXY(Polyline& pts);
+// Stage 3's hulls of bad intervals. runDirections(es, first, last, flat)
+// is a full turn of unit normals at increasing angle from (1, 0), evenly
+// spaced, as fine as ellipsePolygon needs for each of footprints
+// first..last at flatness `flat` (at least 8). supportHull(es, first,
+// last, dirs) is the convex polygon through, at each normal of dirs in
+// order, the support point of whichever of footprints first..last reaches
+// furthest along it, and where that footprint changes between two
+// normals, both ends of the two footprints' common tangent: inscribed in
+// their convex hull, positively oriented (consecutive vertices may
+// coincide). Its chords keep the flatness the normals were made for; a
+// footprint that reaches furthest only between two normals is cut by up to
+// that much again, so the polygon lies within twice the flatness of the
+// hull.
+std::vector<Point> runDirections(const std::vector<Ellipse>& es, std::size_t first, std::size_t last, double flat);
+Polyline supportHull(const std::vector<Ellipse>& es, std::size_t first, std::size_t last,
+                     const std::vector<Point>& dirs);
+
+// Covers the bad intervals j0..j1 (footprints j0..j1+1, j0 <= j1 <
+// es.size() - 1) with supportHulls of consecutive footprints, over the
+// run's directions, emitted into `pieces` in order. Their union contains
+// the union of the pair hulls (footprint r with r + 1, each pair in some
+// group) and reaches out of it by at most `tol` (frame units) along any
+// hull edge: a group takes the next footprint only while every hull edge
+// between footprints two or more apart stays within tol of each footprint
+// in between; each group holds at most 48 footprints, and the next group
+// starts at the last footprint of the one before.
+void emitBadRun(const std::vector<Ellipse>& es, std::size_t j0, std::size_t j1, double flat, double tol,
+                PieceSink& pieces);
+
+// The plain reference for hulls: Andrew's monotone chain after std::sort
+// by x then y, positively oriented (the points sorted, when fewer than 3).
 Polyline convexHull(Polyline pts);
-Polyline hullOfPolygons(const Polyline& a, const Polyline& b);
 
 // Stage 3 output, per interval (m entries each): the unit normals of the two
 // common tangents (side -1, +1), whether the interval is good (both found,
@@ -151,12 +167,12 @@ struct Tangents {
 };
 
 // Stage 3, tangents. Solves each interval's common tangents (reusing
-// `known`, warm-started from the previous good interval otherwise) and
-// emits every bad interval's piece into `pieces`, in interval order: the
-// convex hull of its two footprints' polygons at flatness `flat`.
+// `known`, warm-started from the previous good interval otherwise), then
+// covers each maximal run of bad intervals with emitBadRun(es, first,
+// last, flat, tol, pieces), runs in order.
 // Preconditions: es.size() == known.size() >= 2.
 Tangents solveTangents(const std::vector<Ellipse>& es, const std::vector<KnownTangents>& known, double flat,
-                       PieceSink& pieces);
+                       double tol, PieceSink& pieces);
 
 // How the outline enters a segment from the previous kept segment of its
 // side: round on the footprint (outer), or through the miter point `at`.

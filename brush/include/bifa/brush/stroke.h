@@ -48,7 +48,8 @@ struct Footprint {
 //                             their neighbours' chord are merged
 //   maxSamples       20000    footprints per stroke at most (long strokes at
 //                             big sizes get a coarser step instead)
-//   stampStep        0.25     output px between stamps of the reference
+//   stampStep        0.25     output px between stamps of the reference, and
+//                             the most any footprint point moves between two
 //   stampSamples     5        reference AA: stampSamples^2 samples per pixel;
 //                             odd, so a 50% covered pixel edge is not biased
 struct SweepParams {
@@ -85,9 +86,11 @@ Polyline footprintPolygon(const Footprint& footprint, double flatness = 0.1);
                                    Diagnostics& diagnostics);
 
 // Reference twin: stamps analytic ellipses every stampStep output px along the
-// trajectory into a stampSamples^2 super-sampled mask, then adds the coverage
-// into `image` with max() (value = coverage * ink). Slow; for tests and for
-// the benchmark's ratio.
+// trajectory (at least 201 a stroke), and between two of them as many more
+// (up to 64) as keep the move of every footprint point (centre, tips
+// turning, radii) within stampStep, into a stampSamples^2 super-sampled
+// mask, then adds the coverage into `image` with max() (value = coverage *
+// ink). Slow; for tests and for the benchmark's ratio.
 void stampReference(geometry::GreyImage& image, const Polyline& trajectory, const StrokeProfile& profile,
                     const BrushParams& brush, const geometry::Affine& toOutput, const SweepParams& params,
                     Diagnostics& diagnostics, std::uint8_t ink = 255);
