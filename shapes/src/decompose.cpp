@@ -583,15 +583,31 @@ std::vector<Junction> xCandidates(const Piece& piece, const std::vector<CornerIn
                                              info[q[(k + 1) % 4]].corner.at);
             worst = std::max(worst, std::abs(ang - kPi / 2));
           }
-          if (worst > o.xAngleRange * kDeg) continue;
+          if (worst > std::max(o.xAngleRange, o.xSkewRange) * kDeg) continue;
           Junction j;
           j.kind = JunctionKind::X;
           j.corners = q;
           j.bridged.assign(4, true);
           j.cost = 0.25 * worst;
+          // A skewed X (decompose.h, xSkewRange): two strokes crossing at a
+          // narrow angle, as a rising 提 crosses a 竖, only if every bridge
+          // runs on along the edges it joins.
+          double skewBridge = 0.0;
+          if (worst > o.xAngleRange * kDeg) {
+            for (int k = 0; k < 4; ++k) {
+              const CornerInfo& from = info[q[k]];
+              const CornerInfo& to = info[q[(k + 1) % 4]];
+              const Point d = to.bridgeTo - from.bridgeFrom;
+              skewBridge = std::max({skewBridge, angleBetween(from.inBridge, d), angleBetween(d, to.outBridge)});
+            }
+            if (skewBridge > o.xSkewBridge * kDeg) continue;
+          }
           if (!scoreJunction(piece, info, j, s, o)) continue;
-          j.why = "X: internal angles within " + fmt(worst / kDeg, 0) + " deg of 90 (limit " +
-                  fmt(o.xAngleRange, 0) + "); " + j.why;
+          j.why = "X: internal angles within " + fmt(worst / kDeg, 0) + " deg of 90 (limit " + fmt(o.xAngleRange, 0) +
+                  (worst > o.xAngleRange * kDeg ? "; skewed, within " + fmt(o.xSkewRange, 0) + " as every bridge deviates at most " +
+                                                      fmt(skewBridge / kDeg, 0) + " deg (limit " + fmt(o.xSkewBridge, 0) + ")"
+                                                : std::string()) +
+                  "); " + j.why;
           out.push_back(std::move(j));
         }
   }
@@ -822,7 +838,7 @@ void sortStrokes(std::vector<Shape>& strokes, std::vector<int>& component) {
 bool validOptions(const DecomposeOptions& o) {
   return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.partnerAngle > 0.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
-         o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
+         o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.xSkewRange >= 0.0 && o.xSkewRange < 90.0 && o.xSkewBridge >= 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
          o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 && o.jointRisingSpread >= 0.0 &&
          o.footReach >= 0.0 && o.footTolerance > 0.0 && o.footTolerance < 90.0 && o.footStraight > 0.0 && o.tSoftTurn >= 0.0 && o.tSoftBridge > 0.0 && o.minPieceArea >= 0.0 &&
          o.maxCuts >= 0 && o.maxCorners >= 0 && o.maxWork >= 0;

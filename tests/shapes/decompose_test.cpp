@@ -326,6 +326,44 @@ TEST(Decompose, AStrokeCrossingABoxIsOneStroke) {
   }
 }
 
+// A skewed X (decompose.h, xSkewRange): a bar rising steeply through a 竖,
+// as 扌's 提 crosses the 竖钩, makes a crossing whose internal angles are
+// further than xAngleRange from square, but whose edges run straight
+// through it, so every bridge follows them. It is two strokes, cut by one
+// X; with the skew allowance off, a K takes the crossing for a trunk and
+// two branches.
+TEST(DecomposeSkew, ASteepCrossingIsTwoStrokes) {
+  const auto crossing = [](double rise) {
+    const double r = rise * 3.14159265358979 / 180.0, cx = 70.0, cy = 80.0, half = 45.0;
+    return vectorize(drawRectangles(140, 160,
+                                    {rectangle(64, 15, 76, 145), bar(cx - half * std::cos(r), cy + half * std::sin(r),
+                                                                     cx + half * std::cos(r), cy - half * std::sin(r), 6)}));
+  };
+  // Rising at 40 deg the crossing is square enough for any X; at 47 deg its
+  // corners are 48 deg off square, an X only by the skew allowance.
+  for (double rise : {40.0, 47.0}) {
+    const auto v = crossing(rise);
+    ASSERT_TRUE(v.ok());
+    const auto d = decompose(v.shapes);
+    ASSERT_TRUE(d.ok()) << rise << "\n" << describe(d);
+    EXPECT_EQ(d.strokes.size(), 2u) << rise << "\n" << describe(d);
+    ASSERT_EQ(countKind(d, JunctionKind::X), 1) << rise << "\n" << describe(d);
+    const bool skewed = d.steps.front().why.find("skewed") != std::string::npos;
+    EXPECT_EQ(skewed, rise > 45.0) << rise << "\n" << describe(d);
+  }
+  // Without the allowance, or with a bridge limit under the bridges' 1 deg,
+  // the steep crossing is cut by two Ts and the 竖 falls in two.
+  bifa::shapes::DecomposeOptions off, strict;
+  off.xSkewRange = off.xAngleRange;
+  strict.xSkewBridge = 0.5;
+  for (const auto& o : {off, strict}) {
+    const auto d = decompose(crossing(47.0).shapes, o);
+    ASSERT_TRUE(d.ok()) << describe(d);
+    EXPECT_EQ(countKind(d, JunctionKind::X), 0) << describe(d);
+    EXPECT_EQ(d.strokes.size(), 3u) << describe(d);
+  }
+}
+
 // A stub less than a square of the stroke's thickness is no stroke
 // (decompose.h, minPieceArea): the tip of a stroke poking through another.
 struct StubCase {

@@ -65,6 +65,18 @@ enum class JunctionKind { None, X, K, T, L };
 //                          this length, x thickness
 //   xAngleRange      45    an X's four corners: every internal angle within
 //                          90 +- this, degrees ("rectangular looking")
+//   xSkewRange       50    an X may be skewed up to this (its internal angles
+//   xSkewBridge      40    within 90 +- xSkewRange, degrees) if every bridge
+//                          deviates at most xSkewBridge degrees from the
+//                          contour at both ends: two strokes crossing at a
+//                          narrow angle (扌's rising 提 through the 竖钩, or
+//                          车's, the steep 横 of a 木 at a character's
+//                          left) keep their edges
+//                          straight through the crossing, where a skewed
+//                          quadrilateral of corners that are no crossing
+//                          (a 撇 and a 捺 leaving a stroke's side) has a
+//                          bridge across the ink. xSkewRange at or under
+//                          xAngleRange turns it off
 //   kSideRatio       0.5   a K's two short sides: shorter / longer at least this
 //   jointTurn        50    least inward turn of a corner joint (L), degrees;
 //                          0 turns the rule off
@@ -152,6 +164,8 @@ struct DecomposeOptions {
   double retreat = 0.15;
   double velocityReach = 0.5;
   double xAngleRange = 45.0;
+  double xSkewRange = 50.0;
+  double xSkewBridge = 40.0;
   double kSideRatio = 0.5;
   double jointTurn = 50.0;
   double jointSectorFrom = -30.0;
