@@ -751,7 +751,10 @@ std::vector<JointCandidate> jointCandidates(const Piece& piece, const std::vecto
     if (glm::length(dir) <= 0.0) continue;
     // Where the ray leaves the ink: the nearest crossing with any contour
     // segment not touching the corner's own neighbourhood.
-    double best = s.maxGap;
+    // A joint's cut may run up to jointGap: two strokes leaving a corner at
+    // a narrow angle (a 木's 撇 leaving its 丨) overlap for several
+    // thicknesses above the notch. A foot's stays within maxGap.
+    double best = joint ? o.jointGap * s.thickness : s.maxGap;
     int bestContour = -1, bestIndex = 0;
     Point bestAt{};
     for (int k = 0; k < int(piece.contours.size()); ++k) {
@@ -839,7 +842,7 @@ bool validOptions(const DecomposeOptions& o) {
   return o.spacing > 0.0 && o.cornerAngle > 0.0 && o.cornerAngle < 180.0 && o.partnerAngle > 0.0 && o.cornerWindow > 0.0 &&
          o.nearestCorners >= 1 && o.nearestCorners <= 32 && o.maxBridgeAngle > 0.0 && o.maxBranchAngle > 0.0 &&
          o.maxGap > 0.0 && o.retreat >= 0.0 && o.velocityReach > 0.0 && o.xAngleRange > 0.0 && o.xSkewRange >= 0.0 && o.xSkewRange < 90.0 && o.xSkewBridge >= 0.0 && o.kSideRatio > 0.0 && o.kSideRatio <= 1.0 &&
-         o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 && o.jointRisingSpread >= 0.0 &&
+         o.jointTurn >= 0.0 && o.jointSectorTo > o.jointSectorFrom && o.jointReach > 0.0 && o.jointGap > 0.0 && o.jointRisingSpread >= 0.0 &&
          o.footReach >= 0.0 && o.footTolerance > 0.0 && o.footTolerance < 90.0 && o.footStraight > 0.0 && o.tSoftTurn >= 0.0 && o.tSoftBridge > 0.0 && o.minPieceArea >= 0.0 &&
          o.maxCuts >= 0 && o.maxCorners >= 0 && o.maxWork >= 0;
 }

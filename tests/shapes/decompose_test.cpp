@@ -132,6 +132,30 @@ TEST(DecomposeJoint, ApexOfAnInvertedVIsTwoStrokes) {
   EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
 }
 
+// A narrow joint (decompose.h, jointGap): a 撇 leaving a 丨 at 18 deg from
+// a flat top (a 木's lower half, once the X at its 横 has cut it) overlaps
+// the 丨 for over three thicknesses above the notch; the joint's cut runs
+// up to five.
+TEST(DecomposeJoint, ANarrowJointIsCutAcrossALongOverlap) {
+  const auto v = vectorize(drawRectangles(120, 160, {rectangle(54, 40, 66, 145), bar(60, 46, 30, 140, 6)}));
+  ASSERT_TRUE(v.ok());
+  const auto d = decompose(v.shapes);
+  ASSERT_TRUE(d.ok()) << describe(d);
+  EXPECT_EQ(d.strokes.size(), 2u) << describe(d);
+  ASSERT_EQ(countKind(d, JunctionKind::L), 1) << describe(d);
+  // The cut is longer than the bridges' limit (maxGap, 3 t): with the
+  // joint's reach cut down to it, the shape stays one stroke.
+  double length = 0.0;
+  for (const auto& step : d.steps)
+    if (step.kind == JunctionKind::L) length = std::hypot(step.corners[1].x - step.corners[0].x, step.corners[1].y - step.corners[0].y);
+  EXPECT_GT(length, 3.0 * d.thickness) << describe(d);
+  bifa::shapes::DecomposeOptions shortCut;
+  shortCut.jointGap = shortCut.maxGap;
+  const auto k = decompose(v.shapes, shortCut);
+  ASSERT_TRUE(k.ok()) << describe(k);
+  EXPECT_EQ(k.strokes.size(), 1u) << describe(k);
+}
+
 TEST(DecomposeJoint, SideOpeningVIsNoCornerJoint) {
   // 撇点 (女's first stroke): down-left, then down-right. A stroke turns
   // there, so the joint rule leaves it (the loose T limits of decompose.h

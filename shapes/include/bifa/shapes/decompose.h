@@ -95,6 +95,12 @@ enum class JunctionKind { None, X, K, T, L };
 //                          repertoire, not of any character.
 //   jointReach       1.0   arm directions measured this far along the
 //                          contour from the corner, x thickness
+//   jointGap         5.0   a corner joint's cut, from the corner across the
+//                          ink, is at most this long, x thickness (a foot's
+//                          and every bridge's, maxGap): two strokes leaving
+//                          a corner at a narrow angle overlap for several
+//                          thicknesses above it (a 木's 撇 leaving its 丨
+//                          just under the 横, cut from the 丨 by the X)
 //   jointRisingSpread 75   a corner joint one of whose arms rises (points
 //                          above the horizontal, as Kai's 横 does) needs its
 //                          arms at least this far apart, degrees; 0 turns
@@ -171,6 +177,7 @@ struct DecomposeOptions {
   double jointSectorFrom = -30.0;
   double jointSectorTo = 155.0;
   double jointReach = 1.0;
+  double jointGap = 5.0;
   double jointRisingSpread = 75.0;
   double footReach = 2.0;
   double footTolerance = 35.0;
