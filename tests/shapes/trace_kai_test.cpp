@@ -246,9 +246,10 @@ TEST(TraceKai, StrokeCountOnTestCharactersAt256px) {
               1000.0 * times[times.size() / 2], 1000.0 * times[std::min(times.size() - 1, times.size() * 95 / 100)]);
   RecordProperty("stroke_count_share", std::to_string(share));
   // A floor under the measured figure (60.0% when it was written, 0.55;
-  // raised with the hollow crossings, at 81.3%), so that a change that
-  // makes decomposition worse fails here.
-  EXPECT_GE(share, 0.80);
+  // raised with the hollow crossings, at 81.3%, and with the skewed X and
+  // the narrow joint, at 84.5%), so that a change that makes decomposition
+  // worse fails here.
+  EXPECT_GE(share, 0.84);
 }
 
 }  // namespace
